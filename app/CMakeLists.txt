@@ -1,0 +1,16 @@
+# The command-line commands live in keypose_cli (no Qt) so the mains stay thin and tests can call
+# the commands in-process.
+file(GLOB KP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_library(keypose_cli STATIC ${KP_CLI_SOURCES})
+target_include_directories(keypose_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(keypose_cli PUBLIC keypose_core)
+
+add_executable(keypose keypose_main.cpp)
+target_link_libraries(keypose PRIVATE keypose_cli)
+install(TARGETS keypose RUNTIME DESTINATION bin)
+
+if(KP_BUILD_UI)
+  add_executable(keypose-studio studio_main.cpp)
+  target_link_libraries(keypose-studio PRIVATE keypose_ui)
+  install(TARGETS keypose-studio RUNTIME DESTINATION bin)
+endif()

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# ./run.sh              installs what is missing, builds, opens Keypose Studio on the demo session
+# ./run.sh ARGS...      the same, then runs the command-line tool: ./run.sh analyze --audio x.wav
+set -euo pipefail
+cd "$(dirname "$0")"
+source scripts/dependencies.sh
+kp_install_dependencies
+kp_build build
+
+if [[ $# -gt 0 && "$1" != -* && "$1" != *.json ]]; then
+  exec build/bin/keypose "$@"
+fi
+
+demo=build/demo/demo-session.json
+if [[ ! -f "$demo" && -x build/bin/keypose ]]; then
+  build/bin/keypose synth --out build/demo --seed 7 --duration 40 --demo >/dev/null 2>&1 || true
+fi
+args=("$@")
+[[ ${#args[@]} -eq 0 && -f "$demo" ]] && args=("$demo")
+
+if [[ -z "${DISPLAY:-}" && -z "${WAYLAND_DISPLAY:-}" ]]; then
+  cat >&2 <<MSG
+No display found, so Keypose Studio cannot open a window here.
+Use the command-line tool instead, for example:
+  ./run.sh analyze --audio build/demo/music.wav --motion build/demo/motion.c3d
+  ./run.sh --help
+or run the window under a virtual display:  xvfb-run -a ./run.sh
+MSG
+  exit 1
+fi
+exec build/bin/keypose-studio "${args[@]}"

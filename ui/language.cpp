@@ -1,0 +1,25 @@
+#include "language.h"
+
+#include <QCoreApplication>
+#include <QLocale>
+
+namespace kp::ui {
+
+Language::Language(QObject* parent) : QObject(parent) {}
+
+bool Language::set(const QString& code) {
+  QCoreApplication::removeTranslator(&translator_);
+  current_ = QStringLiteral("en");
+  if (code != QLatin1String("ja")) return true;
+  if (!translator_.load(QStringLiteral(":/i18n/keypose_ja.qm"))) return false;
+  QCoreApplication::installTranslator(&translator_);
+  current_ = code;
+  return true;
+}
+
+QString Language::system_default() {
+  return QLocale::system().language() == QLocale::Japanese ? QStringLiteral("ja")
+                                                          : QStringLiteral("en");
+}
+
+}  // namespace kp::ui
