@@ -30,26 +30,31 @@ endif()
 
 # UI tests: one QtTest executable per file, run under Xvfb (a QOpenGLWidget cannot run on the
 # offscreen platform). They share one lock so that two Xvfb servers never race for a display.
+# tests/ui/skeleton and tests/ui/review link only their own library, so they build alone.
 if(KP_BUILD_UI)
   set(CMAKE_AUTOMOC ON)
   find_program(KP_XVFB_RUN xvfb-run)
-  file(GLOB KP_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_*.cpp)
-  foreach(src ${KP_UI_TESTS})
-    get_filename_component(name ${src} NAME_WE)
-    set(target ui_${name})
-    add_executable(${target} ${src})
-    target_link_libraries(${target} PRIVATE keypose_ui Qt6::Test)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(${target} PRIVATE KP_SHARED_DATA_DIR="${KP_SHARED_DATA_DIR}"
-                               KP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-                               KP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-    if(KP_XVFB_RUN)
-      add_test(NAME ${target}
-               COMMAND ${KP_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${target}>)
-    else()
-      add_test(NAME ${target} COMMAND $<TARGET_FILE:${target}>)
-    endif()
-    set_tests_properties(${target} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 600
-                         ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
-  endforeach()
+  function(kp_ui_tests glob library)
+    file(GLOB sources CONFIGURE_DEPENDS ${glob})
+    foreach(src ${sources})
+      get_filename_component(name ${src} NAME_WE)
+      set(target ui_${name})
+      add_executable(${target} ${src})
+      target_link_libraries(${target} PRIVATE ${library} Qt6::Test)
+      target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_compile_definitions(${target} PRIVATE KP_SHARED_DATA_DIR="${KP_SHARED_DATA_DIR}"
+                                 KP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                                 KP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      if(KP_XVFB_RUN)
+        add_test(NAME ${target}
+                 COMMAND ${KP_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${target}>)
+      else()
+        add_test(NAME ${target} COMMAND $<TARGET_FILE:${target}>)
+      endif()
+      set_tests_properties(${target} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 600)
+    endforeach()
+  endfunction()
+  kp_ui_tests(${CMAKE_CURRENT_SOURCE_DIR}/ui/test_*.cpp keypose_ui)
+  kp_ui_tests(${CMAKE_CURRENT_SOURCE_DIR}/ui/skeleton/test_*.cpp keypose_ui_skeleton)
+  kp_ui_tests(${CMAKE_CURRENT_SOURCE_DIR}/ui/review/test_*.cpp keypose_ui_review)
 endif()
