@@ -18,7 +18,10 @@ option(KP_BUILD_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(KP_WERROR)
-  add_compile_options(-Werror)
+  # GCC 12's flow-based warnings give false positives inside libstdc++ at -O3 (GCC bugs 105329,
+  # 105651): they stay warnings, everything else is an error.
+  add_compile_options(-Werror -Wno-error=restrict -Wno-error=stringop-overflow
+                      -Wno-error=array-bounds -Wno-error=stringop-overread)
 endif()
 if(KP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
