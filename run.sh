@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
 # ./run.sh              installs what is missing, builds, opens Keypose Studio on the demo session
-# ./run.sh ARGS...      the same, then runs the command-line tool: ./run.sh analyze --audio x.wav
+# ./run.sh analyze ...  the same, then runs the command-line tool: ./run.sh analyze --audio x.wav
+# ./run.sh [--lang ja] [SESSION.json] ...   opens the application with those arguments
 set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/dependencies.sh
 kp_install_dependencies
 kp_build build
 
-if [[ $# -gt 0 && "$1" != -* && "$1" != *.json ]]; then
-  exec build/bin/keypose "$@"
-fi
+# A keypose sub-command (or --version/--help) runs the command-line tool; anything else opens
+# the application with those arguments.
+case "${1:-}" in
+  analyze|evaluate|export|synth|--version|--help|-h) exec build/bin/keypose "$@" ;;
+esac
 
 demo=build/demo/demo-session.json
 if [[ ! -f "$demo" && -x build/bin/keypose ]]; then

@@ -32,10 +32,30 @@ target_include_directories(keypose_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(keypose_ui PRIVATE KP_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(keypose_ui PUBLIC keypose_ui_skeleton keypose_ui_review keypose_core ${KP_QT_LIBS})
 
-# Translations: lupdate runs as part of the build (the .ts files stay complete), lrelease makes
-# the .qm files, which are embedded under :/i18n.
+# Translations: the build runs lupdate whenever a source changes (so the .ts files stay complete
+# and up to date), then lrelease; the .qm files are embedded under :/i18n. Nothing runs when no
+# source changed, so a rebuild with no change is a no-op.
 file(GLOB KP_TS_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/translations/*.ts)
 file(GLOB KP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
-qt_add_translations(keypose_ui TS_FILES ${KP_TS_FILES} SOURCES ${KP_UI_ALL} ${KP_APP_SOURCES}
-                    RESOURCE_PREFIX /i18n LUPDATE_OPTIONS -no-obsolete -locations none)
-add_dependencies(keypose_ui update_translations)
+set(KP_QRC_ENTRIES "")
+set(KP_QM_FILES "")
+foreach(ts ${KP_TS_FILES})
+  get_filename_component(base ${ts} NAME_WE)
+  set(qm ${CMAKE_CURRENT_BINARY_DIR}/i18n/${base}.qm)
+  add_custom_command(OUTPUT ${qm}
+    COMMAND Qt6::lupdate -silent -no-obsolete -locations none ${KP_UI_ALL} ${KP_APP_SOURCES} -ts ${ts}
+    COMMAND Qt6::lrelease -silent ${ts} -qm ${qm}
+    DEPENDS ${KP_UI_ALL} ${KP_APP_SOURCES} ${ts}
+    COMMENT "Translations: lupdate and lrelease for ${base}")
+  list(APPEND KP_QM_FILES ${qm})
+  string(APPEND KP_QRC_ENTRIES "    <file>${base}.qm</file>\n")
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/i18n/translations.qrc.in
+     "<RCC>\n  <qresource prefix=\"/i18n\">\n${KP_QRC_ENTRIES}  </qresource>\n</RCC>\n")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/i18n/translations.qrc.in
+               ${CMAKE_CURRENT_BINARY_DIR}/i18n/translations.qrc COPYONLY)
+qt_add_resources(KP_TRANSLATION_RESOURCES ${CMAKE_CURRENT_BINARY_DIR}/i18n/translations.qrc)
+set_source_files_properties(${KP_TRANSLATION_RESOURCES} PROPERTIES OBJECT_DEPENDS "${KP_QM_FILES}")
+target_sources(keypose_ui PRIVATE ${KP_TRANSLATION_RESOURCES})
+add_custom_target(kp_translations DEPENDS ${KP_QM_FILES})
+add_dependencies(keypose_ui kp_translations)

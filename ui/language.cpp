@@ -3,9 +3,15 @@
 #include <QCoreApplication>
 #include <QLocale>
 
+// Resources compiled into a static library must be registered explicitly.
+static void register_ui_resources() {
+  Q_INIT_RESOURCE(translations);
+  Q_INIT_RESOURCE(resources);
+}
+
 namespace kp::ui {
 
-Language::Language(QObject* parent) : QObject(parent) {}
+Language::Language(QObject* parent) : QObject(parent) { register_ui_resources(); }
 
 bool Language::set(const QString& code) {
   QCoreApplication::removeTranslator(&translator_);

@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QTimer>
 
 #include <cstdio>
@@ -36,6 +37,7 @@ int run_studio(QApplication& app) {
   }
   language.set(code);
 
+  QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/keypose-studio.svg")));
   MainWindow window;
   window.show();
 
