@@ -1,0 +1,53 @@
+#pragma once
+// From a raw clip to what the method works on (DESIGN.md step 6; paper 4.1): short gaps filled,
+// zero-phase low-pass filtered, the centre of mass, the body-centred frame and the five speed
+// curves in m/s. Long gaps stay gaps: their frames are marked and no candidate may come from them.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "motion/body_model.h"
+#include "motion/motion_clip.h"
+#include "motion/speed_curves.h"
+
+namespace kp {
+
+enum class GapFillMethod { Pchip, CubicSpline };
+
+struct MotionProcessingParams {
+  double lowpass_hz = 6.0;      // Butterworth cut-off; <= 0 or >= Nyquist disables filtering
+  int filter_order = 2;         // per pass; forward-backward doubles it (zero phase)
+  double max_gap_fill_s = 0.2;  // gaps up to this long are interpolated; longer ones stay gaps
+  GapFillMethod gap_fill = GapFillMethod::Pchip;
+};
+
+// Body-centred frame at one frame: origin at the waist; x from the right to the left shoulder;
+// z towards the head (orthogonalised against x); y = z cross x (forward).
+struct BodyFrame {
+  Eigen::Vector3f origin = Eigen::Vector3f::Constant(NAN);
+  Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();  // columns x, y, z in world coordinates
+  bool valid() const { return !std::isnan(origin.x()); }
+};
+
+struct ProcessedMotion {
+  MotionClip clip;                 // gap-filled (short gaps), zero-phase filtered
+  std::vector<Eigen::Vector3f> com;  // per frame, world, metres; NaN in a long gap
+  std::vector<BodyFrame> body_frames;  // per frame
+  SpeedCurves speeds;              // m/s; valid = 0 inside long gaps of the points they use
+  // Frame x point, like clip.xyz / 3: 1 where the point is in a gap longer than max_gap_fill_s.
+  std::vector<uint8_t> long_gap;
+  int filled_gap_count = 0;        // gaps interpolated
+  int long_gap_count = 0;          // gaps left open
+  bool com_from_segments = false;  // true: de Leva segment model; false: sparse fallback
+
+  bool in_long_gap(int frame, int point) const {
+    return long_gap[std::size_t(frame) * clip.point_names.size() + point] != 0;
+  }
+};
+
+ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
+                               const MotionProcessingParams& params = {});
+
+}  // namespace kp
