@@ -127,7 +127,8 @@ public:
   // Nearest motion frame of a time (frame_rate must be > 0; else -1).
   int frame_of(double time_s) const;
 
-  bool operator==(const AnnotationDocument&) const = default;
+  // Same content (the id counters, an implementation detail, are not compared).
+  bool operator==(const AnnotationDocument& other) const;
 
 private:
   int take_id(int requested, int& next_id);
@@ -150,9 +151,12 @@ struct Primitive {
 };
 std::vector<Primitive> motion_primitives(const AnnotationDocument& document);
 
-// The document as the "annotations" object of a session file, and back. from_json throws
-// std::invalid_argument naming the offending field; the session reader turns it into a FileError.
+// The document as the "annotations" object of a session file, and back (everything but the
+// provenance, which the session stores beside it). from_json throws std::invalid_argument naming
+// the offending field ("key_poses[3].time_s: ..."); the session reader turns it into a FileError.
 nlohmann::json annotation_to_json(const AnnotationDocument& document);
 AnnotationDocument annotation_from_json(const nlohmann::json& j);
+nlohmann::json provenance_to_json(const Provenance& provenance);
+Provenance provenance_from_json(const nlohmann::json& j);
 
 }  // namespace kp

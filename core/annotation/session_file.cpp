@@ -1,0 +1,146 @@
+#include "annotation/session_file.h"
+
+#include <filesystem>
+
+#include "annotation/json_document.h"
+#include "annotation/json_fields.h"
+#include "common/atomic_file.h"
+#include "common/file_error.h"
+#include "common/version.h"
+
+namespace kp {
+namespace fs = std::filesystem;
+namespace jf = json_fields;
+using nlohmann::json;
+
+namespace {
+
+std::string directory_of(const std::string& file) {
+  return fs::absolute(fs::path(file)).parent_path().string();
+}
+
+json optional_number_json(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+// "keypose.session/1" -> 1; -1 when the text is not a session schema at all.
+int schema_version(const std::string& schema) {
+  const std::string prefix = "keypose.session/";
+  if (schema.rfind(prefix, 0) != 0) return -1;
+  try {
+    std::size_t used = 0;
+    const int v = std::stoi(schema.substr(prefix.size()), &used);
+    return used == schema.size() - prefix.size() ? v : -1;
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+void check_schema(const json& j, const std::string& file) {
+  const json* s = jf::find(j, "schema");
+  if (!s || !s->is_string())
+    throw FileError(file, "schema", "not a Keypose session (no \"schema\" field)");
+  const std::string schema = s->get<std::string>();
+  const int version = schema_version(schema);
+  if (version < 0)
+    throw FileError(file, "schema", "not a Keypose session (schema \"" + schema + "\")");
+  if (version > kSessionSchemaVersion)
+    throw FileError(file, "schema",
+                    "written by a newer Keypose Studio (schema \"" + schema +
+                        "\"); this version reads \"" + kSessionSchema + "\"");
+  if (version < kSessionSchemaVersion)
+    throw FileError(file, "schema",
+                    "an older session format (\"" + schema + "\") that this version cannot read");
+}
+
+std::optional<double> optional_time(const json& j, const std::string& key, const std::string& path) {
+  const json* v = jf::find(j, key);
+  if (!v) return std::nullopt;
+  return jf::number(*v, jf::join(path, key));
+}
+
+}  // namespace
+
+std::string path_relative_to(const std::string& path, const std::string& base_dir) {
+  if (path.empty()) return path;
+  const fs::path p = fs::absolute(fs::path(path)).lexically_normal();
+  const fs::path base = fs::absolute(fs::path(base_dir)).lexically_normal();
+  const fs::path relative = p.lexically_relative(base);
+  return relative.empty() ? p.string() : relative.generic_string();
+}
+
+std::string path_resolved_from(const std::string& path, const std::string& base_dir) {
+  if (path.empty()) return path;
+  const fs::path p(path);
+  if (p.is_absolute()) return p.string();
+  return (fs::path(base_dir) / p).lexically_normal().string();
+}
+
+std::string session_to_text(const Session& s, const std::string& session_path) {
+  const std::string base = directory_of(session_path);
+  json j;
+  j["schema"] = kSessionSchema;
+  j["program_version"] = kProgramVersion;
+  j["inputs"] = {{"music", path_relative_to(s.music_path, base)},
+                 {"motion", path_relative_to(s.motion_path, base)},
+                 {"offset_s", s.offset_s},
+                 {"method", s.method},
+                 {"tempo_bpm", optional_number_json(s.tempo_bpm)},
+                 {"first_beat_s", optional_number_json(s.first_beat_s)}};
+  j["parameters"] = s.parameters.to_json();
+  j["provenance"] = provenance_to_json(s.annotations.provenance);
+  j["annotations"] = annotation_to_json(s.annotations);
+  if (!s.view.is_null()) j["view"] = s.view;
+  if (s.recovery_of) j["recovery_of"] = *s.recovery_of;
+  return j.dump(2) + "\n";
+}
+
+Session session_from_text(const std::string& text, const std::string& session_path) {
+  const json j = parse_json_document(text, session_path);
+  if (!j.is_object()) throw FileError(session_path, "top level", "not a Keypose session");
+  check_schema(j, session_path);
+  const std::string base = directory_of(session_path);
+  Session s;
+  try {
+    const json* inputs = jf::find(j, "inputs");
+    if (inputs) {
+      jf::require_object(*inputs, "inputs");
+      s.music_path = path_resolved_from(jf::optional_string(*inputs, "music", "inputs"), base);
+      s.motion_path = path_resolved_from(jf::optional_string(*inputs, "motion", "inputs"), base);
+      s.offset_s = jf::optional_number(*inputs, "offset_s", "inputs", 0.0);
+      s.method = jf::optional_string(*inputs, "method", "inputs", "music");
+      if (s.method != "music" && s.method != "motion")
+        jf::fail("inputs.method", "expected \"music\" or \"motion\", not \"" + s.method + "\"");
+      s.tempo_bpm = optional_time(*inputs, "tempo_bpm", "inputs");
+      s.first_beat_s = optional_time(*inputs, "first_beat_s", "inputs");
+    }
+    if (const json* p = jf::find(j, "parameters")) {
+      try {
+        s.parameters = Parameters::from_json(*p);
+      } catch (const std::exception& e) {
+        jf::fail("parameters", e.what());
+      }
+    }
+    if (const json* a = jf::find(j, "annotations")) s.annotations = annotation_from_json(*a);
+    if (const json* p = jf::find(j, "provenance")) s.annotations.provenance = provenance_from_json(*p);
+    if (const json* v = jf::find(j, "view")) s.view = *v;
+    if (const json* r = jf::find(j, "recovery_of")) {
+      if (!r->is_string()) jf::fail("recovery_of", "expected a string");
+      s.recovery_of = r->get<std::string>();
+    }
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::size_t colon = what.find(": ");
+    if (colon == std::string::npos) throw FileError(session_path, "", what);
+    throw FileError(session_path, what.substr(0, colon), what.substr(colon + 2));
+  }
+  return s;
+}
+
+void write_session(const std::string& path, const Session& session) {
+  write_text_atomically(path, session_to_text(session, path));
+}
+
+Session read_session(const std::string& path) {
+  return session_from_text(read_json_text(path), path);
+}
+
+}  // namespace kp

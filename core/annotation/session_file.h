@@ -1,0 +1,47 @@
+#pragma once
+// The session file (schema "keypose.session/1"; docs/export-formats.md): the inputs (music and
+// motion paths stored relative to the session file, the offset between the two clocks), the
+// parameters, the provenance of the detected set, the annotations and, optionally, view settings.
+// Written atomically; reading a file of another schema version or a malformed one throws one
+// FileError that says which file, where and what is wrong.
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/parameters.h"
+#include "annotation/annotation_document.h"
+
+namespace kp {
+
+inline constexpr const char* kSessionSchema = "keypose.session/1";
+inline constexpr int kSessionSchemaVersion = 1;
+
+struct Session {
+  std::string music_path;   // absolute in memory ("" = none); relative to the file on disk
+  std::string motion_path;
+  double offset_s = 0.0;    // audio time = motion time + offset
+  std::string method = "music";     // "music" or "motion"
+  std::optional<double> tempo_bpm;  // typed-in tempo (no music)
+  std::optional<double> first_beat_s;
+  Parameters parameters;
+  AnnotationDocument annotations;   // its provenance is written as the file's "provenance"
+  nlohmann::json view;              // view settings (null = none); the UI owns its content
+  // Set only in a recovery file: the session it recovers ("" = never saved).
+  std::optional<std::string> recovery_of;
+};
+
+// The file's text. Paths are written relative to the directory of session_path.
+std::string session_to_text(const Session& session, const std::string& session_path);
+// Parses text as if read from session_path (relative paths resolve against its directory).
+Session session_from_text(const std::string& text, const std::string& session_path);
+
+void write_session(const std::string& path, const Session& session);  // atomically
+Session read_session(const std::string& path);
+
+// A path relative to base_dir when that is possible, else as given (lexical, both absolute).
+std::string path_relative_to(const std::string& path, const std::string& base_dir);
+// A relative path resolved against base_dir; absolute paths are returned unchanged.
+std::string path_resolved_from(const std::string& path, const std::string& base_dir);
+
+}  // namespace kp

@@ -1,0 +1,137 @@
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "annotation/session_file.h"
+#include "common/file_error.h"
+
+namespace kp {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("kp_session_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string load_error(const fs::path& p) {
+  try {
+    read_session(p.string());
+  } catch (const FileError& e) {
+    return std::string(e.what());
+  }
+  return "no error";
+}
+
+Session sample(const fs::path& dir) {
+  Session s;
+  s.music_path = (dir / "audio" / "会津磐梯山.wav").string();
+  s.motion_path = (dir / "mocap" / "female.c3d").string();
+  s.offset_s = 0.125;
+  s.tempo_bpm = 85.0;
+  s.parameters = Parameters::preset("paper");
+  KeyPose k;
+  k.time_s = 1.216;
+  k.status = KeyPoseStatus::Moved;
+  k.detected_time_s = 1.2;
+  k.note = "とめ";
+  s.annotations.insert_key_pose(k);
+  s.annotations.insert_beat({0, 0.5, false, 0.5});
+  s.annotations.provenance = {{{"x", 1}}, "0.1.0", "2026-12-14T10:00:00Z", "music", "music"};
+  s.annotations.frame_rate = 120;
+  s.view = {{"zoom", 2.5}};
+  return s;
+}
+
+TEST(SessionFile, RoundTripWithRelativePathsAndJapaneseNames) {
+  const fs::path dir = fresh_dir("roundtrip");
+  const fs::path file = dir / "sessions" / "会津磐梯山.json";
+  fs::create_directories(file.parent_path());
+  const Session s = sample(dir);
+  write_session(file.string(), s);
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(file));
+  EXPECT_EQ(j["schema"], "keypose.session/1");
+  EXPECT_EQ(j["inputs"]["music"], "../audio/会津磐梯山.wav");
+  EXPECT_EQ(j["inputs"]["motion"], "../mocap/female.c3d");
+  const Session back = read_session(file.string());
+  EXPECT_EQ(back.music_path, s.music_path);
+  EXPECT_EQ(back.motion_path, s.motion_path);
+  EXPECT_DOUBLE_EQ(back.offset_s, 0.125);
+  EXPECT_EQ(back.tempo_bpm, 85.0);
+  EXPECT_FALSE(back.first_beat_s);
+  EXPECT_EQ(back.parameters, s.parameters);
+  EXPECT_EQ(back.annotations, s.annotations);
+  EXPECT_EQ(back.view, s.view);
+  EXPECT_FALSE(back.recovery_of);
+  // Moving the whole folder keeps the session working: the paths follow.
+  const fs::path moved = fresh_dir("roundtrip_moved") / "copy";
+  fs::rename(dir, moved);
+  const Session relocated = read_session((moved / "sessions" / "会津磐梯山.json").string());
+  EXPECT_EQ(relocated.music_path, (moved / "audio" / "会津磐梯山.wav").string());
+}
+
+TEST(SessionFile, WritesAtomicallyLeavingNoTemporaryFiles) {
+  const fs::path dir = fresh_dir("atomic");
+  const fs::path file = dir / "s.json";
+  write(file, "old");
+  write_session(file.string(), sample(dir));
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);
+  EXPECT_NO_THROW(read_session(file.string()));
+  // A directory that does not exist: one FileError, and the old file is untouched.
+  EXPECT_THROW(write_session((dir / "missing" / "s.json").string(), sample(dir)), FileError);
+}
+
+TEST(SessionFile, OtherVersionsAndMalformedFilesGiveOneClearError) {
+  const fs::path dir = fresh_dir("errors");
+  const fs::path f = dir / "bad.json";
+  write(f, R"({"schema": "keypose.session/2", "inputs": {}})");
+  EXPECT_EQ(load_error(f), f.string() + " (schema): written by a newer Keypose Studio (schema "
+                           "\"keypose.session/2\"); this version reads \"keypose.session/1\"");
+  write(f, R"({"schema": "keypose.session/0"})");
+  EXPECT_EQ(load_error(f), f.string() + " (schema): an older session format "
+                           "(\"keypose.session/0\") that this version cannot read");
+  write(f, R"({"schema": "keypose.analysis/1"})");
+  EXPECT_EQ(load_error(f), f.string() + " (schema): not a Keypose session (schema "
+                           "\"keypose.analysis/1\")");
+  write(f, "{\n  \"schema\": \"keypose.session/1\",\n  \"inputs\": {\"offset_s\": 0.5,,}\n}");
+  EXPECT_EQ(load_error(f).rfind(f.string() + " (line 3, column 30): not valid JSON", 0), 0u)
+      << load_error(f);
+  write(f, R"({"schema": "keypose.session/1", "inputs": {"offset_s": "soon"}})");
+  EXPECT_EQ(load_error(f), f.string() + " (inputs.offset_s): expected a number");
+  write(f, R"({"schema": "keypose.session/1", "parameters": {"no.such.key": 1}})");
+  EXPECT_EQ(load_error(f).rfind(f.string() + " (parameters): ", 0), 0u) << load_error(f);
+  write(f, R"({"schema": "keypose.session/1", "annotations": {"key_poses": [{"time_s": null}]}})");
+  EXPECT_EQ(load_error(f), f.string() + " (annotations.key_poses[0].time_s): missing");
+  write(f, "");
+  EXPECT_EQ(load_error(f).rfind(f.string() + " (line 1, column 1): not valid JSON", 0), 0u);
+  EXPECT_EQ(load_error(dir / "absent.json").rfind((dir / "absent.json").string() + ": cannot open", 0),
+            0u);
+  write(f, "[1, 2]");
+  EXPECT_EQ(load_error(f), f.string() + " (top level): not a Keypose session");
+}
+
+TEST(SessionFile, RecoveryMarkerRoundTrips) {
+  const fs::path dir = fresh_dir("recovery");
+  Session s = sample(dir);
+  s.recovery_of = (dir / "s.json").string();
+  write_session((dir / "s.json.recovery").string(), s);
+  EXPECT_EQ(read_session((dir / "s.json.recovery").string()).recovery_of, s.recovery_of);
+}
+
+TEST(SessionFile, PathsRelativeAndResolved) {
+  EXPECT_EQ(path_relative_to("/a/b/c.wav", "/a/d"), "../b/c.wav");
+  EXPECT_EQ(path_relative_to("/a/b/c.wav", "/a/b"), "c.wav");
+  EXPECT_EQ(path_relative_to("", "/a"), "");
+  EXPECT_EQ(path_resolved_from("../b/c.wav", "/a/d"), "/a/b/c.wav");
+  EXPECT_EQ(path_resolved_from("/x/y.wav", "/a/d"), "/x/y.wav");
+}
+
+}  // namespace
+}  // namespace kp
