@@ -51,6 +51,11 @@ struct BeatTrackerParams {
   int hop = 256;          // hop in samples (paper: 256)
   double min_bpm = 60.0;  // tempo search range
   double max_bpm = 200.0;
+  // The spectrogram kept for the UI holds the bins up to this frequency (<= 0: all of them);
+  // D(t) always sums over all bins. 5 kHz keeps a 10-minute piece at 44.1 kHz under 50 MB.
+  double spectrogram_max_hz = 5000.0;
+  int threads = 2;           // STFT worker threads
+  double tightness = 100.0;  // Default mode: how strongly beat intervals follow the local period
 };
 
 struct AudioAnalysis {

@@ -1,0 +1,41 @@
+#include "audio/attack_refinement.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kp {
+
+void refine_to_attacks(const AudioBuffer& audio, double radius_s, std::vector<double>& times_s) {
+  const double rate = audio.sample_rate;
+  const long count = long(audio.samples.size());
+  if (!(rate > 0.0) || count < 4) return;
+  const long L = std::max(4L, std::lround(0.001 * rate));
+  const long radius = std::max(1L, std::lround(radius_s * rate));
+  const float* x = audio.samples.data();
+  auto hf = [&](long i) {  // first difference: an attack is broadband, a sustained note is not
+    if (i <= 0 || i >= count) return 0.0;
+    const double a = std::isfinite(x[i]) ? x[i] : 0.0, b = std::isfinite(x[i - 1]) ? x[i - 1] : 0.0;
+    return (a - b) * (a - b);
+  };
+  std::vector<double> e;
+  for (double& t : times_s) {
+    const long c = std::lround(t * rate);
+    const long lo = c - radius - L, hi = c + radius + L;
+    if (hi <= 0 || lo >= count) continue;
+    // Prefix sums of hf over [lo, hi].
+    e.assign(std::size_t(hi - lo + 2), 0.0);
+    for (long i = lo; i <= hi; ++i) e[std::size_t(i - lo + 1)] = e[std::size_t(i - lo)] + hf(i);
+    const double floor = 1e-12 + 1e-9 * e.back() / double(hi - lo + 1);
+    double best = std::log(4.0);
+    long arg = -1;
+    for (long n = c - radius; n <= c + radius; ++n) {
+      const double before = e[std::size_t(n - lo)] - e[std::size_t(n - L - lo)];
+      const double after = e[std::size_t(n + L - lo)] - e[std::size_t(n - lo)];
+      const double r = std::log((after + floor) / (before + floor));
+      if (r >= best) best = r, arg = n;  // the last of a plateau: a click is where it starts
+    }
+    if (arg >= 0) t = double(arg) / rate;
+  }
+}
+
+}  // namespace kp

@@ -1,0 +1,17 @@
+#pragma once
+// Beat times placed on the waveform. D(t) locates an onset only to within a frame (its peak is
+// up to a hop early for short sounds, see onset_function.cpp); the key pose rule downstream
+// needs a few milliseconds, so each beat moves to the sharpest rise of high-frequency energy
+// near it, where one exists.
+#include <vector>
+
+#include "audio/audio_buffer.h"
+
+namespace kp {
+
+// For each time t (s), searches [t - radius_s, t + radius_s] for the sample n maximising
+// log(E_after(n) / E_before(n)), the energy of the differentiated signal in the 1 ms after and
+// before n. Moves t there when that rise is at least a factor of 4 (6 dB); otherwise leaves it.
+void refine_to_attacks(const AudioBuffer& audio, double radius_s, std::vector<double>& times_s);
+
+}  // namespace kp

@@ -1,0 +1,125 @@
+#include "audio/audio_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "audio/attack_refinement.h"
+#include "audio/beat_tracker.h"
+#include "audio/spectrogram.h"
+#include "audio/tempo_estimator.h"
+
+namespace kp {
+namespace {
+
+void check(const BeatTrackerParams& p) {
+  if (p.window < 16 || p.window > (1 << 20)) throw std::invalid_argument("beat tracker: window must be 16..1048576 samples");
+  if (p.hop < 1 || p.hop > p.window) throw std::invalid_argument("beat tracker: hop must be 1..window samples");
+  if (!(p.min_bpm > 0.0) || !(p.max_bpm > p.min_bpm) || p.max_bpm > 2000.0)
+    throw std::invalid_argument("beat tracker: tempo range must satisfy 0 < min_bpm < max_bpm <= 2000");
+  if (!(p.tightness >= 0.0)) throw std::invalid_argument("beat tracker: tightness must be >= 0");
+}
+
+bool cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+BeatTrack paper_track(const OnsetFunction& d, const BeatTrackerParams& p) {
+  BeatTrack track;
+  const double period =
+      autocorrelation_period(d.values, 60.0 * d.frame_rate / p.max_bpm, 60.0 * d.frame_rate / p.min_bpm);
+  if (!(period > 0.0)) return track;
+  const std::vector<double> frames = paper_beat_frames(d.values, period);
+  track.period_s = period / d.frame_rate;
+  track.bpm = 60.0 / track.period_s;
+  track.confidence = beat_confidence(d.values, 2, frames);
+  for (double f : frames) track.times_s.push_back(d.first_time_s + f / d.frame_rate);
+  track.local_period_s.assign(frames.size(), track.period_s);
+  return track;
+}
+
+// The tracker's input: D compressed (so that a loud passage does not outweigh a soft one),
+// minus its local mean (so that a dense passage does not look like one long onset), half-wave
+// rectified and scaled to unit standard deviation.
+std::vector<float> novelty_curve(const OnsetFunction& d) {
+  const long T = long(d.values.size());
+  std::vector<float> c(static_cast<std::size_t>(T));
+  for (long t = 0; t < T; ++t) c[std::size_t(t)] = std::sqrt(std::max(0.0f, d.values[std::size_t(t)]));
+  const long half = std::max(1L, std::lround(0.25 * d.frame_rate));
+  std::vector<double> prefix(std::size_t(T) + 1, 0.0);
+  for (long t = 0; t < T; ++t) prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + c[std::size_t(t)];
+  std::vector<float> n(static_cast<std::size_t>(T));
+  double sum2 = 0.0;
+  for (long t = 0; t < T; ++t) {
+    const long a = std::max(0L, t - half), b = std::min(T, t + half + 1);
+    const double mean = (prefix[std::size_t(b)] - prefix[std::size_t(a)]) / double(b - a);
+    n[std::size_t(t)] = float(std::max(0.0, c[std::size_t(t)] - mean));
+    sum2 += double(n[std::size_t(t)]) * n[std::size_t(t)];
+  }
+  const double rms = std::sqrt(sum2 / double(std::max(1L, T)));
+  if (rms > 0.0)
+    for (float& v : n) v = float(v / rms);
+  return n;
+}
+
+BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const BeatTrackerParams& p) {
+  BeatTrack track;
+  const std::vector<float> novelty = novelty_curve(d);
+  LocalTempoSettings tempo;
+  tempo.frame_rate = d.frame_rate;
+  tempo.min_bpm = p.min_bpm;
+  tempo.max_bpm = p.max_bpm;
+  const std::vector<double> period = local_period_frames(novelty, tempo);
+  if (period.empty()) return track;
+  std::vector<double> frames = dp_beat_frames(novelty, period, p.tightness);
+  // The tracker works on whole frames; the beat is where D peaks, to a fraction of a frame.
+  const int snap = std::max(1, int(std::lround(0.012 * d.frame_rate)));
+  snap_to_peaks(d.values, snap, frames);
+  const std::vector<double> confidence = beat_confidence(d.values, snap + 1, frames);
+  const std::vector<bool> keep = supported_beats(confidence, 0.1, 3);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    if (!keep[k]) continue;
+    track.times_s.push_back(d.first_time_s + frames[k] / d.frame_rate);
+    track.confidence.push_back(confidence[k]);
+    const std::size_t f = std::size_t(std::clamp(std::lround(frames[k]), 0L, long(period.size()) - 1));
+    track.local_period_s.push_back(period[f] / d.frame_rate);
+  }
+  if (track.times_s.empty()) return track;
+  refine_to_attacks(audio, double(p.hop) / audio.sample_rate, track.times_s);
+  std::vector<double> intervals;
+  for (std::size_t k = 1; k < track.times_s.size(); ++k) intervals.push_back(track.times_s[k] - track.times_s[k - 1]);
+  track.period_s = intervals.size() >= 2 ? median(intervals) : median(track.local_period_s);
+  track.bpm = 60.0 / track.period_s;
+  return track;
+}
+
+}  // namespace
+
+AudioAnalysis analyze_audio(const AudioBuffer& audio, const BeatTrackerParams& params,
+                            const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+  check(params);
+  AudioAnalysis result;
+  if (progress) progress(0.0);
+  StftSettings stft;
+  stft.window = params.window;
+  stft.hop = params.hop;
+  stft.stored_max_hz = params.spectrogram_max_hz;
+  stft.threads = params.threads;
+  StftResult spectra = compute_stft_onsets(audio, stft, cancel);
+  if (cancelled(cancel)) return {};
+  if (progress) progress(0.8);
+  result.spectrogram = std::move(spectra.spectrogram);
+  result.onset = std::move(spectra.onset);
+  if (!result.onset.values.empty())
+    result.beats = params.mode == BeatTrackerParams::Mode::Paper ? paper_track(result.onset, params)
+                                                                  : default_track(audio, result.onset, params);
+  if (cancelled(cancel)) return {};
+  if (progress) progress(1.0);
+  return result;
+}
+
+}  // namespace kp

@@ -1,0 +1,114 @@
+#include "audio/beat_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "audio/peak_interpolation.h"
+
+namespace kp {
+
+std::vector<double> paper_beat_frames(const std::vector<float>& d, double period) {
+  const long T = long(d.size());
+  if (!(period >= 1.0) || T == 0) return {};
+  // eq. 4: R_DP(tau) = 1/T sum_t D(t) P(t + tau), P a unit pulse every `period` frames.
+  long best_phase = 0;
+  double best = -1.0;
+  for (long phase = 0; phase < long(std::ceil(period)); ++phase) {
+    double r = 0.0;
+    for (double x = double(phase); x < double(T); x += period)
+      r += d[std::size_t(std::min(T - 1, std::lround(x)))];
+    if (r > best) best = r, best_phase = phase;
+  }
+  // Fig. 3: every predicted beat moves to the strongest onset near it.
+  const long radius = std::max(1L, long(std::lround(0.15 * period)));
+  std::vector<double> beats;
+  for (double x = double(best_phase); x < double(T); x += period) {
+    const long c = std::lround(x);
+    long arg = -1;
+    float peak = 0.0f;
+    for (long t = std::max(0L, c - radius); t <= std::min(T - 1, c + radius); ++t)
+      if (d[std::size_t(t)] > peak) peak = d[std::size_t(t)], arg = t;
+    beats.push_back(arg < 0 ? x : refined_peak(d, std::size_t(arg)));
+  }
+  return beats;
+}
+
+std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std::vector<double>& period,
+                                   double tightness) {
+  const long T = long(novelty.size());
+  if (T == 0 || period.size() != novelty.size()) return {};
+  std::vector<double> score(static_cast<std::size_t>(T));
+  std::vector<long> back(std::size_t(T), -1);
+  for (long t = 0; t < T; ++t) {
+    const double tau = period[std::size_t(t)];
+    const long lo = std::max(0L, t - long(std::lround(2.0 * tau)));
+    const long hi = t - long(std::lround(0.5 * tau));
+    double best = 0.0;  // starting a new sequence here costs nothing and earns nothing
+    long arg = -1;
+    for (long p = lo; p <= hi; ++p) {
+      const double l = std::log(double(t - p) / tau);
+      const double v = score[std::size_t(p)] - tightness * l * l;
+      if (v > best) best = v, arg = p;
+    }
+    score[std::size_t(t)] = novelty[std::size_t(t)] + best;
+    back[std::size_t(t)] = arg;
+  }
+  // The sequence ends at the best score within the last period.
+  const long last_from = std::max(0L, T - 1 - long(std::lround(period.back())));
+  long end = last_from;
+  for (long t = last_from; t < T; ++t)
+    if (score[std::size_t(t)] > score[std::size_t(end)]) end = t;
+  std::vector<double> beats;
+  for (long t = end; t >= 0; t = back[std::size_t(t)]) beats.push_back(double(t));
+  std::reverse(beats.begin(), beats.end());
+  return beats;
+}
+
+void snap_to_peaks(const std::vector<float>& d, int radius, std::vector<double>& beats) {
+  const long T = long(d.size());
+  for (double& b : beats) {
+    const long c = std::clamp(std::lround(b), 0L, std::max(0L, T - 1));
+    long arg = -1;
+    float peak = 0.0f;
+    for (long t = std::max(0L, c - radius); t <= std::min(T - 1, c + radius); ++t)
+      if (d[std::size_t(t)] > peak) peak = d[std::size_t(t)], arg = t;
+    if (arg >= 0) b = refined_peak(d, std::size_t(arg));
+  }
+}
+
+std::vector<double> beat_confidence(const std::vector<float>& d, int radius, const std::vector<double>& beats) {
+  const long T = long(d.size());
+  std::vector<double> peak(beats.size(), 0.0);
+  for (std::size_t k = 0; k < beats.size(); ++k) {
+    const long c = std::lround(beats[k]);
+    for (long t = std::max(0L, c - radius); t <= std::min(T - 1, c + radius); ++t)
+      peak[k] = std::max(peak[k], double(d[std::size_t(t)]));
+  }
+  std::vector<double> sorted = peak;
+  if (sorted.empty()) return peak;
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  for (double& p : peak) p = median > 0.0 ? std::clamp(p / median, 0.0, 1.0) : 0.0;
+  return peak;
+}
+
+std::vector<bool> supported_beats(const std::vector<double>& confidence, double threshold, int min_run) {
+  const std::size_t n = confidence.size();
+  std::vector<bool> keep(n, true);
+  std::size_t k = 0;
+  while (k < n) {
+    if (confidence[k] >= threshold) {
+      ++k;
+      continue;
+    }
+    std::size_t end = k;
+    while (end < n && confidence[end] < threshold) ++end;
+    if (k == 0 || end == n || end - k >= std::size_t(min_run))
+      for (std::size_t i = k; i < end; ++i) keep[i] = false;
+    k = end;
+  }
+  return keep;
+}
+
+}  // namespace kp

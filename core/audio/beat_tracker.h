@@ -1,0 +1,33 @@
+#pragma once
+// Beat times from the onset function: the paper's pulse-train phase and local refinement
+// (eq. 4, Fig. 3), and a dynamic-programming tracker that follows a changing tempo.
+// Positions are fractional frames of the onset function.
+#include <vector>
+
+namespace kp {
+
+// Paper: the phase t_st in [0, period) maximising R_DP (eq. 4) for a pulse train of the given
+// period, the grid t_st + k * period over the whole signal, and each grid beat moved to the
+// maximum of D within +-15 % of a period (Fig. 3), refined to a fraction of a frame.
+std::vector<double> paper_beat_frames(const std::vector<float>& d, double period);
+
+// The beat sequence maximising sum of novelty at the beats minus tightness * log(interval /
+// local period)^2 per interval (dynamic programming, after Ellis 2007, "Beat tracking by
+// dynamic programming", J. New Music Research 36(1)). `period` gives the local period (frames)
+// at every frame. Returns integer frames.
+std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std::vector<double>& period,
+                                   double tightness);
+
+// Moves each beat to the largest value of d within +-radius frames, then to a fraction of a
+// frame by parabolic interpolation.
+void snap_to_peaks(const std::vector<float>& d, int radius, std::vector<double>& beats);
+
+// Confidence of each beat: the largest d within +-radius frames of it, relative to the median
+// of that value over all beats, clamped to [0, 1].
+std::vector<double> beat_confidence(const std::vector<float>& d, int radius, const std::vector<double>& beats);
+
+// Which beats have music under them: false for the leading and trailing beats, and for inner
+// runs of at least `min_run` consecutive beats, whose confidence is below `threshold`.
+std::vector<bool> supported_beats(const std::vector<double>& confidence, double threshold, int min_run);
+
+}  // namespace kp

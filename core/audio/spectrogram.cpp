@@ -1,0 +1,181 @@
+#include "audio/spectrogram.h"
+
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "audio/onset_function.h"
+
+namespace kp {
+namespace {
+
+// FFTW's planner is not thread-safe (only fftwf_execute* is): plans made by analyses running in
+// different threads (the UI's background job and a test, say) must not be made at once. This is
+// the only process-wide state, and it exists because FFTW's planner is itself process-wide.
+std::mutex& planner_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+struct FftwFree {
+  void operator()(void* p) const { fftwf_free(p); }
+};
+template <typename T>
+using FftwArray = std::unique_ptr<T[], FftwFree>;
+
+template <typename T>
+FftwArray<T> fftw_array(std::size_t n) {
+  auto* p = static_cast<T*>(fftwf_malloc(sizeof(T) * n));
+  if (!p) throw std::bad_alloc();
+  return FftwArray<T>(p);
+}
+
+// One real-to-complex plan of length n, made once per analysis and executed by every worker on
+// its own (equally aligned, fftwf_malloc'ed) arrays through the new-array execute interface.
+class RealFftPlan {
+public:
+  explicit RealFftPlan(int n) {
+    auto in = fftw_array<float>(std::size_t(n));
+    auto out = fftw_array<fftwf_complex>(std::size_t(n / 2 + 1));
+    std::lock_guard lock(planner_mutex());
+    plan_ = fftwf_plan_dft_r2c_1d(n, in.get(), out.get(), FFTW_ESTIMATE);
+    if (!plan_) throw std::runtime_error("FFTW could not plan a transform of length " + std::to_string(n));
+  }
+  ~RealFftPlan() {
+    std::lock_guard lock(planner_mutex());
+    fftwf_destroy_plan(plan_);
+  }
+  RealFftPlan(const RealFftPlan&) = delete;
+  RealFftPlan& operator=(const RealFftPlan&) = delete;
+  void execute(float* in, fftwf_complex* out) const { fftwf_execute_dft_r2c(plan_, in, out); }
+
+private:
+  fftwf_plan plan_ = nullptr;
+};
+
+// Gaussian centred on sample window/2 (so frame i's centre is exactly sample i * hop), sigma =
+// window / 8: the truncation at +-4 sigma leaves 0.03 % of the peak, so it is a true Gaussian.
+std::vector<float> gaussian_window(int n) {
+  std::vector<float> w(static_cast<std::size_t>(n));
+  const double sigma = n / 8.0;
+  for (int j = 0; j < n; ++j) {
+    const double x = (j - n / 2) / sigma;
+    w[std::size_t(j)] = float(std::exp(-0.5 * x * x));
+  }
+  return w;
+}
+
+struct FrameJob {
+  const AudioBuffer* audio;
+  const RealFftPlan* plan;
+  const std::vector<float>* window;
+  int hop;
+  int bins;         // all bins, n/2 + 1
+  int stored_bins;  // bins kept in the spectrogram
+  float scale;      // power normalisation
+  StftResult* out;
+  const std::atomic<bool>* cancel;
+};
+
+// Power of frame i (all bins) into row.
+void frame_power(const FrameJob& job, long i, float* in, fftwf_complex* spec, float* row) {
+  const int n = int(job.window->size());
+  const long frames = job.out->spectrogram.frames;
+  if (i < 0 || i >= frames) {
+    std::fill(row, row + job.bins, 0.0f);
+    return;
+  }
+  const long start = i * job.hop - n / 2;
+  const float* x = job.audio->samples.data();
+  const long count = long(job.audio->samples.size());
+  const float* w = job.window->data();
+  for (int j = 0; j < n; ++j) {
+    const long s = start + j;
+    float v = (s >= 0 && s < count) ? x[s] : 0.0f;
+    if (!std::isfinite(v)) v = 0.0f;
+    in[j] = v * w[j];
+  }
+  job.plan->execute(in, spec);
+  for (int f = 0; f < job.bins; ++f) row[f] = (spec[f][0] * spec[f][0] + spec[f][1] * spec[f][1]) * job.scale;
+}
+
+// Frames [first, last): keeps a ring of three power rows (t-1, t, t+1).
+void run_frames(const FrameJob& job, long first, long last) {
+  const int n = int(job.window->size());
+  auto in = fftw_array<float>(std::size_t(n));
+  auto spec = fftw_array<fftwf_complex>(std::size_t(job.bins));
+  std::vector<float> ring(std::size_t(job.bins) * 3);
+  float* prev = ring.data();
+  float* cur = prev + job.bins;
+  float* next = cur + job.bins;
+  frame_power(job, first - 1, in.get(), spec.get(), prev);
+  frame_power(job, first, in.get(), spec.get(), cur);
+  Spectrogram& sg = job.out->spectrogram;
+  for (long t = first; t < last; ++t) {
+    if (job.cancel && (t & 255) == 0 && job.cancel->load(std::memory_order_relaxed)) return;
+    frame_power(job, t + 1, in.get(), spec.get(), next);
+    job.out->onset.values[std::size_t(t)] = onset_sum(prev, cur, next, job.bins);
+    double total = 0.0;
+    for (int f = 0; f < job.bins; ++f) total += cur[f];
+    job.out->frame_power[std::size_t(t)] = float(total);
+    std::copy(cur, cur + job.stored_bins, sg.power.begin() + std::ptrdiff_t(t) * job.stored_bins);
+    std::swap(prev, cur);
+    std::swap(cur, next);
+  }
+}
+
+}  // namespace
+
+StftResult compute_stft_onsets(const AudioBuffer& audio, const StftSettings& settings,
+                               const std::atomic<bool>* cancel) {
+  if (settings.window < 16) throw std::invalid_argument("STFT window must be at least 16 samples");
+  if (settings.hop < 1) throw std::invalid_argument("STFT hop must be at least 1 sample");
+  StftResult result;
+  if (audio.samples.empty() || !(audio.sample_rate > 0.0)) return result;
+
+  const int n = settings.window;
+  const int bins = n / 2 + 1;
+  const double bin_hz = audio.sample_rate / n;
+  int stored = bins;
+  if (settings.stored_max_hz > 0.0)
+    stored = std::clamp(int(std::floor(settings.stored_max_hz / bin_hz)) + 1, 1, bins);
+  const long frames = long((audio.samples.size() - 1) / std::size_t(settings.hop)) + 1;
+
+  Spectrogram& sg = result.spectrogram;
+  sg.frames = int(frames);
+  sg.bins = stored;
+  sg.frame_rate = audio.sample_rate / settings.hop;
+  sg.first_frame_time_s = 0.0;
+  sg.bin_hz = bin_hz;
+  sg.power.assign(std::size_t(frames) * std::size_t(stored), 0.0f);
+  result.onset.frame_rate = sg.frame_rate;
+  result.onset.first_time_s = onset_latency_samples(settings.hop) / audio.sample_rate;
+  result.onset.values.assign(std::size_t(frames), 0.0f);
+  result.frame_power.assign(std::size_t(frames), 0.0f);
+
+  const std::vector<float> window = gaussian_window(n);
+  double sum_w = 0.0;
+  for (float v : window) sum_w += v;
+  const RealFftPlan plan(n);
+  // A full-scale sine gives a peak bin power of about 1.
+  const FrameJob job{&audio, &plan, &window, settings.hop, bins, stored, float(4.0 / (sum_w * sum_w)),
+                     &result, cancel};
+
+  const int threads = std::clamp(settings.threads, 1, 8);
+  const long per = (frames + threads - 1) / threads;
+  std::vector<std::thread> workers;
+  for (int k = 1; k < threads; ++k) {
+    const long a = std::min(frames, k * per), b = std::min(frames, (k + 1) * per);
+    if (a < b) workers.emplace_back([&job, a, b] { run_frames(job, a, b); });
+  }
+  run_frames(job, 0, std::min(frames, per));
+  for (auto& w : workers) w.join();
+  if (cancel && cancel->load()) return StftResult{};
+  return result;
+}
+
+}  // namespace kp
