@@ -24,6 +24,10 @@ struct Candidate {
   double time_s = 0.0;
   double speed = 0.0;  // m/s at the candidate (feet: 0 at a stop or start)
   enum class Kind { Stop, Start, Still } kind = Kind::Stop;
+  // The time span the part is still (default variant: the whole flat-bottomed stop, or a long
+  // stillness); equal to time_s for an instant (the paper's minima, a foot's start or stop).
+  double start_s = 0.0;
+  double end_s = 0.0;
 };
 
 struct KeyPoseDetection {
@@ -31,6 +35,7 @@ struct KeyPoseDetection {
   int frame = 0;                    // nearest motion frame
   std::vector<std::string> parts;   // candidate group keys that supported it
   double beat_time_s = 0.0;         // the beat it was snapped to (== time_s for Music)
+  bool operator==(const KeyPoseDetection&) const = default;
 };
 
 struct Segment {
@@ -51,6 +56,9 @@ struct AnalysisResult {
   BeatTrack beats;              // motion clock
   std::array<std::vector<Candidate>, kCandidateGroupCount> candidates;
   std::vector<KeyPoseDetection> keyposes;
+  // Both methods' key poses, for side-by-side evaluation: [0] music-aware (empty without beats),
+  // [1] the motion-only baseline. `keyposes` is the one `method` chose.
+  std::array<std::vector<KeyPoseDetection>, 2> keyposes_by_method;
   std::vector<Segment> segments;
   std::array<PartThresholds, kPartCount> thresholds;
   nlohmann::json parameters;    // the Parameters that produced this (provenance)
