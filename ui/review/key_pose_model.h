@@ -101,13 +101,13 @@ signals:
 
 public:
   // ---- used by the undo commands (ui/review/review_commands.*), not by views ----
-  void commandInsertKeyPose(const KeyPose& key_pose);
+  int commandInsertKeyPose(const KeyPose& key_pose);  // returns the id
   void commandRemoveKeyPose(int id);
   void commandReplaceKeyPose(const KeyPose& key_pose);
-  void commandInsertBeat(const Beat& beat);
+  int commandInsertBeat(const Beat& beat);
   void commandRemoveBeat(int id);
   void commandReplaceBeat(const Beat& beat);
-  void commandInsertNote(const TimelineNote& note);
+  int commandInsertNote(const TimelineNote& note);
   void commandRemoveNote(int id);
   void commandSetNoteText(int id, const std::string& text);
   void commandSetDocument(const AnnotationDocument& document);  // whole-document swap
@@ -120,9 +120,9 @@ private:
     KeyPose key_pose_before;
     Beat beat_before;
   };
-  void announceCounts(int reviewed_before);
-  void setKeyPoseLive(int id, double time_s);
-  void setBeatLive(int id, double time_s);
+  void announceCounts();
+  bool pushKeyPoseChange(int id, const KeyPose& after, const QString& text);
+  bool pushBeatChange(const Beat& after, const QString& text);
 
   AnnotationDocument document_;
   QUndoStack undo_stack_;
