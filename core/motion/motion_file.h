@@ -13,7 +13,7 @@
 namespace kp {
 
 struct MotionLoadOptions {
-  std::optional<std::string> up_axis;     // "y" or "z": the file's vertical axis
+  std::optional<std::string> up_axis;     // "x", "y" or "z": the file's vertical axis
   std::optional<double> units_to_metres;  // multiply file coordinates by this to get metres
   std::optional<double> frame_rate;       // frames per second (overrides the file's)
   std::string skeleton_path;              // the ASF for an AMC; empty = CMU naming beside it
@@ -22,7 +22,9 @@ struct MotionLoadOptions {
 // What the loader found. `*_stated` is true when the file said so itself (a C3D POINT:UNITS, an
 // ASF :units section, a CSV comment, a BVH Frame Time); false when it was guessed from the data
 // (body height, spread along each axis) or taken from a convention of the format. `*_overridden`
-// is true when MotionLoadOptions supplied the value.
+// is true when MotionLoadOptions supplied the value. A stated up axis that the data plainly
+// contradicts (the body's extent along it much smaller than along another axis, as in old Phoenix
+// files) is replaced by the data's and a note says so.
 struct MotionFileInfo {
   std::string format;  // "c3d", "bvh", "asf/amc", "csv", "tsv"
   std::string up_axis = "z";

@@ -14,7 +14,9 @@
 
 namespace kp {
 
-enum class GapFillMethod { Pchip, CubicSpline };
+// Pchip: monotone piecewise-cubic Hermite (Fritsch-Carlson tangents), never overshoots the ends.
+// Cubic: cubic Hermite with finite-difference (Catmull-Rom) tangents, smoother through turns.
+enum class GapFillMethod { Pchip, Cubic };
 
 struct MotionProcessingParams {
   double lowpass_hz = 6.0;      // Butterworth cut-off; <= 0 or >= Nyquist disables filtering
