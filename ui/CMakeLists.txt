@@ -43,7 +43,10 @@ foreach(ts ${KP_TS_FILES})
   get_filename_component(base ${ts} NAME_WE)
   set(qm ${CMAKE_CURRENT_BINARY_DIR}/i18n/${base}.qm)
   add_custom_command(OUTPUT ${qm}
-    COMMAND Qt6::lupdate -silent -no-obsolete -locations none ${KP_UI_ALL} ${KP_APP_SOURCES} -ts ${ts}
+    # The include paths let lupdate read each class's header ("timeline/x.h"), so that its
+    # context is the class's full name (kp::ui::X), the one tr() looks up at run time.
+    COMMAND Qt6::lupdate -silent -no-obsolete -locations none -I ${CMAKE_CURRENT_SOURCE_DIR}
+            -I ${CMAKE_SOURCE_DIR}/core ${KP_UI_ALL} ${KP_APP_SOURCES} -ts ${ts}
     COMMAND Qt6::lrelease -silent ${ts} -qm ${qm}
     DEPENDS ${KP_UI_ALL} ${KP_APP_SOURCES} ${ts}
     COMMENT "Translations: lupdate and lrelease for ${base}")
