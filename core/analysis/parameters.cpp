@@ -24,7 +24,13 @@ std::vector<ParameterSpec> make_specs() {
       Stage::Audio, 30, 200, 1, 60, 60);
   add("beats.max_bpm", "beats", "Fastest tempo", "BPM",
       "Fastest tempo the beat tracker considers.", Stage::Audio, 60, 300, 1, 200, 200);
-  // Motion stage: how speeds are scaled to the performance.
+  // Motion stage: filtering, gaps, and how speeds are scaled to the performance.
+  add("motion.lowpass_hz", "motion", "Low-pass cut-off", "Hz",
+      "Zero-phase Butterworth cut-off applied to every point before speeds are taken.",
+      Stage::Motion, 1, 30, 0.5, 6, 6);
+  add("motion.max_gap_fill_s", "motion", "Longest gap filled", "s",
+      "Marker gaps up to this long are interpolated; longer ones give no candidates.",
+      Stage::Motion, 0, 2, 0.05, 0.2, 0.2);
   add("motion.reference_percentile", "motion", "Reference speed percentile", "%",
       "Each part's thresholds are fractions of this percentile of its own speed, so slow and fast "
       "dances need no tuning.",

@@ -9,9 +9,12 @@
 
 #include "analysis/analysis_result.h"
 #include "analysis/parameters.h"
+#include "analysis/part_candidates.h"
 #include "audio/audio_analysis.h"
 #include "audio/audio_buffer.h"
+#include "motion/body_model.h"
 #include "motion/motion_clip.h"
+#include "motion/motion_processing.h"
 #include "motion/speed_curves.h"
 
 namespace kp {
@@ -19,16 +22,26 @@ namespace kp {
 struct AnalysisInputs {
   std::shared_ptr<const AudioBuffer> audio;   // may be null (motion-only)
   std::shared_ptr<const MotionClip> motion;   // may be null (beats only)
+  std::shared_ptr<const BodyModel> body;      // null: BodyModel::detect(*motion)
   double offset_s = 0.0;                      // audio time = motion time + offset
   Method method = Method::Music;
   std::optional<double> tempo_bpm;            // typed-in tempo when there is no music
   std::optional<double> first_beat_s;         // with tempo_bpm, motion clock
+  // A typed-in tempo wins over the music's; without either, the rhythm comes from the motion.
 };
 
 // The pure entry point: everything from scratch.
 AnalysisResult analyze(const AnalysisInputs& inputs, const Parameters& parameters,
                        const ProgressCallback& progress = {},
                        const std::atomic<bool>* cancel = nullptr);
+
+// How many times each stage has run since the pipeline was made (the test of "a rule threshold
+// change re-runs only the rules"). `beats` is putting the beats on the motion clock: shifting the
+// music's beats by the offset, or reading a rhythm from the motion or a typed-in tempo.
+struct StageRunCounts {
+  int audio = 0, motion = 0, beats = 0, rules = 0;
+  bool operator==(const StageRunCounts&) const = default;
+};
 
 class AnalysisPipeline {
 public:
@@ -42,15 +55,25 @@ public:
   // Stage outputs, available after run() (null when that stage had no input).
   const AudioAnalysis* audio_analysis() const;
   const SpeedCurves* speeds() const;
+  const ProcessedMotion* processed_motion() const;
   const AnalysisResult& result() const { return result_; }
+  const StageRunCounts& stage_runs() const { return runs_; }
 
 private:
+  bool run_audio(const ProgressCallback& progress, const std::atomic<bool>* cancel);
+  void run_motion();
+  void run_beats();
+
   AnalysisInputs inputs_;
   Parameters parameters_;
   std::optional<AudioAnalysis> audio_;
-  std::optional<SpeedCurves> speeds_;
+  std::optional<ProcessedMotion> motion_;
+  SpeedScale scale_;
+  BeatTrack beats_;  // motion clock
+  std::string beat_source_;
   AnalysisResult result_;
-  bool audio_stale_ = true, motion_stale_ = true, rules_stale_ = true;
+  StageRunCounts runs_;
+  bool audio_stale_ = true, motion_stale_ = true, beats_stale_ = true, rules_stale_ = true;
 };
 
 }  // namespace kp

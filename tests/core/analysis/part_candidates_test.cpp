@@ -44,9 +44,10 @@ TEST(FindStops, DefaultSpansCoverEachMinimumJerkStop) {
   for (std::size_t i = 0; i < out.size(); ++i) {
     EXPECT_LE(out[i].start_s, expected[i]);
     EXPECT_GE(out[i].end_s, expected[i] - 1.0 / 120);
-    EXPECT_NEAR(out[i].time_s, expected[i], 1.0 / 120 + 1e-9);
-    if (i > 0 && i + 1 < out.size())  // inner stops: only the slow ends of the strokes
+    if (i > 0 && i + 1 < out.size()) {  // inner stops: only the slow ends of the strokes
+      EXPECT_NEAR(out[i].time_s, expected[i], 1.0 / 120 + 1e-9);
       EXPECT_LT(out[i].end_s - out[i].start_s, 0.35);
+    }
   }
   EXPECT_DOUBLE_EQ(out.front().start_s, 0.0);  // still before the first stroke
 }

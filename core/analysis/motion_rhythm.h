@@ -1,0 +1,33 @@
+#pragma once
+// A rhythm for a capture without music (DESIGN.md "No music"): read from the motion itself, or
+// from a tempo the user typed in. Times are seconds on the motion clock.
+#include <optional>
+
+#include "analysis/part_candidates.h"
+#include "audio/audio_analysis.h"
+#include "motion/speed_curves.h"
+
+namespace kp {
+
+// How still the body is at each moment, sampled at about 50 Hz: the sum over the hands, feet and
+// CoM of (1 - v / (half the part's reference speed))², clipped at 0. It peaks where parts stop, so
+// its period is the dance's pulse and its peaks are the stops (not the decelerations before them).
+struct StillnessCurve {
+  double rate = 0.0;          // samples per second
+  double first_time_s = 0.0;  // time of sample 0
+  std::vector<float> values;
+};
+StillnessCurve stillness_curve(const SpeedCurves& speeds, const SpeedScale& scale);
+
+// Beat period from the autocorrelation of the stillness curve (the paper's eq. 3 on the motion)
+// and beats from its pulse-train phase with each beat moved to the nearby stillness peak (eq. 4,
+// Fig. 3). Empty when the motion shows no periodicity within [min_bpm, max_bpm].
+BeatTrack beats_from_motion(const SpeedCurves& speeds, const SpeedScale& scale, double min_bpm,
+                            double max_bpm);
+
+// A typed-in tempo: beats every 60/bpm s over [start_s, end_s]. The phase is first_beat_s when
+// given, else the phase at which the stillness curve (when given) is highest, else start_s.
+BeatTrack beats_from_tempo(double bpm, std::optional<double> first_beat_s, double start_s,
+                           double end_s, const StillnessCurve* stillness = nullptr);
+
+}  // namespace kp

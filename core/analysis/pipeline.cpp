@@ -1,0 +1,157 @@
+#include "analysis/pipeline.h"
+
+#include <algorithm>
+
+#include "analysis/keypose_rules.h"
+#include "analysis/motion_rhythm.h"
+#include "common/version.h"
+
+namespace kp {
+namespace {
+
+bool cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(); }
+
+// The earliest stage a parameter change invalidates (the variant also picks the beat tracker).
+int earliest_changed_stage(const Parameters& a, const Parameters& b) {
+  if (a.variant() != b.variant()) return int(Stage::Audio);
+  int stage = int(Stage::Rules) + 1;
+  for (const auto& spec : parameter_specs())
+    if (a.get(spec.key) != b.get(spec.key)) stage = std::min(stage, int(spec.stage));
+  return stage;
+}
+
+ProgressCallback sub_progress(const ProgressCallback& progress, double from, double to) {
+  if (!progress) return {};
+  return [progress, from, to](double f) { progress(from + (to - from) * std::clamp(f, 0.0, 1.0)); };
+}
+
+}  // namespace
+
+void AnalysisPipeline::set_inputs(const AnalysisInputs& inputs) {
+  if (inputs.audio != inputs_.audio) audio_stale_ = true;
+  if (inputs.motion != inputs_.motion || inputs.body != inputs_.body) motion_stale_ = true;
+  if (inputs.offset_s != inputs_.offset_s || inputs.tempo_bpm != inputs_.tempo_bpm ||
+      inputs.first_beat_s != inputs_.first_beat_s)
+    beats_stale_ = true;
+  if (inputs.method != inputs_.method) rules_stale_ = true;
+  inputs_ = inputs;
+}
+
+void AnalysisPipeline::set_parameters(const Parameters& parameters) {
+  const int stage = earliest_changed_stage(parameters_, parameters);
+  if (stage <= int(Stage::Audio)) audio_stale_ = true;
+  if (stage <= int(Stage::Motion)) motion_stale_ = true;
+  if (stage <= int(Stage::Rules)) rules_stale_ = true;
+  parameters_ = parameters;
+}
+
+const AudioAnalysis* AnalysisPipeline::audio_analysis() const { return audio_ ? &*audio_ : nullptr; }
+const SpeedCurves* AnalysisPipeline::speeds() const { return motion_ ? &motion_->speeds : nullptr; }
+const ProcessedMotion* AnalysisPipeline::processed_motion() const { return motion_ ? &*motion_ : nullptr; }
+
+bool AnalysisPipeline::run_audio(const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+  audio_.reset();
+  if (inputs_.audio) {
+    BeatTrackerParams bp;
+    bp.mode = rule_variant(parameters_) == RuleVariant::Paper ? BeatTrackerParams::Mode::Paper
+                                                              : BeatTrackerParams::Mode::Default;
+    bp.min_bpm = parameters_.get("beats.min_bpm");
+    bp.max_bpm = std::max(parameters_.get("beats.max_bpm"), bp.min_bpm + 1.0);
+    audio_ = analyze_audio(*inputs_.audio, bp, progress, cancel);
+    if (cancelled(cancel)) {
+      audio_.reset();
+      return false;
+    }
+  }
+  ++runs_.audio;
+  audio_stale_ = false;
+  beats_stale_ = true;
+  return true;
+}
+
+void AnalysisPipeline::run_motion() {
+  motion_.reset();
+  scale_ = {};
+  if (inputs_.motion) {
+    const BodyModel body = inputs_.body ? *inputs_.body : BodyModel::detect(*inputs_.motion);
+    MotionProcessingParams mp;
+    mp.lowpass_hz = parameters_.get("motion.lowpass_hz");
+    mp.max_gap_fill_s = parameters_.get("motion.max_gap_fill_s");
+    motion_ = process_motion(*inputs_.motion, body, mp);
+    scale_ = speed_scale(motion_->speeds, parameters_.get("motion.reference_percentile"));
+  }
+  ++runs_.motion;
+  motion_stale_ = false;
+  beats_stale_ = true;
+}
+
+void AnalysisPipeline::run_beats() {
+  beats_ = {};
+  beat_source_.clear();
+  const SpeedCurves* s = speeds();
+  if (inputs_.tempo_bpm) {
+    double start = 0.0, end = 0.0;
+    if (s && s->frame_count > 0) start = s->time(0), end = s->time(s->frame_count - 1);
+    else if (inputs_.audio) end = inputs_.audio->duration_s() - inputs_.offset_s;
+    std::optional<StillnessCurve> still;
+    if (s) still = stillness_curve(*s, scale_);
+    beats_ = beats_from_tempo(*inputs_.tempo_bpm, inputs_.first_beat_s, start, end,
+                              still ? &*still : nullptr);
+    beat_source_ = "tempo";
+  } else if (audio_) {
+    beats_ = audio_->beats;
+    for (double& t : beats_.times_s) t -= inputs_.offset_s;  // audio clock -> motion clock
+    beat_source_ = "music";
+  } else if (s) {
+    beats_ = beats_from_motion(*s, scale_, parameters_.get("beats.min_bpm"),
+                               parameters_.get("beats.max_bpm"));
+    beat_source_ = "motion";
+  }
+  ++runs_.beats;
+  beats_stale_ = false;
+  rules_stale_ = true;
+}
+
+const AnalysisResult& AnalysisPipeline::run(const ProgressCallback& progress,
+                                            const std::atomic<bool>* cancel) {
+  if (audio_stale_) {
+    if (!run_audio(sub_progress(progress, 0.0, 0.6), cancel)) return result_;
+  }
+  if (cancelled(cancel)) return result_;
+  if (motion_stale_) run_motion();
+  if (progress) progress(0.9);
+  if (cancelled(cancel)) return result_;
+  if (beats_stale_) run_beats();
+  if (rules_stale_) {
+    result_.method = inputs_.method;
+    result_.offset_s = inputs_.offset_s;
+    result_.beat_source = beat_source_;
+    result_.beats = beats_;
+    result_.parameters = parameters_.to_json();
+    result_.program_version = kProgramVersion;
+    if (const SpeedCurves* s = speeds()) {
+      run_rules(*s, scale_, beats_.times_s.empty() ? nullptr : &beats_, inputs_.method,
+                parameters_, result_);
+    } else {
+      for (auto& c : result_.candidates) c.clear();
+      for (auto& k : result_.keyposes_by_method) k.clear();
+      result_.keyposes.clear();
+      result_.segments.clear();
+      result_.thresholds = {};
+    }
+    ++runs_.rules;
+    rules_stale_ = false;
+  }
+  if (progress) progress(1.0);
+  return result_;
+}
+
+AnalysisResult analyze(const AnalysisInputs& inputs, const Parameters& parameters,
+                       const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+  AnalysisPipeline pipeline;
+  pipeline.set_inputs(inputs);
+  pipeline.set_parameters(parameters);
+  return pipeline.run(progress, cancel);
+}
+
+}  // namespace kp
