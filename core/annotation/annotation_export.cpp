@@ -1,0 +1,143 @@
+// CSV, JSON and Audacity label exports (docs/export-formats.md).
+#include "annotation/annotation_export.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "common/atomic_file.h"
+#include "common/version.h"
+
+namespace kp {
+namespace {
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string joined(const std::vector<std::string>& parts, char separator) {
+  std::string out;
+  for (const std::string& p : parts) {
+    if (!out.empty()) out += separator;
+    out += p;
+  }
+  return out;
+}
+
+// A label must stay on one line and inside its tab-separated cell.
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\t' || c == '\n' || c == '\r') c = ' ';
+  return text;
+}
+
+// Times to the microsecond, so that 0.512 + 6 * 0.704 prints as 4.736, not 4.736000000000001.
+double microseconds(double t) { return std::round(t * 1e6) / 1e6; }
+
+}  // namespace
+
+std::string format_decimal(double value, int decimals) {
+  if (!std::isfinite(value)) return "nan";
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed,
+                               decimals);
+  std::string out(buffer, r.ptr);
+  if (out.find_first_not_of("-0.") == std::string::npos && out[0] == '-') out.erase(0, 1);  // -0
+  return out;
+}
+
+std::string key_poses_csv(const AnnotationDocument& d) {
+  std::string out;
+  out += "# Keypose Studio key poses (columns: docs/export-formats.md)\n";
+  out += "# program_version: " + std::string(kProgramVersion) + "\n";
+  out += "# detected_by: " + d.provenance.program_version + " " + d.provenance.method + " " +
+         d.provenance.date + "\n";
+  out += "# beat_period_s: " + format_decimal(d.beat_period_s, 6) + "\n";
+  out += "# frame_rate: " + format_decimal(d.frame_rate, 3) + "\n";
+  out += "# parameters: " + d.provenance.parameters.dump() + "\n";
+  out += "id,time_s,frame,status,detected_time_s,parts,note\n";
+  for (const KeyPose& k : d.key_poses()) {
+    if (!k.active()) continue;
+    const int frame = d.frame_of(k.time_s);
+    out += std::to_string(k.id) + "," + format_decimal(k.time_s, 6) + "," +
+           (frame >= 0 ? std::to_string(frame) : std::string()) + "," +
+           std::string(key_pose_status_key(k.status)) + "," +
+           (k.detected_time_s ? format_decimal(*k.detected_time_s, 6) : std::string()) + "," +
+           csv_field(joined(k.parts, ';')) + "," + csv_field(k.note) + "\n";
+  }
+  return out;
+}
+
+std::string key_poses_json(const AnnotationDocument& d, const ExportSource& source) {
+  using ordered = nlohmann::ordered_json;
+  ordered keyposes = ordered::array();
+  for (const KeyPose& k : d.key_poses()) {
+    const int frame = d.frame_of(k.time_s);
+    keyposes.push_back({{"id", k.id},
+                        {"time_s", microseconds(k.time_s)},
+                        {"frame", frame >= 0 ? ordered(frame) : ordered(nullptr)},
+                        {"status", std::string(key_pose_status_key(k.status))},
+                        {"detected_time_s",
+                         k.detected_time_s ? ordered(microseconds(*k.detected_time_s)) : ordered(nullptr)},
+                        {"parts", k.parts},
+                        {"note", k.note}});
+  }
+  ordered beats = ordered::array();
+  for (const Beat& b : d.beats()) beats.push_back({{"time_s", microseconds(b.time_s)}, {"edited", b.edited}});
+  ordered segments = ordered::array();
+  for (const Primitive& p : motion_primitives(d))
+    segments.push_back({{"start_s", microseconds(p.start_s)}, {"end_s", microseconds(p.end_s)}});
+  ordered notes = ordered::array();
+  for (const TimelineNote& n : d.notes()) notes.push_back({{"time_s", microseconds(n.time_s)}, {"text", n.text}});
+  ordered j;
+  j["schema"] = "keypose.keyposes/1";
+  j["program_version"] = kProgramVersion;
+  j["inputs"] = {{"audio", source.music_path},
+                 {"motion", source.motion_path},
+                 {"offset_s", source.offset_s},
+                 {"method", d.provenance.method}};
+  j["provenance"] = {{"program_version", d.provenance.program_version},
+                     {"date", d.provenance.date},
+                     {"method", d.provenance.method},
+                     {"beat_source", d.provenance.beat_source}};
+  j["tempo"] = {{"period_s", d.beat_period_s},
+                {"bpm", d.beat_period_s > 0 ? 60.0 / d.beat_period_s : 0.0}};
+  j["frame_rate"] = d.frame_rate;
+  j["reviewed"] = d.reviewed_count();
+  j["beats"] = beats;
+  j["keyposes"] = keyposes;
+  j["segments"] = segments;
+  j["notes"] = notes;
+  j["parameters"] = ordered::parse(d.provenance.parameters.dump());
+  return j.dump(2) + "\n";
+}
+
+std::string audacity_labels(const AnnotationDocument& d) {
+  std::string out;
+  for (const KeyPose& k : d.key_poses()) {
+    if (!k.active()) continue;
+    const std::string t = format_decimal(k.time_s, 6);
+    std::string label = std::string(key_pose_status_key(k.status));
+    if (!k.note.empty()) label += ": " + one_line(k.note);
+    out += t + "\t" + t + "\t" + label + "\n";  // a point label: start == end
+  }
+  return out;
+}
+
+void write_key_poses_csv(const std::string& path, const AnnotationDocument& d) {
+  write_text_atomically(path, key_poses_csv(d));
+}
+void write_key_poses_json(const std::string& path, const AnnotationDocument& d,
+                          const ExportSource& source) {
+  write_text_atomically(path, key_poses_json(d, source));
+}
+void write_audacity_labels(const std::string& path, const AnnotationDocument& d) {
+  write_text_atomically(path, audacity_labels(d));
+}
+
+}  // namespace kp

@@ -1,0 +1,27 @@
+#pragma once
+// Importing a reference annotation (a master's manual key poses) and scoring the document
+// against it. ELAN .eaf and Keypose session files are read here; JSON (analysis files, the
+// reference format), CSV/TSV and Audacity labels by core/eval's read_keypose_reference, so that
+// `keypose evaluate` and the studio read references the same way. An interval (Audacity, ELAN)
+// stands for the key pose at its start, as in core/eval.
+#include <string>
+
+#include "annotation/annotation_document.h"
+#include "eval/keypose_matching.h"
+
+namespace kp {
+
+// By extension and content: .eaf -> ELAN; a JSON file whose schema is "keypose.session/N" -> the
+// session's active (not rejected) key poses, their notes as labels; anything else -> core/eval.
+// Throws FileError naming file, position and reason.
+ReferenceAnnotation import_reference(const std::string& path);
+
+// ELAN: every ALIGNABLE_ANNOTATION of every tier (or only of `tier` when given), at the time of
+// its first time slot (TIME_ORDER's TIME_VALUE, milliseconds). Unaligned slots are skipped.
+ReferenceAnnotation read_elan_reference(const std::string& path, const std::string& tier = {});
+
+// The document's active key poses against its reference (empty score without one).
+// tolerance_s <= 0: core/eval's default from the beat period (0.1 s when there is none).
+KeyPoseScore score_against_reference(const AnnotationDocument& document, double tolerance_s = 0.0);
+
+}  // namespace kp
