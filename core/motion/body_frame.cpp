@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace kp {
 
 std::vector<BodyFrame> body_frames(const MotionClip& clip, const BodyModel& body) {

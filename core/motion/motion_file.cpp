@@ -25,28 +25,39 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// Median over (up to 200 evenly spaced) frames of the points' extent along each axis.
-std::array<double, 3> median_extent(const MotionClip& clip) {
-  std::array<std::vector<double>, 3> extents;
+struct BodyExtent {
+  std::array<double, 3> spread = {0, 0, 0};  // median over frames of the interquartile range
+  std::array<double, 3> range = {0, 0, 0};   // median over frames of max - min
+};
+
+// Over (up to 200 evenly spaced) frames. The per-frame range (max - min) decides the up axis and
+// the units; its median over frames ignores moments when the body lies, turns or reaches out.
+// (The interquartile range is kept for diagnostics: it fails on skeletons with many finger
+// joints, which crowd the hands' height.)
+BodyExtent body_extent(const MotionClip& clip) {
+  std::array<std::vector<double>, 3> spreads, ranges;
+  std::vector<float> values;
   const int step = std::max(1, clip.frame_count / 200);
   for (int f = 0; f < clip.frame_count; f += step) {
-    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (int p = 0; p < clip.point_count(); ++p) {
-      if (!clip.valid(f, p)) continue;
-      const Eigen::Vector3f v = clip.position(f, p);
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+    for (int a = 0; a < 3; ++a) {
+      values.clear();
+      for (int p = 0; p < clip.point_count(); ++p)
+        if (clip.valid(f, p)) values.push_back(clip.position(f, p)[a]);
+      if (values.size() < 2) break;
+      std::sort(values.begin(), values.end());
+      const std::size_t n = values.size();
+      spreads[std::size_t(a)].push_back(double(values[(3 * n) / 4] - values[n / 4]));
+      ranges[std::size_t(a)].push_back(double(values.back() - values.front()));
     }
-    if (hi[0] < lo[0]) continue;
-    for (int a = 0; a < 3; ++a) extents[std::size_t(a)].push_back(double(hi[a] - lo[a]));
   }
-  std::array<double, 3> out = {0, 0, 0};
-  for (int a = 0; a < 3; ++a) {
-    auto& e = extents[std::size_t(a)];
-    if (e.empty()) continue;
-    std::nth_element(e.begin(), e.begin() + long(e.size() / 2), e.end());
-    out[std::size_t(a)] = e[e.size() / 2];
-  }
-  return out;
+  auto median = [](std::vector<double>& v) {
+    if (v.empty()) return 0.0;
+    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  BodyExtent e;
+  for (std::size_t a = 0; a < 3; ++a) e.spread[a] = median(spreads[a]), e.range[a] = median(ranges[a]);
+  return e;
 }
 
 // A standing person is ~1.5-1.9 m tall; the vertical extent in file units says the unit.
@@ -69,7 +80,9 @@ MotionClip read_bvh_raw(const std::string& path, MotionFileInfo& info) {
   BvhToClipOptions raw;
   raw.up_axis = 'z';  // no rotation: load_motion converts once the up axis is known
   MotionClip clip = bvh_to_clip(doc, raw);
-  info.frame_rate = clip.frame_rate;
+  // Frame Time is printed to a few digits (0.008333): 120.005 fps is 120 fps.
+  const double rate = clip.frame_rate, nearest = std::round(rate);
+  info.frame_rate = std::fabs(rate - nearest) < 5e-4 * rate ? nearest : rate;
   info.frame_rate_stated = true;
   info.up_axis.assign(1, 'y');  // the BVH convention, not a statement of this file
   return clip;
@@ -103,7 +116,8 @@ MotionClip load_motion(const std::string& path, const MotionLoadOptions& options
     throw FileError(path, "", "the file does not state its frame rate; please give one");
   clip.frame_rate = info.frame_rate;
 
-  const std::array<double, 3> extent = median_extent(clip);
+  const BodyExtent body = body_extent(clip);
+  const std::array<double, 3>& extent = body.range;
   // The body is taller than it is wide or deep: the axis of the largest extent is up.
   const int tallest = int(std::max_element(extent.begin(), extent.end()) - extent.begin());
   if (options.up_axis) {
@@ -130,7 +144,7 @@ MotionClip load_motion(const std::string& path, const MotionLoadOptions& options
     info.units_label = std::string("custom");
     info.units_overridden = true;
   } else if (!info.units_stated) {
-    guess_units(extent[std::size_t(info.up_axis[0] - 'x')], info);
+    guess_units(body.range[std::size_t(info.up_axis[0] - 'x')], info);
   }
   to_world_axes(clip.xyz, info.up_axis[0], info.units_to_metres);
   if (info_out) *info_out = std::move(info);
