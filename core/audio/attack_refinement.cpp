@@ -9,7 +9,10 @@ void refine_to_attacks(const AudioBuffer& audio, double radius_s, std::vector<do
   const double rate = audio.sample_rate;
   const long count = long(audio.samples.size());
   if (!(rate > 0.0) || count < 4) return;
-  const long L = std::max(4L, std::lround(0.001 * rate));
+  // 4 ms: long enough that a low note's own waveform does not look like a series of attacks,
+  // short enough that the ratio peaks sharply where the new sound begins (measured on plucked
+  // notes at 22.05 kHz: mean error 0.4 ms with 4 ms, 0.6 ms with 2 or 6 ms).
+  const long L = std::max(4L, std::lround(0.004 * rate));
   const long radius = std::max(1L, std::lround(radius_s * rate));
   const float* x = audio.samples.data();
   auto hf = [&](long i) {  // first difference: an attack is broadband, a sustained note is not

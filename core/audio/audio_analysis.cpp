@@ -42,17 +42,14 @@ BeatTrack paper_track(const OnsetFunction& d, const BeatTrackerParams& p) {
   return track;
 }
 
-// The tracker's input: D compressed (so that a loud passage does not outweigh a soft one),
-// minus its local mean (so that a dense passage does not look like one long onset), half-wave
-// rectified and scaled to unit standard deviation.
-std::vector<float> novelty_curve(const OnsetFunction& d) {
-  const long T = long(d.values.size());
-  std::vector<float> c(static_cast<std::size_t>(T));
-  for (long t = 0; t < T; ++t) c[std::size_t(t)] = std::sqrt(std::max(0.0f, d.values[std::size_t(t)]));
-  const long half = std::max(1L, std::lround(0.25 * d.frame_rate));
+// Compressed, minus its local mean (so that a dense passage does not look like one long onset),
+// half-wave rectified, unit RMS.
+std::vector<float> detrended(std::vector<float> c, double frame_rate) {
+  const long T = long(c.size());
+  const long half = std::max(1L, std::lround(0.25 * frame_rate));
   std::vector<double> prefix(std::size_t(T) + 1, 0.0);
   for (long t = 0; t < T; ++t) prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + c[std::size_t(t)];
-  std::vector<float> n(static_cast<std::size_t>(T));
+  std::vector<float> n(c.size());
   double sum2 = 0.0;
   for (long t = 0; t < T; ++t) {
     const long a = std::max(0L, t - half), b = std::min(T, t + half + 1);
@@ -66,9 +63,43 @@ std::vector<float> novelty_curve(const OnsetFunction& d) {
   return n;
 }
 
-BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const BeatTrackerParams& p) {
+// Where bass notes and kicks start: the rise of the bass band's level (dB, smoothed over
+// +-12 ms so that neither a low note's own period nor the brief spectral splash of a higher
+// note's attack counts) across 24 ms. Marks the beat when off-beat notes are as loud as the
+// beat's: bass and drums on the beat, chords between, as in most dance music.
+std::vector<float> bass_rise(const std::vector<float>& low_power, double frame_rate) {
+  const long T = long(low_power.size());
+  const long k = std::max(1L, std::lround(0.012 * frame_rate));
+  float peak = 0.0f;
+  for (float v : low_power) peak = std::max(peak, v);
+  if (!(peak > 0.0f)) return std::vector<float>(low_power.size(), 0.0f);
+  const double floor = 1e-6 * peak;  // 60 dB below the loudest frame: silence is flat
+  std::vector<double> prefix(std::size_t(T) + 1, 0.0);
+  for (long t = 0; t < T; ++t) prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + std::log10(floor + low_power[std::size_t(t)]);
+  auto level = [&](long t) {
+    const long a = std::clamp(t - k, 0L, T), b = std::clamp(t + k + 1, 0L, T);
+    return b > a ? (prefix[std::size_t(b)] - prefix[std::size_t(a)]) / double(b - a) : std::log10(floor);
+  };
+  std::vector<float> rise(low_power.size());
+  for (long t = 0; t < T; ++t) rise[std::size_t(t)] = float(std::max(0.0, level(t + k) - level(t - k)));
+  return rise;
+}
+
+std::vector<float> novelty_curve(const OnsetFunction& d, const std::vector<float>& low_power, double bass_gain) {
+  std::vector<float> c(d.values.size());
+  for (std::size_t t = 0; t < c.size(); ++t) c[t] = std::sqrt(std::max(0.0f, d.values[t]));
+  std::vector<float> n = detrended(std::move(c), d.frame_rate);
+  if (bass_gain > 0.0) {
+    const std::vector<float> b = detrended(bass_rise(low_power, d.frame_rate), d.frame_rate);
+    for (std::size_t t = 0; t < n.size(); ++t) n[t] += float(bass_gain) * b[t];
+  }
+  return n;
+}
+
+BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const std::vector<float>& low,
+                        const BeatTrackerParams& p) {
   BeatTrack track;
-  const std::vector<float> novelty = novelty_curve(d);
+  const std::vector<float> novelty = novelty_curve(d, low, p.bass_gain);
   LocalTempoSettings tempo;
   tempo.frame_rate = d.frame_rate;
   tempo.min_bpm = p.min_bpm;
@@ -89,7 +120,8 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const 
     track.local_period_s.push_back(period[f] / d.frame_rate);
   }
   if (track.times_s.empty()) return track;
-  refine_to_attacks(audio, double(p.hop) / audio.sample_rate, track.times_s);
+  // D's peak is within about a frame of the onset (onset_function.cpp): search 1.5 hops.
+  refine_to_attacks(audio, 1.5 * double(p.hop) / audio.sample_rate, track.times_s);
   std::vector<double> intervals;
   for (std::size_t k = 1; k < track.times_s.size(); ++k) intervals.push_back(track.times_s[k] - track.times_s[k - 1]);
   track.period_s = intervals.size() >= 2 ? median(intervals) : median(track.local_period_s);
@@ -116,7 +148,7 @@ AudioAnalysis analyze_audio(const AudioBuffer& audio, const BeatTrackerParams& p
   result.onset = std::move(spectra.onset);
   if (!result.onset.values.empty())
     result.beats = params.mode == BeatTrackerParams::Mode::Paper ? paper_track(result.onset, params)
-                                                                  : default_track(audio, result.onset, params);
+                                                                  : default_track(audio, result.onset, spectra.low_power, params);
   if (cancelled(cancel)) return {};
   if (progress) progress(1.0);
   return result;

@@ -56,6 +56,7 @@ struct BeatTrackerParams {
   double spectrogram_max_hz = 5000.0;
   int threads = 2;           // STFT worker threads
   double tightness = 100.0;  // Default mode: how strongly beat intervals follow the local period
+  double bass_gain = 1.0;    // Default mode: weight of bass-band onsets (< 250 Hz) in the tracker
 };
 
 struct AudioAnalysis {

@@ -76,6 +76,7 @@ struct FrameJob {
   int hop;
   int bins;         // all bins, n/2 + 1
   int stored_bins;  // bins kept in the spectrogram
+  int low_bins;     // bins of the bass band
   float scale;      // power normalisation
   StftResult* out;
   const std::atomic<bool>* cancel;
@@ -120,8 +121,11 @@ void run_frames(const FrameJob& job, long first, long last) {
     frame_power(job, t + 1, in.get(), spec.get(), next);
     job.out->onset.values[std::size_t(t)] = onset_sum(prev, cur, next, job.bins);
     double total = 0.0;
-    for (int f = 0; f < job.bins; ++f) total += cur[f];
-    job.out->frame_power[std::size_t(t)] = float(total);
+    double low = 0.0;
+    for (int f = 0; f < job.low_bins; ++f) low += cur[f];
+    for (int f = job.low_bins; f < job.bins; ++f) total += cur[f];
+    job.out->frame_power[std::size_t(t)] = float(total + low);
+    job.out->low_power[std::size_t(t)] = float(low);
     std::copy(cur, cur + job.stored_bins, sg.power.begin() + std::ptrdiff_t(t) * job.stored_bins);
     std::swap(prev, cur);
     std::swap(cur, next);
@@ -156,13 +160,15 @@ StftResult compute_stft_onsets(const AudioBuffer& audio, const StftSettings& set
   result.onset.first_time_s = onset_latency_samples(settings.hop) / audio.sample_rate;
   result.onset.values.assign(std::size_t(frames), 0.0f);
   result.frame_power.assign(std::size_t(frames), 0.0f);
+  result.low_power.assign(std::size_t(frames), 0.0f);
+  const int low_bins = std::clamp(int(std::ceil(settings.low_band_hz / bin_hz)), 1, bins);
 
   const std::vector<float> window = gaussian_window(n);
   double sum_w = 0.0;
   for (float v : window) sum_w += v;
   const RealFftPlan plan(n);
   // A full-scale sine gives a peak bin power of about 1.
-  const FrameJob job{&audio, &plan, &window, settings.hop, bins, stored, float(4.0 / (sum_w * sum_w)),
+  const FrameJob job{&audio, &plan, &window, settings.hop, bins, stored, low_bins, float(4.0 / (sum_w * sum_w)),
                      &result, cancel};
 
   const int threads = std::clamp(settings.threads, 1, 8);

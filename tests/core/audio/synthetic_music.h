@@ -51,27 +51,44 @@ inline void add_click(std::vector<float>& x, double rate, double t, float gain) 
 }
 
 // Karplus-Strong plucked string: a noise burst circulating in a delay line of one period,
-// low-pass averaged each round, so it decays like a real string.
-inline void add_pluck(std::vector<float>& x, double rate, double t, double hz, float gain, std::mt19937& rng) {
+// low-pass averaged each round, so it decays like a real string. A plectrum (a shamisen's
+// bachi, brightness 0) excites all harmonics; a finger pluck (brightness b > 0) low-passes the
+// burst at b times the fundamental, so that a bass note has most of its energy in its first
+// harmonics, as a real one does.
+inline void add_pluck(std::vector<float>& x, double rate, double t, double hz, float gain, std::mt19937& rng,
+                      double brightness = 0.0, double length_s = 1.5) {
   const std::size_t start = sample_at(t, rate);
   const int period = std::max(2, int(std::lround(rate / hz)));
   std::uniform_real_distribution<float> noise(-1.0f, 1.0f);
   std::vector<float> line(static_cast<std::size_t>(period));
-  for (float& v : line) v = noise(rng);
-  const std::size_t length = std::size_t(1.2 * rate);
+  const float a = brightness > 0.0 ? float(1.0 - std::exp(-2.0 * M_PI * std::min(0.45 * rate, brightness * hz) / rate)) : 1.0f;
+  float state = 0.0f, peak = 1e-9f;
+  for (int pass = 0; pass < 2; ++pass)  // twice round the loop, so the filter has settled
+    for (float& v : line) {
+      state += a * ((pass == 0 ? noise(rng) : v) - state);
+      v = state;
+    }
+  float mean = 0.0f;
+  for (float v : line) mean += v / float(period);
+  for (float& v : line) v -= mean, peak = std::max(peak, std::abs(v));
+  for (float& v : line) v /= peak;
+  // The last 0.2 s (at most a third of the note) faded out: an abrupt end would click, and a
+  // click is an onset.
+  const std::size_t length = std::size_t(length_s * rate), fade = std::max<std::size_t>(1, std::min(length / 3, std::size_t(0.2 * rate)));
   for (std::size_t i = 0; i < length && start + i < x.size(); ++i) {
     const std::size_t k = i % std::size_t(period);
     const float out = line[k];
     line[k] = 0.498f * (out + line[(k + 1) % std::size_t(period)]);
-    x[start + i] += gain * out;
+    const float g = i + fade > length ? float(length - i) / float(fade) : 1.0f;
+    x[start + i] += gain * g * out;
   }
 }
 
 inline void add_kick(std::vector<float>& x, double rate, double t, float gain) {
   const std::size_t start = sample_at(t, rate);
   double phase = 0.0;
-  for (std::size_t i = 0; i < std::size_t(0.3 * rate) && start + i < x.size(); ++i) {
-    const double u = double(i) / rate;
+  for (std::size_t i = 0; i < std::size_t(0.6 * rate) && start + i < x.size(); ++i) {
+    const double u = double(i) / rate;  // decays to -43 dB by 0.6 s
     phase += 2.0 * M_PI * (50.0 + 100.0 * std::exp(-u / 0.03)) / rate;
     x[start + i] += gain * float(std::sin(phase) * std::exp(-u / 0.12));
   }
@@ -109,7 +126,8 @@ inline Piece make_piece(const PieceSpec& s) {
     }
     const double next = k + 1 < piece.beats.size() ? piece.beats[k + 1] : t + 60.0 / s.bpm_end;
     if (s.melody) {
-      add_pluck(x, s.rate, t, 55.0 * 2.0 * scale[degree(rng)], 0.35f, rng);
+      // The bass is played one note at a time: each note is damped as the next one starts.
+      add_pluck(x, s.rate, t, 110.0 * scale[degree(rng)], 0.4f, rng, 4.0, next - t);
       if (chance(rng) < 0.7) add_pluck(x, s.rate, t, 220.0 * (chance(rng) < 0.5 ? 1 : 2) * scale[degree(rng)], 0.25f, rng);
     }
     if (s.offbeat_gain > 0.0) {
