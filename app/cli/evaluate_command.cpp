@@ -1,12 +1,109 @@
+// `keypose evaluate`: an analysis against a reference annotation, printed like the paper's
+// Tables 1-3 (総検出数, 検出率 (正解数/真値), 過検出数) with both methods side by side, plus F1.
+#include <cstdio>
 #include <iostream>
+#include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "analysis/analysis_json.h"
 #include "cli/cli.h"
+#include "cli/cli_options.h"
+#include "common/file_error.h"
+#include "eval/keypose_matching.h"
+#include "eval/keypose_reference.h"
 
 namespace kp::cli {
+namespace {
 
-int evaluate_command(const std::vector<std::string>&) {
-  std::cerr << "keypose evaluate: not available yet\n";
-  return kExitBadArguments;
+constexpr const char* kName = "keypose evaluate";
+
+std::string row(const char* label, const KeyPoseScore& s) {
+  char buf[160];
+  char rate[40];
+  std::snprintf(rate, sizeof rate, "%5.1f%% (%d/%d)", 100.0 * s.detection_rate, s.hits,
+                s.reference_count);
+  std::snprintf(buf, sizeof buf, "%-28s %8d  %-18s %6d  %5.3f\n", label, s.detected_count, rate,
+                s.false_detections, s.f1);
+  return buf;
+}
+
+nlohmann::json score_json(const KeyPoseScore& s) {
+  return {{"detected", s.detected_count}, {"hits", s.hits}, {"reference", s.reference_count},
+          {"false_detections", s.false_detections}, {"misses", s.misses},
+          {"detection_rate", s.detection_rate}, {"precision", s.precision}, {"f1", s.f1}};
+}
+
+}  // namespace
+
+int evaluate_command(const std::vector<std::string>& args) {
+  std::string analysis_path, reference_path;
+  std::optional<double> tolerance;
+  bool as_json = false;
+  try {
+    const CommandOptions o(args, {"--analysis", "--reference", "--tolerance"}, {"--json"});
+    analysis_path = o.text("--analysis").value_or("");
+    reference_path = o.text("--reference").value_or("");
+    if (analysis_path.empty()) throw UsageError("--analysis A.json is required");
+    if (reference_path.empty()) throw UsageError("--reference REF is required");
+    tolerance = o.number("--tolerance", 0.0, 10.0);
+    as_json = o.flag("--json");
+  } catch (const UsageError& e) {
+    std::cerr << kName << ": " << e.what() << " (try keypose --help)\n";
+    return kExitBadArguments;
+  }
+  AnalysisSummary analysis;
+  KeyPoseReference reference;
+  try {
+    analysis = read_analysis_summary(analysis_path);
+    reference = read_keypose_reference(reference_path);
+  } catch (const FileError& e) {
+    std::cerr << kName << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::optional<double> period =
+      analysis.beat_period_s ? analysis.beat_period_s : reference.beat_period_s;
+  if (!tolerance && !period) {
+    std::cerr << kName << ": neither file gives a beat period; give --tolerance S\n";
+    return kExitBadArguments;
+  }
+  const double tol = tolerance ? *tolerance : default_keypose_tolerance(*period);
+
+  // Both methods when the analysis carries them; otherwise only the one it chose.
+  std::optional<std::vector<double>> music = analysis.music, motion = analysis.motion;
+  if (!music && analysis.method == "music") music = analysis.keyposes;
+  if (!motion && analysis.method == "motion") motion = analysis.keyposes;
+  if (music && !analysis.beat_period_s) music.reset();  // no beats: the music method never ran
+
+  std::optional<KeyPoseScore> baseline, proposed;
+  if (motion) baseline = score_keyposes(*motion, reference.times_s, tol);
+  if (music) proposed = score_keyposes(*music, reference.times_s, tol);
+
+  if (as_json) {
+    nlohmann::json j = {{"schema", "keypose.evaluation/1"},
+                        {"analysis", analysis_path},
+                        {"reference", reference_path},
+                        {"tolerance_s", tol}};
+    if (baseline) j["motion"] = score_json(*baseline);
+    if (proposed) j["music"] = score_json(*proposed);
+    std::cout << j.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::cout << "Key poses of " << analysis_path << " against " << reference_path << " ("
+            << reference.times_s.size() << " in the reference)\n";
+  char line[160];
+  if (tolerance) std::snprintf(line, sizeof line, "tolerance: +-%.3f s\n\n", tol);
+  else std::snprintf(line, sizeof line, "tolerance: +-%.3f s (a quarter of the beat period %.3f s)\n\n",
+                     tol, *period);
+  std::cout << line;
+  std::snprintf(line, sizeof line, "%-28s %8s  %-18s %6s  %5s\n", "method", "detected",
+                "rate (hits/truth)", "false", "F1");
+  std::cout << line;
+  if (baseline) std::cout << row("motion only (baseline [8])", *baseline);
+  else std::cout << "motion only (baseline [8])   (not in the analysis)\n";
+  if (proposed) std::cout << row("music-aware (proposed)", *proposed);
+  else std::cout << "music-aware (proposed)       (no beats in the analysis)\n";
+  return kExitOk;
 }
 
 }  // namespace kp::cli

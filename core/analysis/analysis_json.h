@@ -1,0 +1,38 @@
+#pragma once
+// The `keypose analyze` output (DESIGN.md, schema keypose.analysis/1) and reading it back for
+// `keypose evaluate`. Extra members beyond the contract: "beat_source", "methods" (both methods'
+// key pose times, for side-by-side scoring), "thresholds" (m/s per speed curve) and
+// "program_version".
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/analysis_result.h"
+
+namespace kp {
+
+inline constexpr const char* kAnalysisSchema = "keypose.analysis/1";
+
+struct AnalysisSources {
+  std::string audio_path;   // empty: no audio
+  std::string motion_path;  // empty: no motion
+};
+
+nlohmann::json analysis_to_json(const AnalysisResult& result, const AnalysisSources& sources);
+
+// What `keypose evaluate` needs from an analysis file.
+struct AnalysisSummary {
+  std::string method;                          // "music" or "motion"
+  std::optional<double> beat_period_s;         // tempo.period_s when there were beats
+  std::vector<double> keyposes;                // the chosen method's key pose times
+  std::optional<std::vector<double>> music;    // methods.music when present
+  std::optional<std::vector<double>> motion;   // methods.motion when present
+};
+
+// Throws FileError (file, JSON position or member, reason) for anything that is not a
+// keypose.analysis/1 document.
+AnalysisSummary read_analysis_summary(const std::string& path);
+
+}  // namespace kp

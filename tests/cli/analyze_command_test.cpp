@@ -1,0 +1,181 @@
+// `keypose analyze` as a subprocess: the DESIGN.md contract (JSON shape, exit codes 0/1/2, one
+// clear line on stderr, --out written atomically). Real file: CMU 143_35 Macarena (motion only;
+// /work/shared/data/asf_amc/cmu_dance/SOURCE.md).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "audio/audio_file.h"
+#include "keypose_process.h"
+
+namespace kp {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_keypose;
+
+const std::string kData = KP_SHARED_DATA_DIR;
+const std::string kMacarena = kData + "/asf_amc/cmu_dance/143_35.amc";
+
+class AnalyzeCommand : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "kp_cli_analyze" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  test::ProcessResult run(const std::vector<std::string>& args) { return run_keypose(args, dir_ / "io"); }
+  // A failure: the given status and exactly one line on stderr containing `needle`.
+  void expect_failure(const std::vector<std::string>& args, int status, const std::string& needle) {
+    const auto r = run(args);
+    EXPECT_EQ(r.exit_code, status) << r.err;
+    ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  std::string clicks_wav(double period, double first, double duration) {
+    AudioBuffer a;
+    a.sample_rate = 22050;
+    a.source_channels = 1;
+    a.samples.assign(std::size_t(duration * a.sample_rate), 0.0f);
+    for (double t = first; t < duration; t += period)
+      for (int i = 0; i < 300; ++i)
+        if (std::size_t(t * a.sample_rate) + i < a.samples.size())
+          a.samples[std::size_t(t * a.sample_rate) + i] =
+              0.7f * std::exp(-i / 60.0f) * ((i * 7919) % 13 < 6 ? 1.0f : -1.0f);
+    const std::string path = (dir_ / "clicks.wav").string();
+    write_wav(path, a);
+    return path;
+  }
+  fs::path dir_;
+};
+
+TEST_F(AnalyzeCommand, MotionOnlyGivesTheContractJson) {
+  const auto r = run({"analyze", "--motion", kMacarena});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // 10 s: no progress lines
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "keypose.analysis/1");
+  EXPECT_TRUE(j["inputs"]["audio"].is_null());
+  EXPECT_EQ(j["inputs"]["motion"], kMacarena);
+  EXPECT_EQ(j["inputs"]["offset_s"], 0.0);
+  EXPECT_EQ(j["inputs"]["method"], "music");
+  EXPECT_EQ(j["beat_source"], "motion");
+  ASSERT_TRUE(j["tempo"].is_object());
+  EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 60.0 / j["tempo"]["period_s"].get<double>(), 1e-9);
+  EXPECT_GT(j["beats"].size(), 5u);
+  for (const char* key : {"left_hand", "right_hand", "feet", "com"})
+    EXPECT_TRUE(j["candidates"][key].is_array()) << key;
+  ASSERT_GT(j["keyposes"].size(), 2u);
+  for (const auto& k : j["keyposes"]) {
+    const double t = k["time_s"];
+    EXPECT_EQ(k["frame"].get<int>(), int(std::lround(t * 120.0)));  // CMU AMC: 120 fps
+    EXPECT_GE(k["parts"].size(), 3u);                              // two limbs and the CoM
+    // Music-aware key poses sit on beats.
+    bool on_beat = false;
+    for (const auto& b : j["beats"]) on_beat |= std::fabs(b.get<double>() - t) < 1e-9;
+    EXPECT_TRUE(on_beat) << t;
+  }
+  EXPECT_EQ(j["segments"].size(), j["keyposes"].size() - 1);
+  EXPECT_EQ(j["segments"][0]["start_s"], j["keyposes"][0]["time_s"]);
+  EXPECT_EQ(j["parameters"]["variant"], "default");
+}
+
+TEST_F(AnalyzeCommand, MethodMotionIsTheBaseline) {
+  const auto r = run({"analyze", "--motion", kMacarena, "--method", "motion"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["inputs"]["method"], "motion");
+  ASSERT_EQ(j["keyposes"].size(), j["methods"]["motion"].size());
+  for (std::size_t i = 0; i < j["keyposes"].size(); ++i)
+    EXPECT_EQ(j["keyposes"][i]["time_s"], j["methods"]["motion"][i]);
+}
+
+TEST_F(AnalyzeCommand, OutWritesTheFileAndNothingToStdout) {
+  const std::string out = (dir_ / "a.json").string();
+  const auto r = run({"analyze", "--motion", kMacarena, "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(nlohmann::json::parse(test::read_text(out))["schema"], "keypose.analysis/1");
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);  // no temporary left beside it
+  expect_failure({"analyze", "--motion", kMacarena, "--out", (dir_ / "no/such/dir/a.json").string()},
+                 1, "a.json");
+}
+
+TEST_F(AnalyzeCommand, ParamsFileAndTypedTempo) {
+  const std::string params = (dir_ / "p.json").string();
+  std::ofstream(params) << R"({"preset": "paper", "values": {"hands.stop_ratio": 0.2}})";
+  auto r = run({"analyze", "--motion", kMacarena, "--params", params, "--tempo", "103",
+                "--first-beat", "0.4"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["parameters"]["variant"], "paper");
+  EXPECT_EQ(j["parameters"]["values"]["hands.stop_ratio"], 0.2);
+  EXPECT_EQ(j["beat_source"], "tempo");
+  EXPECT_NEAR(j["beats"][0].get<double>(), 0.4, 1e-9);
+  EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 103.0, 1e-9);
+  std::ofstream(params) << R"({"hands.stop_ratio": 5})";
+  expect_failure({"analyze", "--motion", kMacarena, "--params", params}, 1, "hands.stop_ratio");
+}
+
+TEST_F(AnalyzeCommand, MusicGivesBeatsOnTheMotionClock) {
+  const std::string wav = clicks_wav(0.5, 0.3, 10.0);
+  auto r = run({"analyze", "--audio", wav});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["beat_source"], "music");
+  EXPECT_NEAR(j["tempo"]["period_s"].get<double>(), 0.5, 0.01);
+  EXPECT_TRUE(j["keyposes"].empty());
+  EXPECT_TRUE(j["inputs"]["motion"].is_null());
+  const double first = j["beats"][2];
+  r = run({"analyze", "--audio", wav, "--motion", kMacarena, "--offset", "0.2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["beat_source"], "music");
+  EXPECT_EQ(j["inputs"]["offset_s"], 0.2);
+  EXPECT_NEAR(j["beats"][2].get<double>(), first - 0.2, 1e-6);
+}
+
+TEST_F(AnalyzeCommand, BadArgumentsExitTwoWithOneLine) {
+  expect_failure({"analyze"}, 2, "--motion");
+  expect_failure({"analyze", "--motion"}, 2, "needs a value");
+  expect_failure({"analyze", "--motion", kMacarena, "--colour", "red"}, 2, "--colour");
+  expect_failure({"analyze", "--motion", kMacarena, "--method", "best"}, 2, "--method");
+  expect_failure({"analyze", "--motion", kMacarena, "--tempo", "fast"}, 2, "--tempo");
+  expect_failure({"analyze", "--motion", kMacarena, "--tempo", "5000"}, 2, "--tempo");
+  expect_failure({"analyze", "--motion", kMacarena, "--first-beat", "1"}, 2, "--tempo");
+  expect_failure({"analyze", "--audio", "x.wav", "--method", "motion"}, 2, "--motion");
+  expect_failure({"analyze", "--audio", "x.wav", "--skeleton", "143.asf"}, 2, "--skeleton");
+  expect_failure({"analyze", "--motion", kMacarena, "stray"}, 2, "stray");
+}
+
+TEST_F(AnalyzeCommand, UnreadableInputExitsOneNamingTheFile) {
+  expect_failure({"analyze", "--motion", (dir_ / "none.c3d").string()}, 1, "none.c3d");
+  expect_failure({"analyze", "--audio", (dir_ / "none.wav").string()}, 1, "none.wav");
+  const std::string junk = (dir_ / "junk.c3d").string();
+  std::ofstream(junk) << "this is not a C3D file at all, just text";
+  expect_failure({"analyze", "--motion", junk}, 1, "junk.c3d");
+  // An AMC without its ASF beside it: a clear error; --skeleton names it.
+  const std::string amc = (dir_ / "143_35.amc").string();
+  fs::copy_file(kMacarena, amc);
+  expect_failure({"analyze", "--motion", amc}, 1, "143");
+  const auto r = run({"analyze", "--motion", amc, "--skeleton", kData + "/asf_amc/cmu_dance/143.asf"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST_F(AnalyzeCommand, DeliberatelyMalformedRealC3dNeverCrashes) {
+  const auto r = run({"analyze", "--motion", kData + "/c3d/c3d_org_sample13_phoenix_dance/Dance.c3d"});
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.exit_code;
+  if (r.exit_code == 1) EXPECT_EQ(r.err_lines().size(), 1u) << r.err;
+  else EXPECT_EQ(nlohmann::json::parse(r.out)["schema"], "keypose.analysis/1");
+}
+
+}  // namespace
+}  // namespace kp

@@ -1,0 +1,136 @@
+#include "analysis/pipeline.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "motion/motion_file.h"
+
+namespace kp {
+namespace {
+
+// CMU 143_35 (Macarena), motion only: /work/shared/data/asf_amc/cmu_dance/SOURCE.md.
+std::shared_ptr<const MotionClip> macarena() {
+  static const auto clip = std::make_shared<const MotionClip>(
+      load_motion(std::string(KP_SHARED_DATA_DIR) + "/asf_amc/cmu_dance/143_35.amc"));
+  return clip;
+}
+
+// Clicks (short decaying noise bursts) every `period` seconds from `first`.
+std::shared_ptr<const AudioBuffer> clicks(double period, double first, double duration) {
+  auto a = std::make_shared<AudioBuffer>();
+  a->sample_rate = 22050;
+  a->source_channels = 1;
+  a->samples.assign(std::size_t(duration * a->sample_rate), 0.0f);
+  unsigned state = 12345;
+  for (double t = first; t < duration; t += period) {
+    const auto start = std::size_t(t * a->sample_rate);
+    for (std::size_t i = 0; i < 400 && start + i < a->samples.size(); ++i) {
+      state = state * 1664525u + 1013904223u;
+      const float noise = float(state >> 8) / float(1 << 24) * 2.0f - 1.0f;
+      a->samples[start + i] = 0.8f * noise * std::exp(-float(i) / 80.0f);
+    }
+  }
+  return a;
+}
+
+TEST(AnalysisPipeline, ARuleThresholdReRunsOnlyTheRules) {
+  AnalysisPipeline p;
+  AnalysisInputs in;
+  in.motion = macarena();
+  p.set_inputs(in);
+  p.run();
+  EXPECT_EQ(p.stage_runs(), (StageRunCounts{1, 1, 1, 1}));
+  ASSERT_NE(p.speeds(), nullptr);
+  EXPECT_EQ(p.result().beat_source, "motion");
+
+  Parameters params;
+  params.set("hands.stop_ratio", 0.25);
+  p.set_parameters(params);
+  const std::size_t before = p.result().candidates[0].size();
+  p.run();
+  EXPECT_EQ(p.stage_runs(), (StageRunCounts{1, 1, 1, 2}));
+  EXPECT_NE(p.result().candidates[0].size(), before);  // the threshold really changed something
+
+  p.set_parameters(params);  // unchanged: nothing runs
+  p.run();
+  EXPECT_EQ(p.stage_runs(), (StageRunCounts{1, 1, 1, 2}));
+
+  params.set("motion.lowpass_hz", 8.0);  // a motion parameter: motion, beats and rules
+  p.set_parameters(params);
+  p.run();
+  EXPECT_EQ(p.stage_runs(), (StageRunCounts{1, 2, 2, 3}));
+
+  in.offset_s = 0.25;  // moving the clocks: beats and rules only
+  p.set_inputs(in);
+  p.run();
+  EXPECT_EQ(p.stage_runs(), (StageRunCounts{1, 2, 3, 4}));
+
+  in.method = Method::Motion;
+  p.set_inputs(in);
+  p.run();
+  EXPECT_EQ(p.stage_runs(), (StageRunCounts{1, 2, 3, 5}));
+  EXPECT_EQ(p.result().keyposes, p.result().keyposes_by_method[1]);
+}
+
+TEST(AnalysisPipeline, PureAnalyzeEqualsTheStagedResult) {
+  AnalysisInputs in;
+  in.motion = macarena();
+  Parameters params = Parameters::preset("paper");
+  AnalysisPipeline p;
+  p.set_inputs(in);
+  p.run();
+  p.set_parameters(params);
+  const AnalysisResult& staged = p.run();
+  const AnalysisResult pure = analyze(in, params);
+  EXPECT_EQ(pure.keyposes, staged.keyposes);
+  EXPECT_EQ(pure.beats.times_s, staged.beats.times_s);
+  EXPECT_EQ(pure.parameters, params.to_json());
+  EXPECT_FALSE(pure.program_version.empty());
+}
+
+TEST(AnalysisPipeline, TypedTempoGivesItsGridOnTheMotion) {
+  AnalysisInputs in;
+  in.motion = macarena();
+  in.tempo_bpm = 100.0;
+  in.first_beat_s = 0.35;
+  const AnalysisResult r = analyze(in, Parameters());
+  EXPECT_EQ(r.beat_source, "tempo");
+  ASSERT_GT(r.beats.times_s.size(), 5u);
+  EXPECT_NEAR(r.beats.times_s[0], 0.35, 1e-9);
+  EXPECT_NEAR(r.beats.times_s[3] - r.beats.times_s[2], 0.6, 1e-9);
+  EXPECT_LE(r.beats.times_s.back(), macarena()->duration_s());
+  for (const auto& k : r.keyposes)  // every key pose sits on a grid beat
+    EXPECT_NEAR(std::remainder(k.time_s - 0.35, 0.6), 0.0, 1e-6) << k.time_s;
+}
+
+TEST(AnalysisPipeline, MusicBeatsMoveToTheMotionClockByTheOffset) {
+  AnalysisInputs in;
+  in.audio = clicks(0.5, 0.25, 12.0);
+  const AnalysisResult a = analyze(in, Parameters());
+  EXPECT_EQ(a.beat_source, "music");
+  ASSERT_GT(a.beats.times_s.size(), 10u);
+  EXPECT_NEAR(a.beats.period_s, 0.5, 0.01);
+  in.offset_s = 0.1;
+  const AnalysisResult b = analyze(in, Parameters());
+  ASSERT_EQ(a.beats.times_s.size(), b.beats.times_s.size());
+  for (std::size_t i = 0; i < a.beats.times_s.size(); ++i)
+    EXPECT_NEAR(b.beats.times_s[i], a.beats.times_s[i] - 0.1, 1e-9);
+  EXPECT_TRUE(a.keyposes.empty());  // no motion, no key poses
+}
+
+TEST(AnalysisPipeline, CancelStopsBeforeTheRules) {
+  AnalysisInputs in;
+  in.motion = macarena();
+  std::atomic<bool> cancel{true};
+  AnalysisPipeline p;
+  p.set_inputs(in);
+  p.run({}, &cancel);
+  EXPECT_EQ(p.stage_runs().rules, 0);
+  cancel = false;
+  p.run({}, &cancel);
+  EXPECT_EQ(p.stage_runs().rules, 1);
+}
+
+}  // namespace
+}  // namespace kp
