@@ -109,6 +109,23 @@ void read_comment(std::string_view line, MotionFileInfo& info) {
   }
 }
 
+// A row such as "Frame,Sub Frame,X,Y,Z,X,Y,Z".
+bool has_bare_axes(std::string_view line, char delimiter) {
+  std::vector<std::string_view> cells;
+  split(line, delimiter, cells);
+  int axes = 0;
+  for (std::string_view c : cells) axes += c.size() == 1 && (std::tolower(static_cast<unsigned char>(c[0])) >= 'x');
+  return axes >= 3;
+}
+
+// "NO_OF_FRAMES 1500", "TIME_STAMP ...": an upper-case key with underscores.
+bool is_key_line(const std::vector<std::string_view>& cells) {
+  if (cells.empty() || cells[0].size() < 3) return false;
+  for (char c : cells[0])
+    if (!(std::isupper(static_cast<unsigned char>(c)) || c == '_' || std::isdigit(static_cast<unsigned char>(c)))) return false;
+  return true;
+}
+
 }  // namespace
 
 MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) {
@@ -204,6 +221,9 @@ MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) 
       for (std::size_t c = first; c < cells.size(); ++c)
         column_point[c] = int((c - first) / 3), column_axis[c] = int((c - first) % 3);
       data_start = i;
+    } else if (i + 1 < lines.size() && has_bare_axes(lines[i + 1].text, delimiter) ||
+               is_key_line(cells)) {
+      continue;  // names over Vicon's X,Y,Z row, or a "KEY value" line of a header block
     } else {
       throw FileError(path, "line " + std::to_string(lines[i].number),
                       "no marker columns found (expected headers like Name_x, \"Name X\" or Vicon's X,Y,Z row)");
