@@ -51,9 +51,12 @@ struct BeatTrackerParams {
   int hop = 256;          // hop in samples (paper: 256)
   double min_bpm = 60.0;  // tempo search range
   double max_bpm = 200.0;
-  // The spectrogram kept for the UI holds the bins up to this frequency (<= 0: all of them);
-  // D(t) always sums over all bins. 5 kHz keeps a 10-minute piece at 44.1 kHz under 50 MB.
-  double spectrogram_max_hz = 5000.0;
+  // The spectrogram kept for the UI holds the bins up to this frequency (<= 0: all of them), in
+  // float at full time resolution; D(t) always sums over all bins. 3 kHz (bass, melody, voice and
+  // their first harmonics; a drum hit still shows as a vertical line) keeps ten minutes at
+  // 44.1 kHz to 29 MB, so that the whole analysis of such a piece stays under 150 MB with its
+  // 106 MB of samples. All bins would take 212 MB.
+  double spectrogram_max_hz = 3000.0;
   int threads = 2;           // STFT worker threads
   double tightness = 100.0;  // Default mode: how strongly beat intervals follow the local period
   double bass_gain = 1.0;    // Default mode: weight of bass-band onsets (< 250 Hz) in the tracker

@@ -2,10 +2,12 @@
 
 #include <sndfile.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
 
+#include "audio/huge_pages.h"
 #include "common/atomic_file.h"
 #include "common/file_error.h"
 
@@ -36,23 +38,49 @@ AudioBuffer load_audio(const std::string& path) {
   audio.sample_rate = info.samplerate;
   audio.source_channels = info.channels;
   const int channels = info.channels;
+  // Only float and double files can hold NaN or infinity; a corrupt one must not poison the FFT.
+  const int subtype = info.format & SF_FORMAT_SUBMASK;
+  const bool may_be_non_finite = subtype == SF_FORMAT_FLOAT || subtype == SF_FORMAT_DOUBLE;
   // The frame count in the header may be wrong for truncated or streamed files: read in blocks
-  // until the decoder stops, and never trust the header for the allocation size.
+  // until the decoder stops, and trust the header only for a first allocation of bounded size.
   constexpr sf_count_t kBlockFrames = 65536;
-  std::vector<float> block(std::size_t(kBlockFrames) * channels);
-  if (info.frames > 0 && info.frames < (sf_count_t(1) << 31)) audio.samples.reserve(std::size_t(info.frames));
+  constexpr sf_count_t kMaxTrustedFrames = sf_count_t(1) << 30;
+  std::vector<float> block(std::size_t(kBlockFrames) * std::size_t(channels));
+  std::vector<float> tail(static_cast<std::size_t>(kBlockFrames));
+  std::vector<float>& out = audio.samples;
+  if (info.frames > 0 && info.frames <= kMaxTrustedFrames) resize_with_huge_pages(out, std::size_t(info.frames));
+  std::size_t used = 0;
   const float scale = 1.0f / float(channels);
   for (;;) {
-    const sf_count_t got = sf_readf_float(file.get(), block.data(), kBlockFrames);
+    // Whole blocks inside the header's count are decoded in place; the last partial block, and
+    // anything past a wrong count, go through `tail`.
+    const bool in_place = used + std::size_t(kBlockFrames) <= out.size();
+    float* dest = in_place ? out.data() + used : tail.data();
+    const sf_count_t got = sf_readf_float(file.get(), channels == 1 ? dest : block.data(), kBlockFrames);
     if (got <= 0) break;
-    for (sf_count_t i = 0; i < got; ++i) {
-      float sum = 0.0f;
-      const float* frame = block.data() + std::size_t(i) * channels;
-      for (int c = 0; c < channels; ++c) sum += frame[c];
-      float mono = sum * scale;
-      if (!std::isfinite(mono)) mono = 0.0f;  // a corrupt float file must not poison the FFT
-      audio.samples.push_back(mono);
+    if (channels == 2) {
+      for (sf_count_t i = 0; i < got; ++i) dest[i] = (block[2 * std::size_t(i)] + block[2 * std::size_t(i) + 1]) * 0.5f;
+    } else if (channels > 2) {
+      for (sf_count_t i = 0; i < got; ++i) {
+        const float* frame = block.data() + std::size_t(i) * channels;
+        float sum = 0.0f;
+        for (int c = 0; c < channels; ++c) sum += frame[c];
+        dest[i] = sum * scale;
+      }
     }
+    if (may_be_non_finite)
+      for (sf_count_t i = 0; i < got; ++i)
+        if (!std::isfinite(dest[i])) dest[i] = 0.0f;
+    if (!in_place) {
+      const std::size_t fit = std::min(std::size_t(got), out.size() - used);
+      std::copy(dest, dest + fit, out.begin() + std::ptrdiff_t(used));
+      out.insert(out.end(), dest + fit, dest + got);
+    }
+    used += std::size_t(got);
+  }
+  if (used < out.size()) {  // truncated: the header promised more
+    out.resize(used);
+    if (used < out.capacity() / 2) out.shrink_to_fit();
   }
   if (sf_error(file.get()) != SF_ERR_NO_ERROR && audio.samples.empty())
     throw FileError(path, "data", std::string("cannot decode audio: ") + sf_strerror(file.get()));

@@ -38,18 +38,25 @@ std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std:
                                    double tightness) {
   const long T = long(novelty.size());
   if (T == 0 || period.size() != novelty.size()) return {};
-  std::vector<double> score(static_cast<std::size_t>(T));
-  std::vector<long> back(std::size_t(T), -1);
+  std::vector<float> score(static_cast<std::size_t>(T));
+  std::vector<int> back(std::size_t(T), -1);
+  // log of every interval the search can meet, so that the inner loop does no log().
+  double longest = 0.0;
+  for (double p : period) longest = std::max(longest, p);
+  std::vector<float> log_interval(std::size_t(std::lround(2.0 * longest)) + 2, 0.0f);
+  for (std::size_t k = 1; k < log_interval.size(); ++k) log_interval[k] = float(std::log(double(k)));
   for (long t = 0; t < T; ++t) {
     const double tau = period[std::size_t(t)];
     const long lo = std::max(0L, t - long(std::lround(2.0 * tau)));
     const long hi = t - long(std::lround(0.5 * tau));
-    double best = 0.0;  // starting a new sequence here costs nothing and earns nothing
-    long arg = -1;
+    const float log_tau = float(std::log(tau));
+    const float tight = float(tightness);
+    float best = 0.0f;  // starting a new sequence here costs nothing and earns nothing
+    int arg = -1;
     for (long p = lo; p <= hi; ++p) {
-      const double l = std::log(double(t - p) / tau);
-      const double v = score[std::size_t(p)] - tightness * l * l;
-      if (v > best) best = v, arg = p;
+      const float l = log_interval[std::size_t(t - p)] - log_tau;
+      const float v = score[std::size_t(p)] - tight * l * l;
+      if (v > best) best = v, arg = int(p);
     }
     score[std::size_t(t)] = novelty[std::size_t(t)] + best;
     back[std::size_t(t)] = arg;
@@ -60,7 +67,7 @@ std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std:
   for (long t = last_from; t < T; ++t)
     if (score[std::size_t(t)] > score[std::size_t(end)]) end = t;
   std::vector<double> beats;
-  for (long t = end; t >= 0; t = back[std::size_t(t)]) beats.push_back(double(t));
+  for (long t = end; t >= 0; t = long(back[std::size_t(t)])) beats.push_back(double(t));
   std::reverse(beats.begin(), beats.end());
   return beats;
 }

@@ -2,19 +2,49 @@
 
 #include <algorithm>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace kp {
 
+namespace {
+
+inline float onset_component(float p, float a, float b) {
+  // eq. 1: a rise that lasts over frames t and t+1, measured from the previous maximum.
+  return std::min(a, b) >= p ? std::max(a, b) - p : 0.0f;
+}
+
+inline float interior_component(const float* prev, const float* cur, const float* next, int f) {
+  return onset_component(std::max(prev[f], std::max(prev[f - 1], prev[f + 1])), cur[f], next[f]);
+}
+
+}  // namespace
+
+// This runs for every bin of every frame (513 x 103,000 times for ten minutes at 44.1 kHz), so
+// the interior bins go four at a time with SSE (part of every x86-64 CPU). GCC does not
+// vectorise the scalar form: without -fno-trapping-math it will not turn its conditional into a
+// mask. Other CPUs take the scalar loop, which gives the same values.
 float onset_sum(const float* prev, const float* cur, const float* next, int bins) {
   if (bins <= 0) return 0.0f;
-  float sum = 0.0f;
-  for (int f = 0; f < bins; ++f) {
-    float p = prev[f];  // eq. 2: the previous frame at f and its two neighbours
-    if (f > 0) p = std::max(p, prev[f - 1]);
-    if (f + 1 < bins) p = std::max(p, prev[f + 1]);
-    const float a = cur[f], b = next[f];
-    // eq. 1: a rise that lasts over frames t and t+1, measured from the previous maximum.
-    if (std::min(a, b) >= p) sum += std::max(a, b) - p;
+  if (bins == 1) return onset_component(prev[0], cur[0], next[0]);
+  // The edge bins have one neighbour (eq. 2).
+  float sum = onset_component(std::max(prev[0], prev[1]), cur[0], next[0]) +
+              onset_component(std::max(prev[bins - 1], prev[bins - 2]), cur[bins - 1], next[bins - 1]);
+  int f = 1;
+#if defined(__SSE2__)
+  __m128 acc = _mm_setzero_ps();
+  for (; f + 4 <= bins - 1; f += 4) {
+    const __m128 p = _mm_max_ps(_mm_loadu_ps(prev + f), _mm_max_ps(_mm_loadu_ps(prev + f - 1), _mm_loadu_ps(prev + f + 1)));
+    const __m128 a = _mm_loadu_ps(cur + f), b = _mm_loadu_ps(next + f);
+    const __m128 rise = _mm_sub_ps(_mm_max_ps(a, b), p);
+    acc = _mm_add_ps(acc, _mm_and_ps(_mm_cmpge_ps(_mm_min_ps(a, b), p), rise));
   }
+  float lanes[4];
+  _mm_storeu_ps(lanes, acc);
+  sum += (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+#endif
+  for (; f < bins - 1; ++f) sum += interior_component(prev, cur, next, f);
   return sum;
 }
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "audio/huge_pages.h"
 #include "audio/onset_function.h"
 
 namespace kp {
@@ -70,7 +71,8 @@ std::vector<float> gaussian_window(int n) {
 }
 
 struct FrameJob {
-  const AudioBuffer* audio;
+  const float* samples;  // finite samples
+  long count;
   const RealFftPlan* plan;
   const std::vector<float>* window;
   int hop;
@@ -82,6 +84,19 @@ struct FrameJob {
   const std::atomic<bool>* cancel;
 };
 
+// Sum of v[0..n) in eight independent lanes, so that the compiler can vectorise it (a single
+// float accumulator is a chain of dependent additions).
+float lane_sum(const float* v, int n) {
+  float lanes[8] = {};
+  int f = 0;
+  for (; f + 8 <= n; f += 8)
+    for (int k = 0; k < 8; ++k) lanes[k] += v[f + k];
+  float sum = 0.0f;
+  for (; f < n; ++f) sum += v[f];
+  for (float l : lanes) sum += l;
+  return sum;
+}
+
 // Power of frame i (all bins) into row.
 void frame_power(const FrameJob& job, long i, float* in, fftwf_complex* spec, float* row) {
   const int n = int(job.window->size());
@@ -91,17 +106,33 @@ void frame_power(const FrameJob& job, long i, float* in, fftwf_complex* spec, fl
     return;
   }
   const long start = i * job.hop - n / 2;
-  const float* x = job.audio->samples.data();
-  const long count = long(job.audio->samples.size());
+  const float* x = job.samples;
+  const long count = job.count;
   const float* w = job.window->data();
-  for (int j = 0; j < n; ++j) {
-    const long s = start + j;
-    float v = (s >= 0 && s < count) ? x[s] : 0.0f;
-    if (!std::isfinite(v)) v = 0.0f;
-    in[j] = v * w[j];
+  if (start >= 0 && start + n <= count) {
+    const float* s = x + start;
+    for (int j = 0; j < n; ++j) in[j] = s[j] * w[j];
+  } else {  // the first and last frames reach beyond the signal: zeros there
+    for (int j = 0; j < n; ++j) {
+      const long s = start + j;
+      in[j] = (s >= 0 && s < count) ? x[s] * w[j] : 0.0f;
+    }
   }
   job.plan->execute(in, spec);
-  for (int f = 0; f < job.bins; ++f) row[f] = (spec[f][0] * spec[f][0] + spec[f][1] * spec[f][1]) * job.scale;
+  const float* c = &spec[0][0];
+  const float scale = job.scale;
+  for (int f = 0; f < job.bins; ++f) row[f] = (c[2 * f] * c[2 * f] + c[2 * f + 1] * c[2 * f + 1]) * scale;
+}
+
+float finite_check(const float* v, std::size_t n) {
+  float lanes[8] = {};
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (int k = 0; k < 8; ++k) lanes[k] += v[i + k] - v[i + k];
+  float sum = 0.0f;
+  for (; i < n; ++i) sum += v[i] - v[i];
+  for (float l : lanes) sum += l;
+  return sum;
 }
 
 // Frames [first, last): keeps a ring of three power rows (t-1, t, t+1).
@@ -120,12 +151,9 @@ void run_frames(const FrameJob& job, long first, long last) {
     if (job.cancel && (t & 255) == 0 && job.cancel->load(std::memory_order_relaxed)) return;
     frame_power(job, t + 1, in.get(), spec.get(), next);
     job.out->onset.values[std::size_t(t)] = onset_sum(prev, cur, next, job.bins);
-    double total = 0.0;
-    double low = 0.0;
-    for (int f = 0; f < job.low_bins; ++f) low += cur[f];
-    for (int f = job.low_bins; f < job.bins; ++f) total += cur[f];
-    job.out->frame_power[std::size_t(t)] = float(total + low);
-    job.out->low_power[std::size_t(t)] = float(low);
+    const float low = lane_sum(cur, job.low_bins);
+    job.out->frame_power[std::size_t(t)] = low + lane_sum(cur + job.low_bins, job.bins - job.low_bins);
+    job.out->low_power[std::size_t(t)] = low;
     std::copy(cur, cur + job.stored_bins, sg.power.begin() + std::ptrdiff_t(t) * job.stored_bins);
     std::swap(prev, cur);
     std::swap(cur, next);
@@ -155,7 +183,7 @@ StftResult compute_stft_onsets(const AudioBuffer& audio, const StftSettings& set
   sg.frame_rate = audio.sample_rate / settings.hop;
   sg.first_frame_time_s = 0.0;
   sg.bin_hz = bin_hz;
-  sg.power.assign(std::size_t(frames) * std::size_t(stored), 0.0f);
+  resize_with_huge_pages(sg.power, std::size_t(frames) * std::size_t(stored));
   result.onset.frame_rate = sg.frame_rate;
   result.onset.first_time_s = onset_latency_samples(settings.hop) / audio.sample_rate;
   result.onset.values.assign(std::size_t(frames), 0.0f);
@@ -168,7 +196,17 @@ StftResult compute_stft_onsets(const AudioBuffer& audio, const StftSettings& set
   for (float v : window) sum_w += v;
   const RealFftPlan plan(n);
   // A full-scale sine gives a peak bin power of about 1.
-  const FrameJob job{&audio, &plan, &window, settings.hop, bins, stored, low_bins, float(4.0 / (sum_w * sum_w)),
+  // Non-finite samples would poison every frame they touch: check once (vectorisable: v - v is 0
+  // for finite v and NaN otherwise) and analyse a cleaned copy only if needed.
+  const float* samples = audio.samples.data();
+  std::vector<float> cleaned;
+  if (!std::isfinite(finite_check(samples, audio.samples.size()))) {
+    cleaned = audio.samples;
+    for (float& v : cleaned)
+      if (!std::isfinite(v)) v = 0.0f;
+    samples = cleaned.data();
+  }
+  const FrameJob job{samples, long(audio.samples.size()), &plan, &window, settings.hop, bins, stored, low_bins, float(4.0 / (sum_w * sum_w)),
                      &result, cancel};
 
   const int threads = std::clamp(settings.threads, 1, 8);

@@ -13,7 +13,7 @@ namespace kp {
 struct StftSettings {
   int window = 1024;             // samples; the Gaussian's sigma is window / 8
   int hop = 256;                 // samples
-  double stored_max_hz = 5000.0; // bins above this are analysed but not kept (<= 0: keep all)
+  double stored_max_hz = 3000.0; // bins above this are analysed but not kept (<= 0: keep all)
   int threads = 2;               // worker threads for the frames (the machine has two cores)
   double low_band_hz = 250.0;    // upper edge of the bass band of low_onset
 };

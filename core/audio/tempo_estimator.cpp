@@ -53,10 +53,10 @@ std::vector<double> local_period_frames(const std::vector<float>& novelty, const
   // Block sums B[b][L] = sum over the frames t of block b of n(t) n(t + L): a window's
   // autocorrelation is then the sum of its blocks, which costs T * lags once instead of once per
   // window.
-  std::vector<double> block(std::size_t(blocks) * lags, 0.0);
+  std::vector<float> block(std::size_t(blocks) * lags, 0.0f);
   for (int b = 0; b < blocks; ++b) {
     const long t0 = long(b) * step, t1 = std::min(T, t0 + step);
-    double* row = &block[std::size_t(b) * lags];
+    float* row = &block[std::size_t(b) * lags];
     for (int L = 0; L < lags; ++L) {
       const long end = std::min(t1, T - L);
       float acc = 0.0f;
