@@ -16,7 +16,10 @@ esac
 
 demo=build/demo/demo-session.json
 if [[ ! -f "$demo" && -x build/bin/keypose ]]; then
-  build/bin/keypose synth --out build/demo --seed 7 --duration 40 --demo >/dev/null 2>&1 || true
+  # The demo: 40 s at 96 BPM with drums and a drone intro, a dancer in C3D and BVH with a little
+  # marker noise, three short gaps, two walking decoys and the true key poses as the reference.
+  build/bin/keypose synth --out build/demo --seed 7 --duration 40 --bpm 96 --noise 0.5 --gaps 3 \
+    --decoys 2 --demo --quiet || echo "run.sh: could not generate the demo session" >&2
 fi
 args=("$@")
 [[ ${#args[@]} -eq 0 && -f "$demo" ]] && args=("$demo")

@@ -1,0 +1,77 @@
+#include "synth/music_synth.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "synth/instruments.h"
+
+namespace kp::synth {
+namespace {
+
+// A min'yo (Japanese folk) pentatonic on D: D F G A C, over two octaves.
+constexpr double kRootHz = 146.83;
+constexpr std::array<int, 10> kScaleSemitones = {0, 3, 5, 7, 10, 12, 15, 17, 19, 22};
+
+double scale_note(int degree) {
+  return kRootHz * std::pow(2.0, kScaleSemitones[std::size_t(degree)] / 12.0);
+}
+
+}  // namespace
+
+AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s,
+                             const MusicSettings& settings, RandomSource& random, MusicScore* score) {
+  if (!(settings.sample_rate >= 8000.0 && settings.sample_rate <= 192000.0))
+    throw std::invalid_argument("sample rate must lie between 8000 and 192000 Hz");
+  const double rate = settings.sample_rate;
+  AudioBuffer audio;
+  audio.sample_rate = rate;
+  audio.source_channels = 1;
+  audio.samples.assign(std::size_t(std::max(0.0, std::round(duration_s * rate))), 0.0f);
+  std::vector<float>& out = audio.samples;
+  const auto sample_of = [&](double t) { return std::size_t(std::max(0.0, std::round(t * rate))); };
+
+  if (!beats.empty() && settings.intro == IntroKind::Drone && beats.front() > 0.5) {
+    // The drone swells in over the intro and fades under the first bars.
+    add_drone(out, rate, 0, sample_of(beats.front() + 2.0), kRootHz / 2, 0.25,
+              std::min(1.5, beats.front() / 2));
+  }
+  MusicScore local;
+  MusicScore& s = score ? *score : local;
+  s = {};
+  int degree = 4;
+  const int bar = std::max(1, settings.beats_per_bar);
+  for (std::size_t i = 0; i < beats.size(); ++i) {
+    const double t = beats[i];
+    const double period = i + 1 < beats.size() ? beats[i + 1] - t : (i > 0 ? t - beats[i - 1] : 0.5);
+    const int in_bar = int(i % std::size_t(bar));
+    // A melody that wanders by small steps over the scale.
+    degree = std::clamp(degree + random.integer(-2, 2), 0, int(kScaleSemitones.size()) - 1);
+    const double accent = in_bar == 0 ? 1.0 : 0.8;
+    add_pluck(out, rate, sample_of(t), scale_note(degree), 0.5 * accent, 1.2, random);
+    s.note_onsets_s.push_back(t);
+    if (settings.drums) {
+      if (in_bar % 2 == 0) add_kick(out, rate, sample_of(t), 0.7 * accent);
+      else add_snare(out, rate, sample_of(t), 0.45, random);
+      add_hat(out, rate, sample_of(t), 0.15, random);
+      add_hat(out, rate, sample_of(t + period / 2), 0.12, random);
+    }
+    if (settings.offbeat_notes && i + 1 < beats.size()) {
+      const double off = t + period / 2;
+      const int d = std::clamp(degree + random.integer(-3, 3), 0, int(kScaleSemitones.size()) - 1);
+      add_pluck(out, rate, sample_of(off), scale_note(d), 0.5 * settings.offbeat_level, 0.8, random);
+      s.note_onsets_s.push_back(off);
+      s.offbeat_onsets_s.push_back(off);
+    }
+  }
+  float peak = 0.0f;
+  for (float v : out) peak = std::max(peak, std::abs(v));
+  if (peak > 0.0f) {
+    const float gain = 0.9f / peak;
+    for (float& v : out) v *= gain;
+  }
+  return audio;
+}
+
+}  // namespace kp::synth

@@ -1,0 +1,35 @@
+#pragma once
+// The built-in synthesizer's score: plucked-string notes on every beat (and, if asked, on the
+// off-beats), drums (kick, snare, hi-hat) or none, and an intro of silence or a drone before the
+// first beat. Every note starts on its exact sample, so the beat times are known exactly.
+#include <string>
+#include <vector>
+
+#include "audio/audio_buffer.h"
+#include "synth/synth_random.h"
+
+namespace kp::synth {
+
+enum class IntroKind { Silence, Drone };
+
+struct MusicSettings {
+  double sample_rate = 44100.0;
+  bool drums = true;
+  bool offbeat_notes = true;   // plucked notes on the half beats as well
+  double offbeat_level = 0.6;  // their loudness relative to the notes on the beat
+  IntroKind intro = IntroKind::Drone;
+  int beats_per_bar = 4;
+};
+
+struct MusicScore {
+  std::vector<double> note_onsets_s;     // every plucked note (beats and off-beats), ascending
+  std::vector<double> offbeat_onsets_s;  // the off-beat notes alone
+};
+
+// Renders `duration_s` seconds of music whose beats are `beats` (ascending, seconds). The mix
+// peaks at 0.9 of full scale. Throws std::invalid_argument for a sample rate outside 8-192 kHz.
+AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s,
+                             const MusicSettings& settings, RandomSource& random,
+                             MusicScore* score = nullptr);
+
+}  // namespace kp::synth

@@ -1,0 +1,137 @@
+#include "synth/performance_synth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "synth/skeleton_rig.h"
+#include "synth/synth_random.h"
+
+namespace kp::synth {
+namespace {
+
+// Independent random streams, one per purpose (see RandomSource::stream).
+enum Stream : uint64_t { kMusicStream = 1, kDanceStream = 2, kNoiseStream = 3, kGapStream = 4 };
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+double com_speed(const Choreography& dance, const SkeletonRig& rig, double t) {
+  constexpr double h = 0.004;
+  const auto com = [&](double at) { return rig.centre_of_mass(rig.solve(dance.pose_at(at))); };
+  return (com(t + h) - com(t - h)).norm() / (2 * h);
+}
+
+}  // namespace
+
+void validate(const SynthSettings& s) {
+  require(s.duration_s >= 2.0 && s.duration_s <= 7200.0, "duration must lie between 2 and 7200 s");
+  require(s.bpm >= 30.0 && s.bpm <= 300.0, "BPM must lie between 30 and 300");
+  require(!s.accelerate_to_bpm || (*s.accelerate_to_bpm >= 30.0 && *s.accelerate_to_bpm <= 300.0),
+          "the accelerando's final BPM must lie between 30 and 300");
+  require(s.fps >= 10.0 && s.fps <= 1000.0, "frame rate must lie between 10 and 1000 fps");
+  require(s.sample_rate >= 8000.0 && s.sample_rate <= 192000.0,
+          "sample rate must lie between 8000 and 192000 Hz");
+  require(s.intro_s >= 0.0 && s.intro_s < s.duration_s - 1.0,
+          "the intro must be at least 0 s and end a second before the performance does");
+  require(s.offbeat_level >= 0.0 && s.offbeat_level <= 2.0, "off-beat level must lie between 0 and 2");
+  require(s.noise_mm >= 0.0 && s.noise_mm <= 50.0, "marker noise must lie between 0 and 50 mm");
+  require(s.gaps >= 0 && s.gaps <= 100000, "gap count must lie between 0 and 100000");
+  require(s.gap_min_s > 0.0 && s.gap_max_s >= s.gap_min_s && s.gap_max_s <= s.duration_s / 2,
+          "gap lengths need 0 < min <= max <= half the duration");
+  require(std::abs(s.offset_s) <= 60.0, "clock offset must lie within +-60 s");
+  require(s.dance.jitter_s >= 0.0 && s.dance.jitter_s <= 0.2, "timing jitter must lie between 0 and 0.2 s");
+  require(s.dance.sloppy_probability >= 0.0 && s.dance.sloppy_probability <= 1.0,
+          "sloppy-stop probability must lie between 0 and 1");
+  require(s.dance.decoys >= -1 && s.dance.decoys <= 10000, "decoy count must be -1 (auto) or 0..10000");
+  require(s.dance.hold_max_s >= 0.0 && s.dance.hold_max_s <= 1.0, "hold must lie between 0 and 1 s");
+  require(s.dance.pause_probability >= 0.0 && s.dance.pause_probability <= 1.0,
+          "pause probability must lie between 0 and 1");
+  tempo_map_of(s);  // throws for a malformed map
+}
+
+TempoMap tempo_map_of(const SynthSettings& s) {
+  if (!s.tempo_map.empty()) return TempoMap::parse(s.tempo_map);
+  if (s.accelerate_to_bpm) return TempoMap::ramp(s.bpm, *s.accelerate_to_bpm, s.intro_s, s.duration_s);
+  return TempoMap::constant(s.bpm);
+}
+
+Performance synthesize_performance(const SynthSettings& settings) {
+  validate(settings);
+  Performance p;
+  p.settings = settings;
+  p.tempo = tempo_map_of(settings);
+  // The music ends on a beat half a second before the end, so that every beat has music.
+  p.beats_audio_s = p.tempo.beat_times(settings.intro_s, settings.duration_s - 0.5);
+  for (double b : p.beats_audio_s) p.beats_s.push_back(b - settings.offset_s);
+
+  RandomSource music_random = RandomSource::stream(settings.seed, kMusicStream);
+  MusicSettings music;
+  music.sample_rate = settings.sample_rate;
+  music.drums = settings.drums;
+  music.offbeat_notes = settings.offbeat_notes;
+  music.offbeat_level = settings.offbeat_level;
+  music.intro = settings.intro;
+  p.music = synthesize_music(p.beats_audio_s, settings.duration_s, music, music_random, &p.score);
+
+  const SkeletonRig rig;
+  RandomSource dance_random = RandomSource::stream(settings.seed, kDanceStream);
+  p.dance = plan_choreography(p.beats_audio_s, settings.duration_s, settings.dance, rig, dance_random);
+
+  const int frames = int(std::lround(settings.duration_s * settings.fps));
+  const auto& marker_names = SkeletonRig::marker_names();
+  const auto& joint_names = SkeletonRig::joint_names();
+  MotionClip& m = p.markers;
+  m.frame_rate = settings.fps;
+  m.frame_count = frames;
+  m.point_names.assign(marker_names.begin(), marker_names.end());
+  m.xyz.resize(std::size_t(frames) * kPlugInGaitMarkerCount * 3);
+  MotionClip& j = p.joints;
+  j.frame_rate = settings.fps;
+  j.frame_count = frames;
+  j.point_names.assign(joint_names.begin(), joint_names.end());
+  for (int k = 0; k < kRigJointCount; ++k) j.parent.push_back(rig.parent(RigJoint(k)));
+  j.xyz.resize(std::size_t(frames) * kRigJointCount * 3);
+  p.bvh = rig.bvh_hierarchy(settings.fps);
+  p.bvh.values.reserve(std::size_t(frames) * (3 + 3 * kRigJointCount));
+  for (int f = 0; f < frames; ++f) {
+    const double t_audio = f / settings.fps + settings.offset_s;
+    const RigPose pose = p.dance.pose_at(t_audio);
+    const RigFrame frame = rig.solve(pose);
+    rig.place_markers(frame, pose, &m.xyz[std::size_t(f) * kPlugInGaitMarkerCount * 3]);
+    for (int k = 0; k < kRigJointCount; ++k)
+      for (int a = 0; a < 3; ++a)
+        j.xyz[(std::size_t(f) * kRigJointCount + k) * 3 + a] = float(frame.position[k][a]);
+    rig.append_bvh_frame(frame, p.bvh);
+  }
+
+  if (settings.noise_mm > 0.0) {
+    RandomSource noise = RandomSource::stream(settings.seed, kNoiseStream);
+    const double sigma = settings.noise_mm / 1000.0;
+    for (float& v : m.xyz) v += float(noise.normal() * sigma);
+  }
+  RandomSource gap_random = RandomSource::stream(settings.seed, kGapStream);
+  for (int g = 0; g < settings.gaps && frames > 0; ++g) {
+    TruthGap gap;
+    const int marker = gap_random.integer(0, kPlugInGaitMarkerCount - 1);
+    const double length = gap_random.uniform(settings.gap_min_s, settings.gap_max_s);
+    const double start = gap_random.uniform(0.0, std::max(0.0, settings.duration_s - length));
+    gap.marker = marker_names[std::size_t(marker)];
+    gap.first_frame = std::min(frames - 1, int(std::lround(start * settings.fps)));
+    gap.frame_count = std::clamp(int(std::lround(length * settings.fps)), 1, frames - gap.first_frame);
+    gap.start_s = gap.first_frame / settings.fps;
+    gap.end_s = (gap.first_frame + gap.frame_count) / settings.fps;
+    for (int f = gap.first_frame; f < gap.first_frame + gap.frame_count; ++f)
+      for (int a = 0; a < 3; ++a)
+        m.xyz[(std::size_t(f) * kPlugInGaitMarkerCount + marker) * 3 + a] =
+            std::numeric_limits<float>::quiet_NaN();
+    p.gaps.push_back(gap);
+  }
+  for (const TruthKeyPose& k : p.dance.key_poses) p.key_pose_com_speed.push_back(com_speed(p.dance, rig, k.time_s));
+  for (const TruthDecoy& d : p.dance.decoys) p.decoy_com_speed.push_back(com_speed(p.dance, rig, d.time_s));
+  return p;
+}
+
+}  // namespace kp::synth

@@ -1,0 +1,215 @@
+#include "synth/truth_file.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "common/file_error.h"
+#include "common/version.h"
+
+namespace kp::synth {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kMaxTruthBytes = 256u << 20;
+
+int frame_of(double t, double fps) { return int(std::lround(t * fps)); }
+
+const json& field(const json& j, const char* key, const std::string& file, const std::string& where) {
+  if (!j.is_object() || !j.contains(key))
+    throw FileError(file, where, std::string("missing field \"") + key + "\"");
+  return j.at(key);
+}
+
+double number(const json& j, const char* key, const std::string& file, const std::string& where) {
+  const json& v = field(j, key, file, where);
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    throw FileError(file, where + "." + key, "not a finite number");
+  return v.get<double>();
+}
+
+std::vector<std::string> strings(const json& j, const std::string& file, const std::string& where) {
+  if (!j.is_array()) throw FileError(file, where, "not an array of names");
+  std::vector<std::string> out;
+  for (const json& v : j) {
+    if (!v.is_string()) throw FileError(file, where, "not an array of names");
+    out.push_back(v.get<std::string>());
+  }
+  return out;
+}
+
+const json& array(const json& j, const char* key, const std::string& file) {
+  const json& v = field(j, key, file, "top level");
+  if (!v.is_array()) throw FileError(file, key, "not an array");
+  return v;
+}
+
+}  // namespace
+
+json settings_to_json(const SynthSettings& s) {
+  json j;
+  j["seed"] = s.seed;
+  j["duration_s"] = s.duration_s;
+  j["bpm"] = s.bpm;
+  j["accelerate_to_bpm"] = s.accelerate_to_bpm ? json(*s.accelerate_to_bpm) : json(nullptr);
+  j["tempo_map"] = s.tempo_map;
+  j["fps"] = s.fps;
+  j["sample_rate"] = s.sample_rate;
+  j["intro_s"] = s.intro_s;
+  j["intro"] = s.intro == IntroKind::Drone ? "drone" : "silence";
+  j["drums"] = s.drums;
+  j["offbeat_notes"] = s.offbeat_notes;
+  j["offbeat_level"] = s.offbeat_level;
+  j["noise_mm"] = s.noise_mm;
+  j["gaps"] = s.gaps;
+  j["gap_min_s"] = s.gap_min_s;
+  j["gap_max_s"] = s.gap_max_s;
+  j["offset_s"] = s.offset_s;
+  j["jitter_s"] = s.dance.jitter_s;
+  j["sloppy_probability"] = s.dance.sloppy_probability;
+  j["decoys"] = s.dance.decoys;
+  j["hold_max_s"] = s.dance.hold_max_s;
+  j["pause_probability"] = s.dance.pause_probability;
+  return j;
+}
+
+json truth_to_json(const Performance& p, const WrittenFiles& files) {
+  const double fps = p.settings.fps;
+  const double offset = p.settings.offset_s;
+  json j;
+  j["schema"] = kTruthSchema;
+  j["program_version"] = kProgramVersion;
+  j["generator"] = settings_to_json(p.settings);
+  j["clocks"] = {{"offset_s", offset}, {"meaning", "audio time = motion time + offset_s"}};
+  json tempo = json::array();
+  for (const TempoNode& n : p.tempo.nodes()) tempo.push_back({{"time_s_audio", n.time_s}, {"bpm", n.bpm}});
+  double mean_period = 0.0;
+  if (p.beats_s.size() > 1)
+    mean_period = (p.beats_s.back() - p.beats_s.front()) / double(p.beats_s.size() - 1);
+  j["tempo"] = {{"constant", p.tempo.is_constant()},
+                {"map", tempo},
+                {"mean_period_s", mean_period},
+                {"mean_bpm", mean_period > 0 ? 60.0 / mean_period : 0.0}};
+  j["beats"] = p.beats_s;
+  j["beats_audio"] = p.beats_audio_s;
+  j["offbeat_notes_audio"] = p.score.offbeat_onsets_s;
+  json keys = json::array();
+  for (std::size_t i = 0; i < p.dance.key_poses.size(); ++i) {
+    const TruthKeyPose& k = p.dance.key_poses[i];
+    json part_times = json::object();
+    for (std::size_t q = 0; q < k.parts.size(); ++q) part_times[k.parts[q]] = k.part_times_s[q] - offset;
+    const double t = k.time_s - offset;
+    keys.push_back({{"time_s", t},
+                    {"frame", frame_of(t, fps)},
+                    {"beat_index", k.beat_index},
+                    {"parts", k.parts},
+                    {"part_times_s", part_times},
+                    {"sloppy", k.sloppy_part.empty() ? json(nullptr) : json(k.sloppy_part)},
+                    {"hold_s", k.hold_s},
+                    {"com_speed", p.key_pose_com_speed[i]}});
+  }
+  j["keyposes"] = keys;
+  json decoys = json::array();
+  for (std::size_t i = 0; i < p.dance.decoys.size(); ++i) {
+    const TruthDecoy& d = p.dance.decoys[i];
+    const double t = d.time_s - offset;
+    decoys.push_back({{"time_s", t},
+                      {"frame", frame_of(t, fps)},
+                      {"beat_index", d.beat_index},
+                      {"still_parts", d.still_parts},
+                      {"com_speed", p.decoy_com_speed[i]}});
+  }
+  j["decoys"] = decoys;
+  json segments = json::array();
+  for (const DanceSegment& s : p.dance.segments)
+    segments.push_back({{"kind", segment_kind_key(s.kind)}, {"start_s", s.start_s - offset},
+                        {"end_s", s.end_s - offset}});
+  j["segments"] = segments;
+  json gaps = json::array();
+  for (const TruthGap& g : p.gaps)
+    gaps.push_back({{"marker", g.marker}, {"first_frame", g.first_frame}, {"frame_count", g.frame_count},
+                    {"start_s", g.start_s}, {"end_s", g.end_s}});
+  j["gaps"] = gaps;
+  j["motion"] = {{"fps", fps},
+                 {"frame_count", p.markers.frame_count},
+                 {"duration_s", p.markers.duration_s()},
+                 {"markers", p.markers.point_names},
+                 {"joints", p.joints.point_names},
+                 {"units", "C3D: mm, Z-up; BVH: cm, Y-up"}};
+  j["music"] = {{"sample_rate", p.music.sample_rate}, {"duration_s", p.music.duration_s()}};
+  const auto name = [&](const std::string& path) {
+    return path.empty() ? json(nullptr) : json(path.substr(path.find_last_of('/') + 1));
+  };
+  j["files"] = {{"music", name(files.music)}, {"c3d", name(files.c3d)}, {"bvh", name(files.bvh)}};
+  return j;
+}
+
+SynthTruth read_synth_truth(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileError(path, "", "cannot open the truth file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str().size() > kMaxTruthBytes) throw FileError(path, "", "too large for a truth file");
+  json j;
+  try {
+    j = json::parse(text.str());
+  } catch (const json::parse_error& e) {
+    throw FileError(path, "byte " + std::to_string(e.byte), "not valid JSON");
+  }
+  if (!j.is_object() || !j.contains("schema") || j["schema"] != kTruthSchema)
+    throw FileError(path, "schema", std::string("not a synthetic truth file (expected \"") + kTruthSchema + "\")");
+  SynthTruth t;
+  try {
+    t.offset_s = number(field(j, "clocks", path, "top level"), "offset_s", path, "clocks");
+    const json& motion = field(j, "motion", path, "top level");
+    t.frame_rate = number(motion, "fps", path, "motion");
+    t.duration_s = number(motion, "duration_s", path, "motion");
+    for (const json& n : array(field(j, "tempo", path, "top level"), "map", path))
+      t.tempo.push_back({number(n, "time_s_audio", path, "tempo.map"), number(n, "bpm", path, "tempo.map")});
+    for (const json& b : array(j, "beats", path)) {
+      if (!b.is_number()) throw FileError(path, "beats", "not a number");
+      t.beats_s.push_back(b.get<double>());
+    }
+    const json& keys = array(j, "keyposes", path);
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const std::string where = "keyposes[" + std::to_string(i) + "]";
+      TruthKeyPose k;
+      k.time_s = number(keys[i], "time_s", path, where);
+      k.beat_index = int(number(keys[i], "beat_index", path, where));
+      k.parts = strings(field(keys[i], "parts", path, where), path, where + ".parts");
+      const json& times = field(keys[i], "part_times_s", path, where);
+      for (const std::string& part : k.parts) k.part_times_s.push_back(number(times, part.c_str(), path, where));
+      const json& sloppy = field(keys[i], "sloppy", path, where);
+      if (sloppy.is_string()) k.sloppy_part = sloppy.get<std::string>();
+      k.hold_s = number(keys[i], "hold_s", path, where);
+      t.key_poses.push_back(std::move(k));
+    }
+    const json& decoys = array(j, "decoys", path);
+    for (std::size_t i = 0; i < decoys.size(); ++i) {
+      const std::string where = "decoys[" + std::to_string(i) + "]";
+      TruthDecoy d;
+      d.time_s = number(decoys[i], "time_s", path, where);
+      d.beat_index = int(number(decoys[i], "beat_index", path, where));
+      d.still_parts = strings(field(decoys[i], "still_parts", path, where), path, where + ".still_parts");
+      t.decoys.push_back(std::move(d));
+    }
+    for (const json& g : array(j, "gaps", path)) {
+      TruthGap gap;
+      const json& marker = field(g, "marker", path, "gaps");
+      if (!marker.is_string()) throw FileError(path, "gaps.marker", "not a name");
+      gap.marker = marker.get<std::string>();
+      gap.first_frame = int(number(g, "first_frame", path, "gaps"));
+      gap.frame_count = int(number(g, "frame_count", path, "gaps"));
+      gap.start_s = number(g, "start_s", path, "gaps");
+      gap.end_s = number(g, "end_s", path, "gaps");
+      t.gaps.push_back(gap);
+    }
+    t.generator = field(j, "generator", path, "top level");
+  } catch (const json::exception& e) {
+    throw FileError(path, "", std::string("malformed truth file: ") + e.what());
+  }
+  return t;
+}
+
+}  // namespace kp::synth

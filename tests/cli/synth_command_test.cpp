@@ -1,0 +1,109 @@
+// `keypose synth` as a subprocess: exit codes 0/1/2 with one stderr line, the files it writes,
+// byte-identical output for one seed, the demo session the application opens, and --set.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "annotation/session_file.h"
+#include "keypose_process.h"
+#include "synth/truth_file.h"
+
+namespace kp {
+namespace {
+
+namespace fs = std::filesystem;
+using test::read_text;
+using test::run_keypose;
+
+class SynthCommand : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "kp_cli_synth" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  test::ProcessResult run(const std::vector<std::string>& args) { return run_keypose(args, dir_ / "io"); }
+  void expect_failure(const std::vector<std::string>& args, int status, const std::string& needle) {
+    const auto r = run(args);
+    EXPECT_EQ(r.exit_code, status) << r.err;
+    ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("keypose synth"), std::string::npos) << r.err;
+  }
+  fs::path dir_;
+};
+
+TEST_F(SynthCommand, BadArgumentsExitTwoWithOneLine) {
+  const std::string out = (dir_ / "o").string();
+  expect_failure({"synth"}, 2, "--out");
+  expect_failure({"synth", "--out", out, "--frobnicate"}, 2, "--frobnicate");
+  expect_failure({"synth", "--out", out, "--fps", "fast"}, 2, "--fps");
+  expect_failure({"synth", "--out", out, "--bpm", "1000"}, 2, "BPM");
+  expect_failure({"synth", "--out", out, "--format", "fbx"}, 2, "--format");
+  expect_failure({"synth", "--out", out, "--seed"}, 2, "--seed");
+  expect_failure({"synth", "--out", out, "--tempo-map", "10:90,5:100"}, 2, "tempo map");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(SynthCommand, UnwritableFolderExitsOneWithOneLine) {
+  expect_failure({"synth", "--out", "/proc/kp_synth_cannot_be_here", "--duration", "4"}, 1,
+                 "/proc/kp_synth_cannot_be_here");
+}
+
+TEST_F(SynthCommand, WritesADemoSessionTheApplicationCanOpen) {
+  const fs::path out = dir_ / "demo";
+  const auto r = run({"synth", "--out", out.string(), "--seed", "7", "--duration", "8", "--demo",
+                      "--noise", "0.5", "--gaps", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find("key poses"), std::string::npos);
+  for (const char* name : {"music.wav", "motion.c3d", "motion.bvh", "truth.json", "demo-session.json"})
+    EXPECT_TRUE(fs::is_regular_file(out / name)) << name;
+  const Session session = read_session((out / "demo-session.json").string());
+  EXPECT_TRUE(fs::is_regular_file(session.music_path)) << session.music_path;
+  EXPECT_TRUE(fs::is_regular_file(session.motion_path)) << session.motion_path;
+  EXPECT_EQ(fs::path(session.motion_path).filename(), "motion.c3d");
+  // Paths are stored relative to the session file, so the folder can move.
+  const auto j = nlohmann::json::parse(read_text(out / "demo-session.json"));
+  EXPECT_EQ(j["inputs"]["music"], "music.wav");
+  // The true key poses come along as the reference annotation.
+  const synth::SynthTruth truth = synth::read_synth_truth((out / "truth.json").string());
+  ASSERT_TRUE(session.annotations.reference.has_value());
+  ASSERT_EQ(session.annotations.reference->times_s.size(), truth.key_poses.size());
+  for (std::size_t i = 0; i < truth.key_poses.size(); ++i)
+    EXPECT_DOUBLE_EQ(session.annotations.reference->times_s[i], truth.key_poses[i].time_s);
+}
+
+TEST_F(SynthCommand, SameSeedWritesIdenticalFiles) {
+  const std::vector<std::string> common = {"--seed", "12", "--duration", "6", "--noise", "1",
+                                           "--gaps", "3", "--accelerate", "120", "--format", "c3d"};
+  std::vector<std::string> a = {"synth", "--out", (dir_ / "a").string()};
+  std::vector<std::string> b = {"synth", "--out", (dir_ / "b").string()};
+  a.insert(a.end(), common.begin(), common.end());
+  b.insert(b.end(), common.begin(), common.end());
+  ASSERT_EQ(run(a).exit_code, 0);
+  ASSERT_EQ(run(b).exit_code, 0);
+  for (const char* name : {"music.wav", "motion.c3d", "truth.json"})
+    EXPECT_EQ(read_text(dir_ / "a" / name), read_text(dir_ / "b" / name)) << name;
+  EXPECT_FALSE(fs::exists(dir_ / "a" / "motion.bvh"));  // --format c3d
+}
+
+TEST_F(SynthCommand, SetWritesNumberedPerformancesAndAnIndex) {
+  const auto r = run({"synth", "--out", (dir_ / "set").string(), "--set", "2", "--duration", "6",
+                      "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  const auto index = nlohmann::json::parse(read_text(dir_ / "set" / "index.json"));
+  ASSERT_EQ(index.size(), 2u);
+  for (const auto& entry : index) {
+    const fs::path folder = dir_ / "set" / entry["folder"].get<std::string>();
+    EXPECT_TRUE(fs::is_regular_file(folder / "truth.json"));
+    EXPECT_GE(entry["settings"]["seed"].get<int>(), 1000);
+  }
+}
+
+}  // namespace
+}  // namespace kp
