@@ -63,22 +63,20 @@ std::vector<float> detrended(std::vector<float> c, double frame_rate) {
   return n;
 }
 
-// Where bass notes and kicks start: the rise of the bass band's level (dB, smoothed over
-// +-12 ms so that neither a low note's own period nor the brief spectral splash of a higher
-// note's attack counts) across 24 ms. Marks the beat when off-beat notes are as loud as the
-// beat's: bass and drums on the beat, chords between, as in most dance music.
+// Where bass notes and kicks start: the rise of the bass band's amplitude (sqrt of its power,
+// smoothed over +-12 ms so that neither a low note's own period nor the brief spectral splash of
+// a higher note's attack counts) across 24 ms. In amplitude, like sqrt(D), so that the two add
+// up in the same units and quiet fluctuations weigh little. Marks the beat when off-beat notes
+// are as loud as the beat's: bass and drums on the beat, chords between, as in most dance music.
 std::vector<float> bass_rise(const std::vector<float>& low_power, double frame_rate) {
   const long T = long(low_power.size());
   const long k = std::max(1L, std::lround(0.012 * frame_rate));
-  float peak = 0.0f;
-  for (float v : low_power) peak = std::max(peak, v);
-  if (!(peak > 0.0f)) return std::vector<float>(low_power.size(), 0.0f);
-  const double floor = 1e-6 * peak;  // 60 dB below the loudest frame: silence is flat
   std::vector<double> prefix(std::size_t(T) + 1, 0.0);
-  for (long t = 0; t < T; ++t) prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + std::log10(floor + low_power[std::size_t(t)]);
+  for (long t = 0; t < T; ++t)
+    prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + std::sqrt(std::max(0.0f, low_power[std::size_t(t)]));
   auto level = [&](long t) {
     const long a = std::clamp(t - k, 0L, T), b = std::clamp(t + k + 1, 0L, T);
-    return b > a ? (prefix[std::size_t(b)] - prefix[std::size_t(a)]) / double(b - a) : std::log10(floor);
+    return b > a ? (prefix[std::size_t(b)] - prefix[std::size_t(a)]) / double(b - a) : 0.0;
   };
   std::vector<float> rise(low_power.size());
   for (long t = 0; t < T; ++t) rise[std::size_t(t)] = float(std::max(0.0, level(t + k) - level(t - k)));
@@ -87,26 +85,32 @@ std::vector<float> bass_rise(const std::vector<float>& low_power, double frame_r
 
 std::vector<float> novelty_curve(const OnsetFunction& d, const std::vector<float>& low_power, double bass_gain) {
   std::vector<float> c(d.values.size());
-  for (std::size_t t = 0; t < c.size(); ++t) c[t] = std::sqrt(std::max(0.0f, d.values[t]));
-  std::vector<float> n = detrended(std::move(c), d.frame_rate);
-  if (bass_gain > 0.0) {
-    const std::vector<float> b = detrended(bass_rise(low_power, d.frame_rate), d.frame_rate);
-    for (std::size_t t = 0; t < n.size(); ++t) n[t] += float(bass_gain) * b[t];
-  }
-  return n;
+  const std::vector<float> bass = bass_gain > 0.0 ? bass_rise(low_power, d.frame_rate) : std::vector<float>(c.size(), 0.0f);
+  for (std::size_t t = 0; t < c.size(); ++t)
+    c[t] = std::sqrt(std::max(0.0f, d.values[t])) + float(bass_gain) * bass[t];
+  return detrended(std::move(c), d.frame_rate);
 }
 
 BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const std::vector<float>& low,
                         const BeatTrackerParams& p) {
   BeatTrack track;
+  // The tempo comes from the onsets alone; the bass only decides which of the pulses at that
+  // tempo are the beats (a bass line's own rhythm would otherwise pull the tempo).
+  const std::vector<float> onsets = novelty_curve(d, low, 0.0);
   const std::vector<float> novelty = novelty_curve(d, low, p.bass_gain);
   LocalTempoSettings tempo;
   tempo.frame_rate = d.frame_rate;
   tempo.min_bpm = p.min_bpm;
   tempo.max_bpm = p.max_bpm;
-  const std::vector<double> period = local_period_frames(novelty, tempo);
+  std::vector<double> period = local_period_frames(onsets, tempo);
   if (period.empty()) return track;
   std::vector<double> frames = dp_beat_frames(novelty, period, p.tightness);
+  // Every other beat much weaker: those are off-beats, the tempo is half (issue 3: no double
+  // tempo). The alternation is judged on D itself, where an off-beat note at 0.35 of the beat's
+  // power is plainly weaker (its square root, the tracker's input, would say 0.6).
+  const int radius = std::max(1, int(std::lround(0.03 * d.frame_rate)));
+  if (double_period_where_alternating(d.values, frames, radius, 0.5, 60.0 * d.frame_rate / p.min_bpm, period))
+    frames = dp_beat_frames(novelty, period, p.tightness);
   // The tracker works on whole frames; the beat is where D peaks, to a fraction of a frame.
   const int snap = std::max(1, int(std::lround(0.012 * d.frame_rate)));
   snap_to_peaks(d.values, snap, frames);

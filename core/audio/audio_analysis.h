@@ -59,7 +59,7 @@ struct BeatTrackerParams {
   double spectrogram_max_hz = 3000.0;
   int threads = 2;           // STFT worker threads
   double tightness = 100.0;  // Default mode: how strongly beat intervals follow the local period
-  double bass_gain = 1.0;    // Default mode: weight of bass-band onsets (< 250 Hz) in the tracker
+  double bass_gain = 6.0;    // Default mode: weight of the bass band's rise (< 250 Hz) in beat placement
 };
 
 struct AudioAnalysis {

@@ -72,6 +72,56 @@ std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std:
   return beats;
 }
 
+bool double_period_where_alternating(const std::vector<float>& d, const std::vector<double>& beats, int radius,
+                                     double ratio, double max_period, std::vector<double>& period) {
+  const std::size_t n = beats.size();
+  if (n < 8 || period.empty()) return false;
+  std::vector<double> strength(n, 0.0);
+  const long T = long(d.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const long c = std::lround(beats[k]);
+    for (long t = std::max(0L, c - radius); t <= std::min(T - 1, c + radius); ++t)
+      strength[k] = std::max(strength[k], double(d[std::size_t(t)]));
+  }
+  // Per beat: does the window of 8 beats around it alternate?
+  std::vector<char> alternating(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = std::min(n - 8, k >= 4 ? k - 4 : 0);
+    double sum[2] = {0.0, 0.0};
+    for (std::size_t i = a; i < a + 8; ++i) sum[i % 2] += strength[i];
+    const double strong = std::max(sum[0], sum[1]), weak = std::min(sum[0], sum[1]);
+    alternating[k] = strong > 0.0 && weak < ratio * strong;
+  }
+  // Per frame: the flag of the beat nearest to it.
+  const long F = long(period.size());
+  std::vector<char> flag(std::size_t(F), 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const long lo = k == 0 ? 0 : std::lround(0.5 * (beats[k - 1] + beats[k]));
+    const long hi = k + 1 == n ? F : std::lround(0.5 * (beats[k] + beats[k + 1]));
+    for (long t = std::max(0L, lo); t < std::min(F, hi); ++t) flag[std::size_t(t)] = alternating[k];
+  }
+  // One decision per stretch of the tempo path without an octave-sized jump, by majority: the
+  // level must not flip back and forth inside a stretch, and the path's own jump (where the
+  // tempogram changed level by itself) is where the decision may change.
+  const long span = std::max(1L, std::lround(3.0 * period[0]));
+  bool changed = false;
+  long start = 0;
+  while (start < F) {
+    long end = start + 1;
+    while (end < F && !(std::abs(std::log(period[std::size_t(std::min(F - 1, end + span))] / period[std::size_t(end)])) >
+                         std::log(1.25)))
+      ++end;
+    end = std::min(F, end + span / 2);
+    long votes = 0;
+    for (long t = start; t < end; ++t) votes += flag[std::size_t(t)];
+    if (2 * votes > end - start)
+      for (long t = start; t < end; ++t)
+        if (2.0 * period[std::size_t(t)] <= max_period) period[std::size_t(t)] *= 2.0, changed = true;
+    start = end;
+  }
+  return changed;
+}
+
 void snap_to_peaks(const std::vector<float>& d, int radius, std::vector<double>& beats) {
   const long T = long(d.size());
   for (double& b : beats) {

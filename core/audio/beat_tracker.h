@@ -18,6 +18,13 @@ std::vector<double> paper_beat_frames(const std::vector<float>& d, double period
 std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std::vector<double>& period,
                                    double tightness);
 
+// Guards against tracking twice the tempo: where the beats around a frame alternate strong and
+// weak (the weaker half's mean onset strength d below `ratio` times the stronger's, over 8
+// beats), the weak ones are off-beats and the period there doubles (when 2 * period <=
+// max_period). Returns true if any period changed.
+bool double_period_where_alternating(const std::vector<float>& d, const std::vector<double>& beats, int radius,
+                                     double ratio, double max_period, std::vector<double>& period);
+
 // Moves each beat to the largest value of d within +-radius frames, then to a fraction of a
 // frame by parabolic interpolation.
 void snap_to_peaks(const std::vector<float>& d, int radius, std::vector<double>& beats);

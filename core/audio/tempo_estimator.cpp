@@ -105,6 +105,10 @@ std::vector<double> local_period_frames(const std::vector<float>& novelty, const
   // Viterbi: reward the observation, charge for every 1 % step of tempo change between blocks.
   const double change_cost = 0.04;
   constexpr int kMaxStep = 16;  // at most 16 % per block: a change beyond that takes two blocks
+  // ... except a jump of an octave (the same pulse, counted at another metrical level), which
+  // must not drag through the tempi between: it costs as much as 12 % of gradual change.
+  const int octave = int(std::lround(std::log(2.0) / std::log(ratio)));
+  const double octave_cost = 0.5;
   std::vector<double> score(static_cast<std::size_t>(candidates), 0.0);
   std::vector<double> next(static_cast<std::size_t>(candidates), 0.0);
   std::vector<int> back(std::size_t(blocks) * candidates, 0);
@@ -116,6 +120,11 @@ std::vector<double> local_period_frames(const std::vector<float>& novelty, const
       int arg = j;
       for (int i = std::max(0, j - kMaxStep); i <= std::min(candidates - 1, j + kMaxStep); ++i) {
         const double v = score[std::size_t(i)] - change_cost * std::abs(i - j);
+        if (v > best) best = v, arg = i;
+      }
+      for (int i : {j - octave, j + octave}) {
+        if (i < 0 || i >= candidates) continue;
+        const double v = score[std::size_t(i)] - octave_cost;
         if (v > best) best = v, arg = i;
       }
       next[std::size_t(j)] = best + o[j];
