@@ -56,6 +56,7 @@ std::vector<double> beat_half_windows(const BeatTrack& beats, const Parameters& 
                                       const std::string& ratio_key) {
   const double ratio = parameters.get(ratio_key);
   const bool local = rule_variant(parameters) == RuleVariant::Default &&
+                     parameters.get("rule.local_period") > 0.5 &&
                      beats.local_period_s.size() == beats.times_s.size();
   std::vector<double> w(beats.times_s.size());
   for (std::size_t i = 0; i < w.size(); ++i)
@@ -123,11 +124,16 @@ void run_rules(const SpeedCurves& speeds, const SpeedScale& scale, const BeatTra
   const auto& th = result.thresholds;
   for (auto& list : result.candidates) list.clear();
 
+  const bool robust = variant == RuleVariant::Default;
+  const RuleVariant hands = robust && p.get("rule.hand_spans") > 0.5 ? RuleVariant::Default
+                                                                     : RuleVariant::Paper;
+  const bool body_spans = robust && p.get("rule.body_spans") > 0.5;
   std::vector<Candidate> lh, rh, com, lh_still, rh_still;
-  find_stops(speeds, Part::LeftHand, th[int(Part::LeftHand)], variant, lh);
-  find_stops(speeds, Part::RightHand, th[int(Part::RightHand)], variant, rh);
-  find_stops(speeds, Part::Com, th[int(Part::Com)], variant, com);
-  if (variant == RuleVariant::Default) {
+  find_stops(speeds, Part::LeftHand, th[int(Part::LeftHand)], hands, lh);
+  find_stops(speeds, Part::RightHand, th[int(Part::RightHand)], hands, rh);
+  find_stops(speeds, Part::Com, th[int(Part::Com)],
+             body_spans ? RuleVariant::Default : RuleVariant::Paper, com);
+  if (hands == RuleVariant::Default) {
     lh_still = lh;
     rh_still = rh;
   } else {  // the baseline always works on still spans, whatever the rule variant
@@ -146,14 +152,14 @@ void run_rules(const SpeedCurves& speeds, const SpeedScale& scale, const BeatTra
                    left_foot, &feet_still);
   find_foot_events(speeds, Part::RightFoot, th[int(Part::RightFoot)].stop_speed, min_distance,
                    right_foot, &feet_still);
-  if (variant == RuleVariant::Default) still_runs(speeds, feet_still, feet_still_spans);
+  if (body_spans) still_runs(speeds, feet_still, feet_still_spans);
 
   result.keyposes_by_method[0].clear();
   if (beats && !beats->times_s.empty()) {
     const std::size_t nb = beats->times_s.size();
     const std::vector<double> w = beat_half_windows(*beats, p);
     const std::vector<double> before = beat_half_windows(*beats, p, "rule.arrival_window");
-    const bool need_arrival = variant == RuleVariant::Default;
+    const bool need_arrival = robust && p.get("rule.require_arrival") > 0.5;
     std::vector<uint8_t> arrived(nb, need_arrival ? 0 : 1);
     std::vector<uint8_t>* arr = need_arrival ? &arrived : nullptr;
     std::array<std::vector<uint8_t>, kCandidateGroupCount> support;

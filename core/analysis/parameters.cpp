@@ -47,12 +47,30 @@ std::vector<ParameterSpec> make_specs() {
       "Default variant: a limb must have come to rest within this many beat periods before the "
       "beat, so a pose held over several beats is one key pose, not one per beat.",
       Stage::Rules, 0.1, 8, 0.1, 1.0, 1.0);
+  // The default variant's departures from the paper, each switchable to measure what it buys
+  // (bench/README.md, "Analysis"). The paper variant has them all off.
+  add("rule.hand_spans", "rule", "Hands: still spans", "on/off",
+      "Default variant: a hand supports a beat when it is still anywhere in the window (the flat "
+      "bottom of a minimum-jerk stop), not only when its arg-min falls there.",
+      Stage::Rules, 0, 1, 1, 1, 0);
+  add("rule.body_spans", "rule", "CoM and feet: stillness", "on/off",
+      "Default variant: the CoM and the feet support a beat when they are still in its window, "
+      "however long they have been still (long stillness while only the arms dance).",
+      Stage::Rules, 0, 1, 1, 1, 0);
+  add("rule.local_period", "rule", "Local beat period", "on/off",
+      "Default variant: each beat's window follows the local beat period (tempo drift).",
+      Stage::Rules, 0, 1, 1, 1, 0);
+  add("rule.require_arrival", "rule", "Require an arrival", "on/off",
+      "Default variant: some limb must come to rest for the beat (within the arrival window), so a "
+      "held pose is one key pose.",
+      Stage::Rules, 0, 1, 1, 1, 0);
   // Hands (body frame) and the centre of mass: stops.
   add("hands.stop_ratio", "hands", "Hand stop speed", "×reference",
       "A hand is stopped while slower than this fraction of its reference speed.", Stage::Rules,
-      0.01, 0.8, 0.01, 0.15, 0.15);
+      0.01, 0.8, 0.01, 0.08, 0.08);
   add("hands.peak_ratio", "hands", "Hand peak speed", "×reference",
-      "Two hand stops are separate only if the hand moves faster than this fraction between them.",
+      "Paper rules: two hand minima are separate stops only if the hand moves faster than this "
+      "fraction between them.",
       Stage::Rules, 0.05, 1.0, 0.01, 0.4, 0.4);
   add("hands.stop_floor", "hands", "Hand noise floor", "m/s",
       "The hand stop speed is never below this, so marker noise alone is not motion.",
@@ -61,7 +79,8 @@ std::vector<ParameterSpec> make_specs() {
       "The centre of mass is stopped while slower than this fraction of its reference speed.",
       Stage::Rules, 0.01, 0.8, 0.01, 0.2, 0.2);
   add("com.peak_ratio", "com", "CoM peak speed", "×reference",
-      "Two CoM stops are separate only if the CoM moves faster than this fraction between them.",
+      "Paper rules: two CoM minima are separate stops only if the CoM moves faster than this "
+      "fraction between them.",
       Stage::Rules, 0.05, 1.0, 0.01, 0.4, 0.4);
   add("com.stop_floor", "com", "CoM noise floor", "m/s",
       "The CoM stop speed is never below this (a still body's CoM still jitters).", Stage::Rules,

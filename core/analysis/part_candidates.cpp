@@ -7,6 +7,9 @@
 namespace kp {
 namespace {
 
+// A still part stays still until its speed exceeds the stop speed by this factor (noise margin).
+constexpr double kStillHysteresis = 1.25;
+
 bool valid_at(const SpeedCurve& c, int i) { return c.valid.empty() || c.valid[i] != 0; }
 
 int curve_length(const SpeedCurves& speeds, Part part) {
@@ -100,42 +103,28 @@ void find_stops(const SpeedCurves& speeds, Part part, const PartThresholds& th, 
     flush();
     return;
   }
-  // Default: still runs below `stop`, merged across dips that never reach `peak`.
-  int begin = -1, end = -1, slowest = -1;
-  bool in_run = false;
-  float since = std::numeric_limits<float>::infinity();
-  auto flush = [&] {
-    if (begin >= 0) {
-      out.push_back({speeds.time(slowest), c.speed[slowest], Candidate::Kind::Still,
-                     speeds.time(begin), speeds.time(end - 1)});
-    }
+  // Default: still from when the speed drops below `stop` until it rises above `stop` × the
+  // hysteresis factor, so noise about the threshold does not split one stop into many.
+  const float leave = float(th.stop_speed * kStillHysteresis);
+  int begin = -1, slowest = -1;
+  auto close = [&](int end) {
+    out.push_back({speeds.time(slowest), c.speed[slowest], Candidate::Kind::Still,
+                   speeds.time(begin), speeds.time(end - 1)});
     begin = -1;
   };
   for (int i = 0; i < n; ++i) {
     const float v = c.speed[i];
-    if (!valid_at(c, i) || !std::isfinite(v)) {  // a gap ends a run and is never merged across
-      flush();
-      in_run = false;
-      since = std::numeric_limits<float>::infinity();
-      continue;
-    }
-    if (v < stop) {
-      if (!in_run) {
-        if (!(begin >= 0 && since < peak)) {
-          flush();
-          begin = i;
-          slowest = i;
-        }
-        in_run = true;
+    const bool ok = valid_at(c, i) && std::isfinite(v);
+    if (begin >= 0) {
+      if (ok && v < leave) {
+        if (v < c.speed[slowest]) slowest = i;
+        continue;
       }
-      end = i + 1;
-      if (v < c.speed[slowest]) slowest = i;
-    } else {
-      since = in_run ? v : std::max(since, v);
-      in_run = false;
+      close(i);  // a gap or real motion ends the stillness
     }
+    if (ok && v < stop) begin = slowest = i;
   }
-  flush();
+  if (begin >= 0) close(n);
 }
 
 void find_foot_events(const SpeedCurves& speeds, Part foot, double moving, double min_distance,

@@ -28,9 +28,9 @@ std::array<PartThresholds, kPartCount> part_thresholds(const SpeedScale& scale,
 // Stops of a hand or the CoM, in time order, disjoint.
 // Paper: local minima below `stop`; minima with no speed above `peak` between them are one stop,
 // represented by its lowest minimum (an instant).
-// Default: maximal runs below `stop` (the flat bottom of a minimum-jerk stop, or a long
-// stillness), merged while the speed between them stays below `peak`; time_s is the slowest
-// frame, [start_s, end_s] the whole run.
+// Default: the spans where the part is still (the flat bottom of a minimum-jerk stop, or a long
+// stillness): from the speed falling below `stop` until it rises above 1.25 × `stop`
+// (hysteresis against noise); time_s is the slowest frame, [start_s, end_s] the whole span.
 void find_stops(const SpeedCurves& speeds, Part part, const PartThresholds& thresholds,
                 RuleVariant variant, std::vector<Candidate>& out);
 

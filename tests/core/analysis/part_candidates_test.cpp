@@ -52,10 +52,10 @@ TEST(FindStops, DefaultSpansCoverEachMinimumJerkStop) {
   EXPECT_DOUBLE_EQ(out.front().start_s, 0.0);  // still before the first stroke
 }
 
-TEST(FindStops, PaperKeepsOneMinimumPerStopAndDropsMinimaWithoutAPeakBetween) {
+TEST(FindStops, PaperKeepsOneMinimumPerStopAndDefaultIgnoresAWobble) {
   SpeedCurveBuilder b(4.0, 120.0);
   b.stops(Part::Com, {1.0, 2.0, 3.0}, 0.3);          // peaks of 0.56 m/s: three stops
-  b.stroke(Part::Com, 3.2, 3.6, 0.02);               // a wobble far below the peak threshold
+  b.stroke(Part::Com, 3.2, 3.6, 0.012);  // a wobble to 0.056 m/s: over `stop`, under 1.25 × stop
   std::vector<Candidate> paper, robust;
   find_stops(b.curves(), Part::Com, kHand, RuleVariant::Paper, paper);
   find_stops(b.curves(), Part::Com, kHand, RuleVariant::Default, robust);
@@ -66,7 +66,7 @@ TEST(FindStops, PaperKeepsOneMinimumPerStopAndDropsMinimaWithoutAPeakBetween) {
   EXPECT_GE(paper[2].time_s, 3.0);  // the wobble's foot: the zeros before it are not minima
   EXPECT_LE(paper[2].time_s, 3.2);
   EXPECT_EQ(paper[0].start_s, paper[0].end_s);
-  ASSERT_EQ(robust.size(), 3u);  // the wobble stays inside the last stillness
+  ASSERT_EQ(robust.size(), 3u);  // hysteresis: the wobble stays inside the last stillness
   EXPECT_GT(robust[2].end_s, 3.9);
 }
 
@@ -81,6 +81,18 @@ TEST(FindStops, LongStillnessIsOneSpanInDefaultAndAtMostOneMinimumInPaper) {
   EXPECT_GT(robust[1].end_s, 7.9);
   ASSERT_EQ(paper.size(), 2u);  // jitter minima are one group: its lowest wanders anywhere
   EXPECT_GT(paper[1].time_s, 1.4);
+}
+
+TEST(FindStops, DefaultSpansEndWhenRealMotionStarts) {
+  // A slow drift between two stops (never reaching the paper's peak threshold) is motion, not
+  // stillness: the spans do not bridge it.
+  SpeedCurveBuilder b(4.0, 100.0);
+  b.stroke(Part::LeftHand, 1.0, 3.0, 0.25);  // peaks at 0.23 m/s: above stop, below peak
+  std::vector<Candidate> out;
+  find_stops(b.curves(), Part::LeftHand, {0.05, 0.3}, RuleVariant::Default, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_LT(out[0].end_s, 1.35);
+  EXPECT_GT(out[1].start_s, 2.65);
 }
 
 TEST(FindStops, NoCandidateFromAGap) {
