@@ -5,7 +5,7 @@
 
 namespace kp {
 
-void refine_to_attacks(const AudioBuffer& audio, double radius_s, std::vector<double>& times_s) {
+void refine_to_attacks(const AudioBuffer& audio, double before_s, double after_s, std::vector<double>& times_s) {
   const double rate = audio.sample_rate;
   const long count = long(audio.samples.size());
   if (!(rate > 0.0) || count < 4) return;
@@ -13,7 +13,8 @@ void refine_to_attacks(const AudioBuffer& audio, double radius_s, std::vector<do
   // short enough that the ratio peaks sharply where the new sound begins (measured on plucked
   // notes at 22.05 kHz: mean error 0.4 ms with 4 ms, 0.6 ms with 2 or 6 ms).
   const long L = std::max(4L, std::lround(0.004 * rate));
-  const long radius = std::max(1L, std::lround(radius_s * rate));
+  const long before = std::max(1L, std::lround(before_s * rate));
+  const long after = std::max(1L, std::lround(after_s * rate));
   const float* x = audio.samples.data();
   auto hf = [&](long i) {  // first difference: an attack is broadband, a sustained note is not
     if (i <= 0 || i >= count) return 0.0;
@@ -23,7 +24,7 @@ void refine_to_attacks(const AudioBuffer& audio, double radius_s, std::vector<do
   std::vector<double> e;
   for (double& t : times_s) {
     const long c = std::lround(t * rate);
-    const long lo = c - radius - L, hi = c + radius + L;
+    const long lo = c - before - L, hi = c + after + L;
     if (hi <= 0 || lo >= count) continue;
     // Prefix sums of hf over [lo, hi].
     e.assign(std::size_t(hi - lo + 2), 0.0);
@@ -31,7 +32,7 @@ void refine_to_attacks(const AudioBuffer& audio, double radius_s, std::vector<do
     const double floor = 1e-12 + 1e-9 * e.back() / double(hi - lo + 1);
     double best = std::log(4.0);
     long arg = -1;
-    for (long n = c - radius; n <= c + radius; ++n) {
+    for (long n = c - before; n <= c + after; ++n) {
       const double before = e[std::size_t(n - lo)] - e[std::size_t(n - L - lo)];
       const double after = e[std::size_t(n + L - lo)] - e[std::size_t(n - lo)];
       const double r = std::log((after + floor) / (before + floor));

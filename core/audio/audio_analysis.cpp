@@ -124,8 +124,11 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const 
     track.local_period_s.push_back(period[f] / d.frame_rate);
   }
   if (track.times_s.empty()) return track;
-  // D's peak is within about a frame of the onset (onset_function.cpp): search 1.5 hops.
-  refine_to_attacks(audio, 1.5 * double(p.hop) / audio.sample_rate, track.times_s);
+  // D's peak is within about a frame of the onset (onset_function.cpp): search 1.5 hops. Low
+  // percussive sounds (a kick) make D peak again a period of their pitch later, 20-40 ms after
+  // the attack, and the tracker may have taken such a peak: look back 40 ms.
+  const double hop_s = double(p.hop) / audio.sample_rate;
+  refine_to_attacks(audio, std::max(1.5 * hop_s, 0.04), 1.5 * hop_s, track.times_s);
   std::vector<double> intervals;
   for (std::size_t k = 1; k < track.times_s.size(); ++k) intervals.push_back(track.times_s[k] - track.times_s[k - 1]);
   track.period_s = intervals.size() >= 2 ? median(intervals) : median(track.local_period_s);
