@@ -131,6 +131,18 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const 
   refine_to_attacks(audio, std::max(1.5 * hop_s, 0.04), 1.5 * hop_s, track.times_s);
   std::vector<double> intervals;
   for (std::size_t k = 1; k < track.times_s.size(); ++k) intervals.push_back(track.times_s[k] - track.times_s[k - 1]);
+  // The beats follow a changing tempo more closely than the tempogram, whose 8-s windows
+  // average it: where a beat's intervals agree with the tempogram (within 25 %: no break
+  // between them), its local period is their mean.
+  const std::vector<double> tempogram_period = track.local_period_s;
+  for (std::size_t k = 0; k < track.times_s.size(); ++k) {
+    const double guide = tempogram_period[k];
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i : {k, k + 1})
+      if (i >= 1 && i - 1 < intervals.size() && std::abs(intervals[i - 1] - guide) < 0.25 * guide) sum += intervals[i - 1], ++n;
+    if (n > 0) track.local_period_s[k] = sum / n;
+  }
   track.period_s = intervals.size() >= 2 ? median(intervals) : median(track.local_period_s);
   track.bpm = 60.0 / track.period_s;
   return track;
