@@ -29,7 +29,7 @@ constexpr const char* kSynthUsage =
     "usage: keypose synth --out DIR [--seed N] [--duration S] [--bpm X] [--fps F]\n"
     "         tempo:  [--accelerate TO_BPM] [--tempo-map TIME:BPM,TIME:BPM,...]\n"
     "         music:  [--sample-rate HZ] [--intro S] [--intro-kind drone|silence] [--no-drums]\n"
-    "                 [--no-offbeats] [--offbeat-level X]\n"
+    "                 [--no-offbeats] [--offbeat-level X] [--stereo]\n"
     "         motion: [--noise MM] [--gaps N] [--gap-length MIN:MAX] [--jitter S] [--sloppy P]\n"
     "                 [--decoys N] [--hold S] [--pauses P] [--offset S] [--format c3d|bvh|both]\n"
     "         output: [--demo] (also write DIR/demo-session.json) [--set N] (N performances in\n"
@@ -119,6 +119,7 @@ SynthRequest parse_request(const std::vector<std::string>& args) {
   const std::map<std::string, std::function<void()>> flags = {
       {"--no-drums", [&] { s.drums = false; }},
       {"--no-offbeats", [&] { s.offbeat_notes = false; }},
+      {"--stereo", [&] { s.stereo = true; }},
       {"--demo", [&] { r.demo = true; }},
       {"--quiet", [&] { r.quiet = true; }},
   };
@@ -162,7 +163,7 @@ std::string summary(const synth::Performance& p, const synth::WrittenFiles& file
   std::ostringstream out;
   out << std::fixed << std::setprecision(1);
   out << "wrote " << files.directory << ": music.wav (" << p.music.duration_s() << " s, "
-      << p.music.sample_rate << " Hz)";
+      << p.music.sample_rate << " Hz" << (p.music_stereo.empty() ? "" : ", stereo") << ")";
   if (!files.c3d.empty()) out << ", motion.c3d (" << p.markers.frame_count << " frames at "
                               << p.settings.fps << " fps, 39 markers)";
   if (!files.bvh.empty()) out << ", motion.bvh (21 joints)";

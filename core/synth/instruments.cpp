@@ -52,14 +52,17 @@ void add_pluck(std::vector<float>& out, double sample_rate, std::size_t start, d
 
 void add_kick(std::vector<float>& out, double sample_rate, std::size_t start, double amplitude) {
   const std::size_t length = clip_length(out, start, 0.45, sample_rate);
-  double phase = 0.0;
+  // Exponential envelopes by recurrence: one multiplication a sample instead of an exp().
+  const double sweep_step = std::exp(-1.0 / (0.03 * sample_rate));
+  const double decay_step = std::exp(-1.0 / (0.12 * sample_rate));
+  double phase = 0.0, sweep = 1.0, decay = 1.0;
   for (std::size_t i = 0; i < length; ++i) {
     const double t = double(i) / sample_rate;
-    const double f = 50.0 + 100.0 * std::exp(-t / 0.03);
-    phase += kTwoPi * f / sample_rate;
-    const double body = std::sin(phase) * std::exp(-t / 0.12);
+    phase += kTwoPi * (50.0 + 100.0 * sweep) / sample_rate;
     const double click = t < 0.003 ? (1.0 - t / 0.003) * 0.6 : 0.0;
-    out[start + i] += float(amplitude * (body + click));
+    out[start + i] += float(amplitude * (std::sin(phase) * decay + click));
+    sweep *= sweep_step;
+    decay *= decay_step;
   }
 }
 
@@ -68,25 +71,31 @@ void add_snare(std::vector<float>& out, double sample_rate, std::size_t start, d
   const std::size_t length = clip_length(out, start, 0.3, sample_rate);
   double previous_in = 0.0, high = 0.0;
   const double a = std::exp(-kTwoPi * 1000.0 / sample_rate);
+  const double noise_step = std::exp(-1.0 / (0.07 * sample_rate));
+  const double tone_step = std::exp(-1.0 / (0.04 * sample_rate));
+  double noise_decay = 1.0, tone_decay = 1.0;
   for (std::size_t i = 0; i < length; ++i) {
     const double t = double(i) / sample_rate;
     const double noise = random.uniform(-1.0, 1.0);
     high = a * (high + noise - previous_in);
     previous_in = noise;
-    const double tone = std::sin(kTwoPi * 190.0 * t) * std::exp(-t / 0.04);
-    out[start + i] += float(amplitude * (0.8 * high * std::exp(-t / 0.07) + 0.5 * tone));
+    const double tone = std::sin(kTwoPi * 190.0 * t) * tone_decay;
+    out[start + i] += float(amplitude * (0.8 * high * noise_decay + 0.5 * tone));
+    noise_decay *= noise_step;
+    tone_decay *= tone_step;
   }
 }
 
 void add_hat(std::vector<float>& out, double sample_rate, std::size_t start, double amplitude,
              RandomSource& random) {
   const std::size_t length = clip_length(out, start, 0.12, sample_rate);
-  double previous = 0.0;
+  const double step = std::exp(-1.0 / (0.025 * sample_rate));
+  double previous = 0.0, decay = 1.0;
   for (std::size_t i = 0; i < length; ++i) {
-    const double t = double(i) / sample_rate;
     const double noise = random.uniform(-1.0, 1.0);
-    out[start + i] += float(amplitude * 0.5 * (noise - previous) * std::exp(-t / 0.025));
+    out[start + i] += float(amplitude * 0.5 * (noise - previous) * decay);
     previous = noise;
+    decay *= step;
   }
 }
 

@@ -21,15 +21,17 @@ double scale_note(int degree) {
 }  // namespace
 
 AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s,
-                             const MusicSettings& settings, RandomSource& random, MusicScore* score) {
+                             const MusicSettings& settings, RandomSource& random, MusicScore* score,
+                             std::vector<float>* stereo) {
   if (!(settings.sample_rate >= 8000.0 && settings.sample_rate <= 192000.0))
     throw std::invalid_argument("sample rate must lie between 8000 and 192000 Hz");
   const double rate = settings.sample_rate;
   AudioBuffer audio;
   audio.sample_rate = rate;
   audio.source_channels = 1;
-  audio.samples.assign(std::size_t(std::max(0.0, std::round(duration_s * rate))), 0.0f);
-  std::vector<float>& out = audio.samples;
+  const std::size_t length = std::size_t(std::max(0.0, std::round(duration_s * rate)));
+  // Two stems, strings (with the drone) and drums, mixed at the end.
+  std::vector<float> out(length, 0.0f), drums(length, 0.0f);
   const auto sample_of = [&](double t) { return std::size_t(std::max(0.0, std::round(t * rate))); };
 
   if (!beats.empty() && settings.intro == IntroKind::Drone && beats.front() > 0.5) {
@@ -52,10 +54,10 @@ AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s
     add_pluck(out, rate, sample_of(t), scale_note(degree), 0.5 * accent, 1.2, random);
     s.note_onsets_s.push_back(t);
     if (settings.drums) {
-      if (in_bar % 2 == 0) add_kick(out, rate, sample_of(t), 0.7 * accent);
-      else add_snare(out, rate, sample_of(t), 0.45, random);
-      add_hat(out, rate, sample_of(t), 0.15, random);
-      add_hat(out, rate, sample_of(t + period / 2), 0.12, random);
+      if (in_bar % 2 == 0) add_kick(drums, rate, sample_of(t), 0.7 * accent);
+      else add_snare(drums, rate, sample_of(t), 0.45, random);
+      add_hat(drums, rate, sample_of(t), 0.15, random);
+      add_hat(drums, rate, sample_of(t + period / 2), 0.12, random);
     }
     if (settings.offbeat_notes && i + 1 < beats.size()) {
       const double off = t + period / 2;
@@ -65,11 +67,21 @@ AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s
       s.offbeat_onsets_s.push_back(off);
     }
   }
+  constexpr float kNear = 1.0f, kFar = 0.75f;
   float peak = 0.0f;
-  for (float v : out) peak = std::max(peak, std::abs(v));
-  if (peak > 0.0f) {
-    const float gain = 0.9f / peak;
-    for (float& v : out) v *= gain;
+  for (std::size_t i = 0; i < length; ++i)
+    peak = std::max({peak, std::abs(kNear * out[i] + kFar * drums[i]), std::abs(kFar * out[i] + kNear * drums[i])});
+  const float gain = peak > 0.0f ? 0.9f / peak : 1.0f;
+  if (stereo) stereo->resize(2 * length);
+  audio.samples.resize(length);
+  for (std::size_t i = 0; i < length; ++i) {
+    const float left = gain * (kNear * out[i] + kFar * drums[i]);
+    const float right = gain * (kFar * out[i] + kNear * drums[i]);
+    if (stereo) {
+      (*stereo)[2 * i] = left;
+      (*stereo)[2 * i + 1] = right;
+    }
+    audio.samples[i] = 0.5f * (left + right);
   }
   return audio;
 }

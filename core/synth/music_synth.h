@@ -27,9 +27,11 @@ struct MusicScore {
 };
 
 // Renders `duration_s` seconds of music whose beats are `beats` (ascending, seconds). The mix
-// peaks at 0.9 of full scale. Throws std::invalid_argument for a sample rate outside 8-192 kHz.
+// peaks at 0.9 of full scale. With `stereo` (interleaved left, right), the strings lean left and
+// the drums right, and the returned mono buffer is exactly (left + right) / 2, the mix a reader
+// of the stereo file makes. Throws std::invalid_argument for a sample rate outside 8-192 kHz.
 AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s,
                              const MusicSettings& settings, RandomSource& random,
-                             MusicScore* score = nullptr);
+                             MusicScore* score = nullptr, std::vector<float>* stereo = nullptr);
 
 }  // namespace kp::synth

@@ -8,6 +8,7 @@
 #include "motion/bvh_document.h"
 #include "motion/c3d_writer.h"
 #include "synth/performance_synth.h"
+#include "synth/stereo_wav.h"
 #include "synth/truth_file.h"
 
 namespace kp::synth {
@@ -23,7 +24,8 @@ WrittenFiles write_performance(const Performance& p, const std::string& director
   files.directory = directory;
   const auto in_dir = [&](const char* name) { return (fs::path(directory) / name).string(); };
   files.music = in_dir("music.wav");
-  write_wav(files.music, p.music);
+  if (p.music_stereo.empty()) write_wav(files.music, p.music);
+  else write_stereo_wav(files.music, p.music_stereo, p.music.sample_rate);
   if (format != MotionFormat::Bvh) {
     files.c3d = in_dir("motion.c3d");
     write_c3d(files.c3d, p.markers);

@@ -74,7 +74,9 @@ Performance synthesize_performance(const SynthSettings& settings) {
   music.offbeat_notes = settings.offbeat_notes;
   music.offbeat_level = settings.offbeat_level;
   music.intro = settings.intro;
-  p.music = synthesize_music(p.beats_audio_s, settings.duration_s, music, music_random, &p.score);
+  p.music = synthesize_music(p.beats_audio_s, settings.duration_s, music, music_random, &p.score,
+                             settings.stereo ? &p.music_stereo : nullptr);
+  if (settings.stereo) p.music.source_channels = 2;
 
   const SkeletonRig rig;
   RandomSource dance_random = RandomSource::stream(settings.seed, kDanceStream);

@@ -29,6 +29,7 @@ struct SynthSettings {
   bool drums = true;
   bool offbeat_notes = true;
   double offbeat_level = 0.6;
+  bool stereo = false;                      // music.wav in two channels (strings left, drums right)
   double noise_mm = 0.0;                    // s.d. of white noise on every marker coordinate
   int gaps = 0;                             // missing-marker stretches (NaN) in the C3D
   double gap_min_s = 0.03, gap_max_s = 0.15;
@@ -52,7 +53,8 @@ struct Performance {
   std::vector<double> beats_audio_s;  // audio clock (the music's own)
   std::vector<double> beats_s;        // motion clock
   MusicScore score;                   // audio clock
-  AudioBuffer music;
+  AudioBuffer music;                  // the mono mix (what load_audio gives for the file)
+  std::vector<float> music_stereo;    // interleaved left/right when settings.stereo, else empty
   Choreography dance;                 // audio clock
   MotionClip markers;                 // 39 markers with noise and gaps
   MotionClip joints;                  // 21 joints, clean, with the skeleton's parents

@@ -61,6 +61,7 @@ json settings_to_json(const SynthSettings& s) {
   j["drums"] = s.drums;
   j["offbeat_notes"] = s.offbeat_notes;
   j["offbeat_level"] = s.offbeat_level;
+  j["stereo"] = s.stereo;
   j["noise_mm"] = s.noise_mm;
   j["gaps"] = s.gaps;
   j["gap_min_s"] = s.gap_min_s;
@@ -137,7 +138,9 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
                  {"markers", p.markers.point_names},
                  {"joints", p.joints.point_names},
                  {"units", "C3D: mm, Z-up; BVH: cm, Y-up"}};
-  j["music"] = {{"sample_rate", p.music.sample_rate}, {"duration_s", p.music.duration_s()}};
+  j["music"] = {{"sample_rate", p.music.sample_rate},
+                {"channels", p.music_stereo.empty() ? 1 : 2},
+                {"duration_s", p.music.duration_s()}};
   const auto name = [&](const std::string& path) {
     return path.empty() ? json(nullptr) : json(path.substr(path.find_last_of('/') + 1));
   };

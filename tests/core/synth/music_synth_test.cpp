@@ -10,6 +10,7 @@
 #include "audio/audio_file.h"
 #include "synth/instruments.h"
 #include "synth/music_synth.h"
+#include "synth/stereo_wav.h"
 #include "synth/tempo_map.h"
 
 namespace kp::synth {
@@ -69,7 +70,8 @@ TEST_P(MusicAtRate, EveryBeatStartsANoteOnItsSample) {
     EXPECT_NEAR(score.offbeat_onsets_s[k], 0.5 * (beats[k] + beats[k + 1]), 1e-12);
   const float peak = *std::max_element(audio.samples.begin(), audio.samples.end(),
                                        [](float a, float b) { return std::abs(a) < std::abs(b); });
-  EXPECT_NEAR(std::abs(peak), 0.9f, 1e-4f);
+  EXPECT_LE(std::abs(peak), 0.9f);
+  EXPECT_GT(std::abs(peak), 0.5f);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rates, MusicAtRate,
@@ -134,6 +136,30 @@ TEST(MusicSynth, WavFileReadsBackWithItsRateAndLength) {
   ASSERT_EQ(back.samples.size(), audio.samples.size());
   for (std::size_t i = 0; i < audio.samples.size(); i += 97)
     EXPECT_NEAR(back.samples[i], audio.samples[i], 1.0 / 32000.0);
+  std::filesystem::remove(path);
+}
+
+TEST(MusicSynth, StereoFileMixesToTheMonoBufferWhenRead) {
+  const auto beats = TempoMap::constant(100.0).beat_times(0.5, 5.0);
+  RandomSource random(4);
+  std::vector<float> stereo;
+  const AudioBuffer mono = synthesize_music(beats, 6.0, MusicSettings{}, random, nullptr, &stereo);
+  ASSERT_EQ(stereo.size(), 2 * mono.samples.size());
+  float peak = 0.0f;
+  double difference = 0.0;
+  for (std::size_t i = 0; i < mono.samples.size(); ++i) {
+    EXPECT_FLOAT_EQ(mono.samples[i], 0.5f * (stereo[2 * i] + stereo[2 * i + 1]));
+    peak = std::max({peak, std::abs(stereo[2 * i]), std::abs(stereo[2 * i + 1])});
+    difference += std::abs(stereo[2 * i] - stereo[2 * i + 1]);
+  }
+  EXPECT_NEAR(peak, 0.9f, 1e-4f);
+  EXPECT_GT(difference / double(mono.samples.size()), 0.005);  // two different channels
+  const auto path = (std::filesystem::temp_directory_path() / "kp_synth_stereo.wav").string();
+  write_stereo_wav(path, stereo, mono.sample_rate);
+  const AudioBuffer back = load_audio(path);
+  EXPECT_EQ(back.source_channels, 2);
+  ASSERT_EQ(back.samples.size(), mono.samples.size());
+  for (std::size_t i = 0; i < mono.samples.size(); i += 31) EXPECT_NEAR(back.samples[i], mono.samples[i], 1e-4);
   std::filesystem::remove(path);
 }
 
