@@ -22,7 +22,9 @@
 #include "analysis/pipeline.h"
 #include "audio/audio_file.h"
 #include "eval/keypose_matching.h"
+#include "motion/body_model.h"
 #include "motion/motion_file.h"
+#include "motion/motion_processing.h"
 #include "synth/performance_synth.h"
 #include "synth/synthetic_set.h"
 
@@ -180,6 +182,23 @@ void speed() {
   }
   std::printf("  whole analysis from the files (load + audio + motion + rules), best of 3: %.3f s\n",
               whole);
+  {  // where the time goes (one run each)
+    auto t0 = Clock::now();
+    const auto audio = kp::load_audio(files.music);
+    const double t_load_audio = seconds_since(t0);
+    t0 = Clock::now();
+    const auto clip = kp::load_motion(files.c3d);
+    const double t_load_motion = seconds_since(t0);
+    t0 = Clock::now();
+    kp::analyze_audio(audio, kp::BeatTrackerParams{});
+    const double t_audio = seconds_since(t0);
+    t0 = Clock::now();
+    const auto body = kp::BodyModel::detect(clip);
+    kp::process_motion(clip, body);
+    const double t_motion = seconds_since(t0);
+    std::printf("  parts: load WAV %.3f s, load C3D %.3f s, audio analysis %.3f s, motion processing "
+                "%.3f s\n", t_load_audio, t_load_motion, t_audio, t_motion);
+  }
   std::printf("  %zu beats, %zu key poses\n", pipeline.result().beats.times_s.size(),
               pipeline.result().keyposes.size());
 

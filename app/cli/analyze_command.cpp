@@ -1,6 +1,7 @@
 // `keypose analyze` (DESIGN.md, "Command-line contract"): music and/or motion in, the
 // keypose.analysis/1 JSON out (stdout, or atomically to --out).
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <memory>
 
@@ -98,16 +99,23 @@ int analyze_command(const std::vector<std::string>& args) {
   }
   try {
     if (!r.params_path.empty()) r.parameters = read_parameters(r.params_path);
+    // The two files load at the same time (they are independent, and both are large).
+    std::future<std::shared_ptr<MotionClip>> motion;
+    if (!r.sources.motion_path.empty()) {
+      motion = std::async(std::launch::async, [&r] {
+        MotionLoadOptions options;
+        options.skeleton_path = r.skeleton;
+        return std::make_shared<MotionClip>(load_motion(r.sources.motion_path, options));
+      });
+    }
     double duration = 0.0;
     if (!r.sources.audio_path.empty()) {
       auto audio = std::make_shared<AudioBuffer>(load_audio(r.sources.audio_path));
       duration = audio->duration_s();
       r.inputs.audio = std::move(audio);
     }
-    if (!r.sources.motion_path.empty()) {
-      MotionLoadOptions options;
-      options.skeleton_path = r.skeleton;
-      auto clip = std::make_shared<MotionClip>(load_motion(r.sources.motion_path, options));
+    if (motion.valid()) {
+      auto clip = motion.get();
       if (clip->frame_count < 2) throw FileError(r.sources.motion_path, "", "has fewer than two frames");
       try {
         r.inputs.body = std::make_shared<BodyModel>(BodyModel::detect(*clip));

@@ -1,6 +1,7 @@
 #include "analysis/pipeline.h"
 
 #include <algorithm>
+#include <future>
 
 #include "analysis/keypose_rules.h"
 #include "analysis/motion_rhythm.h"
@@ -49,6 +50,7 @@ const AudioAnalysis* AnalysisPipeline::audio_analysis() const { return audio_ ? 
 const SpeedCurves* AnalysisPipeline::speeds() const { return motion_ ? &motion_->speeds : nullptr; }
 const ProcessedMotion* AnalysisPipeline::processed_motion() const { return motion_ ? &*motion_ : nullptr; }
 
+// run_audio and run_motion may run at the same time: each writes only its own members.
 bool AnalysisPipeline::run_audio(const ProgressCallback& progress, const std::atomic<bool>* cancel) {
   audio_.reset();
   if (inputs_.audio) {
@@ -65,7 +67,6 @@ bool AnalysisPipeline::run_audio(const ProgressCallback& progress, const std::at
   }
   ++runs_.audio;
   audio_stale_ = false;
-  beats_stale_ = true;
   return true;
 }
 
@@ -82,7 +83,6 @@ void AnalysisPipeline::run_motion() {
   }
   ++runs_.motion;
   motion_stale_ = false;
-  beats_stale_ = true;
 }
 
 void AnalysisPipeline::run_beats() {
@@ -114,8 +114,18 @@ void AnalysisPipeline::run_beats() {
 
 const AnalysisResult& AnalysisPipeline::run(const ProgressCallback& progress,
                                             const std::atomic<bool>* cancel) {
+  // Audio and motion are independent: the motion is processed on a second thread while the audio
+  // is analysed on this one (which keeps the progress callback on the caller's thread).
+  if (audio_stale_ || motion_stale_) beats_stale_ = true;
+  std::future<void> motion;
+  if (motion_stale_ && audio_stale_ && inputs_.audio && inputs_.motion)
+    motion = std::async(std::launch::async, [this] { run_motion(); });
   if (audio_stale_) {
-    if (!run_audio(sub_progress(progress, 0.0, 0.6), cancel)) return result_;
+    const bool done = run_audio(sub_progress(progress, 0.0, 0.6), cancel);
+    if (motion.valid()) motion.get();  // rethrows what the motion stage threw
+    if (!done) return result_;
+  } else if (motion.valid()) {
+    motion.get();
   }
   if (cancelled(cancel)) return result_;
   if (motion_stale_) run_motion();

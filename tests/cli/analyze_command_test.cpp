@@ -143,6 +143,16 @@ TEST_F(AnalyzeCommand, MusicGivesBeatsOnTheMotionClock) {
   EXPECT_NEAR(j["beats"][2].get<double>(), first - 0.2, 1e-6);
 }
 
+TEST_F(AnalyzeCommand, LongInputsReportProgressOnStderr) {
+  const auto r = run({"analyze", "--audio", clicks_wav(0.6, 0.2, 75.0)});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = r.err_lines();
+  ASSERT_GE(lines.size(), 3u) << r.err;
+  for (const auto& l : lines) EXPECT_EQ(l.rfind("keypose analyze: ", 0), 0u) << l;
+  EXPECT_EQ(lines.back(), "keypose analyze: 100%");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["schema"], "keypose.analysis/1");  // stdout stays JSON
+}
+
 TEST_F(AnalyzeCommand, BadArgumentsExitTwoWithOneLine) {
   expect_failure({"analyze"}, 2, "--motion");
   expect_failure({"analyze", "--motion"}, 2, "needs a value");
