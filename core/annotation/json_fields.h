@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/file_error.h"
+
 namespace kp::json_fields {
 
 inline std::string join(const std::string& path, const std::string& key) {
@@ -85,6 +87,14 @@ inline const nlohmann::json& optional_array(const nlohmann::json& j, const std::
   if (!v) return empty;
   if (!v->is_array()) fail(join(path, key), "expected an array");
   return *v;
+}
+
+// "key_poses[3].time_s: missing" read from `file` -> FileError(file, "key_poses[3].time_s", "missing").
+inline FileError file_error(const std::string& file, const std::invalid_argument& e) {
+  const std::string what = e.what();
+  const std::size_t colon = what.find(": ");
+  if (colon == std::string::npos) return FileError(file, "", what);
+  return FileError(file, what.substr(0, colon), what.substr(colon + 2));
 }
 
 }  // namespace kp::json_fields

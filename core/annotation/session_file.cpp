@@ -127,10 +127,7 @@ Session session_from_text(const std::string& text, const std::string& session_pa
       s.recovery_of = r->get<std::string>();
     }
   } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    const std::size_t colon = what.find(": ");
-    if (colon == std::string::npos) throw FileError(session_path, "", what);
-    throw FileError(session_path, what.substr(0, colon), what.substr(colon + 2));
+    throw jf::file_error(session_path, e);
   }
   return s;
 }

@@ -1,0 +1,108 @@
+#include "annotation/analysis_import.h"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+
+#include "annotation/detection_merge.h"
+#include "annotation/json_document.h"
+#include "annotation/json_fields.h"
+#include "common/file_error.h"
+
+namespace kp {
+namespace jf = json_fields;
+using nlohmann::json;
+
+namespace {
+
+std::string modification_date(const std::string& path) {
+  std::error_code ec;
+  const auto written = std::filesystem::last_write_time(path, ec);
+  if (ec) return utc_now_iso8601();
+  const auto system = std::chrono::file_clock::to_sys(written);
+  const std::time_t t = std::chrono::system_clock::to_time_t(system);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string optional_path(const json& inputs, const char* key) {
+  const json* v = jf::find(inputs, key);
+  if (!v) return {};
+  if (!v->is_string()) jf::fail(std::string("inputs.") + key, "expected a string");
+  return v->get<std::string>();
+}
+
+AnalysisResult result_from_json(const json& j, Session& session) {
+  AnalysisResult r;
+  if (const json* inputs = jf::find(j, "inputs")) {
+    jf::require_object(*inputs, "inputs");
+    session.music_path = optional_path(*inputs, "audio");
+    session.motion_path = optional_path(*inputs, "motion");
+    session.offset_s = jf::optional_number(*inputs, "offset_s", "inputs", 0.0);
+    session.method = jf::optional_string(*inputs, "method", "inputs", "music");
+  }
+  r.method = session.method == "motion" ? Method::Motion : Method::Music;
+  r.offset_s = session.offset_s;
+  if (const json* tempo = jf::find(j, "tempo")) {
+    jf::require_object(*tempo, "tempo");
+    r.beats.period_s = jf::optional_number(*tempo, "period_s", "tempo", 0.0);
+    r.beats.bpm = jf::optional_number(*tempo, "bpm", "tempo", 0.0);
+  }
+  r.beat_source = jf::optional_string(j, "beat_source", "");
+  const json& beats = jf::optional_array(j, "beats", "");
+  for (std::size_t i = 0; i < beats.size(); ++i)
+    r.beats.times_s.push_back(jf::number(beats[i], jf::item("beats", i)));
+  const json& keyposes = jf::optional_array(j, "keyposes", "");
+  for (std::size_t i = 0; i < keyposes.size(); ++i) {
+    const std::string path = jf::item("keyposes", i);
+    KeyPoseDetection k;
+    if (keyposes[i].is_number()) {
+      k.time_s = jf::number(keyposes[i], path);
+    } else {
+      jf::require_object(keyposes[i], path);
+      k.time_s = jf::require_number(keyposes[i], "time_s", path);
+      k.frame = jf::optional_int(keyposes[i], "frame", path, 0);
+      const json& parts = jf::optional_array(keyposes[i], "parts", path);
+      for (std::size_t p = 0; p < parts.size(); ++p) {
+        if (!parts[p].is_string()) jf::fail(jf::item(path + ".parts", p), "expected a string");
+        k.parts.push_back(parts[p].get<std::string>());
+      }
+    }
+    k.beat_time_s = k.time_s;
+    r.keyposes.push_back(std::move(k));
+  }
+  if (const json* p = jf::find(j, "parameters")) {
+    if (!p->is_object()) jf::fail("parameters", "expected an object");
+    r.parameters = *p;
+  }
+  r.program_version = jf::optional_string(j, "program_version", "");
+  return r;
+}
+
+}  // namespace
+
+Session session_from_analysis_file(const std::string& path) {
+  const json j = parse_json_document(read_json_text(path), path);
+  if (!j.is_object() || !j.contains("schema") || j["schema"] != "keypose.analysis/1")
+    throw FileError(path, "schema", "not a keypose.analysis/1 file");
+  Session session;
+  try {
+    const AnalysisResult r = result_from_json(j, session);
+    session.annotations = document_from_analysis(r, modification_date(path));
+    if (!r.parameters.is_null()) {
+      try {
+        session.parameters = Parameters::from_json(r.parameters);
+      } catch (const std::exception& e) {
+        jf::fail("parameters", e.what());
+      }
+    }
+  } catch (const std::invalid_argument& e) {
+    throw jf::file_error(path, e);
+  }
+  return session;
+}
+
+}  // namespace kp

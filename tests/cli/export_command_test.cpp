@@ -1,0 +1,128 @@
+// `keypose export` as a subprocess: every format from a session (Japanese file names, a real BVH
+// capture) and from an analysis file, and the exit codes of the contract.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "annotation/session_file.h"
+#include "core/annotation/export_fixture.h"
+#include "keypose_process.h"
+#include "motion/motion_file.h"
+
+namespace kp {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kBvh =
+    std::string(KP_SHARED_DATA_DIR) + "/bvh/bandai_namco_dataset1/dataset-1_dance-short_normal_001.bvh";
+
+class ExportCommand : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir_ = test::fresh_directory("cli_export") / "会津磐梯山";
+    fs::create_directories(dir_);
+    session_.motion_path = kBvh;
+    session_.music_path = (dir_ / "会津磐梯山.wav").string();
+    session_.annotations = test::reviewed_document();
+    session_.annotations.frame_rate = 30;
+    session_path_ = (dir_ / "会津磐梯山.json").string();
+    write_session(session_path_, session_);
+  }
+  test::ProcessResult run(const std::vector<std::string>& args) {
+    std::vector<std::string> all = {"export"};
+    all.insert(all.end(), args.begin(), args.end());
+    return test::run_keypose(all, dir_ / "io");
+  }
+  void expect_failure(const std::vector<std::string>& args, int status, const std::string& needle) {
+    const auto r = run(args);
+    EXPECT_EQ(r.exit_code, status) << r.err;
+    ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  }
+  fs::path dir_;
+  Session session_;
+  std::string session_path_;
+};
+
+TEST_F(ExportCommand, TextFormatsMatchTheLibrary) {
+  const AnnotationDocument& d = session_.annotations;
+  const ExportSource source{session_.music_path, session_.motion_path, 0.0};
+  const std::vector<std::pair<std::string, std::string>> formats = {
+      {"csv", key_poses_csv(d)},
+      {"json", key_poses_json(d, source)},
+      {"audacity", audacity_labels(d)},
+      {"eaf", elan_eaf(d, source)}};
+  for (const auto& [format, expected] : formats) {
+    const fs::path out = dir_ / ("出力." + format);
+    const auto r = run({"--session", session_path_, "--format", format, "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_EQ(test::read_file(out), expected) << format;
+  }
+}
+
+TEST_F(ExportCommand, MotionFormatsAndTheSheet) {
+  const fs::path c3d = dir_ / "events.c3d";
+  auto r = run({"--session", session_path_, "--format", "c3d-events", "--out", c3d.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const MotionClip back = load_motion(c3d.string());
+  int keyposes = 0;
+  for (const MotionEvent& e : back.events) keyposes += e.label == "Keypose";
+  EXPECT_EQ(keyposes, 4);
+
+  const fs::path clips = dir_ / "素片";
+  r = run({"--session", session_path_, "--format", "clips", "--out", clips.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(clips)) ++files;
+  EXPECT_EQ(files, 3);  // four active key poses, three primitives
+  EXPECT_NE(r.out.find("_primitive_01_0.512-1.216.bvh"), std::string::npos) << r.out;
+
+  const fs::path pdf = dir_ / "一覧.pdf";
+  r = run({"--session", session_path_, "--format", "pdf", "--out", pdf.string(), "--lang", "ja"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string bytes = test::read_file(pdf);
+  EXPECT_EQ(bytes.rfind("%PDF-1.4", 0), 0u);
+  EXPECT_NE(bytes.find("0.85 0.15 0.15 RG"), std::string::npos);  // stick figures drawn
+}
+
+TEST_F(ExportCommand, FromAnAnalysisFile) {
+  const fs::path analysis = dir_ / "analysis.json";
+  std::ofstream(analysis) << nlohmann::json{
+      {"schema", "keypose.analysis/1"},
+      {"inputs", {{"audio", nullptr}, {"motion", kBvh}, {"offset_s", 0.0}, {"method", "motion"}}},
+      {"tempo", {{"period_s", 0.6}, {"bpm", 100.0}}},
+      {"beats", {0.3, 0.9, 1.5}},
+      {"keyposes", {{{"time_s", 0.9}, {"frame", 27}, {"parts", {"left_hand", "com"}}}}},
+      {"parameters", nlohmann::json::object()}}.dump();
+  const fs::path out = dir_ / "a.csv";
+  const auto r = run({"--analysis", analysis.string(), "--format", "csv", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(test::read_file(out).find("\n1,0.900000,27,detected,0.900000,left_hand;com,\n"),
+            std::string::npos)
+      << test::read_file(out);
+}
+
+TEST_F(ExportCommand, BadArgumentsAndBadInput) {
+  const std::string out = (dir_ / "x.csv").string();
+  expect_failure({"--session", session_path_, "--format", "csv"}, 2, "--out is required");
+  expect_failure({"--session", session_path_, "--format", "xls", "--out", out}, 2, "--format must be one of");
+  expect_failure({"--format", "csv", "--out", out}, 2, "give one of --session and --analysis");
+  expect_failure({"--session", session_path_, "--bogus", "1"}, 2, "unknown argument");
+  expect_failure({"--session", (dir_ / "none.json").string(), "--format", "csv", "--out", out}, 1,
+                 "none.json: cannot open");
+  std::ofstream(dir_ / "bad.json") << "{\"schema\": \"keypose.session/9\"}";
+  expect_failure({"--session", (dir_ / "bad.json").string(), "--format", "csv", "--out", out}, 1,
+                 "newer Keypose Studio");
+  Session no_motion = session_;
+  no_motion.motion_path.clear();
+  write_session((dir_ / "nomotion.json").string(), no_motion);
+  expect_failure({"--session", (dir_ / "nomotion.json").string(), "--format", "c3d-events", "--out",
+                  (dir_ / "e.c3d").string()},
+                 1, "needs the motion capture");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace kp
