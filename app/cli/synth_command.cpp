@@ -31,7 +31,8 @@ constexpr const char* kSynthUsage =
     "         music:  [--sample-rate HZ] [--intro S] [--intro-kind drone|silence] [--no-drums]\n"
     "                 [--no-offbeats] [--offbeat-level X] [--stereo]\n"
     "         motion: [--noise MM] [--gaps N] [--gap-length MIN:MAX] [--jitter S] [--sloppy P]\n"
-    "                 [--decoys N] [--hold S] [--pauses P] [--offset S] [--format c3d|bvh|both]\n"
+    "                 [--decoys N] [--hold S] [--pauses P] [--format c3d|bvh|both]\n"
+    "         clocks: [--offset S] [--drift PPM] (audio = offset + motion * (1 + PPM / 1e6))\n"
     "         output: [--demo] (also write DIR/demo-session.json) [--set N] (N performances in\n"
     "                 DIR/perf-01.. for measurements, seeds from --seed, default 1000) [--quiet]\n";
 
@@ -104,6 +105,7 @@ SynthRequest parse_request(const std::vector<std::string>& args) {
       {"--hold", [&](auto& o, auto& v) { s.dance.hold_max_s = parse_number(o, v); }},
       {"--pauses", [&](auto& o, auto& v) { s.dance.pause_probability = parse_number(o, v); }},
       {"--offset", [&](auto& o, auto& v) { s.offset_s = parse_number(o, v); }},
+      {"--drift", [&](auto& o, auto& v) { s.drift_ppm = parse_number(o, v); }},
       {"--format", [&](auto&, auto& v) {
          if (v == "c3d") r.format = synth::MotionFormat::C3d;
          else if (v == "bvh") r.format = synth::MotionFormat::Bvh;

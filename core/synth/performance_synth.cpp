@@ -42,6 +42,7 @@ void validate(const SynthSettings& s) {
   require(s.gap_min_s > 0.0 && s.gap_max_s >= s.gap_min_s && s.gap_max_s <= s.duration_s / 2,
           "gap lengths need 0 < min <= max <= half the duration");
   require(std::abs(s.offset_s) <= 60.0, "clock offset must lie within +-60 s");
+  require(std::abs(s.drift_ppm) <= 10000.0, "clock drift must lie within +-10000 ppm");
   require(s.dance.jitter_s >= 0.0 && s.dance.jitter_s <= 0.2, "timing jitter must lie between 0 and 0.2 s");
   require(s.dance.sloppy_probability >= 0.0 && s.dance.sloppy_probability <= 1.0,
           "sloppy-stop probability must lie between 0 and 1");
@@ -65,7 +66,7 @@ Performance synthesize_performance(const SynthSettings& settings) {
   p.tempo = tempo_map_of(settings);
   // The music ends on a beat half a second before the end, so that every beat has music.
   p.beats_audio_s = p.tempo.beat_times(settings.intro_s, settings.duration_s - 0.5);
-  for (double b : p.beats_audio_s) p.beats_s.push_back(b - settings.offset_s);
+  for (double b : p.beats_audio_s) p.beats_s.push_back(p.motion_time(b));
 
   RandomSource music_random = RandomSource::stream(settings.seed, kMusicStream);
   MusicSettings music;
@@ -99,7 +100,7 @@ Performance synthesize_performance(const SynthSettings& settings) {
   p.bvh = rig.bvh_hierarchy(settings.fps);
   p.bvh.values.reserve(std::size_t(frames) * (3 + 3 * kRigJointCount));
   for (int f = 0; f < frames; ++f) {
-    const double t_audio = f / settings.fps + settings.offset_s;
+    const double t_audio = p.audio_time(f / settings.fps);
     const RigPose pose = p.dance.pose_at(t_audio);
     const RigFrame frame = rig.solve(pose);
     rig.place_markers(frame, pose, &m.xyz[std::size_t(f) * kPlugInGaitMarkerCount * 3]);

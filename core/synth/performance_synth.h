@@ -33,7 +33,8 @@ struct SynthSettings {
   double noise_mm = 0.0;                    // s.d. of white noise on every marker coordinate
   int gaps = 0;                             // missing-marker stretches (NaN) in the C3D
   double gap_min_s = 0.03, gap_max_s = 0.15;
-  double offset_s = 0.0;                    // audio time = motion time + offset
+  double offset_s = 0.0;                    // audio time = offset + motion time * (1 + drift)
+  double drift_ppm = 0.0;                   // the capture clock running fast (+) or slow (-)
   DanceSettings dance;
 };
 
@@ -63,7 +64,13 @@ struct Performance {
   std::vector<double> key_pose_com_speed;  // m/s of the true centre of mass at each key pose
   std::vector<double> decoy_com_speed;     // ... and at each decoy (it keeps moving)
 
-  double motion_time(double audio_time) const { return audio_time - settings.offset_s; }
+  // The two clocks: audio = offset + motion * (1 + drift_ppm / 1e6).
+  double motion_time(double audio_time) const {
+    return (audio_time - settings.offset_s) / (1.0 + settings.drift_ppm * 1e-6);
+  }
+  double audio_time(double motion_time) const {
+    return settings.offset_s + motion_time * (1.0 + settings.drift_ppm * 1e-6);
+  }
 };
 
 Performance synthesize_performance(const SynthSettings& settings);

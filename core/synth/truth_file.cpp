@@ -67,6 +67,7 @@ json settings_to_json(const SynthSettings& s) {
   j["gap_min_s"] = s.gap_min_s;
   j["gap_max_s"] = s.gap_max_s;
   j["offset_s"] = s.offset_s;
+  j["drift_ppm"] = s.drift_ppm;
   j["jitter_s"] = s.dance.jitter_s;
   j["sloppy_probability"] = s.dance.sloppy_probability;
   j["decoys"] = s.dance.decoys;
@@ -82,7 +83,9 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
   j["schema"] = kTruthSchema;
   j["program_version"] = kProgramVersion;
   j["generator"] = settings_to_json(p.settings);
-  j["clocks"] = {{"offset_s", offset}, {"meaning", "audio time = motion time + offset_s"}};
+  j["clocks"] = {{"offset_s", offset},
+                 {"drift_ppm", p.settings.drift_ppm},
+                 {"meaning", "audio time = offset_s + motion time * (1 + drift_ppm / 1e6)"}};
   json tempo = json::array();
   for (const TempoNode& n : p.tempo.nodes()) tempo.push_back({{"time_s_audio", n.time_s}, {"bpm", n.bpm}});
   double mean_period = 0.0;
@@ -99,8 +102,8 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
   for (std::size_t i = 0; i < p.dance.key_poses.size(); ++i) {
     const TruthKeyPose& k = p.dance.key_poses[i];
     json part_times = json::object();
-    for (std::size_t q = 0; q < k.parts.size(); ++q) part_times[k.parts[q]] = k.part_times_s[q] - offset;
-    const double t = k.time_s - offset;
+    for (std::size_t q = 0; q < k.parts.size(); ++q) part_times[k.parts[q]] = p.motion_time(k.part_times_s[q]);
+    const double t = p.motion_time(k.time_s);
     keys.push_back({{"time_s", t},
                     {"frame", frame_of(t, fps)},
                     {"beat_index", k.beat_index},
@@ -114,7 +117,7 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
   json decoys = json::array();
   for (std::size_t i = 0; i < p.dance.decoys.size(); ++i) {
     const TruthDecoy& d = p.dance.decoys[i];
-    const double t = d.time_s - offset;
+    const double t = p.motion_time(d.time_s);
     decoys.push_back({{"time_s", t},
                       {"frame", frame_of(t, fps)},
                       {"beat_index", d.beat_index},
@@ -124,8 +127,8 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
   j["decoys"] = decoys;
   json segments = json::array();
   for (const DanceSegment& s : p.dance.segments)
-    segments.push_back({{"kind", segment_kind_key(s.kind)}, {"start_s", s.start_s - offset},
-                        {"end_s", s.end_s - offset}});
+    segments.push_back({{"kind", segment_kind_key(s.kind)}, {"start_s", p.motion_time(s.start_s)},
+                        {"end_s", p.motion_time(s.end_s)}});
   j["segments"] = segments;
   json gaps = json::array();
   for (const TruthGap& g : p.gaps)
@@ -164,7 +167,9 @@ SynthTruth read_synth_truth(const std::string& path) {
     throw FileError(path, "schema", std::string("not a synthetic truth file (expected \"") + kTruthSchema + "\")");
   SynthTruth t;
   try {
-    t.offset_s = number(field(j, "clocks", path, "top level"), "offset_s", path, "clocks");
+    const json& clocks = field(j, "clocks", path, "top level");
+    t.offset_s = number(clocks, "offset_s", path, "clocks");
+    t.drift_ppm = clocks.contains("drift_ppm") ? number(clocks, "drift_ppm", path, "clocks") : 0.0;
     const json& motion = field(j, "motion", path, "top level");
     t.frame_rate = number(motion, "fps", path, "motion");
     t.duration_s = number(motion, "duration_s", path, "motion");

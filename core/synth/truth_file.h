@@ -2,7 +2,8 @@
 // truth.json: everything known about a synthetic performance (schema "keypose.synth-truth/1"):
 // the generation settings, the tempo map, the beats, the key poses (time, the parts that stop,
 // each part's own stop time, sloppy arm, hold), the decoys, the marker gaps and the files. Times
-// are seconds on the MOTION clock unless a key ends in "_audio" (audio = motion + offset_s).
+// are seconds on the MOTION clock unless a key ends in "_audio"
+// (audio = offset_s + motion * (1 + drift_ppm / 1e6)).
 // The "keyposes" array has the same {"time_s", "frame", "parts"} fields as `keypose analyze`
 // output, so anything that reads a reference key pose list from JSON can read this file.
 #include <string>
@@ -22,6 +23,7 @@ nlohmann::json truth_to_json(const Performance& performance, const WrittenFiles&
 // What a reader of truth.json gets back (motion clock).
 struct SynthTruth {
   double offset_s = 0.0;
+  double drift_ppm = 0.0;  // audio = offset_s + motion * (1 + drift_ppm / 1e6)
   double frame_rate = 0.0;
   double duration_s = 0.0;
   std::vector<TempoNode> tempo;

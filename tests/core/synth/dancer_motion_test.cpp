@@ -103,6 +103,21 @@ INSTANTIATE_TEST_SUITE_P(Tempi, DancerAtTempo,
                                            std::make_tuple(uint64_t(4), 100.0, 120.0),
                                            std::make_tuple(uint64_t(5), 140.0, 200.0)));
 
+TEST(Dancer, KeyPosesAreStopsOnTheMotionClockWithOffsetAndDrift) {
+  SynthSettings s = exact_settings(22, 110.0, 120.0);
+  s.offset_s = 0.3;
+  s.drift_ppm = 2000.0;  // 80 ms by the end of 40 s: several frames
+  const Performance p = synthesize_performance(s);
+  for (std::size_t k = 0; k < p.beats_s.size(); ++k)
+    EXPECT_NEAR(p.beats_s[k], (p.beats_audio_s[k] - 0.3) / 1.002, 1e-12);
+  for (const TruthKeyPose& k : p.dance.key_poses) {
+    const double t = p.motion_time(k.time_s);
+    EXPECT_LT(body_speed(p.joints, t, "LeftHand"), kStill) << t;
+    EXPECT_LT(body_speed(p.joints, t, "RightHand"), kStill) << t;
+    EXPECT_LT(com_speed(p.joints, t), kStill) << t;
+  }
+}
+
 TEST(Dancer, SloppyStopsLeaveOneArmMovingThroughTheKeyPose) {
   SynthSettings s = exact_settings(21, 96.0, 120.0);
   s.dance.sloppy_probability = 1.0;
