@@ -8,12 +8,14 @@
 // Usage: bench_audio [--quality] [--speed] [--analyze FILE.wav]  (default: both)
 // `--analyze FILE` runs one end-to-end analysis and nothing else, for /usr/bin/time -v.
 #include <sndfile.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "../tests/core/audio/synthetic_music.h"
@@ -69,9 +71,37 @@ std::vector<Case> cases() {
   };
 }
 
-std::vector<double> aubio_beats(const std::string& wav, double* seconds) {
+double cpu_seconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double load_average() {
+  double load = -1.0;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
+    std::fclose(f);
+  }
+  return load;
+}
+
+// Mean absolute error (ms) of the estimates within 70 ms of a true beat.
+double mean_timing_error_ms(const std::vector<double>& truth, const std::vector<double>& estimate) {
+  double sum = 0.0;
+  int n = 0;
+  for (double b : truth) {
+    double best = 1e9;
+    for (double e : estimate) best = std::min(best, std::abs(e - b));
+    if (best <= 0.07) sum += best, ++n;
+  }
+  return n ? 1000.0 * sum / n : NAN;
+}
+
+std::vector<double> aubio_beats(const std::string& wav, double* seconds, double* cpu = nullptr) {
   const std::string cmd = "aubio beat -i '" + wav + "' 2>/dev/null";
   const auto t0 = Clock::now();
+  const double cpu0 = cpu_seconds(RUSAGE_CHILDREN);
   FILE* pipe = popen(cmd.c_str(), "r");
   std::vector<double> beats;
   if (!pipe) return beats;
@@ -79,6 +109,7 @@ std::vector<double> aubio_beats(const std::string& wav, double* seconds) {
   while (std::fscanf(pipe, "%lf", &t) == 1) beats.push_back(t);
   pclose(pipe);
   if (seconds) *seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (cpu) *cpu = cpu_seconds(RUSAGE_CHILDREN) - cpu0;
   return beats;
 }
 
@@ -89,8 +120,8 @@ kp::AudioAnalysis analyze_file(const std::string& path, kp::BeatTrackerParams::M
 }
 
 bool run_quality(const fs::path& dir) {
-  std::printf("%-34s %7s %7s %7s %9s %9s %7s\n", "piece", "F", "F_paper", "F_aubio", "bpm_err%", "paper_err%",
-              "F_full");
+  std::printf("%-34s %7s %7s %7s %9s %9s %7s %7s\n", "piece", "F", "F_paper", "F_aubio", "bpm_err%", "paper_err%",
+              "F_full", "err_ms");
   double sum = 0.0, sum_paper = 0.0, sum_aubio = 0.0;
   bool ok = true;
   int n = 0;
@@ -112,8 +143,8 @@ bool run_quality(const fs::path& dir) {
       if (!(std::abs(bpm_err) <= 1.0)) ok = false;
     }
     if (f < f_aubio) ok = false;
-    std::printf("%-34s %7.4f %7.4f %7.4f %9.3f %9.3f %7.4f\n", c.name, f, f_paper, f_aubio, bpm_err, paper_err,
-                f_full);
+    std::printf("%-34s %7.4f %7.4f %7.4f %9.3f %9.3f %7.4f %7.2f\n", c.name, f, f_paper, f_aubio, bpm_err, paper_err,
+                f_full, mean_timing_error_ms(piece.beats, ours.beats.times_s));
     sum += f, sum_paper += f_paper, sum_aubio += f_aubio, ++n;
   }
   std::printf("%-34s %7.4f %7.4f %7.4f\n", "mean", sum / n, sum_paper / n, sum_aubio / n);
@@ -157,13 +188,18 @@ bool run_speed(const fs::path& dir) {
   const std::string path = write_long_stereo(dir);
   double best = 1e9;
   kp::AudioAnalysis a;
+  const double load = load_average();
+  const double cpu0 = cpu_seconds(RUSAGE_SELF);
   for (int i = 0; i < 5; ++i) best = std::min(best, end_to_end(path, i == 0 ? &a : nullptr));
-  double aubio_s = 0.0;
-  const auto aubio = aubio_beats(path, &aubio_s);
-  std::printf("10-minute 44.1 kHz stereo WAV: ours %.3f s (best of 5; %zu beats, %.2f BPM, spectrogram %d x %d = "
-              "%.1f MB), aubio beat %.3f s (%zu beats), ratio %.1fx\n",
-              best, a.beats.times_s.size(), a.beats.bpm, a.spectrogram.frames, a.spectrogram.bins,
-              double(a.spectrogram.power.size()) * 4.0 / 1e6, aubio_s, aubio.size(), aubio_s / best);
+  const double cpu = (cpu_seconds(RUSAGE_SELF) - cpu0) / 5.0;
+  double aubio_s = 0.0, aubio_cpu = 0.0;
+  const auto aubio = aubio_beats(path, &aubio_s, &aubio_cpu);
+  std::printf("10-minute 44.1 kHz stereo WAV (load average %.1f on %u cores):\n"
+              "  ours: %.3f s wall (best of 5), %.3f s CPU (mean); %zu beats, %.2f BPM; spectrogram %d x %d = %.1f MB\n"
+              "  aubio beat: %.3f s wall, %.3f s CPU; %zu beats\n  ratio: %.1fx wall, %.1fx CPU\n",
+              load, std::thread::hardware_concurrency(), best, cpu, a.beats.times_s.size(), a.beats.bpm,
+              a.spectrogram.frames, a.spectrogram.bins, double(a.spectrogram.power.size()) * 4.0 / 1e6, aubio_s,
+              aubio_cpu, aubio.size(), aubio_s / best, aubio_cpu / cpu);
   const bool ok = best <= 0.3 && best < aubio_s / 3.0;
   std::printf("speed targets (<= 0.3 s, < 1/3 of aubio): %s; peak memory: /usr/bin/time -v bench_audio --analyze %s\n",
               ok ? "MET" : "NOT MET", path.c_str());

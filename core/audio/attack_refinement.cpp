@@ -30,12 +30,12 @@ void refine_to_attacks(const AudioBuffer& audio, double before_s, double after_s
     e.assign(std::size_t(hi - lo + 2), 0.0);
     for (long i = lo; i <= hi; ++i) e[std::size_t(i - lo + 1)] = e[std::size_t(i - lo)] + hf(i);
     const double floor = 1e-12 + 1e-9 * e.back() / double(hi - lo + 1);
-    double best = std::log(4.0);
+    double best = 4.0;  // the ratio (no log: it is monotonic, and this loop runs per sample)
     long arg = -1;
     for (long n = c - before; n <= c + after; ++n) {
       const double before = e[std::size_t(n - lo)] - e[std::size_t(n - L - lo)];
       const double after = e[std::size_t(n + L - lo)] - e[std::size_t(n - lo)];
-      const double r = std::log((after + floor) / (before + floor));
+      const double r = (after + floor) / (before + floor);
       if (r >= best) best = r, arg = n;  // the last of a plateau: a click is where it starts
     }
     if (arg >= 0) t = double(arg) / rate;

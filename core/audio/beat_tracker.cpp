@@ -47,8 +47,10 @@ std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std:
   for (std::size_t k = 1; k < log_interval.size(); ++k) log_interval[k] = float(std::log(double(k)));
   for (long t = 0; t < T; ++t) {
     const double tau = period[std::size_t(t)];
-    const long lo = std::max(0L, t - long(std::lround(2.0 * tau)));
-    const long hi = t - long(std::lround(0.5 * tau));
+    // Intervals from tau / 1.5 to 1.5 tau: beyond, the penalty (16 at tightness 100) exceeds
+    // what any onset earns, and a gap is bridged by starting afresh instead.
+    const long lo = std::max(0L, t - long(std::lround(1.5 * tau)));
+    const long hi = t - long(std::lround(tau / 1.5));
     const float log_tau = float(std::log(tau));
     const float tight = float(tightness);
     float best = 0.0f;  // starting a new sequence here costs nothing and earns nothing
@@ -108,9 +110,11 @@ bool double_period_where_alternating(const std::vector<float>& d, const std::vec
   long start = 0;
   while (start < F) {
     long end = start + 1;
-    while (end < F && !(std::abs(std::log(period[std::size_t(std::min(F - 1, end + span))] / period[std::size_t(end)])) >
-                         std::log(1.25)))
-      ++end;
+    auto jumps = [&](long t) {
+      const double r = period[std::size_t(std::min(F - 1, t + span))] / period[std::size_t(t)];
+      return r > 1.25 || r < 1.0 / 1.25;
+    };
+    while (end < F && !jumps(end)) ++end;
     end = std::min(F, end + span / 2);
     long votes = 0;
     for (long t = start; t < end; ++t) votes += flag[std::size_t(t)];

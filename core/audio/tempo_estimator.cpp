@@ -38,6 +38,18 @@ double lag_value(const double* r, int lags, double lag) {
   return r[i] * (1.0 - a) + r[i + 1] * a;
 }
 
+// Dot product in eight independent lanes, so that the compiler vectorises it.
+float dot(const float* a, const float* b, long n) {
+  float lanes[8] = {};
+  long i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (int k = 0; k < 8; ++k) lanes[k] += a[i + k] * b[i + k];
+  float sum = 0.0f;
+  for (; i < n; ++i) sum += a[i] * b[i];
+  for (float l : lanes) sum += l;
+  return sum;
+}
+
 }  // namespace
 
 std::vector<double> local_period_frames(const std::vector<float>& novelty, const LocalTempoSettings& s) {
@@ -59,9 +71,7 @@ std::vector<double> local_period_frames(const std::vector<float>& novelty, const
     float* row = &block[std::size_t(b) * lags];
     for (int L = 0; L < lags; ++L) {
       const long end = std::min(t1, T - L);
-      float acc = 0.0f;
-      for (long t = t0; t < end; ++t) acc += novelty[std::size_t(t)] * novelty[std::size_t(t + L)];
-      row[L] = acc;
+      row[L] = end > t0 ? dot(novelty.data() + t0, novelty.data() + t0 + L, end - t0) : 0.0f;
     }
   }
 
