@@ -2,14 +2,1059 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ja_JP" sourcelanguage="en">
 <context>
+    <name>kp::ui::ActionTooltips</name>
+    <message>
+        <source>%1 (%2)</source>
+        <extracomment>An action&apos;s tooltip followed by its keyboard shortcuts, e.g. &quot;Accept (A)&quot;.</extracomment>
+        <translation>%1 (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::KeyPoseGallery</name>
+    <message>
+        <source>Key pose gallery</source>
+        <translation>キーポーズ一覧</translation>
+    </message>
+    <message>
+        <source>Key pose thumbnails</source>
+        <translation>キーポーズの縮小図</translation>
+    </message>
+    <message>
+        <source>No key poses yet.</source>
+        <translation>キーポーズはまだありません。</translation>
+    </message>
+    <message>
+        <source>Detected</source>
+        <translation>検出</translation>
+    </message>
+    <message>
+        <source>Reference</source>
+        <translation>基準</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::KeyPoseLane</name>
+    <message>
+        <source>Detected</source>
+        <translation>検出</translation>
+    </message>
+    <message>
+        <source>Accepted</source>
+        <translation>採用</translation>
+    </message>
+    <message>
+        <source>Rejected</source>
+        <translation>却下</translation>
+    </message>
+    <message>
+        <source>Moved</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <source>Added</source>
+        <translation>追加</translation>
+    </message>
+    <message>
+        <source>Key poses</source>
+        <translation>キーポーズ</translation>
+    </message>
+    <message>
+        <source>Reference</source>
+        <translation>基準</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::KeyPoseModel</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>Replace key poses with new detection</source>
+        <translation>キーポーズを新しい検出で置き換え</translation>
+    </message>
+    <message>
+        <source>Merge new detection</source>
+        <translation>新しい検出を統合</translation>
+    </message>
+    <message>
+        <source>Load reference annotation</source>
+        <translation>基準の注釈を読み込み</translation>
+    </message>
+    <message>
+        <source>Remove reference annotation</source>
+        <translation>基準の注釈を外す</translation>
+    </message>
+    <message>
+        <source>Accept key pose</source>
+        <translation>キーポーズを採用</translation>
+    </message>
+    <message>
+        <source>Reject key pose</source>
+        <translation>キーポーズを却下</translation>
+    </message>
+    <message>
+        <source>Move key pose</source>
+        <translation>キーポーズを移動</translation>
+    </message>
+    <message>
+        <source>Add key pose</source>
+        <translation>キーポーズを追加</translation>
+    </message>
+    <message>
+        <source>Delete key pose</source>
+        <translation>キーポーズを削除</translation>
+    </message>
+    <message>
+        <source>Edit key pose note</source>
+        <translation>キーポーズのメモを編集</translation>
+    </message>
+    <message>
+        <source>Move beat</source>
+        <translation>拍を移動</translation>
+    </message>
+    <message>
+        <source>Add beat</source>
+        <translation>拍を追加</translation>
+    </message>
+    <message>
+        <source>Delete beat</source>
+        <translation>拍を削除</translation>
+    </message>
+    <message>
+        <source>Add note</source>
+        <translation>メモを追加</translation>
+    </message>
+    <message>
+        <source>Edit note</source>
+        <translation>メモを編集</translation>
+    </message>
+    <message>
+        <source>Delete note</source>
+        <translation>メモを削除</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::KeyPoseThumbnail</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>Key pose at %1, %2</source>
+        <translation>%1 のキーポーズ、%2</translation>
+    </message>
+    <message>
+        <source>Reference key pose at %1</source>
+        <translation>%1 の基準キーポーズ</translation>
+    </message>
+    <message>
+        <source>Click to move the cursor here</source>
+        <translation>クリックするとカーソルがここへ移動します</translation>
+    </message>
+    <message>
+        <source>detected, not reviewed</source>
+        <translation>検出(未確認)</translation>
+    </message>
+    <message>
+        <source>accepted</source>
+        <translation>採用</translation>
+    </message>
+    <message>
+        <source>moved</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>却下</translation>
+    </message>
+    <message>
+        <source>added</source>
+        <translation>追加</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::KeyReferenceDialog</name>
+    <message>
+        <source>%1 &gt; %2</source>
+        <extracomment>The path of a submenu in the key reference, e.g. &quot;Edit &gt; Snap&quot;.</extracomment>
+        <translation>%1 &gt; %2</translation>
+    </message>
+    <message>
+        <source>Other keys</source>
+        <translation>その他のキー</translation>
+    </message>
+    <message>
+        <source>Mouse: timeline</source>
+        <translation>マウス: タイムライン</translation>
+    </message>
+    <message>
+        <source>Move the time cursor</source>
+        <translation>時刻カーソルを動かす</translation>
+    </message>
+    <message>
+        <source>Click or drag on a lane</source>
+        <translation>レーンをクリック、またはドラッグ</translation>
+    </message>
+    <message>
+        <source>Scroll through time</source>
+        <translation>時間方向に送る</translation>
+    </message>
+    <message>
+        <source>Move a key pose</source>
+        <translation>キーポーズを移動</translation>
+    </message>
+    <message>
+        <source>It snaps to beats, beat subdivisions and frames; a guide line shows the snap.</source>
+        <translation>拍・拍の細分・フレームに吸着します。吸着先はガイド線で示されます。</translation>
+    </message>
+    <message>
+        <source>Move a key pose freely</source>
+        <translation>キーポーズを自由に移動</translation>
+    </message>
+    <message>
+        <source>Shift+drag</source>
+        <translation>Shift+ドラッグ</translation>
+    </message>
+    <message>
+        <source>No snapping while Shift is held.</source>
+        <translation>Shift を押している間は吸着しません。</translation>
+    </message>
+    <message>
+        <source>Mouse: 3D view</source>
+        <translation>マウス: 3D 表示</translation>
+    </message>
+    <message>
+        <source>Drag</source>
+        <translation>ドラッグ</translation>
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation>平行移動</translation>
+    </message>
+    <message>
+        <source>Zoom</source>
+        <translation>拡大・縮小</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>ホイール</translation>
+    </message>
+    <message>
+        <source>Mouse: key pose gallery</source>
+        <translation>マウス: キーポーズ一覧</translation>
+    </message>
+    <message>
+        <source>Go to a key pose</source>
+        <translation>キーポーズへ移動</translation>
+    </message>
+    <message>
+        <source>Click its picture</source>
+        <translation>その絵をクリック</translation>
+    </message>
+    <message>
+        <source>Keys and Mouse</source>
+        <translation>キーとマウス</translation>
+    </message>
+    <message>
+        <source>&amp;Search:</source>
+        <translation>検索(&amp;S):</translation>
+    </message>
+    <message>
+        <source>An action or a key, e.g. Space</source>
+        <translation>操作名またはキー(例: Space)</translation>
+    </message>
+    <message>
+        <source>Search keys and actions</source>
+        <translation>キーと操作を検索</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>操作</translation>
+    </message>
+    <message>
+        <source>Keys or gesture</source>
+        <translation>キー・マウス操作</translation>
+    </message>
+    <message>
+        <source>What it does</source>
+        <translation>内容</translation>
+    </message>
+    <message>
+        <source>Keys and mouse gestures</source>
+        <translation>キーとマウス操作の一覧</translation>
+    </message>
+    <message>
+        <source>Zoom in and out</source>
+        <translation>拡大・縮小</translation>
+    </message>
+    <message>
+        <source>Round the pointer; every lane zooms together.</source>
+        <translation>ポインタの位置を中心に、全レーンがそろって拡大・縮小します。</translation>
+    </message>
+    <message>
+        <source>Shift+Wheel, or drag with the middle or right button</source>
+        <translation>Shift+ホイール、または中ボタン・右ボタンでドラッグ</translation>
+    </message>
+    <message>
+        <source>Select a time range</source>
+        <translation>時間範囲を選ぶ</translation>
+    </message>
+    <message>
+        <source>View &gt; Zoom to selection then shows just that range.</source>
+        <translation>そのあと「表示 &gt; 選択範囲に合わせる」で、その範囲だけを表示します。</translation>
+    </message>
+    <message>
+        <source>Drag it in the key pose lane</source>
+        <translation>キーポーズのレーンでドラッグ</translation>
+    </message>
+    <message>
+        <source>Hold Shift while dragging it</source>
+        <translation>Shift を押しながらドラッグ</translation>
+    </message>
+    <message>
+        <source>Turn round the dancer</source>
+        <translation>踊り手のまわりを回る</translation>
+    </message>
+    <message>
+        <source>The up axis stays upright.</source>
+        <translation>上下の軸は傾きません。</translation>
+    </message>
+    <message>
+        <source>Shift+drag, or drag with the middle button</source>
+        <translation>Shift+ドラッグ、または中ボタンでドラッグ</translation>
+    </message>
+</context>
+<context>
     <name>kp::ui::MainWindow</name>
     <message>
         <source>Keypose Studio</source>
         <translation>キーポーズ・スタジオ</translation>
     </message>
     <message>
-        <source>Open music and motion to find the key poses.</source>
-        <translation>音楽とモーションを開いて、キーポーズ(とめ)を見つけましょう。</translation>
+        <source>The analysis failed: %1</source>
+        <translation>解析に失敗しました: %1</translation>
+    </message>
+    <message>
+        <source>About Keypose Studio</source>
+        <translation>キーポーズ・スタジオについて</translation>
+    </message>
+    <message>
+        <source>Keypose Studio finds the key poses of a dance from its music and its motion capture (Shiratori, Nakazawa and Ikeuchi).</source>
+        <translation>キーポーズ・スタジオは、踊りの音楽とモーションキャプチャから、その踊りのキーポーズ(とめ)を見つけます(白鳥・中澤・池内の手法)。</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>ファイル(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Open &amp;music...</source>
+        <translation>音楽を開く(&amp;M)...</translation>
+    </message>
+    <message>
+        <source>Open m&amp;otion...</source>
+        <translation>モーションを開く(&amp;O)...</translation>
+    </message>
+    <message>
+        <source>&amp;Open session...</source>
+        <translation>セッションを開く(&amp;O)...</translation>
+    </message>
+    <message>
+        <source>&amp;Save session</source>
+        <translation>セッションを保存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save session &amp;as...</source>
+        <translation>名前を付けてセッションを保存(&amp;A)...</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>終了(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>表示(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Playback</source>
+        <translation>再生(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Review</source>
+        <translation>確認(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Analysis</source>
+        <translation>解析(&amp;A)</translation>
+    </message>
+    <message>
+        <source>&amp;Run analysis again</source>
+        <translation>もう一度解析(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel analysis</source>
+        <translation>解析を中止(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Motion only (baseline)</source>
+        <translation>動きだけで解析(比較用の基本手法)(&amp;M)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>ヘルプ(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard reference</source>
+        <translation>キー操作一覧(&amp;K)</translation>
+    </message>
+    <message>
+        <source>&amp;About Keypose Studio</source>
+        <translation>キーポーズ・スタジオについて(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Transport</source>
+        <translation>再生操作</translation>
+    </message>
+    <message>
+        <source>%1: not a music, motion or session file this program reads.</source>
+        <translation>%1: このプログラムが読める音楽・モーション・セッションのファイルではありません。</translation>
+    </message>
+    <message>
+        <source>Open music</source>
+        <translation>音楽を開く</translation>
+    </message>
+    <message>
+        <source>Music (%1)</source>
+        <translation>音楽 (%1)</translation>
+    </message>
+    <message>
+        <source>Open motion</source>
+        <translation>モーションを開く</translation>
+    </message>
+    <message>
+        <source>Motion capture (%1)</source>
+        <translation>モーションキャプチャ (%1)</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>セッションを開く</translation>
+    </message>
+    <message>
+        <source>Sessions (*.json)</source>
+        <translation>セッション (*.json)</translation>
+    </message>
+    <message>
+        <source>The session cannot be opened: %1</source>
+        <translation>セッションを開けません: %1</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
+    </message>
+    <message>
+        <source>The session cannot be saved: %1</source>
+        <translation>セッションを保存できません: %1</translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation>セッションを保存</translation>
+    </message>
+    <message>
+        <source>The skeleton cannot be drawn: %1</source>
+        <translation>骨格を描けません: %1</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::MessageBanner</name>
+    <message>
+        <source>Close the message</source>
+        <translation>メッセージを閉じる</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>メッセージ</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::MotionImportDialog</name>
+    <message>
+        <source>Import motion</source>
+        <translation>モーションの読み込み</translation>
+    </message>
+    <message>
+        <source>Z is up</source>
+        <translation>Z が上</translation>
+    </message>
+    <message>
+        <source>Y is up</source>
+        <translation>Y が上</translation>
+    </message>
+    <message>
+        <source>Up axis</source>
+        <translation>上の軸</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>単位</translation>
+    </message>
+    <message>
+        <source> frames/s</source>
+        <translation> フレーム/秒</translation>
+    </message>
+    <message>
+        <source>Frame rate</source>
+        <translation>フレームレート</translation>
+    </message>
+    <message>
+        <source>stated in the file</source>
+        <translation>ファイルに記載</translation>
+    </message>
+    <message>
+        <source>guessed</source>
+        <translation>推定</translation>
+    </message>
+    <message>
+        <source>Format %1. Up axis %2 (%3); units %4 (%5); %6 frames/s (%7).</source>
+        <translation>形式 %1。上の軸 %2(%3)、単位 %4(%5)、%6 フレーム/秒(%7)。</translation>
+    </message>
+    <message>
+        <source>Up axis:</source>
+        <translation>上の軸:</translation>
+    </message>
+    <message>
+        <source>Units:</source>
+        <translation>単位:</translation>
+    </message>
+    <message>
+        <source>Frame rate:</source>
+        <translation>フレームレート:</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::MotionPreview</name>
+    <message>
+        <source>Preview of the first frame</source>
+        <translation>最初のフレームのプレビュー</translation>
+    </message>
+    <message>
+        <source>Nothing to preview</source>
+        <translation>プレビューするものがありません</translation>
+    </message>
+    <message>
+        <source>Height %1 m (grid: 1 m)</source>
+        <translation>高さ %1 m(格子: 1 m)</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::OffsetControl</name>
+    <message>
+        <source>Music offset:</source>
+        <translation>音楽のずれ:</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ミリ秒</translation>
+    </message>
+    <message>
+        <source>Music offset in milliseconds</source>
+        <translation>音楽のずれ(ミリ秒)</translation>
+    </message>
+    <message>
+        <source>Audio time = motion time + offset. Positive: the music starts earlier.</source>
+        <translation>音楽の時刻 = モーションの時刻 + ずれ。正の値では音楽が早く始まります。</translation>
+    </message>
+    <message>
+        <source>−10</source>
+        <translation>−10</translation>
+    </message>
+    <message>
+        <source>Offset 10 ms less</source>
+        <translation>ずれを 10 ミリ秒減らす</translation>
+    </message>
+    <message>
+        <source>+10</source>
+        <translation>+10</translation>
+    </message>
+    <message>
+        <source>Offset 10 ms more</source>
+        <translation>ずれを 10 ミリ秒増やす</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::OnsetLane</name>
+    <message>
+        <source>Onsets D(t)</source>
+        <translation>発音時刻関数 D(t)</translation>
+    </message>
+    <message>
+        <source>Onset function</source>
+        <translation>発音時刻関数</translation>
+    </message>
+    <message>
+        <source>Beats</source>
+        <translation>拍</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::PlaybackClock</name>
+    <message>
+        <source>No sound device: playing silently.</source>
+        <translation>音声装置がありません。音を出さずに再生します。</translation>
+    </message>
+    <message>
+        <source>The music cannot be played (%1): playing silently.</source>
+        <translation>音楽を再生できません(%1)。音を出さずに再生します。</translation>
+    </message>
+    <message>
+        <source>The sound device does not advance: playing silently.</source>
+        <translation>音声装置が進みません。音を出さずに再生します。</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>環境設定</translation>
+    </message>
+    <message>
+        <source>Interface &amp;language:</source>
+        <translation>表示言語(&amp;L):</translation>
+    </message>
+    <message>
+        <source>The language of menus, labels and messages. It changes at once.</source>
+        <translation>メニュー・表示・メッセージの言語です。すぐに切り替わります。</translation>
+    </message>
+    <message>
+        <source>Text &amp;size:</source>
+        <translation>文字の大きさ(&amp;S):</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <extracomment>Suffix of the text size, in percent of the system&apos;s normal size.</extracomment>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>Size of all interface text, in percent of the system&apos;s normal size.</source>
+        <translation>画面の文字すべての大きさ(システム標準に対する百分率)。</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::RecentFiles</name>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>最近使ったファイル(&amp;R)</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::SessionAutosave</name>
+    <message>
+        <source>Cannot create the recovery folder %1</source>
+        <translation>復元用フォルダ %1 を作成できません</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>自動保存に失敗しました: %1</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::SkeletonGlWidget</name>
+    <message>
+        <source>OpenGL %1.%2 only; the 3D view needs OpenGL 3.3.</source>
+        <translation>OpenGL %1.%2 しかありません。3D 表示には OpenGL 3.3 が必要です。</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::SkeletonView</name>
+    <message>
+        <source>3D skeleton view</source>
+        <translation>3D 骨格表示</translation>
+    </message>
+    <message>
+        <source>3D view camera</source>
+        <translation>3D 表示のカメラ</translation>
+    </message>
+    <message>
+        <source>Front</source>
+        <translation>正面</translation>
+    </message>
+    <message>
+        <source>Look at the dancer from the front</source>
+        <translation>踊り手を正面から見る</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>側面</translation>
+    </message>
+    <message>
+        <source>Look at the dancer from their left side</source>
+        <translation>踊り手を左側から見る</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>真上</translation>
+    </message>
+    <message>
+        <source>Look down on the dancer from above</source>
+        <translation>踊り手を真上から見下ろす</translation>
+    </message>
+    <message>
+        <source>Frame all</source>
+        <translation>全体を表示</translation>
+    </message>
+    <message>
+        <source>Fit the whole dance into the view</source>
+        <translation>踊り全体が収まるように表示</translation>
+    </message>
+    <message>
+        <source>3D view unavailable</source>
+        <translation>3D 表示は使えません</translation>
+    </message>
+    <message>
+        <source>OpenGL is not available on this display.</source>
+        <translation>このディスプレイでは OpenGL が使えません。</translation>
+    </message>
+    <message>
+        <source>3D skeleton</source>
+        <translation>3D 骨格</translation>
+    </message>
+    <message>
+        <source>Drag to turn round the dancer, middle-drag or Shift+drag to pan, wheel to zoom.</source>
+        <translation>ドラッグで踊り手のまわりを回り、中ボタンか Shift+ドラッグで平行移動、ホイールで拡大・縮小します。</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Only OpenGL ES is available; the 3D view needs OpenGL 3.3.</source>
+        <translation>OpenGL ES しかありません。3D 表示には OpenGL 3.3 が必要です。</translation>
+    </message>
+    <message>
+        <source>OpenGL %1.%2 only; the 3D view needs OpenGL 3.3.</source>
+        <translation>OpenGL %1.%2 しかありません。3D 表示には OpenGL 3.3 が必要です。</translation>
+    </message>
+    <message>
+        <source>The 3D view is off: %1</source>
+        <translation>3D 表示は停止中です: %1</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::SpectrogramLane</name>
+    <message>
+        <source>Spectrogram</source>
+        <translation>スペクトログラム</translation>
+    </message>
+    <message>
+        <source>Beats</source>
+        <translation>拍</translation>
+    </message>
+    <message>
+        <source>%1 kHz</source>
+        <translation>%1 kHz</translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::SpeedLane</name>
+    <message>
+        <source>L hand</source>
+        <translation>左手</translation>
+    </message>
+    <message>
+        <source>R hand</source>
+        <translation>右手</translation>
+    </message>
+    <message>
+        <source>L foot</source>
+        <translation>左足</translation>
+    </message>
+    <message>
+        <source>R foot</source>
+        <translation>右足</translation>
+    </message>
+    <message>
+        <source>CoM</source>
+        <translation>重心</translation>
+    </message>
+    <message>
+        <source>Candidates</source>
+        <translation>候補</translation>
+    </message>
+    <message>
+        <source>CoM m/s</source>
+        <translation>重心 m/s</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::StatusSummary</name>
+    <message>
+        <source>Analysis progress</source>
+        <translation>解析の進み具合</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>中止</translation>
+    </message>
+    <message>
+        <source>Cancel the analysis</source>
+        <translation>解析を中止</translation>
+    </message>
+    <message>
+        <source>Stop the analysis that is running</source>
+        <translation>実行中の解析を止める</translation>
+    </message>
+    <message>
+        <source>Tempo</source>
+        <translation>テンポ</translation>
+    </message>
+    <message>
+        <source>Beat count</source>
+        <translation>拍数</translation>
+    </message>
+    <message>
+        <source>Key poses reviewed</source>
+        <translation>確認済みのキーポーズ</translation>
+    </message>
+    <message>
+        <source>Tempo: —</source>
+        <translation>テンポ: —</translation>
+    </message>
+    <message>
+        <source>Tempo: %1 BPM (beat %2 s)</source>
+        <translation>テンポ: %1 BPM(1 拍 %2 秒)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n beat(s)</source>
+        <translation>
+            <numerusform>%n 拍</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n key pose(s), %1 reviewed</source>
+        <translation>
+            <numerusform>キーポーズ %n 個(確認済み %1)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::TimelineWidget</name>
+    <message>
+        <source>Timeline</source>
+        <translation>タイムライン</translation>
+    </message>
+    <message>
+        <source>Timeline lanes</source>
+        <translation>タイムラインのレーン</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>時刻 (秒)</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::WorkspaceActions</name>
+    <message>
+        <source>Play / pause</source>
+        <translation>再生 / 一時停止</translation>
+    </message>
+    <message>
+        <source>Play or pause the music and the dance</source>
+        <translation>音楽と踊りを再生、または一時停止</translation>
+    </message>
+    <message>
+        <source>Back one frame</source>
+        <translation>1 フレーム戻る</translation>
+    </message>
+    <message>
+        <source>Move the cursor one motion frame back</source>
+        <translation>カーソルをモーションの 1 フレーム前へ</translation>
+    </message>
+    <message>
+        <source>Forward one frame</source>
+        <translation>1 フレーム進む</translation>
+    </message>
+    <message>
+        <source>Move the cursor one motion frame on</source>
+        <translation>カーソルをモーションの 1 フレーム先へ</translation>
+    </message>
+    <message>
+        <source>Back ten frames</source>
+        <translation>10 フレーム戻る</translation>
+    </message>
+    <message>
+        <source>Move the cursor ten frames back</source>
+        <translation>カーソルを 10 フレーム前へ</translation>
+    </message>
+    <message>
+        <source>Forward ten frames</source>
+        <translation>10 フレーム進む</translation>
+    </message>
+    <message>
+        <source>Move the cursor ten frames on</source>
+        <translation>カーソルを 10 フレーム先へ</translation>
+    </message>
+    <message>
+        <source>Previous key pose</source>
+        <translation>前のキーポーズ</translation>
+    </message>
+    <message>
+        <source>Go to the previous key pose</source>
+        <translation>前のキーポーズへ移動</translation>
+    </message>
+    <message>
+        <source>Next key pose</source>
+        <translation>次のキーポーズ</translation>
+    </message>
+    <message>
+        <source>Go to the next key pose</source>
+        <translation>次のキーポーズへ移動</translation>
+    </message>
+    <message>
+        <source>Previous beat</source>
+        <translation>前の拍</translation>
+    </message>
+    <message>
+        <source>Go to the previous beat</source>
+        <translation>前の拍へ移動</translation>
+    </message>
+    <message>
+        <source>Next beat</source>
+        <translation>次の拍</translation>
+    </message>
+    <message>
+        <source>Go to the next beat</source>
+        <translation>次の拍へ移動</translation>
+    </message>
+    <message>
+        <source>Normal speed</source>
+        <translation>通常の速さ</translation>
+    </message>
+    <message>
+        <source>Half speed</source>
+        <translation>1/2 の速さ</translation>
+    </message>
+    <message>
+        <source>Quarter speed</source>
+        <translation>1/4 の速さ</translation>
+    </message>
+    <message>
+        <source>Play at this speed</source>
+        <translation>この速さで再生</translation>
+    </message>
+    <message>
+        <source>Accept and next</source>
+        <translation>採用して次へ</translation>
+    </message>
+    <message>
+        <source>Accept the key pose at the cursor and go to the next one to review</source>
+        <translation>カーソル位置のキーポーズを採用し、次の未確認のキーポーズへ移動</translation>
+    </message>
+    <message>
+        <source>Reject and next</source>
+        <translation>却下して次へ</translation>
+    </message>
+    <message>
+        <source>Reject the key pose at the cursor and go to the next one to review</source>
+        <translation>カーソル位置のキーポーズを却下し、次の未確認のキーポーズへ移動</translation>
+    </message>
+    <message>
+        <source>Add key pose</source>
+        <translation>キーポーズを追加</translation>
+    </message>
+    <message>
+        <source>Add a key pose at the cursor</source>
+        <translation>カーソル位置にキーポーズを追加</translation>
+    </message>
+    <message>
+        <source>Delete key pose</source>
+        <translation>キーポーズを削除</translation>
+    </message>
+    <message>
+        <source>Remove the key pose at the cursor</source>
+        <translation>カーソル位置のキーポーズを削除</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>元に戻す</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>やり直し</translation>
+    </message>
+    <message>
+        <source>Zoom in</source>
+        <translation>拡大</translation>
+    </message>
+    <message>
+        <source>Show less time, in more detail</source>
+        <translation>短い時間を詳しく表示</translation>
+    </message>
+    <message>
+        <source>Zoom out</source>
+        <translation>縮小</translation>
+    </message>
+    <message>
+        <source>Show more time</source>
+        <translation>長い時間を表示</translation>
+    </message>
+    <message>
+        <source>Zoom to fit</source>
+        <translation>全体に合わせる</translation>
+    </message>
+    <message>
+        <source>Show the whole performance</source>
+        <translation>演技全体を表示</translation>
+    </message>
+    <message>
+        <source>Zoom to selection</source>
+        <translation>選択範囲に合わせる</translation>
+    </message>
+    <message>
+        <source>Show the time range selected with Shift+drag</source>
+        <translation>Shift+ドラッグで選んだ時間範囲を表示</translation>
+    </message>
+    <message>
+        <source>Scroll left</source>
+        <translation>左へ送る</translation>
+    </message>
+    <message>
+        <source>Move the view back by a tenth</source>
+        <translation>表示を 1/10 だけ前へ</translation>
+    </message>
+    <message>
+        <source>Scroll right</source>
+        <translation>右へ送る</translation>
+    </message>
+    <message>
+        <source>Move the view on by a tenth</source>
+        <translation>表示を 1/10 だけ先へ</translation>
+    </message>
+    <message>
+        <source>Logarithmic frequency</source>
+        <translation>周波数を対数目盛で</translation>
+    </message>
+    <message>
+        <source>Spectrogram frequency axis: logarithmic or linear</source>
+        <translation>スペクトログラムの周波数軸: 対数目盛か線形目盛か</translation>
+    </message>
+    <message>
+        <source>Music earlier by 10 ms</source>
+        <translation>音楽を 10 ミリ秒早める</translation>
+    </message>
+    <message>
+        <source>Nudge the offset between music and motion by -10 ms</source>
+        <translation>音楽とモーションのずれを -10 ミリ秒動かす</translation>
+    </message>
+    <message>
+        <source>Music later by 10 ms</source>
+        <translation>音楽を 10 ミリ秒遅らせる</translation>
+    </message>
+    <message>
+        <source>Nudge the offset between music and motion by +10 ms</source>
+        <translation>音楽とモーションのずれを +10 ミリ秒動かす</translation>
     </message>
 </context>
 </TS>
