@@ -50,6 +50,50 @@ void check_time(double t) {
   if (!std::isfinite(t)) throw std::invalid_argument("time is not a finite number");
 }
 
+template <typename T>
+const T* find_by_id(const std::vector<T>& items, int id) {
+  const int i = index_of(items, id);
+  return i < 0 ? nullptr : &items[i];
+}
+
+// Inserts with its own id, or a fresh one for id 0; ids are never reused, so the counter only
+// grows. `what` names the kind of item in the error for a duplicate id.
+template <typename T>
+int insert_with_id(std::vector<T>& items, T item, int& next_id, const char* what) {
+  check_time(item.time_s);
+  if (item.id < 0) throw std::invalid_argument("negative id");
+  if (item.id != 0 && index_of(items, item.id) >= 0)
+    throw std::invalid_argument(std::string(what) + " id " + std::to_string(item.id) +
+                                " already exists");
+  if (item.id == 0)
+    item.id = next_id++;
+  else
+    next_id = std::max(next_id, item.id + 1);
+  const int id = item.id;
+  insert_sorted(items, std::move(item));
+  return id;
+}
+
+template <typename T>
+bool set_time(std::vector<T>& items, int id, double time_s) {
+  check_time(time_s);
+  const int i = index_of(items, id);
+  if (i < 0) return false;
+  items[i].time_s = time_s;
+  resort(items, i);
+  return true;
+}
+
+template <typename T>
+bool replace_item(std::vector<T>& items, const T& item) {
+  check_time(item.time_s);
+  const int i = index_of(items, item.id);
+  if (i < 0) return false;
+  items[i] = item;
+  resort(items, i);
+  return true;
+}
+
 }  // namespace
 
 std::string_view key_pose_status_key(KeyPoseStatus status) { return kStatusKeys[int(status)]; }
@@ -60,30 +104,14 @@ std::optional<KeyPoseStatus> key_pose_status_from_key(std::string_view key) {
   return std::nullopt;
 }
 
-int AnnotationDocument::take_id(int requested, int& next_id) {
-  if (requested < 0) throw std::invalid_argument("negative id");
-  if (requested == 0) return next_id++;
-  next_id = std::max(next_id, requested + 1);
-  return requested;
-}
-
 // ---- key poses ----
 
-const KeyPose* AnnotationDocument::key_pose(int id) const {
-  const int i = key_pose_index(id);
-  return i < 0 ? nullptr : &key_poses_[i];
-}
+const KeyPose* AnnotationDocument::key_pose(int id) const { return find_by_id(key_poses_, id); }
 
 int AnnotationDocument::key_pose_index(int id) const { return index_of(key_poses_, id); }
 
 int AnnotationDocument::insert_key_pose(KeyPose key_pose) {
-  check_time(key_pose.time_s);
-  if (key_pose.id != 0 && key_pose_index(key_pose.id) >= 0)
-    throw std::invalid_argument("key pose id " + std::to_string(key_pose.id) + " already exists");
-  key_pose.id = take_id(key_pose.id, next_key_pose_id_);
-  const int id = key_pose.id;
-  insert_sorted(key_poses_, std::move(key_pose));
-  return id;
+  return insert_with_id(key_poses_, std::move(key_pose), next_key_pose_id_, "key pose");
 }
 
 std::optional<KeyPose> AnnotationDocument::remove_key_pose(int id) {
@@ -91,12 +119,7 @@ std::optional<KeyPose> AnnotationDocument::remove_key_pose(int id) {
 }
 
 bool AnnotationDocument::set_key_pose_time(int id, double time_s) {
-  check_time(time_s);
-  const int i = key_pose_index(id);
-  if (i < 0) return false;
-  key_poses_[i].time_s = time_s;
-  resort(key_poses_, i);
-  return true;
+  return set_time(key_poses_, id, time_s);
 }
 
 bool AnnotationDocument::set_key_pose_status(int id, KeyPoseStatus status) {
@@ -114,12 +137,7 @@ bool AnnotationDocument::set_key_pose_note(int id, std::string note) {
 }
 
 bool AnnotationDocument::replace_key_pose(const KeyPose& key_pose) {
-  check_time(key_pose.time_s);
-  const int i = key_pose_index(key_pose.id);
-  if (i < 0) return false;
-  key_poses_[i] = key_pose;
-  resort(key_poses_, i);
-  return true;
+  return replace_item(key_poses_, key_pose);
 }
 
 int AnnotationDocument::reviewed_count() const {
@@ -144,42 +162,21 @@ std::vector<double> AnnotationDocument::active_key_pose_times() const {
 
 // ---- beats ----
 
-const Beat* AnnotationDocument::beat(int id) const {
-  const int i = beat_index(id);
-  return i < 0 ? nullptr : &beats_[i];
-}
+const Beat* AnnotationDocument::beat(int id) const { return find_by_id(beats_, id); }
 
 int AnnotationDocument::beat_index(int id) const { return index_of(beats_, id); }
 
 int AnnotationDocument::insert_beat(Beat beat) {
-  check_time(beat.time_s);
-  if (beat.id != 0 && beat_index(beat.id) >= 0)
-    throw std::invalid_argument("beat id " + std::to_string(beat.id) + " already exists");
-  beat.id = take_id(beat.id, next_beat_id_);
-  const int id = beat.id;
-  insert_sorted(beats_, std::move(beat));
-  return id;
+  return insert_with_id(beats_, std::move(beat), next_beat_id_, "beat");
 }
 
 std::optional<Beat> AnnotationDocument::remove_beat(int id) { return remove_by_id(beats_, id); }
 
 bool AnnotationDocument::set_beat_time(int id, double time_s) {
-  check_time(time_s);
-  const int i = beat_index(id);
-  if (i < 0) return false;
-  beats_[i].time_s = time_s;
-  resort(beats_, i);
-  return true;
+  return set_time(beats_, id, time_s);
 }
 
-bool AnnotationDocument::replace_beat(const Beat& beat) {
-  check_time(beat.time_s);
-  const int i = beat_index(beat.id);
-  if (i < 0) return false;
-  beats_[i] = beat;
-  resort(beats_, i);
-  return true;
-}
+bool AnnotationDocument::replace_beat(const Beat& beat) { return replace_item(beats_, beat); }
 
 std::vector<double> AnnotationDocument::beat_times() const {
   std::vector<double> times;
@@ -190,19 +187,10 @@ std::vector<double> AnnotationDocument::beat_times() const {
 
 // ---- notes ----
 
-const TimelineNote* AnnotationDocument::note(int id) const {
-  const int i = index_of(notes_, id);
-  return i < 0 ? nullptr : &notes_[i];
-}
+const TimelineNote* AnnotationDocument::note(int id) const { return find_by_id(notes_, id); }
 
 int AnnotationDocument::insert_note(TimelineNote note) {
-  check_time(note.time_s);
-  if (note.id != 0 && index_of(notes_, note.id) >= 0)
-    throw std::invalid_argument("note id " + std::to_string(note.id) + " already exists");
-  note.id = take_id(note.id, next_note_id_);
-  const int id = note.id;
-  insert_sorted(notes_, std::move(note));
-  return id;
+  return insert_with_id(notes_, std::move(note), next_note_id_, "note");
 }
 
 std::optional<TimelineNote> AnnotationDocument::remove_note(int id) {

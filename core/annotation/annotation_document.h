@@ -131,7 +131,6 @@ public:
   bool operator==(const AnnotationDocument& other) const;
 
 private:
-  int take_id(int requested, int& next_id);
   std::vector<KeyPose> key_poses_;
   std::vector<Beat> beats_;
   std::vector<TimelineNote> notes_;

@@ -3,54 +3,48 @@
 #include "review/key_pose_model.h"
 
 namespace kp::ui {
+namespace {
 
-ReplaceKeyPoseCommand::ReplaceKeyPoseCommand(KeyPoseModel* model, KeyPose before, KeyPose after,
-                                             const QString& text)
+// The model's primitive edits, by item type, for the command templates.
+int insert(KeyPoseModel* m, const KeyPose& k) { return m->commandInsertKeyPose(k); }
+int insert(KeyPoseModel* m, const Beat& b) { return m->commandInsertBeat(b); }
+int insert(KeyPoseModel* m, const TimelineNote& n) { return m->commandInsertNote(n); }
+void remove(KeyPoseModel* m, const KeyPose& k) { m->commandRemoveKeyPose(k.id); }
+void remove(KeyPoseModel* m, const Beat& b) { m->commandRemoveBeat(b.id); }
+void remove(KeyPoseModel* m, const TimelineNote& n) { m->commandRemoveNote(n.id); }
+void replace(KeyPoseModel* m, const KeyPose& k) { m->commandReplaceKeyPose(k); }
+void replace(KeyPoseModel* m, const Beat& b) { m->commandReplaceBeat(b); }
+
+}  // namespace
+
+template <typename T>
+ReplaceCommand<T>::ReplaceCommand(KeyPoseModel* model, T before, T after, const QString& text)
     : QUndoCommand(text), model_(model), before_(std::move(before)), after_(std::move(after)) {}
-void ReplaceKeyPoseCommand::undo() { model_->commandReplaceKeyPose(before_); }
-void ReplaceKeyPoseCommand::redo() { model_->commandReplaceKeyPose(after_); }
+template <typename T>
+void ReplaceCommand<T>::undo() { replace(model_, before_); }
+template <typename T>
+void ReplaceCommand<T>::redo() { replace(model_, after_); }
 
-KeyPoseExistenceCommand::KeyPoseExistenceCommand(KeyPoseModel* model, KeyPose key_pose,
-                                                 bool insert, const QString& text)
-    : QUndoCommand(text), model_(model), key_pose_(std::move(key_pose)), insert_(insert) {}
-void KeyPoseExistenceCommand::undo() { apply(!insert_); }
-void KeyPoseExistenceCommand::redo() { apply(insert_); }
-void KeyPoseExistenceCommand::apply(bool insert) {
-  if (insert)
-    key_pose_.id = model_->commandInsertKeyPose(key_pose_);
+template <typename T>
+ExistenceCommand<T>::ExistenceCommand(KeyPoseModel* model, T item, bool insert, const QString& text)
+    : QUndoCommand(text), model_(model), item_(std::move(item)), insert_(insert) {}
+template <typename T>
+void ExistenceCommand<T>::undo() { apply(!insert_); }
+template <typename T>
+void ExistenceCommand<T>::redo() { apply(insert_); }
+template <typename T>
+void ExistenceCommand<T>::apply(bool insert_it) {
+  if (insert_it)
+    item_.id = insert(model_, item_);
   else
-    model_->commandRemoveKeyPose(key_pose_.id);
+    remove(model_, item_);
 }
 
-ReplaceBeatCommand::ReplaceBeatCommand(KeyPoseModel* model, Beat before, Beat after,
-                                       const QString& text)
-    : QUndoCommand(text), model_(model), before_(before), after_(after) {}
-void ReplaceBeatCommand::undo() { model_->commandReplaceBeat(before_); }
-void ReplaceBeatCommand::redo() { model_->commandReplaceBeat(after_); }
-
-BeatExistenceCommand::BeatExistenceCommand(KeyPoseModel* model, Beat beat, bool insert,
-                                           const QString& text)
-    : QUndoCommand(text), model_(model), beat_(beat), insert_(insert) {}
-void BeatExistenceCommand::undo() { apply(!insert_); }
-void BeatExistenceCommand::redo() { apply(insert_); }
-void BeatExistenceCommand::apply(bool insert) {
-  if (insert)
-    beat_.id = model_->commandInsertBeat(beat_);
-  else
-    model_->commandRemoveBeat(beat_.id);
-}
-
-NoteExistenceCommand::NoteExistenceCommand(KeyPoseModel* model, TimelineNote note, bool insert,
-                                           const QString& text)
-    : QUndoCommand(text), model_(model), note_(std::move(note)), insert_(insert) {}
-void NoteExistenceCommand::undo() { apply(!insert_); }
-void NoteExistenceCommand::redo() { apply(insert_); }
-void NoteExistenceCommand::apply(bool insert) {
-  if (insert)
-    note_.id = model_->commandInsertNote(note_);
-  else
-    model_->commandRemoveNote(note_.id);
-}
+template class ReplaceCommand<KeyPose>;
+template class ReplaceCommand<Beat>;
+template class ExistenceCommand<KeyPose>;
+template class ExistenceCommand<Beat>;
+template class ExistenceCommand<TimelineNote>;
 
 NoteTextCommand::NoteTextCommand(KeyPoseModel* model, int id, std::string before,
                                  std::string after, const QString& text)

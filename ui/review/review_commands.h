@@ -10,72 +10,42 @@ namespace kp::ui {
 
 class KeyPoseModel;
 
-// Any change to one key pose (accept, reject, move, note): before and after share the id.
-class ReplaceKeyPoseCommand : public QUndoCommand {
+// Any change to one item (accept, reject, move, note; a beat moved): before and after share the
+// id. T is KeyPose or Beat.
+template <typename T>
+class ReplaceCommand : public QUndoCommand {
 public:
-  ReplaceKeyPoseCommand(KeyPoseModel* model, KeyPose before, KeyPose after, const QString& text);
+  ReplaceCommand(KeyPoseModel* model, T before, T after, const QString& text);
   void undo() override;
   void redo() override;
 
 private:
   KeyPoseModel* model_;
-  KeyPose before_, after_;
+  T before_, after_;
 };
 
-// Adding (insert = true) or deleting (insert = false) one key pose. The first redo of an add
-// assigns the id; later redos reuse it.
-class KeyPoseExistenceCommand : public QUndoCommand {
+// Adding (insert = true) or deleting (insert = false) one item. The first redo of an add assigns
+// the id; later redos reuse it. T is KeyPose, Beat or TimelineNote.
+template <typename T>
+class ExistenceCommand : public QUndoCommand {
 public:
-  KeyPoseExistenceCommand(KeyPoseModel* model, KeyPose key_pose, bool insert, const QString& text);
+  ExistenceCommand(KeyPoseModel* model, T item, bool insert, const QString& text);
   void undo() override;
   void redo() override;
-  int id() const { return key_pose_.id; }
-
-private:
-  void apply(bool insert);
-  KeyPoseModel* model_;
-  KeyPose key_pose_;
-  bool insert_;
-};
-
-class ReplaceBeatCommand : public QUndoCommand {
-public:
-  ReplaceBeatCommand(KeyPoseModel* model, Beat before, Beat after, const QString& text);
-  void undo() override;
-  void redo() override;
-
-private:
-  KeyPoseModel* model_;
-  Beat before_, after_;
-};
-
-class BeatExistenceCommand : public QUndoCommand {
-public:
-  BeatExistenceCommand(KeyPoseModel* model, Beat beat, bool insert, const QString& text);
-  void undo() override;
-  void redo() override;
-  int id() const { return beat_.id; }
+  int id() const { return item_.id; }
 
 private:
   void apply(bool insert);
   KeyPoseModel* model_;
-  Beat beat_;
+  T item_;
   bool insert_;
 };
 
-class NoteExistenceCommand : public QUndoCommand {
-public:
-  NoteExistenceCommand(KeyPoseModel* model, TimelineNote note, bool insert, const QString& text);
-  void undo() override;
-  void redo() override;
-  int id() const { return note_.id; }
-
-private:
-  void apply(bool insert);
-  KeyPoseModel* model_;
-  TimelineNote note_;
-  bool insert_;
-};
+using ReplaceKeyPoseCommand = ReplaceCommand<KeyPose>;
+using ReplaceBeatCommand = ReplaceCommand<Beat>;
+using KeyPoseExistenceCommand = ExistenceCommand<KeyPose>;
+using BeatExistenceCommand = ExistenceCommand<Beat>;
+using NoteExistenceCommand = ExistenceCommand<TimelineNote>;
 
 class NoteTextCommand : public QUndoCommand {
 public:
