@@ -212,8 +212,9 @@ std::string PdfWriter::bytes() const {
   for (int i = 0; i < pages; ++i) kids += std::to_string(first_page_object + 2 * i) + " 0 R ";
   object("<< /Type /Catalog /Pages 2 0 R >>");
   object("<< /Type /Pages /Kids [" + kids + "] /Count " + std::to_string(pages) + " >>");
-  object("<< /Title " + utf16_text_string(title_) + " /Producer " +
-         utf16_text_string(std::string(kProgramName) + " " + kProgramVersion) + " >>");
+  // The producer is ASCII: a plain string (PDFDocEncoding), readable in the file.
+  object("<< /Title " + utf16_text_string(title_) + " /Producer (" + kProgramName + " " +
+         kProgramVersion + ") >>");
   object("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica /Encoding /WinAnsiEncoding >>");
   object("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica-Bold /Encoding /WinAnsiEncoding >>");
   object("<< /Type /Font /Subtype /Type0 /BaseFont /HeiseiKakuGo-W5 /Encoding /UniJIS-UCS2-H "

@@ -6,8 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include "annotation/key_pose_sheet.h"
+#include "annotation/motion_export.h"
 #include "common/version.h"
 #include "export_fixture.h"
+#include "motion/bvh_document.h"
+#include "motion/motion_file.h"
 
 namespace kp {
 namespace {
@@ -69,6 +73,74 @@ TEST(ExportGolden, DecimalPointIgnoresTheLocale) {
   EXPECT_EQ(format_decimal(-0.0000001, 3), "0.000");
   std::setlocale(LC_ALL, "C");
   std::locale::global(std::locale::classic());
+}
+
+}  // namespace
+}  // namespace kp
+
+namespace kp {
+namespace {
+
+// A tiny capture: two joints, ten frames at 10 fps, written as BVH so the clip exporter can cut it.
+std::string tiny_bvh(const std::filesystem::path& dir) {
+  BvhDocument doc;
+  BvhJoint root;
+  root.name = "Hips";
+  root.channels = {BvhChannel::Xposition, BvhChannel::Yposition, BvhChannel::Zposition,
+                   BvhChannel::Zrotation, BvhChannel::Xrotation, BvhChannel::Yrotation};
+  BvhJoint head;
+  head.name = "Head";
+  head.parent = 0;
+  head.offset = {0, 50, 0};
+  head.channels = {BvhChannel::Zrotation, BvhChannel::Xrotation, BvhChannel::Yrotation};
+  head.has_end_site = true;
+  head.end_site = {0, 10, 0};
+  doc.joints = {root, head};
+  doc.frame_time = 0.1;
+  doc.frame_count = 10;
+  for (int f = 0; f < doc.frame_count; ++f)
+    for (double v : {f * 1.0, 90.0, 0.0, f * 2.0, 0.0, 0.0, 0.0, f * 3.0, 0.0}) doc.values.push_back(v);
+  const std::string path = (dir / "小さな踊り.bvh").string();
+  write_bvh_document(path, doc);
+  return path;
+}
+
+AnnotationDocument three_key_poses() {
+  AnnotationDocument d;
+  for (double t : {0.1, 0.4, 0.8}) d.insert_key_pose({0, t, KeyPoseStatus::Accepted, "", {}, t});
+  d.insert_key_pose({0, 0.6, KeyPoseStatus::Rejected, "", {}, 0.6});
+  return d;
+}
+
+TEST(ExportGolden, PrimitiveClipsAsBvh) {
+  const auto dir = test::fresh_directory("golden_clips");
+  const std::string bvh = tiny_bvh(dir);
+  const MotionClip clip = load_motion(bvh);
+  const auto paths = write_primitive_clips((dir / "out").string(), bvh, clip, three_key_poses());
+  ASSERT_EQ(paths.size(), 2u);
+  EXPECT_EQ(std::filesystem::path(paths[0]).filename().string(), "小さな踊り_primitive_01_0.100-0.400.bvh");
+  expect_golden("primitive_01.bvh", test::read_file(paths[0]));
+  expect_golden("primitive_02.bvh", test::read_file(paths[1]));
+}
+
+TEST(ExportGolden, C3dWithKeyPoseEvents) {
+  const auto dir = test::fresh_directory("golden_c3d");
+  MotionClip clip;
+  clip.frame_rate = 10;
+  clip.frame_count = 10;
+  clip.point_names = {"LFHD", "RFHD"};
+  for (int f = 0; f < clip.frame_count; ++f)
+    for (float v : {0.1f * f, 0.2f, 1.6f, -0.1f * f, 0.2f, 1.6f}) clip.xyz.push_back(v);
+  const std::string path = (dir / "会津.c3d").string();
+  write_c3d_with_key_poses(path, clip, three_key_poses());
+  expect_golden("keyposes.c3d", test::read_file(path));
+}
+
+TEST(ExportGolden, KeyPoseSheetPdf) {
+  SheetOptions options;
+  options.title = "会津磐梯山 (female)";
+  expect_golden("keyposes_sheet.pdf",
+                key_pose_sheet_pdf(test::reviewed_document(), test::reviewed_source(), options));
 }
 
 }  // namespace
