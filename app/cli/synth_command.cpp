@@ -44,6 +44,7 @@ struct SynthRequest {
   bool quiet = false;
   int set_count = 0;
   bool seed_given = false;
+  bool duration_given = false;
 };
 
 class BadArguments : public std::runtime_error {
@@ -79,7 +80,10 @@ SynthRequest parse_request(const std::vector<std::string>& args) {
          s.seed = uint64_t(seed);
          r.seed_given = true;
        }},
-      {"--duration", [&](auto& o, auto& v) { s.duration_s = parse_number(o, v); }},
+      {"--duration", [&](auto& o, auto& v) {
+         s.duration_s = parse_number(o, v);
+         r.duration_given = true;
+       }},
       {"--bpm", [&](auto& o, auto& v) { s.bpm = parse_number(o, v); }},
       {"--accelerate", [&](auto& o, auto& v) { s.accelerate_to_bpm = parse_number(o, v); }},
       {"--tempo-map", [&](auto&, auto& v) { s.tempo_map = v; }},
@@ -180,7 +184,8 @@ std::string summary(const synth::Performance& p, const synth::WrittenFiles& file
 
 int write_set(const SynthRequest& r) {
   const uint64_t first = r.seed_given ? r.settings.seed : synth::kMeasurementFirstSeed;
-  const auto set = synth::measurement_set(r.set_count, first, r.settings.duration_s);
+  const auto set = r.duration_given ? synth::measurement_set(r.set_count, first, r.settings.duration_s)
+                                     : synth::measurement_set(r.set_count, first);
   nlohmann::json index = nlohmann::json::array();
   for (std::size_t i = 0; i < set.size(); ++i) {
     std::ostringstream name;

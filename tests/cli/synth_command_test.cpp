@@ -102,7 +102,12 @@ TEST_F(SynthCommand, SetWritesNumberedPerformancesAndAnIndex) {
     const fs::path folder = dir_ / "set" / entry["folder"].get<std::string>();
     EXPECT_TRUE(fs::is_regular_file(folder / "truth.json"));
     EXPECT_GE(entry["settings"]["seed"].get<int>(), 1000);
+    EXPECT_EQ(entry["settings"]["duration_s"], 6.0);
   }
+  // Without --duration the set has the documented 45 s performances.
+  ASSERT_EQ(run({"synth", "--out", (dir_ / "default").string(), "--set", "1", "--quiet"}).exit_code, 0);
+  const auto single = nlohmann::json::parse(read_text(dir_ / "default" / "index.json"));
+  EXPECT_EQ(single[0]["settings"]["duration_s"], 45.0);
 }
 
 }  // namespace
