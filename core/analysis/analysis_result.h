@@ -54,6 +54,7 @@ struct AnalysisResult {
   double offset_s = 0.0;        // audio time = motion time + offset
   std::string beat_source;      // "music", "motion" (rhythm from the motion), "tempo" (typed in)
   BeatTrack beats;              // motion clock
+  bool tempo_doubled = false;   // the half-tempo guard doubled the tracker's beats
   std::array<std::vector<Candidate>, kCandidateGroupCount> candidates;
   std::vector<KeyPoseDetection> keyposes;
   // Both methods' key poses, for side-by-side evaluation: [0] music-aware (empty without beats),

@@ -64,6 +64,10 @@ std::vector<ParameterSpec> make_specs() {
       "Default variant: some limb must come to rest for the beat (within the arrival window), so a "
       "held pose is one key pose.",
       Stage::Rules, 0, 1, 1, 1, 0);
+  add("rule.tempo_guard", "rule", "Half-tempo guard", "on/off",
+      "Default variant: when the dancer stops halfway between the beats about as often as on "
+      "them, the beat tracker has halved the tempo and the grid is doubled.",
+      Stage::Rules, 0, 1, 1, 1, 0);
   // Hands (body frame) and the centre of mass: stops.
   add("hands.stop_ratio", "hands", "Hand stop speed", "×reference",
       "A hand is stopped while slower than this fraction of its reference speed.", Stage::Rules,

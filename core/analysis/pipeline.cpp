@@ -5,6 +5,7 @@
 
 #include "analysis/keypose_rules.h"
 #include "analysis/motion_rhythm.h"
+#include "analysis/tempo_guard.h"
 #include "common/version.h"
 
 namespace kp {
@@ -137,11 +138,16 @@ const AnalysisResult& AnalysisPipeline::run(const ProgressCallback& progress,
     result_.offset_s = inputs_.offset_s;
     result_.beat_source = beat_source_;
     result_.beats = beats_;
+    result_.tempo_doubled = false;
+    const SpeedCurves* s = speeds();
+    if (s && rule_variant(parameters_) == RuleVariant::Default &&
+        parameters_.get("rule.tempo_guard") > 0.5 && beat_source_ != "tempo")
+      result_.beats = guard_half_tempo(*s, scale_, beats_, parameters_, &result_.tempo_doubled);
     result_.parameters = parameters_.to_json();
     result_.program_version = kProgramVersion;
-    if (const SpeedCurves* s = speeds()) {
-      run_rules(*s, scale_, beats_.times_s.empty() ? nullptr : &beats_, inputs_.method,
-                parameters_, result_);
+    if (s) {
+      run_rules(*s, scale_, result_.beats.times_s.empty() ? nullptr : &result_.beats,
+                inputs_.method, parameters_, result_);
     } else {
       for (auto& c : result_.candidates) c.clear();
       for (auto& k : result_.keyposes_by_method) k.clear();
