@@ -89,8 +89,8 @@ double number_word(TextScanner& in, std::string_view w) {
 }
 
 Skeleton parse_asf(const std::string& path) {
-  const std::string text = read_file_bytes(path, kMaxAsfBytes);
-  TextScanner in(path, text);
+  const MappedFile file(path, kMaxAsfBytes);
+  TextScanner in(path, file.bytes());
   Skeleton s;
   s.root.name = "root";
   std::string section;
@@ -123,7 +123,8 @@ Skeleton parse_asf(const std::string& path) {
         for (int a = 0; a < 3; ++a) s.root.direction[a] = number_word(in, w[std::size_t(a + 1)]);
       if (w[0] == "orientation" && w.size() >= 4) {
         double o[3];
-        for (int a = 0; a < 3; ++a) o[a] = number_word(in, w[std::size_t(a + 1)]) * s.angle_to_radians;
+        for (int a = 0; a < 3; ++a)
+          o[a] = number_word(in, w[std::size_t(a + 1)]) * s.angle_to_radians;
         s.root.c = euler(o, s.root.order);
         s.root.c_inverse = s.root.c.transpose();
       }
@@ -150,7 +151,8 @@ Skeleton parse_asf(const std::string& path) {
         }
         if (w[0] == "length" && w.size() >= 2) bone->length = number_word(in, w[1]);
         if (w[0] == "axis" && w.size() >= 5) {
-          for (int a = 0; a < 3; ++a) axis_angles[a] = number_word(in, w[std::size_t(a + 1)]) * s.angle_to_radians;
+          for (int a = 0; a < 3; ++a)
+            axis_angles[a] = number_word(in, w[std::size_t(a + 1)]) * s.angle_to_radians;
           if (!valid_order(w[4])) in.fail("bad axis order \"" + std::string(w[4]) + "\"");
           bone->order = std::string(w[4]);
         }
@@ -162,18 +164,22 @@ Skeleton parse_asf(const std::string& path) {
           }
       }
     } else if (section == ":hierarchy") {
-      if (w[0] == "begin") hierarchy_open = true;
-      else if (w[0] == "end") hierarchy_open = false;
+      if (w[0] == "begin")
+        hierarchy_open = true;
+      else if (w[0] == "end")
+        hierarchy_open = false;
       else if (hierarchy_open) {
         int parent = -1;
         if (w[0] != "root") {
           const auto it = index.find(std::string(w[0]));
-          if (it == index.end()) in.fail("unknown bone \"" + std::string(w[0]) + "\" in the hierarchy");
+          if (it == index.end())
+            in.fail("unknown bone \"" + std::string(w[0]) + "\" in the hierarchy");
           parent = it->second;
         }
         for (std::size_t i = 1; i < w.size(); ++i) {
           const auto it = index.find(std::string(w[i]));
-          if (it == index.end()) in.fail("unknown bone \"" + std::string(w[i]) + "\" in the hierarchy");
+          if (it == index.end())
+            in.fail("unknown bone \"" + std::string(w[i]) + "\" in the hierarchy");
           s.bones[std::size_t(it->second)].parent = parent;
         }
       }
@@ -220,9 +226,10 @@ std::string find_asf(const std::string& amc_path) {
   }
   const fs::path same = amc.parent_path() / (stem + ".asf");
   if (fs::exists(same, ec)) return same.string();
-  throw FileError(amc_path, "", "no skeleton found: expected " +
-                                    (underscore != std::string::npos ? stem.substr(0, underscore) : stem) +
-                                    ".asf beside it; give one with --skeleton");
+  throw FileError(amc_path, "",
+                  "no skeleton found: expected " +
+                      (underscore != std::string::npos ? stem.substr(0, underscore) : stem) +
+                      ".asf beside it; give one with --skeleton");
 }
 
 }  // namespace
@@ -234,8 +241,8 @@ MotionClip read_asf_amc_raw(const std::string& amc_path, const std::string& asf_
   const Skeleton s = parse_asf(info.skeleton_path);
   const std::vector<int> order = topological_order(s, info.skeleton_path);
 
-  const std::string text = read_file_bytes(amc_path);
-  TextScanner in(amc_path, text);
+  const MappedFile file(amc_path);
+  TextScanner in(amc_path, file.bytes());
   std::unordered_map<std::string_view, int> index;  // -1 = root
   index.emplace("root", -1);
   for (std::size_t b = 0; b < s.bones.size(); ++b) index.emplace(s.bones[b].name, int(b));
@@ -285,8 +292,10 @@ MotionClip read_asf_amc_raw(const std::string& amc_path, const std::string& asf_
       double r[3] = {0, 0, 0};
       for (std::size_t d = 0; d < b.dofs.size(); ++d) {
         const double x = v[std::size_t(b.first_value) + d];
-        if (b.dofs[d] < 3) r[b.dofs[d]] = x * angle;
-        else if (b.dofs[d] < 6 && translation) (*translation)[b.dofs[d] - 3] += x;
+        if (b.dofs[d] < 3)
+          r[b.dofs[d]] = x * angle;
+        else if (b.dofs[d] < 6 && translation)
+          (*translation)[b.dofs[d] - 3] += x;
       }
       return Eigen::Matrix3d(b.c * euler(r, b.order) * b.c_inverse);
     };
@@ -296,8 +305,10 @@ MotionClip read_asf_amc_raw(const std::string& amc_path, const std::string& asf_
     for (int a = 0; a < 3; ++a) out[a] = float(root_position[a]);
     for (int b : order) {
       const Bone& bone = s.bones[std::size_t(b)];
-      const Eigen::Matrix3d& parent_rotation = bone.parent < 0 ? root_rotation : global[std::size_t(bone.parent)];
-      const Eigen::Vector3d& parent_end = bone.parent < 0 ? root_position : end[std::size_t(bone.parent)];
+      const Eigen::Matrix3d& parent_rotation =
+          bone.parent < 0 ? root_rotation : global[std::size_t(bone.parent)];
+      const Eigen::Vector3d& parent_end =
+          bone.parent < 0 ? root_position : end[std::size_t(bone.parent)];
       global[std::size_t(b)] = parent_rotation * motion(bone, nullptr);
       end[std::size_t(b)] = parent_end + global[std::size_t(b)] * (bone.length * bone.direction);
       for (int a = 0; a < 3; ++a)

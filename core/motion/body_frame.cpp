@@ -7,12 +7,19 @@
 namespace kp {
 
 std::vector<BodyFrame> body_frames(const MotionClip& clip, const BodyModel& body) {
-  std::vector<BodyFrame> frames(std::size_t(clip.frame_count));
-  for (int f = 0; f < clip.frame_count; ++f) {
-    const Eigen::Vector3f waist = body.landmark_position(clip, f, Landmark::Waist);
-    const Eigen::Vector3f left = body.landmark_position(clip, f, Landmark::LeftShoulder);
-    const Eigen::Vector3f right = body.landmark_position(clip, f, Landmark::RightShoulder);
-    const Eigen::Vector3f head = body.landmark_position(clip, f, Landmark::Head);
+  return body_frames(LandmarkTracks::from_clip(clip, body));
+}
+
+std::vector<BodyFrame> body_frames(const LandmarkTracks& tracks) {
+  std::vector<BodyFrame> frames(std::size_t(tracks.frame_count));
+  for (int l : {int(Landmark::Waist), int(Landmark::LeftShoulder), int(Landmark::RightShoulder),
+                int(Landmark::Head)})
+    if (!tracks.has(Landmark(l))) return frames;
+  for (int f = 0; f < tracks.frame_count; ++f) {
+    const Eigen::Vector3f& waist = tracks[Landmark::Waist][std::size_t(f)];
+    const Eigen::Vector3f& left = tracks[Landmark::LeftShoulder][std::size_t(f)];
+    const Eigen::Vector3f& right = tracks[Landmark::RightShoulder][std::size_t(f)];
+    const Eigen::Vector3f& head = tracks[Landmark::Head][std::size_t(f)];
     Eigen::Vector3f x = left - right;
     Eigen::Vector3f z = head - waist;
     if (!x.allFinite() || !z.allFinite() || !waist.allFinite()) continue;
@@ -41,7 +48,8 @@ std::vector<float> speed_of(const std::vector<Eigen::Vector3f>& path, double fra
     if (!ok(i)) continue;
     const bool before = ok(i - 1), after = ok(i + 1);
     if (before && after)
-      speed[std::size_t(i)] = (path[std::size_t(i + 1)] - path[std::size_t(i - 1)]).norm() * rate * 0.5f;
+      speed[std::size_t(i)] =
+          (path[std::size_t(i + 1)] - path[std::size_t(i - 1)]).norm() * rate * 0.5f;
     else if (after)
       speed[std::size_t(i)] = (path[std::size_t(i + 1)] - path[std::size_t(i)]).norm() * rate;
     else if (before)

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "motion/body_model.h"
+#include "motion/landmark_tracks.h"
 #include "motion/motion_processing.h"
 
 namespace kp {
@@ -15,6 +16,7 @@ namespace kp {
 // defines it; speeds are lengths and do not depend on handedness.) Invalid where a landmark is in
 // a gap or the shoulders coincide.
 std::vector<BodyFrame> body_frames(const MotionClip& clip, const BodyModel& body);
+std::vector<BodyFrame> body_frames(const LandmarkTracks& tracks);
 
 // Speed |dp/dt| in units per second by centred differences (one-sided next to a gap or an end);
 // NaN where the point or both neighbours are NaN.

@@ -16,10 +16,10 @@ namespace kp {
 namespace {
 
 constexpr std::string_view kLandmarkKeys[kLandmarkCount] = {
-    "left_hand", "right_hand", "left_foot", "right_foot", "waist", "left_shoulder",
-    "right_shoulder", "head", "left_elbow", "right_elbow", "left_wrist", "right_wrist",
-    "left_hip", "right_hip", "left_knee", "right_knee", "left_ankle", "right_ankle",
-    "left_toe", "right_toe", "neck", "head_top"};
+    "left_hand",      "right_hand", "left_foot",  "right_foot",  "waist",      "left_shoulder",
+    "right_shoulder", "head",       "left_elbow", "right_elbow", "left_wrist", "right_wrist",
+    "left_hip",       "right_hip",  "left_knee",  "right_knee",  "left_ankle", "right_ankle",
+    "left_toe",       "right_toe",  "neck",       "head_top"};
 
 std::string subject_of(const std::string& name) {
   const std::size_t colon = name.find_last_of(':');
@@ -123,7 +123,9 @@ std::string conventions_tried() {
 
 }  // namespace
 
-std::string_view landmark_key(Landmark l) { return kLandmarkKeys[int(l)]; }
+std::string_view landmark_key(Landmark l) {
+  return kLandmarkKeys[int(l)];
+}
 
 Eigen::Vector3f BodyModel::landmark_position(const MotionClip& clip, int frame, Landmark l) const {
   const std::vector<int>& ids = points[int(l)];
@@ -139,9 +141,8 @@ BodyModel BodyModel::detect(const MotionClip& clip) {
   if (!complete) {
     const std::vector<Landmark> missing = missing_required(m);
     throw BodyModelError("cannot find " + missing_text(missing) + " among the " +
-                             std::to_string(clip.point_count()) +
-                             " point names (tried: " + conventions_tried() +
-                             "); give a JSON mapping file",
+                             std::to_string(clip.point_count()) + " point names (tried: " +
+                             conventions_tried() + "); give a JSON mapping file",
                          missing);
   }
   build_stick_figure(clip, m);
@@ -173,17 +174,20 @@ BodyModel BodyModel::from_json(const std::string& path, const MotionClip& clip) 
       if (it.key() == kLandmarkKeys[l]) landmark = l;
     if (landmark < 0) throw FileError(path, it.key(), "not a body landmark (e.g. \"left_hand\")");
     std::vector<std::string> names;
-    if (it->is_string()) names.push_back(it->get<std::string>());
+    if (it->is_string())
+      names.push_back(it->get<std::string>());
     else if (it->is_array())
       for (const auto& v : *it) {
         if (!v.is_string()) throw FileError(path, it.key(), "point names must be strings");
         names.push_back(v.get<std::string>());
       }
-    else throw FileError(path, it.key(), "expected a point name or a list of point names");
+    else
+      throw FileError(path, it.key(), "expected a point name or a list of point names");
     std::vector<int> ids;
     for (const std::string& n : names) {
       int id = -1;
-      if (const auto e = exact.find(n); e != exact.end()) id = e->second;
+      if (const auto e = exact.find(n); e != exact.end())
+        id = e->second;
       else if (const auto c = normalised.find(normalised_point_name(n)); c != normalised.end())
         id = c->second;
       if (id < 0) throw FileError(path, it.key(), "the clip has no point named \"" + n + "\"");
@@ -193,7 +197,8 @@ BodyModel BodyModel::from_json(const std::string& path, const MotionClip& clip) 
   }
   const std::vector<Landmark> missing = missing_required(m);
   if (!missing.empty())
-    throw BodyModelError(path + ": the mapping leaves " + missing_text(missing) + " unmapped", missing);
+    throw BodyModelError(path + ": the mapping leaves " + missing_text(missing) + " unmapped",
+                         missing);
   build_stick_figure(clip, m);
   return m;
 }

@@ -19,10 +19,29 @@ namespace kp {
 // Required landmarks first (kRequiredLandmarkCount), then optional joints used by the de Leva
 // segment model of the centre of mass and by the stick figure.
 enum class Landmark : int {
-  LeftHand = 0, RightHand, LeftFoot, RightFoot, Waist, LeftShoulder, RightShoulder, Head,
+  LeftHand = 0,
+  RightHand,
+  LeftFoot,
+  RightFoot,
+  Waist,
+  LeftShoulder,
+  RightShoulder,
+  Head,
   // optional
-  LeftElbow, RightElbow, LeftWrist, RightWrist, LeftHip, RightHip, LeftKnee, RightKnee,
-  LeftAnkle, RightAnkle, LeftToe, RightToe, Neck, HeadTop,
+  LeftElbow,
+  RightElbow,
+  LeftWrist,
+  RightWrist,
+  LeftHip,
+  RightHip,
+  LeftKnee,
+  RightKnee,
+  LeftAnkle,
+  RightAnkle,
+  LeftToe,
+  RightToe,
+  Neck,
+  HeadTop,
 };
 inline constexpr int kRequiredLandmarkCount = 8;
 inline constexpr int kLandmarkCount = 22;

@@ -44,7 +44,48 @@ void pass(const std::vector<ButterworthLowpass::Section>& sections, double* x, s
   }
 }
 
+// One pass over interleaved triples, forward (step +1) or backward (step -1).
+void pass_xyz(const std::vector<ButterworthLowpass::Section>& sections, double* x, std::size_t n,
+              bool forward) {
+  for (const auto& s : sections) {
+    const std::ptrdiff_t step = forward ? 3 : -3;
+    double* p = forward ? x : x + (n - 1) * 3;
+    double z1[3], z2[3];
+    for (int a = 0; a < 3; ++a) z1[a] = p[a] * (1.0 - s.b0), z2[a] = p[a] * (s.b2 - s.a2);
+    for (std::size_t i = 0; i < n; ++i, p += step) {
+      for (int a = 0; a < 3; ++a) {
+        const double in = p[a];
+        const double out = s.b0 * in + z1[a];
+        z1[a] = s.b1 * in - s.a1 * out + z2[a];
+        z2[a] = s.b2 * in - s.a2 * out;
+        p[a] = out;
+      }
+    }
+  }
+}
+
 }  // namespace
+
+void ButterworthLowpass::filtfilt_xyz(float* xyz, int n, std::vector<double>& scratch) const {
+  if (n < 2) return;
+  const int pad = std::min(n - 1, settle_samples);
+  const std::size_t total = std::size_t(n + 2 * pad);
+  scratch.resize(total * 3);
+  double* x = scratch.data();
+  for (int a = 0; a < 3; ++a) {
+    const double first = xyz[a], last = xyz[std::size_t(n - 1) * 3 + std::size_t(a)];
+    for (int i = 0; i < pad; ++i) {
+      x[std::size_t(i) * 3 + std::size_t(a)] =
+          2 * first - xyz[std::size_t(pad - i) * 3 + std::size_t(a)];
+      x[std::size_t(pad + n + i) * 3 + std::size_t(a)] =
+          2 * last - xyz[std::size_t(n - 2 - i) * 3 + std::size_t(a)];
+    }
+  }
+  for (std::size_t i = 0; i < std::size_t(n) * 3; ++i) x[std::size_t(pad) * 3 + i] = xyz[i];
+  pass_xyz(sections, x, total, true);
+  pass_xyz(sections, x, total, false);
+  for (std::size_t i = 0; i < std::size_t(n) * 3; ++i) xyz[i] = float(x[std::size_t(pad) * 3 + i]);
+}
 
 void ButterworthLowpass::filtfilt(float* data, int n, int stride,
                                   std::vector<double>& scratch) const {

@@ -21,6 +21,10 @@ struct ButterworthLowpass {
   // extended by odd reflection (as MATLAB's filtfilt does) and each pass starts in the steady
   // state of its first sample, so neither end rings.
   void filtfilt(float* data, int n, int stride, std::vector<double>& scratch) const;
+
+  // The same for n xyz triples (contiguous), the three axes filtered together: three
+  // independent recursions in one loop run about three times faster than one after another.
+  void filtfilt_xyz(float* xyz, int n, std::vector<double>& scratch) const;
 };
 
 }  // namespace kp

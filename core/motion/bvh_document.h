@@ -13,13 +13,20 @@
 
 namespace kp {
 
-enum class BvhChannel : uint8_t { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
+enum class BvhChannel : uint8_t {
+  Xposition,
+  Yposition,
+  Zposition,
+  Xrotation,
+  Yrotation,
+  Zrotation
+};
 
 struct BvhJoint {
   std::string name;
-  int parent = -1;                          // index into BvhDocument::joints, -1 for a root
+  int parent = -1;  // index into BvhDocument::joints, -1 for a root
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  std::vector<BvhChannel> channels;         // in file order; rotations apply in this order
+  std::vector<BvhChannel> channels;  // in file order; rotations apply in this order
   bool has_end_site = false;
   Eigen::Vector3d end_site = Eigen::Vector3d::Zero();  // offset of the End Site, if any
 };
@@ -28,7 +35,7 @@ struct BvhDocument {
   std::vector<BvhJoint> joints;  // parents come before their children (file order)
   double frame_time = 0.0;       // seconds per frame
   int frame_count = 0;
-  std::vector<double> values;    // frame-major: values[frame * channel_count() + channel]
+  std::vector<double> values;  // frame-major: values[frame * channel_count() + channel]
 
   int channel_count() const;
   int channel_offset(int joint) const;  // first channel of joint within a frame
@@ -44,7 +51,7 @@ void write_bvh_document(const std::string& path, const BvhDocument& doc, int fir
 
 struct BvhToClipOptions {
   double units_to_metres = 1.0;
-  char up_axis = 'y';          // the file's up axis; the clip is Z-up
+  char up_axis = 'y';              // the file's up axis; the clip is Z-up
   bool include_end_sites = false;  // add "<joint>_End" points for end sites
 };
 

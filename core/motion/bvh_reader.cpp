@@ -6,7 +6,9 @@
 
 #include "common/file_error.h"
 #include "motion/bvh_document.h"
+#include "motion/decimal_parse.h"
 #include "motion/file_bytes.h"
+#include "motion/large_buffer.h"
 #include "motion/text_scanner.h"
 
 namespace kp {
@@ -34,7 +36,10 @@ Eigen::Vector3d parse_offset(TextScanner& in) {
 
 // One ROOT or JOINT block, after its keyword; iterative over the nesting to bound the stack.
 void parse_hierarchy(TextScanner& in, BvhDocument& doc) {
-  struct Open { int joint; bool end_site; };
+  struct Open {
+    int joint;
+    bool end_site;
+  };
   std::vector<Open> stack;
   auto begin_joint = [&](int parent) {
     if (int(doc.joints.size()) >= kMaxJoints) in.fail("more than 4096 joints");
@@ -49,7 +54,8 @@ void parse_hierarchy(TextScanner& in, BvhDocument& doc) {
     if (in.peek() == "CHANNELS") {
       in.token();
       const long long n = in.integer("the channel count");
-      if (n < 0 || n > 6) in.fail("a joint has " + std::to_string(n) + " channels (0 to 6 allowed)");
+      if (n < 0 || n > 6)
+        in.fail("a joint has " + std::to_string(n) + " channels (0 to 6 allowed)");
       for (long long c = 0; c < n; ++c) joint.channels.push_back(parse_channel(in));
     }
     doc.joints.push_back(std::move(joint));
@@ -97,7 +103,8 @@ int BvhDocument::channel_offset(int joint) const {
 }
 
 BvhDocument read_bvh_document(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
+  const MappedFile file(path);
+  const std::string_view bytes = file.bytes();
   TextScanner in(path, bytes);
   BvhDocument doc;
   in.expect("HIERARCHY");
@@ -118,7 +125,7 @@ BvhDocument read_bvh_document(const std::string& path) {
   if (channels > 0 && std::size_t(frames) > (remaining + 1) / (2 * channels))
     in.fail("Frames: " + std::to_string(frames) + " but the file is too short to hold them");
   doc.frame_count = int(frames);
-  doc.values.resize(std::size_t(frames) * channels);
+  resize_large(doc.values, std::size_t(frames) * channels);
 
   const char* p = bytes.data() + in.offset();
   const char* const end = bytes.data() + bytes.size();
@@ -127,7 +134,7 @@ BvhDocument read_bvh_document(const std::string& path) {
   for (std::size_t i = 0; i < total; ++i) {
     while (p < end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')) ++p;
     if (p < end && *p == '+') ++p;
-    const auto [next, ec] = std::from_chars(p, end, out[i]);
+    const auto [next, ec] = parse_decimal(p, end, out[i]);
     if (ec != std::errc() || !std::isfinite(out[i]) ||
         (next < end && !TextScanner::is_space(*next))) {
       in.seek(std::size_t(p - bytes.data()));

@@ -12,7 +12,9 @@ enum class Processor : uint8_t { Intel = 84, Dec = 85, Mips = 86 };
 inline uint16_t u16(const unsigned char* p, Processor proc) {
   return proc == Processor::Mips ? uint16_t((p[0] << 8) | p[1]) : uint16_t(p[0] | (p[1] << 8));
 }
-inline int16_t i16(const unsigned char* p, Processor proc) { return int16_t(u16(p, proc)); }
+inline int16_t i16(const unsigned char* p, Processor proc) {
+  return int16_t(u16(p, proc));
+}
 
 inline float f32(const unsigned char* p, Processor proc) {
   unsigned char b[4];
@@ -35,7 +37,11 @@ inline float f32(const unsigned char* p, Processor proc) {
   return v;
 }
 
-inline void put_u16(unsigned char* p, uint16_t v) { p[0] = uint8_t(v), p[1] = uint8_t(v >> 8); }
-inline void put_f32(unsigned char* p, float v) { std::memcpy(p, &v, 4); }  // Intel, little-endian
+inline void put_u16(unsigned char* p, uint16_t v) {
+  p[0] = uint8_t(v), p[1] = uint8_t(v >> 8);
+}
+inline void put_f32(unsigned char* p, float v) {
+  std::memcpy(p, &v, 4);
+}  // Intel, little-endian
 
 }  // namespace kp::c3d

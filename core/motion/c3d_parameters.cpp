@@ -27,10 +27,14 @@ std::optional<double> Parameters::number(const std::string& group, const std::st
   if (p->type == -1 || (i + 1) * size > p->data.size()) return std::nullopt;
   const unsigned char* d = p->data.data() + i * size;
   switch (p->type) {
-    case 1: return double(d[0]);
-    case 2: return double(i16(d, processor));
-    case 4: return double(f32(d, processor));
-    default: return std::nullopt;
+    case 1:
+      return double(d[0]);
+    case 2:
+      return double(i16(d, processor));
+    case 4:
+      return double(f32(d, processor));
+    default:
+      return std::nullopt;
   }
 }
 
@@ -61,7 +65,7 @@ std::string upper(const unsigned char* p, std::size_t n) {
 
 }  // namespace
 
-Parameters parse_parameters(const std::string& path, const std::string& bytes, std::size_t offset) {
+Parameters parse_parameters(const std::string& path, std::string_view bytes, std::size_t offset) {
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   if (offset + 4 > bytes.size())
     throw FileError(path, "parameter section", "the file ends before the parameter section");
@@ -94,7 +98,8 @@ Parameters parse_parameters(const std::string& path, const std::string& bytes, s
     const std::size_t body = link_at + 2;
     const std::size_t next = link == 0 ? end : link_at + link;
     if (next > end || next <= link_at) {
-      params.notes.push_back("parameter " + name + " has an offset outside the file; the rest of "
+      params.notes.push_back("parameter " + name +
+                             " has an offset outside the file; the rest of "
                              "the parameter section is ignored");
     }
     const std::size_t limit = std::min(next > link_at ? next : end, end);

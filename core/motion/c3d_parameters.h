@@ -4,6 +4,7 @@
 // checks so that bogus offsets and counts end the section rather than the program.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "motion/c3d_format.h"
@@ -36,6 +37,6 @@ public:
 
 // Parses the section starting at bytes[offset] (its 4-byte header included). The section's own
 // header gives the processor type. Throws FileError only when the section header itself is bad.
-Parameters parse_parameters(const std::string& path, const std::string& bytes, std::size_t offset);
+Parameters parse_parameters(const std::string& path, std::string_view bytes, std::size_t offset);
 
 }  // namespace kp::c3d

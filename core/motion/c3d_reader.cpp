@@ -8,6 +8,7 @@
 #include "common/file_error.h"
 #include "motion/c3d_parameters.h"
 #include "motion/file_bytes.h"
+#include "motion/large_buffer.h"
 #include "motion/motion_readers.h"
 
 namespace kp {
@@ -49,7 +50,8 @@ void read_events(const c3d::Parameters& params, MotionClip& clip) {
   const c3d::Parameter* times = params.find("EVENT", "TIMES");
   if (!times || times->type != 4) return;
   std::size_t used = times->element_count() / 2;
-  if (const auto u = params.number("EVENT", "USED")) used = std::min(used, std::size_t(std::max(0.0, *u)));
+  if (const auto u = params.number("EVENT", "USED"))
+    used = std::min(used, std::size_t(std::max(0.0, *u)));
   for (std::size_t i = 0; i < used; ++i) {
     const auto minutes = params.number("EVENT", "TIMES", 2 * i);
     const auto seconds = params.number("EVENT", "TIMES", 2 * i + 1);
@@ -76,11 +78,57 @@ std::vector<std::string> point_labels(const c3d::Parameters& params, int points)
   return labels;
 }
 
+// Points of every frame into clip.xyz (NaN for invalid points). One loop per storage kind and
+// processor type, so that the byte order is decided once, not per value.
+template <Processor proc, bool is_float>
+void decode(const unsigned char* data, std::size_t frame_bytes, float scale, MotionClip& clip) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const int points = clip.point_count();
+  float* out = clip.xyz.data();
+  for (int f = 0; f < clip.frame_count; ++f) {
+    const unsigned char* p = data + std::size_t(f) * frame_bytes;
+    for (int i = 0; i < points; ++i, out += 3) {
+      float x, y, z;
+      bool invalid;
+      if constexpr (is_float) {
+        x = c3d::f32(p, proc), y = c3d::f32(p + 4, proc), z = c3d::f32(p + 8, proc);
+        invalid = !(c3d::f32(p + 12, proc) >= 0.0f) || !std::isfinite(x) || !std::isfinite(y) ||
+                  !std::isfinite(z);
+        p += 16;
+      } else {
+        x = c3d::i16(p, proc) * scale, y = c3d::i16(p + 2, proc) * scale,
+        z = c3d::i16(p + 4, proc) * scale;
+        invalid = c3d::i16(p + 6, proc) < 0;
+        p += 8;
+      }
+      // Old writers mark a missing point by zero coordinates alone.
+      invalid = invalid || (x == 0.0f && y == 0.0f && z == 0.0f);
+      out[0] = invalid ? nan : x, out[1] = invalid ? nan : y, out[2] = invalid ? nan : z;
+    }
+  }
+}
+
+void decode_points(const unsigned char* data, std::size_t frame_bytes, Processor proc,
+                   bool is_float, float scale, MotionClip& clip) {
+  switch (proc) {
+    case Processor::Intel:
+      return is_float ? decode<Processor::Intel, true>(data, frame_bytes, scale, clip)
+                      : decode<Processor::Intel, false>(data, frame_bytes, scale, clip);
+    case Processor::Dec:
+      return is_float ? decode<Processor::Dec, true>(data, frame_bytes, scale, clip)
+                      : decode<Processor::Dec, false>(data, frame_bytes, scale, clip);
+    case Processor::Mips:
+      return is_float ? decode<Processor::Mips, true>(data, frame_bytes, scale, clip)
+                      : decode<Processor::Mips, false>(data, frame_bytes, scale, clip);
+  }
+}
+
 }  // namespace
 
 MotionClip read_c3d_raw(const std::string& path, MotionFileInfo& info) {
   info.format = "c3d";
-  const std::string bytes = read_file_bytes(path);
+  const MappedFile file(path);
+  const std::string_view bytes = file.bytes();
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   if (bytes.size() < 512) throw FileError(path, "header", "shorter than the 512-byte C3D header");
   if (data[1] != 0x50) throw FileError(path, "byte 2", "not a C3D file (key byte is not 0x50)");
@@ -103,7 +151,8 @@ MotionClip read_c3d_raw(const std::string& path, MotionFileInfo& info) {
   if (!std::isfinite(rate) || rate <= 0 || rate > 1e6)
     throw FileError(path, "POINT:RATE", "the frame rate is not a positive number");
 
-  if (const auto used = params.number("POINT", "USED"); used && int(uint16_t(int16_t(*used))) != points)
+  if (const auto used = params.number("POINT", "USED");
+      used && int(uint16_t(int16_t(*used))) != points)
     info.notes.push_back("POINT:USED disagrees with the header; the header's point count is used");
   // Analog samples per frame: the header's word 3 is channels x samples per frame.
   const std::size_t analog = word(3);
@@ -116,24 +165,29 @@ MotionClip read_c3d_raw(const std::string& path, MotionFileInfo& info) {
   if (const auto ds = params.number("POINT", "DATA_START")) {
     const std::size_t p = uint16_t(int16_t(*ds));
     if (p > param_block && p != data_block) {
-      if (data_block <= param_block) data_block = p;
-      else info.notes.push_back("POINT:DATA_START disagrees with the header; the header is used");
+      if (data_block <= param_block)
+        data_block = p;
+      else
+        info.notes.push_back("POINT:DATA_START disagrees with the header; the header is used");
     } else if (p <= param_block && p != data_block) {
       info.notes.push_back("POINT:DATA_START is " + std::to_string(p) +
                            ", which is impossible; the header's data start is used");
     }
   }
   if (data_block <= param_block)
-    throw FileError(path, "header word 9", "the data section starts inside the header or parameters");
+    throw FileError(path, "header word 9",
+                    "the data section starts inside the header or parameters");
   const std::size_t data_offset = (data_block - 1) * 512;
-  if (data_offset > bytes.size()) throw FileError(path, "header word 9", "the data section starts after the end of the file");
+  if (data_offset > bytes.size())
+    throw FileError(path, "header word 9", "the data section starts after the end of the file");
 
   long long frames = frame_count(params, header_first, header_last);
   if (points == 0) throw FileError(path, "header word 2", "the file has no 3D points");
   if (frames <= 0) throw FileError(path, "header words 4-5", "the file has no frames");
   const std::size_t available = (bytes.size() - data_offset) / frame_bytes;
   if (std::size_t(frames) > available) {
-    if (available == 0) throw FileError(path, "data section", "the file ends before the first frame");
+    if (available == 0)
+      throw FileError(path, "data section", "the file ends before the first frame");
     info.notes.push_back("the file holds " + std::to_string(available) + " of the " +
                          std::to_string(frames) + " frames it declares; the rest is missing");
     frames = (long long)available;
@@ -145,30 +199,8 @@ MotionClip read_c3d_raw(const std::string& path, MotionFileInfo& info) {
   clip.frame_count = int(frames);
   clip.point_names = point_labels(params, points);
   clip.start_time_s = 0.0;
-  clip.xyz.resize(std::size_t(frames) * std::size_t(points) * 3);
-  const float s = std::fabs(scale);
-  float* out = clip.xyz.data();
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (long long f = 0; f < frames; ++f) {
-    const unsigned char* p = data + data_offset + std::size_t(f) * frame_bytes;
-    for (int i = 0; i < points; ++i, out += 3) {
-      float x, y, z;
-      bool invalid;
-      if (is_float) {
-        x = c3d::f32(p, proc), y = c3d::f32(p + 4, proc), z = c3d::f32(p + 8, proc);
-        const float r = c3d::f32(p + 12, proc);
-        invalid = !(r >= 0.0f) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z);
-        p += 16;
-      } else {
-        x = c3d::i16(p, proc) * s, y = c3d::i16(p + 2, proc) * s, z = c3d::i16(p + 4, proc) * s;
-        invalid = c3d::i16(p + 6, proc) < 0;
-        p += 8;
-      }
-      // Old writers mark a missing point by zero coordinates alone.
-      invalid = invalid || (x == 0.0f && y == 0.0f && z == 0.0f);
-      out[0] = invalid ? nan : x, out[1] = invalid ? nan : y, out[2] = invalid ? nan : z;
-    }
-  }
+  resize_large(clip.xyz, std::size_t(frames) * std::size_t(points) * 3);
+  decode_points(data + data_offset, frame_bytes, proc, is_float, std::fabs(scale), clip);
   read_events(params, clip);
 
   const std::vector<std::string> units = params.strings("POINT", "UNITS");
@@ -180,7 +212,8 @@ MotionClip read_c3d_raw(const std::string& path, MotionFileInfo& info) {
   }
   // POINT:Y_SCREEN names the lab axis that points up the screen: the vertical axis.
   const std::vector<std::string> y_screen = params.strings("POINT", "Y_SCREEN");
-  if (!y_screen.empty() && y_screen[0].size() == 2 && (y_screen[0][1] == 'Y' || y_screen[0][1] == 'Z')) {
+  if (!y_screen.empty() && y_screen[0].size() == 2 &&
+      (y_screen[0][1] == 'Y' || y_screen[0][1] == 'Z')) {
     info.up_axis = y_screen[0][1] == 'Y' ? "y" : "z";
     info.up_axis_stated = true;
   }

@@ -67,7 +67,8 @@ public:
 private:
   void begin(int id, const std::string& name) {
     const std::size_t start = bytes_.size();
-    if (last_link_ != std::size_t(-1)) c3d::put_u16(&bytes_[last_link_], uint16_t(start - last_link_));
+    if (last_link_ != std::size_t(-1))
+      c3d::put_u16(&bytes_[last_link_], uint16_t(start - last_link_));
     bytes_.push_back(uint8_t(name.size()));
     bytes_.push_back(uint8_t(int8_t(id)));
     bytes_.insert(bytes_.end(), name.begin(), name.end());
@@ -105,7 +106,8 @@ Bytes parameter_section(const MotionClip& clip, int data_start_block) {
   // Labels in chunks of 255 (a dimension is one byte): LABELS, LABELS2, LABELS3, ...
   for (int first = 0, k = 1; first < clip.point_count() || first == 0; first += 255, ++k) {
     const int last = std::min(first + 255, clip.point_count());
-    std::vector<std::string> chunk(clip.point_names.begin() + first, clip.point_names.begin() + last);
+    std::vector<std::string> chunk(clip.point_names.begin() + first,
+                                   clip.point_names.begin() + last);
     s.strings(kPoint, k == 1 ? "LABELS" : "LABELS" + std::to_string(k), chunk, true);
     if (last >= clip.point_count()) break;
   }

@@ -28,14 +28,16 @@ namespace {
 using L = Landmark;
 using V = Eigen::Vector3f;
 
-V lerp(const V& a, const V& b, float t) { return a + t * (b - a); }
+V lerp(const V& a, const V& b, float t) {
+  return a + t * (b - a);
+}
 
-V segment_model(const MotionClip& clip, const BodyModel& body, int f) {
-  auto at = [&](L l) { return body.landmark_position(clip, f, l); };
+V segment_model(const LandmarkTracks& body, int f) {
+  auto at = [&](L l) { return body[l][std::size_t(f)]; };
   auto mid = [&](L a, L b) { return V(0.5f * (at(a) + at(b))); };
   const V neck = body.has(L::Neck) ? at(L::Neck) : mid(L::LeftShoulder, L::RightShoulder);
-  const V midh = body.has(L::LeftHip) && body.has(L::RightHip) ? mid(L::LeftHip, L::RightHip)
-                                                               : at(L::Waist);
+  const V midh =
+      body.has(L::LeftHip) && body.has(L::RightHip) ? mid(L::LeftHip, L::RightHip) : at(L::Waist);
   V sum = V::Zero();
   auto add = [&](float mass_percent, const V& centre) { sum += mass_percent * centre; };
   add(6.94f, body.has(L::HeadTop) ? lerp(at(L::HeadTop), neck, 0.5002f) : at(L::Head));
@@ -61,8 +63,8 @@ V segment_model(const MotionClip& clip, const BodyModel& body, int f) {
   return sum / 100.0f;
 }
 
-V sparse_model(const MotionClip& clip, const BodyModel& body, int f) {
-  auto at = [&](L l) { return body.landmark_position(clip, f, l); };
+V sparse_model(const LandmarkTracks& body, int f) {
+  auto at = [&](L l) { return body[l][std::size_t(f)]; };
   const V waist = at(L::Waist);
   const V shoulders = 0.5f * (at(L::LeftShoulder) + at(L::RightShoulder));
   V sum = 6.94f * at(L::Head) + 43.46f * lerp(shoulders, waist, 0.5138f);
@@ -79,12 +81,17 @@ bool has_segment_model(const BodyModel& body) {
          body.has(L::RightKnee);
 }
 
-std::vector<Eigen::Vector3f> centre_of_mass(const MotionClip& clip, const BodyModel& body) {
-  std::vector<Eigen::Vector3f> com(std::size_t(clip.frame_count));
-  const bool segments = has_segment_model(body);
-  for (int f = 0; f < clip.frame_count; ++f)
-    com[std::size_t(f)] = segments ? segment_model(clip, body, f) : sparse_model(clip, body, f);
+std::vector<Eigen::Vector3f> centre_of_mass(const LandmarkTracks& tracks) {
+  std::vector<Eigen::Vector3f> com(std::size_t(tracks.frame_count));
+  const bool segments = tracks.has(L::LeftElbow) && tracks.has(L::RightElbow) &&
+                        tracks.has(L::LeftKnee) && tracks.has(L::RightKnee);
+  for (int f = 0; f < tracks.frame_count; ++f)
+    com[std::size_t(f)] = segments ? segment_model(tracks, f) : sparse_model(tracks, f);
   return com;
+}
+
+std::vector<Eigen::Vector3f> centre_of_mass(const MotionClip& clip, const BodyModel& body) {
+  return centre_of_mass(LandmarkTracks::from_clip(clip, body));
 }
 
 }  // namespace kp

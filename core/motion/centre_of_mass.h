@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "motion/body_model.h"
+#include "motion/landmark_tracks.h"
 #include "motion/motion_clip.h"
 
 namespace kp {
@@ -16,5 +17,6 @@ bool has_segment_model(const BodyModel& body);
 // With the segment model: the mass-weighted mean of 14 segment centres (de Leva 1996). Otherwise
 // the sparse fallback described in centre_of_mass.cpp.
 std::vector<Eigen::Vector3f> centre_of_mass(const MotionClip& clip, const BodyModel& body);
+std::vector<Eigen::Vector3f> centre_of_mass(const LandmarkTracks& tracks);
 
 }  // namespace kp

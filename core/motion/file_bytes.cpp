@@ -1,27 +1,49 @@
 #include "motion/file_bytes.h"
 
-#include <cstdio>
-#include <memory>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "common/file_error.h"
 
 namespace kp {
 
+MappedFile::MappedFile(const std::string& path, std::size_t max_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw FileError(path, "", "cannot open the file");
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd);
+    throw FileError(path, "", "not a regular file");
+  }
+  size_ = std::size_t(info.st_size);
+  if (size_ > max_bytes) {
+    ::close(fd);
+    throw FileError(path, "",
+                    "the file is " + std::to_string(size_) + " bytes, over the limit of " +
+                        std::to_string(max_bytes));
+  }
+  if (size_ > 0) {
+    // MAP_POPULATE maps the (usually cached) pages in one go rather than one fault at a time.
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (p == MAP_FAILED) {
+      ::close(fd);
+      throw FileError(path, "", "cannot map the file into memory");
+    }
+    data_ = static_cast<const char*>(p);
+    mapped_ = true;
+  }
+  ::close(fd);
+}
+
+MappedFile::~MappedFile() {
+  if (mapped_) ::munmap(const_cast<char*>(data_), size_);
+}
+
 std::string read_file_bytes(const std::string& path, std::size_t max_bytes) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                      &std::fclose);
-  if (!file) throw FileError(path, "", "cannot open the file");
-  if (std::fseek(file.get(), 0, SEEK_END) != 0) throw FileError(path, "", "cannot seek the file");
-  const long size = std::ftell(file.get());
-  if (size < 0) throw FileError(path, "", "cannot tell the file's size");
-  if (std::size_t(size) > max_bytes)
-    throw FileError(path, "", "the file is " + std::to_string(size) + " bytes, over the limit of " +
-                                  std::to_string(max_bytes));
-  std::rewind(file.get());
-  std::string bytes(std::size_t(size), '\0');
-  if (size > 0 && std::fread(bytes.data(), 1, bytes.size(), file.get()) != bytes.size())
-    throw FileError(path, "", "cannot read the file");
-  return bytes;
+  const MappedFile file(path, max_bytes);
+  return std::string(file.bytes());
 }
 
 }  // namespace kp

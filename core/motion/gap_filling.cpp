@@ -27,7 +27,8 @@ void fill_one(float* xyz, int frames, int a, int b, GapFillMethod method) {
   for (int axis = 0; axis < 3; ++axis) {
     const float p0 = xyz[a * 3 + axis], p1 = xyz[b * 3 + axis];
     const float across = (p1 - p0) / h;
-    const float m0 = before ? edge_tangent(p0 - xyz[(a - 1) * 3 + axis], across, h, method) : across;
+    const float m0 =
+        before ? edge_tangent(p0 - xyz[(a - 1) * 3 + axis], across, h, method) : across;
     const float m1 = after ? edge_tangent(xyz[(b + 1) * 3 + axis] - p1, across, h, method) : across;
     for (int f = a + 1; f < b; ++f) {
       const float t = float(f - a) / h, t2 = t * t, t3 = t2 * t;
@@ -50,8 +51,8 @@ GapCounts fill_gaps(float* xyz, int frames, int max_gap_frames, GapFillMethod me
       continue;
     }
     const int start = f;
-    while (f < frames && (std::isnan(xyz[f * 3]) || std::isnan(xyz[f * 3 + 1]) ||
-                          std::isnan(xyz[f * 3 + 2]))) {
+    while (f < frames &&
+           (std::isnan(xyz[f * 3]) || std::isnan(xyz[f * 3 + 1]) || std::isnan(xyz[f * 3 + 2]))) {
       xyz[f * 3] = xyz[f * 3 + 1] = xyz[f * 3 + 2] = NAN;
       ++f;
     }

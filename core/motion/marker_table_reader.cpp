@@ -48,7 +48,8 @@ void split(std::string_view line, char delimiter, std::vector<std::string_view>&
     const std::size_t end = line.find(delimiter, start);
     std::string_view cell = line.substr(start, end == line.npos ? line.npos : end - start);
     while (!cell.empty() && (cell.front() == ' ' || cell.front() == '"')) cell.remove_prefix(1);
-    while (!cell.empty() && (cell.back() == ' ' || cell.back() == '"' || cell.back() == '\r')) cell.remove_suffix(1);
+    while (!cell.empty() && (cell.back() == ' ' || cell.back() == '"' || cell.back() == '\r'))
+      cell.remove_suffix(1);
     cells.push_back(cell);
     if (end == line.npos) break;
     start = end + 1;
@@ -89,15 +90,19 @@ void read_comment(std::string_view line, MotionFileInfo& info) {
     std::size_t start = hz;
     while (start > 0 && (l[start - 1] == ' ')) --start;
     std::size_t digits = start;
-    while (digits > 0 && (std::isdigit(static_cast<unsigned char>(l[digits - 1])) || l[digits - 1] == '.')) --digits;
+    while (digits > 0 &&
+           (std::isdigit(static_cast<unsigned char>(l[digits - 1])) || l[digits - 1] == '.'))
+      --digits;
     double rate = 0;
-    if (digits < start && std::from_chars(l.data() + digits, l.data() + start, rate).ec == std::errc() &&
-        rate > 0 && rate < 1e6) {
+    if (digits < start &&
+        std::from_chars(l.data() + digits, l.data() + start, rate).ec == std::errc() && rate > 0 &&
+        rate < 1e6) {
       info.frame_rate = rate;
       info.frame_rate_stated = true;
     }
   }
-  for (const auto& [word, scale] : {std::pair{"units mm", 0.001}, {"units cm", 0.01}, {"units m", 1.0}}) {
+  for (const auto& [word, scale] :
+       {std::pair{"units mm", 0.001}, {"units cm", 0.01}, {"units m", 1.0}}) {
     const std::size_t at = l.find(word);
     if (at != l.npos && !info.units_stated) {
       const std::size_t after = at + std::string_view(word).size();
@@ -114,7 +119,8 @@ bool has_bare_axes(std::string_view line, char delimiter) {
   std::vector<std::string_view> cells;
   split(line, delimiter, cells);
   int axes = 0;
-  for (std::string_view c : cells) axes += c.size() == 1 && (std::tolower(static_cast<unsigned char>(c[0])) >= 'x');
+  for (std::string_view c : cells)
+    axes += c.size() == 1 && (std::tolower(static_cast<unsigned char>(c[0])) >= 'x');
   return axes >= 3;
 }
 
@@ -122,14 +128,17 @@ bool has_bare_axes(std::string_view line, char delimiter) {
 bool is_key_line(const std::vector<std::string_view>& cells) {
   if (cells.empty() || cells[0].size() < 3) return false;
   for (char c : cells[0])
-    if (!(std::isupper(static_cast<unsigned char>(c)) || c == '_' || std::isdigit(static_cast<unsigned char>(c)))) return false;
+    if (!(std::isupper(static_cast<unsigned char>(c)) || c == '_' ||
+          std::isdigit(static_cast<unsigned char>(c))))
+      return false;
   return true;
 }
 
 }  // namespace
 
 MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) {
-  const std::string text = read_file_bytes(path);
+  const MappedFile file(path);
+  const std::string_view text = file.bytes();
   info.format = lower(path.substr(path.size() >= 4 ? path.size() - 3 : 0));
   std::vector<Line> lines;
   for (std::size_t start = 0, number = 1; start < text.size(); ++number) {
@@ -160,7 +169,8 @@ MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) 
     const std::string key = lower(cells[0]);
     if (key == "frequency" && cells.size() >= 2) {
       float rate = 0;
-      if (parse_cell(cells[1], rate) && rate > 0) info.frame_rate = rate, info.frame_rate_stated = true;
+      if (parse_cell(cells[1], rate) && rate > 0)
+        info.frame_rate = rate, info.frame_rate_stated = true;
       continue;
     }
     if (key == "trajectories" && i + 1 < lines.size()) {
@@ -193,7 +203,8 @@ MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) 
     if (found.empty() && i > 0) {
       for (std::size_t c = 0; c < cells.size(); ++c) {
         const std::string l = lower(cells[c]);
-        if (l.size() == 1 && l[0] >= 'x' && l[0] <= 'z') column_axis[c] = l[0] - 'x', bare_axes = true;
+        if (l.size() == 1 && l[0] >= 'x' && l[0] <= 'z')
+          column_axis[c] = l[0] - 'x', bare_axes = true;
       }
     }
     if (bare_axes) {
@@ -202,8 +213,9 @@ MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) 
       for (std::size_t c = 0; c < cells.size(); ++c) {
         if (column_axis[c] < 0) continue;
         if (column_axis[c] == 0) {
-          const std::string n = c < above.size() && !above[c].empty() ? std::string(above[c])
-                                                                      : "Point" + std::to_string(found.size() + 1);
+          const std::string n = c < above.size() && !above[c].empty()
+                                    ? std::string(above[c])
+                                    : "Point" + std::to_string(found.size() + 1);
           found.push_back(n);
         }
         if (!found.empty()) column_point[c] = int(found.size()) - 1;
@@ -215,18 +227,20 @@ MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) 
     } else if (!qualisys_names.empty()) {
       // Qualisys without a column header: the data starts here, 3 columns per marker at the end.
       names = qualisys_names;
-      const std::size_t first = cells.size() >= names.size() * 3 ? cells.size() - names.size() * 3 : 0;
+      const std::size_t first =
+          cells.size() >= names.size() * 3 ? cells.size() - names.size() * 3 : 0;
       column_point.assign(cells.size(), -1);
       column_axis.assign(cells.size(), -1);
       for (std::size_t c = first; c < cells.size(); ++c)
         column_point[c] = int((c - first) / 3), column_axis[c] = int((c - first) % 3);
       data_start = i;
-    } else if (i + 1 < lines.size() && has_bare_axes(lines[i + 1].text, delimiter) ||
+    } else if ((i + 1 < lines.size() && has_bare_axes(lines[i + 1].text, delimiter)) ||
                is_key_line(cells)) {
       continue;  // names over Vicon's X,Y,Z row, or a "KEY value" line of a header block
     } else {
       throw FileError(path, "line " + std::to_string(lines[i].number),
-                      "no marker columns found (expected headers like Name_x, \"Name X\" or Vicon's X,Y,Z row)");
+                      "no marker columns found (expected headers like Name_x, \"Name X\" or "
+                      "Vicon's X,Y,Z row)");
     }
   }
   if (names.empty()) throw FileError(path, "", "no header and no data found");
@@ -253,8 +267,9 @@ MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) 
         break;
       }
       if (!parse_cell(cells[c], v))
-        throw FileError(path, "line " + std::to_string(lines[i].number) + ", column " + std::to_string(c + 1),
-                        "not a number: \"" + std::string(cells[c].substr(0, 30)) + "\"");
+        throw FileError(
+            path, "line " + std::to_string(lines[i].number) + ", column " + std::to_string(c + 1),
+            "not a number: \"" + std::string(cells[c].substr(0, 30)) + "\"");
       row[std::size_t(column_point[c]) * 3 + std::size_t(column_axis[c])] = v;
       numeric = true;
     }

@@ -56,21 +56,26 @@ BodyExtent body_extent(const MotionClip& clip) {
     return v[v.size() / 2];
   };
   BodyExtent e;
-  for (std::size_t a = 0; a < 3; ++a) e.spread[a] = median(spreads[a]), e.range[a] = median(ranges[a]);
+  for (std::size_t a = 0; a < 3; ++a)
+    e.spread[a] = median(spreads[a]), e.range[a] = median(ranges[a]);
   return e;
 }
 
 // A standing person is ~1.5-1.9 m tall; the vertical extent in file units says the unit.
 void guess_units(double height, MotionFileInfo& info) {
-  if (height > 300) info.units_to_metres = 0.001, info.units_label = std::string("mm");
-  else if (height > 20) info.units_to_metres = 0.01, info.units_label = std::string("cm");
-  else info.units_to_metres = 1.0, info.units_label = std::string("m");
+  if (height > 300)
+    info.units_to_metres = 0.001, info.units_label = std::string("mm");
+  else if (height > 20)
+    info.units_to_metres = 0.01, info.units_label = std::string("cm");
+  else
+    info.units_to_metres = 1.0, info.units_label = std::string("m");
 }
 
 }  // namespace
 
 const std::vector<std::string>& motion_file_extensions() {
-  static const std::vector<std::string> extensions = {".c3d", ".bvh", ".amc", ".csv", ".tsv", ".txt"};
+  static const std::vector<std::string> extensions = {".c3d", ".bvh", ".amc",
+                                                      ".csv", ".tsv", ".txt"};
   return extensions;
 }
 
@@ -93,10 +98,14 @@ MotionClip load_motion(const std::string& path, const MotionLoadOptions& options
   MotionFileInfo info;
   const std::string ext = lower_extension(path);
   MotionClip clip;
-  if (ext == ".c3d") clip = read_c3d_raw(path, info);
-  else if (ext == ".bvh") clip = read_bvh_raw(path, info);
-  else if (ext == ".amc") clip = read_asf_amc_raw(path, options.skeleton_path, info);
-  else if (ext == ".csv" || ext == ".tsv" || ext == ".txt") clip = read_marker_table_raw(path, info);
+  if (ext == ".c3d")
+    clip = read_c3d_raw(path, info);
+  else if (ext == ".bvh")
+    clip = read_bvh_raw(path, info);
+  else if (ext == ".amc")
+    clip = read_asf_amc_raw(path, options.skeleton_path, info);
+  else if (ext == ".csv" || ext == ".tsv" || ext == ".txt")
+    clip = read_marker_table_raw(path, info);
   else {
     std::string reason = "unknown motion file type \"";
     reason.append(ext).append("\" (expected .c3d, .bvh, .amc, .csv, .tsv or .txt)");
@@ -129,7 +138,8 @@ MotionClip load_motion(const std::string& path, const MotionLoadOptions& options
     const int current = info.up_axis[0] - 'x';
     if (!info.up_axis_stated) {
       info.up_axis.assign(1, char('x' + tallest));
-    } else if (current != tallest && extent[std::size_t(current)] < 0.6 * extent[std::size_t(tallest)]) {
+    } else if (current != tallest &&
+               extent[std::size_t(current)] < 0.6 * extent[std::size_t(tallest)]) {
       info.notes.push_back("the file says " + info.up_axis + " is up, but the body extends along " +
                            std::string(1, char('x' + tallest)) + "; " +
                            std::string(1, char('x' + tallest)) + " is used");

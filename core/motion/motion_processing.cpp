@@ -1,15 +1,21 @@
-// process_motion: per point, fill short gaps and low-pass the valid runs (zero phase); then the
-// centre of mass, the body frames and the five speed curves.
+// process_motion: the clip is transposed once to point-major order, so that each point's
+// trajectory is contiguous while its short gaps are filled and its valid runs are low-passed
+// (zero phase); then it is transposed back. The landmarks are averaged once from the point-major
+// data, and the centre of mass, the body frames and the five speed curves come from them.
 #include "motion/motion_processing.h"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include "motion/body_frame.h"
 #include "motion/butterworth.h"
 #include "motion/centre_of_mass.h"
 #include "motion/gap_filling.h"
+#include "motion/landmark_tracks.h"
+#include "motion/large_buffer.h"
+#include "motion/parallel_chunks.h"
 
 namespace kp {
 
@@ -27,8 +33,7 @@ void filter_runs(float* xyz, int frames, const ButterworthLowpass& filter,
     }
     const int start = f;
     while (f < frames && !std::isnan(xyz[f * 3])) ++f;
-    if (f - start >= 4)
-      for (int axis = 0; axis < 3; ++axis) filter.filtfilt(xyz + start * 3 + axis, f - start, 3, scratch);
+    if (f - start >= 4) filter.filtfilt_xyz(xyz + start * 3, f - start, scratch);
   }
 }
 
@@ -43,57 +48,91 @@ SpeedCurve curve_from(std::vector<float> speed) {
   return c;
 }
 
+// Frame-major (frame, point, axis) <-> point-major (point, frame, axis), in blocks of frames so
+// that both sides stay in cache.
+void transpose(const float* from, float* to, int frames, int points, bool to_point_major) {
+  constexpr int kBlock = 256;
+  const std::size_t fs = std::size_t(frames), ps = std::size_t(points);
+  for (int f0 = 0; f0 < frames; f0 += kBlock) {
+    const int f1 = std::min(frames, f0 + kBlock);
+    for (std::size_t p = 0; p < ps; ++p)
+      for (int f = f0; f < f1; ++f) {
+        const std::size_t frame_major = (std::size_t(f) * ps + p) * 3;
+        const std::size_t point_major = (p * fs + std::size_t(f)) * 3;
+        const float* a = from + (to_point_major ? frame_major : point_major);
+        float* b = to + (to_point_major ? point_major : frame_major);
+        b[0] = a[0], b[1] = a[1], b[2] = a[2];
+      }
+  }
+}
+
 }  // namespace
 
 ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
                                const MotionProcessingParams& params) {
   ProcessedMotion out;
-  out.clip = clip;
   const int frames = clip.frame_count;
   const int points = clip.point_count();
+  if (clip.xyz.size() != std::size_t(frames) * std::size_t(points) * 3 || !(clip.frame_rate > 0))
+    throw std::invalid_argument("process_motion: the clip's size or frame rate is inconsistent");
+  for (const std::vector<int>& ids : body.points)
+    for (int id : ids)
+      if (id < 0 || id >= points)
+        throw std::invalid_argument("process_motion: the body model names a point the clip lacks");
+  out.clip.source_path = clip.source_path;
+  out.clip.frame_rate = clip.frame_rate;
+  out.clip.start_time_s = clip.start_time_s;
+  out.clip.frame_count = frames;
+  out.clip.point_names = clip.point_names;
+  out.clip.parent = clip.parent;
+  out.clip.events = clip.events;
   out.long_gap.assign(std::size_t(frames) * std::size_t(points), 0);
   const int max_gap = std::max(0, int(std::floor(params.max_gap_fill_s * clip.frame_rate + 1e-9)));
   std::optional<ButterworthLowpass> filter;
   if (params.lowpass_hz > 0 && params.lowpass_hz < clip.frame_rate / 2)
     filter.emplace(std::clamp(params.filter_order, 1, 8), params.lowpass_hz, clip.frame_rate);
 
-  // One point at a time in a contiguous buffer: the clip is frame-major, the filters run in time.
-  std::vector<float> track(std::size_t(frames) * 3);
-  std::vector<uint8_t> gap(static_cast<std::size_t>(frames));
-  std::vector<double> scratch;
-  float* xyz = out.clip.xyz.data();
-  const std::size_t stride = std::size_t(points) * 3;
-  for (int p = 0; p < points; ++p) {
-    for (int f = 0; f < frames; ++f)
-      std::copy_n(xyz + std::size_t(f) * stride + std::size_t(p) * 3, 3, track.data() + f * 3);
-    std::fill(gap.begin(), gap.end(), 0);
-    const GapCounts counts = fill_gaps(track.data(), frames, max_gap, params.gap_fill, gap.data());
-    out.filled_gap_count += counts.filled;
-    out.long_gap_count += counts.left_open;
-    if (filter) filter_runs(track.data(), frames, *filter, scratch);
-    for (int f = 0; f < frames; ++f) {
-      std::copy_n(track.data() + f * 3, 3, xyz + std::size_t(f) * stride + std::size_t(p) * 3);
-      out.long_gap[std::size_t(f) * std::size_t(points) + std::size_t(p)] = gap[std::size_t(f)];
+  std::vector<float> tracks;
+  resize_large(tracks, clip.xyz.size());
+  transpose(clip.xyz.data(), tracks.data(), frames, points, true);
+  // Points are independent: each worker fills and filters its own range of them.
+  std::vector<GapCounts> counts(8);
+  for_each_chunk(points, long(frames) * 8, [&](int first, int last, int worker) {
+    std::vector<uint8_t> gap(static_cast<std::size_t>(frames));
+    std::vector<double> scratch;
+    for (int p = first; p < last; ++p) {
+      float* track = tracks.data() + std::size_t(p) * std::size_t(frames) * 3;
+      std::fill(gap.begin(), gap.end(), 0);
+      const GapCounts c = fill_gaps(track, frames, max_gap, params.gap_fill, gap.data());
+      counts[std::size_t(worker)].filled += c.filled;
+      counts[std::size_t(worker)].left_open += c.left_open;
+      if (filter) filter_runs(track, frames, *filter, scratch);
+      if (c.left_open)
+        for (int f = 0; f < frames; ++f)
+          out.long_gap[std::size_t(f) * std::size_t(points) + std::size_t(p)] = gap[std::size_t(f)];
     }
-  }
+  });
+  for (const GapCounts& c : counts)
+    out.filled_gap_count += c.filled, out.long_gap_count += c.left_open;
+  resize_large(out.clip.xyz, clip.xyz.size());
+  transpose(tracks.data(), out.clip.xyz.data(), frames, points, false);
 
-  out.com = centre_of_mass(out.clip, body);
+  const LandmarkTracks landmarks = LandmarkTracks::from_point_major(tracks.data(), frames, body);
+  tracks = {};
+  out.com = centre_of_mass(landmarks);
   out.com_from_segments = has_segment_model(body);
-  out.body_frames = body_frames(out.clip, body);
+  out.body_frames = body_frames(landmarks);
 
   // Hands in the body frame, feet and CoM in the world frame (paper 4.1).
   std::vector<Eigen::Vector3f> path(static_cast<std::size_t>(frames));
   auto hand_in_body = [&](Landmark l) {
+    const std::vector<Eigen::Vector3f>& hand = landmarks[l];
     for (int f = 0; f < frames; ++f) {
       const BodyFrame& b = out.body_frames[std::size_t(f)];
-      const Eigen::Vector3f p = body.landmark_position(out.clip, f, l);
-      path[std::size_t(f)] = b.valid() ? Eigen::Vector3f(b.axes.transpose() * (p - b.origin))
-                                       : Eigen::Vector3f::Constant(NAN);
+      path[std::size_t(f)] =
+          b.valid() ? Eigen::Vector3f(b.axes.transpose() * (hand[std::size_t(f)] - b.origin))
+                    : Eigen::Vector3f::Constant(NAN);
     }
-    return speed_of(path, clip.frame_rate);
-  };
-  auto in_world = [&](Landmark l) {
-    for (int f = 0; f < frames; ++f) path[std::size_t(f)] = body.landmark_position(out.clip, f, l);
     return speed_of(path, clip.frame_rate);
   };
   SpeedCurves& s = out.speeds;
@@ -102,8 +141,8 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
   s.frame_count = frames;
   s[Part::LeftHand] = curve_from(hand_in_body(Landmark::LeftHand));
   s[Part::RightHand] = curve_from(hand_in_body(Landmark::RightHand));
-  s[Part::LeftFoot] = curve_from(in_world(Landmark::LeftFoot));
-  s[Part::RightFoot] = curve_from(in_world(Landmark::RightFoot));
+  s[Part::LeftFoot] = curve_from(speed_of(landmarks[Landmark::LeftFoot], clip.frame_rate));
+  s[Part::RightFoot] = curve_from(speed_of(landmarks[Landmark::RightFoot], clip.frame_rate));
   s[Part::Com] = curve_from(speed_of(out.com, clip.frame_rate));
   return out;
 }

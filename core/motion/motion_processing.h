@@ -34,10 +34,10 @@ struct BodyFrame {
 };
 
 struct ProcessedMotion {
-  MotionClip clip;                 // gap-filled (short gaps), zero-phase filtered
-  std::vector<Eigen::Vector3f> com;  // per frame, world, metres; NaN in a long gap
+  MotionClip clip;                     // gap-filled (short gaps), zero-phase filtered
+  std::vector<Eigen::Vector3f> com;    // per frame, world, metres; NaN in a long gap
   std::vector<BodyFrame> body_frames;  // per frame
-  SpeedCurves speeds;              // m/s; valid = 0 inside long gaps of the points they use
+  SpeedCurves speeds;                  // m/s; valid = 0 inside long gaps of the points they use
   // Frame x point, like clip.xyz / 3: 1 where the point is in a gap longer than max_gap_fill_s.
   std::vector<uint8_t> long_gap;
   int filled_gap_count = 0;        // gaps interpolated
@@ -49,6 +49,8 @@ struct ProcessedMotion {
   }
 };
 
+// Throws std::invalid_argument when body does not belong to clip (a point index out of range) or
+// the clip is inconsistent; file problems were already reported by load_motion.
 ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
                                const MotionProcessingParams& params = {});
 

@@ -1,8 +1,8 @@
 // ASF/AMC reader on CMU originals, cross-checked against the same take as BVH.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <numeric>
 
@@ -91,7 +91,8 @@ TEST(AsfAmc, Salsa60_12MatchesTheBvhConversionUpToNamingUnitsAndRate) {
       {{"lhipjoint", "lfemur", "lclavicle", "lhumerus"}, {"lThigh", "lShin", "lShldr", "lForeArm"}},
       {{"rhipjoint", "rfemur", "lhumerus", "lradius"}, {"rThigh", "rShin", "lForeArm", "lHand"}},
       {{"lfemur", "ltibia", "rclavicle", "rhumerus"}, {"lShin", "lFoot", "rShldr", "rForeArm"}},
-      {{"lclavicle", "lhumerus", "rclavicle", "rhumerus"}, {"lShldr", "lForeArm", "rShldr", "rForeArm"}}};
+      {{"lclavicle", "lhumerus", "rclavicle", "rhumerus"},
+       {"lShldr", "lForeArm", "rShldr", "rForeArm"}}};
   for (const Pair& p : angles) {
     SCOPED_TRACE(p.asf[1] + std::string(" / ") + p.asf[3]);
     const std::vector<double> a = segment_angle(amc, p.asf);
@@ -101,7 +102,9 @@ TEST(AsfAmc, Salsa60_12MatchesTheBvhConversionUpToNamingUnitsAndRate) {
     // The retargeted skeleton's rest pose differs by a near-constant angle; beyond it the two
     // readers agree frame by frame (3-7 degrees). Composing the rotations in the wrong order in
     // either reader makes this ~30 degrees (checked by hand when writing the test).
-    const double offset = (std::accumulate(a.begin(), a.end(), 0.0) - std::accumulate(b.begin(), b.end(), 0.0)) / double(a.size());
+    const double offset =
+        (std::accumulate(a.begin(), a.end(), 0.0) - std::accumulate(b.begin(), b.end(), 0.0)) /
+        double(a.size());
     std::vector<double> shifted = b;
     for (double& v : shifted) v += offset;
     EXPECT_LT(std::fabs(offset), 15.0);
@@ -113,18 +116,23 @@ TEST(AsfAmc, Salsa60_12MatchesTheBvhConversionUpToNamingUnitsAndRate) {
   for (int f = 1; f < amc.frame_count; ++f) {
     height_amc.push_back(amc.position(f, root_amc).z());
     height_bvh.push_back(bvh.position(f, root_bvh).z());
-    speed_amc.push_back((amc.position(f, root_amc) - amc.position(f - 1, root_amc)).head<2>().norm());
-    speed_bvh.push_back((bvh.position(f, root_bvh) - bvh.position(f - 1, root_bvh)).head<2>().norm());
+    speed_amc.push_back(
+        (amc.position(f, root_amc) - amc.position(f - 1, root_amc)).head<2>().norm());
+    speed_bvh.push_back(
+        (bvh.position(f, root_bvh) - bvh.position(f - 1, root_bvh)).head<2>().norm());
   }
   double num = 0, den = 0;
-  for (std::size_t f = 0; f < speed_amc.size(); ++f) num += speed_amc[f] * speed_bvh[f], den += speed_bvh[f] * speed_bvh[f];
+  for (std::size_t f = 0; f < speed_amc.size(); ++f)
+    num += speed_amc[f] * speed_bvh[f], den += speed_bvh[f] * speed_bvh[f];
   const double scale = num / den;
   EXPECT_GT(scale, 1.0);
   EXPECT_LT(scale, 2.0);
   for (double& v : speed_bvh) v *= scale;
   EXPECT_LT(rms_difference(speed_amc, speed_bvh), 0.1 * spread(speed_amc));
-  const double mean_amc = std::accumulate(height_amc.begin(), height_amc.end(), 0.0) / double(height_amc.size());
-  const double mean_bvh = std::accumulate(height_bvh.begin(), height_bvh.end(), 0.0) / double(height_bvh.size());
+  const double mean_amc =
+      std::accumulate(height_amc.begin(), height_amc.end(), 0.0) / double(height_amc.size());
+  const double mean_bvh =
+      std::accumulate(height_bvh.begin(), height_bvh.end(), 0.0) / double(height_bvh.size());
   for (double& v : height_amc) v -= mean_amc;
   for (double& v : height_bvh) v = (v - mean_bvh) * scale;
   EXPECT_LT(rms_difference(height_amc, height_bvh), 0.15 * spread(height_amc));

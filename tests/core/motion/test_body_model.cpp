@@ -28,7 +28,8 @@ TEST(BodyModel, DetectsEveryRealFileWithABody) {
   } cases[] = {
       {"c3d/cmu_08_01_excerpt_motionx/08_01.c3d", "Plug-in Gait", "steve:LFIN", "steve:LFWT"},
       {"markers_csv/dance1_markers_mm.csv", "MoCap Toolbox", "Finger_L", "Hip_FL"},
-      {"bvh/bandai_namco_dataset1/dataset-1_dance-short_normal_001.bvh", "Bandai Namco", "Hand_L", "Hips"},
+      {"bvh/bandai_namco_dataset1/dataset-1_dance-short_normal_001.bvh", "Bandai Namco", "Hand_L",
+       "Hips"},
       {"bvh/cmu_salsa_pair_60_61_trial12/60_12_scaled.bvh", "CMU BVH", "lHand", "hip"},
       {"asf_amc/cmu_dance/05_02.amc", "CMU ASF", "lhand", "root"},
   };
@@ -66,10 +67,10 @@ MotionClip named(std::vector<std::string> names) {
 }
 
 TEST(BodyModel, MixamoShoulderIsTheArmJointNotTheClavicle) {
-  const MotionClip clip = named({"mixamorig:Hips", "mixamorig:Head", "mixamorig:LeftShoulder",
-                                 "mixamorig:LeftArm", "mixamorig:RightShoulder", "mixamorig:RightArm",
-                                 "mixamorig:LeftHand", "mixamorig:RightHand", "mixamorig:LeftFoot",
-                                 "mixamorig:RightFoot", "mixamorig:LeftForeArm", "mixamorig:LeftLeg"});
+  const MotionClip clip = named(
+      {"mixamorig:Hips", "mixamorig:Head", "mixamorig:LeftShoulder", "mixamorig:LeftArm",
+       "mixamorig:RightShoulder", "mixamorig:RightArm", "mixamorig:LeftHand", "mixamorig:RightHand",
+       "mixamorig:LeftFoot", "mixamorig:RightFoot", "mixamorig:LeftForeArm", "mixamorig:LeftLeg"});
   const BodyModel body = BodyModel::detect(clip);
   EXPECT_EQ(name_of(clip, body, Landmark::LeftShoulder), "mixamorig:LeftArm");
   EXPECT_EQ(name_of(clip, body, Landmark::LeftElbow), "mixamorig:LeftForeArm");
@@ -77,9 +78,10 @@ TEST(BodyModel, MixamoShoulderIsTheArmJointNotTheClavicle) {
 }
 
 TEST(BodyModel, PicksTheSubjectWhoseMarkersMapAndAveragesMarkerGroups) {
-  MotionClip clip = named({"Box:LFHD", "Dancer:LFHD", "Dancer:RFHD", "Dancer:LBHD", "Dancer:RBHD",
-                           "Dancer:LSHO", "Dancer:RSHO", "Dancer:LFIN", "Dancer:RFIN", "Dancer:LANK",
-                           "Dancer:RANK", "Dancer:LASI", "Dancer:RASI", "Dancer:LPSI", "Dancer:RPSI"});
+  MotionClip clip =
+      named({"Box:LFHD", "Dancer:LFHD", "Dancer:RFHD", "Dancer:LBHD", "Dancer:RBHD", "Dancer:LSHO",
+             "Dancer:RSHO", "Dancer:LFIN", "Dancer:RFIN", "Dancer:LANK", "Dancer:RANK",
+             "Dancer:LASI", "Dancer:RASI", "Dancer:LPSI", "Dancer:RPSI"});
   for (int p = 11; p < 15; ++p) clip.xyz[std::size_t(p) * 3] = float(p);  // pelvis x = 11..14
   const BodyModel body = BodyModel::detect(clip);
   EXPECT_NE(body.convention.find("Dancer"), std::string::npos);

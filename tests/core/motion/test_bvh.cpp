@@ -44,8 +44,13 @@ TEST(Bvh, ForwardKinematicsOfAHandBuiltChain) {
   doc.frame_time = 0.01;
   doc.frame_count = 1;
   doc.joints.resize(3);
-  doc.joints[0] = {"root", -1, {0, 0, 0}, {BvhChannel::Xposition, BvhChannel::Yposition,
-                   BvhChannel::Zposition, BvhChannel::Zrotation}, false, {}};
+  doc.joints[0] = {
+      "root",
+      -1,
+      {0, 0, 0},
+      {BvhChannel::Xposition, BvhChannel::Yposition, BvhChannel::Zposition, BvhChannel::Zrotation},
+      false,
+      {}};
   doc.joints[1] = {"a", 0, {1, 0, 0}, {BvhChannel::Xrotation}, false, {}};
   doc.joints[2] = {"b", 1, {0, 1, 0}, {}, true, {0, 0, 2}};
   doc.values = {1, 2, 3, 90, 90};

@@ -74,7 +74,8 @@ TEST(C3dReader, MalformedPhoenixDanceIsReadCarefullyWithNotes) {
       load_motion(shared("c3d/c3d_org_sample13_phoenix_dance/Dance.c3d"), {}, &bad_info);
   // POINT:DATA_START is 0 in Dance.c3d; the header's data start is used and said so.
   bool noted = false;
-  for (const std::string& n : bad_info.notes) noted = noted || n.find("DATA_START") != std::string::npos;
+  for (const std::string& n : bad_info.notes)
+    noted = noted || n.find("DATA_START") != std::string::npos;
   EXPECT_TRUE(noted);
   ASSERT_EQ(bad.point_count(), good.point_count());
   EXPECT_EQ(bad.point_names, good.point_names);
@@ -114,15 +115,17 @@ TEST(C3dReader, ViconNexusAnalogChannelsAreSkipped) {
   for (int f = 1; f < clip.frame_count; ++f)
     for (int p = 0; p < clip.point_count(); ++p)
       if (clip.valid(f, p) && clip.valid(f - 1, p))
-        largest_step = std::max(largest_step, double((clip.position(f, p) - clip.position(f - 1, p)).norm()));
+        largest_step =
+            std::max(largest_step, double((clip.position(f, p) - clip.position(f - 1, p)).norm()));
   EXPECT_LT(largest_step, 0.05);
   EXPECT_TRUE(clip.events.empty());  // its EVENT group says USED = 0
 }
 
 TEST(C3dReader, RejectsWhatIsNotC3d) {
   EXPECT_THROW(load_motion(shared("markers_csv/License.txt") + ".c3d"), FileError);
-  EXPECT_THROW(load_motion(shared("c3d/c3d_org_sample01_format_variants/readme.txt").substr(0) + "x.c3d"),
-               FileError);
+  EXPECT_THROW(
+      load_motion(shared("c3d/c3d_org_sample01_format_variants/readme.txt").substr(0) + "x.c3d"),
+      FileError);
 }
 
 }  // namespace

@@ -30,7 +30,8 @@ double head_vertical_period(const MotionClip& clip) {
   for (double& v : z) v -= mean;
   auto r = [&](int lag) {
     double s = 0;
-    for (std::size_t i = 0; i + std::size_t(lag) < z.size(); ++i) s += z[i] * z[i + std::size_t(lag)];
+    for (std::size_t i = 0; i + std::size_t(lag) < z.size(); ++i)
+      s += z[i] * z[i + std::size_t(lag)];
     return s;
   };
   int best = int(0.3 * clip.frame_rate);
@@ -91,8 +92,9 @@ TEST(MarkerTable, QualisysStyleTsvWithTimeColumnAndGaps) {
 
 TEST(MarkerTable, QualisysHeaderBlockAndViconTrajectoryBlock) {
   const std::string q = test::temp_path("block.tsv");
-  write_text(q, "NO_OF_FRAMES\t2\nFREQUENCY\t200\nMARKER_NAMES\tA\tB\n"
-                "1\t2\t1500\t4\t5\t100\n1\t2\t1501\t4\t5\t101\n");
+  write_text(q,
+             "NO_OF_FRAMES\t2\nFREQUENCY\t200\nMARKER_NAMES\tA\tB\n"
+             "1\t2\t1500\t4\t5\t100\n1\t2\t1501\t4\t5\t101\n");
   const MotionClip a = load_motion(q);
   ASSERT_EQ(a.point_count(), 2);
   EXPECT_DOUBLE_EQ(a.frame_rate, 200.0);
@@ -100,8 +102,9 @@ TEST(MarkerTable, QualisysHeaderBlockAndViconTrajectoryBlock) {
   EXPECT_NEAR(a.position(1, 0).z(), 1.501, 1e-6);
 
   const std::string v = test::temp_path("vicon.csv");
-  write_text(v, "Trajectories\n100\n,,Sub:LFHD,,,Sub:LANK,,\nFrame,Sub Frame,X,Y,Z,X,Y,Z\n"
-                ",,mm,mm,mm,mm,mm,mm\n1,0,1,2,1600,3,4,80\n2,0,1,2,1601,,,\n\nModel Outputs\n");
+  write_text(v,
+             "Trajectories\n100\n,,Sub:LFHD,,,Sub:LANK,,\nFrame,Sub Frame,X,Y,Z,X,Y,Z\n"
+             ",,mm,mm,mm,mm,mm,mm\n1,0,1,2,1600,3,4,80\n2,0,1,2,1601,,,\n\nModel Outputs\n");
   MotionFileInfo info;
   const MotionClip b = load_motion(v, {}, &info);
   ASSERT_EQ(b.point_count(), 2);
@@ -128,7 +131,8 @@ TEST(MarkerTable, OverridesReplaceWhatWasDetected) {
 TEST(MarkerTable, BadInputGivesOneClearError) {
   const std::string path = test::temp_path("bad.csv");
   const std::string cases[] = {"", "just,some,words\n1,2,3\n", "a_x,a_y,a_z\n",
-                               "# 60 Hz\na_x,a_y,a_z\n1,2,abc\n", "# 60 Hz\na_x,a_y,a_z\n1,inf,3\n"};
+                               "# 60 Hz\na_x,a_y,a_z\n1,2,abc\n",
+                               "# 60 Hz\na_x,a_y,a_z\n1,inf,3\n"};
   for (const std::string& text : cases) {
     write_text(path, text);
     try {

@@ -27,12 +27,13 @@ MotionClip figure(double rate, double seconds, double stop_s, double walk_speed)
   MotionClip clip;
   clip.frame_rate = rate;
   clip.frame_count = int(seconds * rate);
-  clip.point_names = {"LFHD", "RFHD", "LSHO", "RSHO", "LFIN", "RFIN", "LANK", "RANK",
-                      "LASI", "RASI", "LPSI", "RPSI"};
+  clip.point_names = {"LFHD", "RFHD", "LSHO", "RSHO", "LFIN", "RFIN",
+                      "LANK", "RANK", "LASI", "RASI", "LPSI", "RPSI"};
   // Facing +y, the person's left is -x.
-  const float rest[12][3] = {{-0.08f, 0.0f, 1.7f}, {0.08f, 0.0f, 1.7f}, {-0.2f, 0, 1.45f}, {0.2f, 0, 1.45f},
-                             {-0.25f, 0, 0.8f},   {0.25f, 0, 0.8f},    {-0.1f, 0, 0.08f},  {0.1f, 0, 0.08f},
-                             {-0.12f, 0.1f, 1.0f}, {0.12f, 0.1f, 1.0f}, {-0.1f, -0.1f, 1.0f}, {0.1f, -0.1f, 1.0f}};
+  const float rest[12][3] = {{-0.08f, 0.0f, 1.7f}, {0.08f, 0.0f, 1.7f},  {-0.2f, 0, 1.45f},
+                             {0.2f, 0, 1.45f},     {-0.25f, 0, 0.8f},    {0.25f, 0, 0.8f},
+                             {-0.1f, 0, 0.08f},    {0.1f, 0, 0.08f},     {-0.12f, 0.1f, 1.0f},
+                             {0.12f, 0.1f, 1.0f},  {-0.1f, -0.1f, 1.0f}, {0.1f, -0.1f, 1.0f}};
   for (int f = 0; f < clip.frame_count; ++f) {
     const double t = f / rate;
     for (int p = 0; p < 12; ++p) {
@@ -54,14 +55,16 @@ TEST(Processing, ZeroPhaseFilteringDoesNotMoveAStop) {
   const double rate = 120, stop = 2.0;
   MotionClip clip = figure(rate, 4.0, stop, 0.0);
   // Measurement noise, deterministic.
-  for (std::size_t i = 0; i < clip.xyz.size(); ++i) clip.xyz[i] += 0.0015f * std::sin(float(i) * 12.9898f);
+  for (std::size_t i = 0; i < clip.xyz.size(); ++i)
+    clip.xyz[i] += 0.0015f * std::sin(float(i) * 12.9898f);
   const BodyModel body = BodyModel::detect(clip);
   const ProcessedMotion out = process_motion(clip, body, {});
   const SpeedCurve& hand = out.speeds[Part::LeftHand];
   // Minimum jerk: the hand's speed falls under 5 % of its peak (0.6 m / 0.8 s * 1.875 = 1.41 m/s)
   // 0.049 s before the stop's end in the unfiltered motion.
   const int expected = first_still_frame(
-      process_motion(figure(rate, 4.0, stop, 0.0), body, {0.0, 2, 0.2, GapFillMethod::Pchip}).speeds[Part::LeftHand],
+      process_motion(figure(rate, 4.0, stop, 0.0), body, {0.0, 2, 0.2, GapFillMethod::Pchip})
+          .speeds[Part::LeftHand],
       int(1.5 * rate), 0.07f);
   const int filtered = first_still_frame(hand, int(1.5 * rate), 0.07f);
   ASSERT_GT(expected, 0);
@@ -74,7 +77,8 @@ TEST(Processing, ZeroPhaseFilteringDoesNotMoveAStop) {
   for (int f = 0; f < clip.frame_count; ++f) track.push_back(clip.position(f, 4).z());
   std::vector<float> forward = track;
   {
-    double z1 = forward[0] * (1 - causal.sections[0].b0), z2 = forward[0] * (causal.sections[0].b2 - causal.sections[0].a2);
+    double z1 = forward[0] * (1 - causal.sections[0].b0),
+           z2 = forward[0] * (causal.sections[0].b2 - causal.sections[0].a2);
     const auto& s = causal.sections[0];
     for (float& x : forward) {
       const double y = s.b0 * x + z1;
@@ -85,7 +89,8 @@ TEST(Processing, ZeroPhaseFilteringDoesNotMoveAStop) {
   }
   int causal_stop = -1;
   for (int f = int(1.5 * rate); f + 1 < clip.frame_count && causal_stop < 0; ++f)
-    if (std::fabs(forward[std::size_t(f + 1)] - forward[std::size_t(f - 1)]) * rate / 2 < 0.07) causal_stop = f;
+    if (std::fabs(forward[std::size_t(f + 1)] - forward[std::size_t(f - 1)]) * rate / 2 < 0.07)
+      causal_stop = f;
   EXPECT_GT((causal_stop - expected) / rate, 0.03) << "a causal filter's delay";
 }
 
@@ -95,7 +100,8 @@ TEST(Processing, ButterworthResponseAtAndBelowTheCutOff) {
   std::vector<double> scratch;
   auto gain = [&](double hz) {
     std::vector<float> x(2400);
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] = float(std::sin(2 * M_PI * hz * double(i) / rate));
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] = float(std::sin(2 * M_PI * hz * double(i) / rate));
     filter.filtfilt(x.data(), int(x.size()), 1, scratch);
     double peak = 0;
     for (std::size_t i = 600; i < 1800; ++i) peak = std::max(peak, double(std::fabs(x[i])));
@@ -115,7 +121,7 @@ TEST(Processing, ShortGapsFilledLongGapsMarkedAndNeverSmoothedOver) {
     xyz.insert(xyz.end(), {std::sin(t), std::cos(2 * t), 0.5f * t});
   }
   const std::vector<float> truth = xyz;
-  for (int f = 50; f < 60; ++f) xyz[std::size_t(f) * 3] = NAN;     // 0.1 s: filled
+  for (int f = 50; f < 60; ++f) xyz[std::size_t(f) * 3] = NAN;        // 0.1 s: filled
   for (int f = 200; f < 300; ++f) xyz[std::size_t(f) * 3 + 1] = NAN;  // 1 s: left open
   std::vector<uint8_t> gap(frames, 0);
   for (GapFillMethod method : {GapFillMethod::Pchip, GapFillMethod::Cubic}) {
@@ -128,7 +134,8 @@ TEST(Processing, ShortGapsFilledLongGapsMarkedAndNeverSmoothedOver) {
     // up to 6 mm (curvature 4 m/s^2 over 0.11 s).
     for (int f = 50; f < 60; ++f)
       for (int a = 0; a < 3; ++a)
-        EXPECT_NEAR(work[std::size_t(f) * 3 + std::size_t(a)], truth[std::size_t(f) * 3 + std::size_t(a)], 1e-3);
+        EXPECT_NEAR(work[std::size_t(f) * 3 + std::size_t(a)],
+                    truth[std::size_t(f) * 3 + std::size_t(a)], 1e-3);
     for (int f = 200; f < 300; ++f) {
       EXPECT_TRUE(std::isnan(work[std::size_t(f) * 3]));  // the whole point becomes a gap
       EXPECT_EQ(gap[std::size_t(f)], 1);
@@ -181,7 +188,7 @@ TEST(Processing, BodyFrameAndSpeedsInMetresPerSecond) {
   EXPECT_TRUE(b.axes.col(1).isApprox(Eigen::Vector3f(0, 1, 0), 1e-4f));   // forward
   EXPECT_TRUE(b.axes.col(2).isApprox(Eigen::Vector3f(0, 0, 1), 1e-4f));   // up
   for (int f = 20; f < 280; f += 20) {
-    EXPECT_NEAR(out.speeds[Part::LeftHand].speed[std::size_t(f)], 0.0, 1e-3);  // body frame
+    EXPECT_NEAR(out.speeds[Part::LeftHand].speed[std::size_t(f)], 0.0, 1e-3);   // body frame
     EXPECT_NEAR(out.speeds[Part::LeftFoot].speed[std::size_t(f)], walk, 1e-3);  // world frame
     EXPECT_NEAR(out.speeds[Part::Com].speed[std::size_t(f)], walk, 1e-3);
   }
@@ -194,9 +201,11 @@ TEST(Processing, CentreOfMassSegmentModelAndSparseFallbackAgreeOnRealDance) {
   const BodyModel full = BodyModel::detect(clip);
   ASSERT_TRUE(has_segment_model(full));
   BodyModel sparse = full;
-  for (int l = kRequiredLandmarkCount; l < kLandmarkCount; ++l) sparse.points[std::size_t(l)].clear();
+  for (int l = kRequiredLandmarkCount; l < kLandmarkCount; ++l)
+    sparse.points[std::size_t(l)].clear();
   ASSERT_FALSE(has_segment_model(sparse));
-  const std::vector<Eigen::Vector3f> a = centre_of_mass(clip, full), b = centre_of_mass(clip, sparse);
+  const std::vector<Eigen::Vector3f> a = centre_of_mass(clip, full),
+                                     b = centre_of_mass(clip, sparse);
   double worst = 0;
   for (int f = 0; f < clip.frame_count; ++f) {
     // A standing dancer's CoM: inside the trunk, 0.8-1.2 m up, near the pelvis horizontally.
