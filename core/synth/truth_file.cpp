@@ -45,6 +45,13 @@ const json& array(const json& j, const char* key, const std::string& file) {
   return v;
 }
 
+// Calls parse(record, "key[i]") for each element of the array j[key].
+template <class Parse>
+void for_each_record(const json& j, const char* key, const std::string& file, Parse parse) {
+  const json& records = array(j, key, file);
+  for (std::size_t i = 0; i < records.size(); ++i) parse(records[i], std::string(key) + "[" + std::to_string(i) + "]");
+}
+
 }  // namespace
 
 json settings_to_json(const SynthSettings& s) {
@@ -179,40 +186,29 @@ SynthTruth read_synth_truth(const std::string& path) {
       if (!b.is_number()) throw FileError(path, "beats", "not a number");
       t.beats_s.push_back(b.get<double>());
     }
-    const json& keys = array(j, "keyposes", path);
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      const std::string where = "keyposes[" + std::to_string(i) + "]";
+    for_each_record(j, "keyposes", path, [&](const json& r, const std::string& where) {
       TruthKeyPose k;
-      k.time_s = number(keys[i], "time_s", path, where);
-      k.beat_index = int(number(keys[i], "beat_index", path, where));
-      k.parts = strings(field(keys[i], "parts", path, where), path, where + ".parts");
-      const json& times = field(keys[i], "part_times_s", path, where);
+      k.time_s = number(r, "time_s", path, where);
+      k.beat_index = int(number(r, "beat_index", path, where));
+      k.parts = strings(field(r, "parts", path, where), path, where + ".parts");
+      const json& times = field(r, "part_times_s", path, where);
       for (const std::string& part : k.parts) k.part_times_s.push_back(number(times, part.c_str(), path, where));
-      const json& sloppy = field(keys[i], "sloppy", path, where);
+      const json& sloppy = field(r, "sloppy", path, where);
       if (sloppy.is_string()) k.sloppy_part = sloppy.get<std::string>();
-      k.hold_s = number(keys[i], "hold_s", path, where);
+      k.hold_s = number(r, "hold_s", path, where);
       t.key_poses.push_back(std::move(k));
-    }
-    const json& decoys = array(j, "decoys", path);
-    for (std::size_t i = 0; i < decoys.size(); ++i) {
-      const std::string where = "decoys[" + std::to_string(i) + "]";
-      TruthDecoy d;
-      d.time_s = number(decoys[i], "time_s", path, where);
-      d.beat_index = int(number(decoys[i], "beat_index", path, where));
-      d.still_parts = strings(field(decoys[i], "still_parts", path, where), path, where + ".still_parts");
-      t.decoys.push_back(std::move(d));
-    }
-    for (const json& g : array(j, "gaps", path)) {
-      TruthGap gap;
-      const json& marker = field(g, "marker", path, "gaps");
-      if (!marker.is_string()) throw FileError(path, "gaps.marker", "not a name");
-      gap.marker = marker.get<std::string>();
-      gap.first_frame = int(number(g, "first_frame", path, "gaps"));
-      gap.frame_count = int(number(g, "frame_count", path, "gaps"));
-      gap.start_s = number(g, "start_s", path, "gaps");
-      gap.end_s = number(g, "end_s", path, "gaps");
-      t.gaps.push_back(gap);
-    }
+    });
+    for_each_record(j, "decoys", path, [&](const json& r, const std::string& where) {
+      t.decoys.push_back({number(r, "time_s", path, where), int(number(r, "beat_index", path, where)),
+                          strings(field(r, "still_parts", path, where), path, where + ".still_parts")});
+    });
+    for_each_record(j, "gaps", path, [&](const json& r, const std::string& where) {
+      const json& marker = field(r, "marker", path, where);
+      if (!marker.is_string()) throw FileError(path, where + ".marker", "not a name");
+      t.gaps.push_back({marker.get<std::string>(), int(number(r, "first_frame", path, where)),
+                        int(number(r, "frame_count", path, where)), number(r, "start_s", path, where),
+                        number(r, "end_s", path, where)});
+    });
     t.generator = field(j, "generator", path, "top level");
   } catch (const json::exception& e) {
     throw FileError(path, "", std::string("malformed truth file: ") + e.what());
