@@ -21,16 +21,24 @@ function(kp_ui_module target folder)
   target_link_libraries(${target} PUBLIC keypose_core ${KP_QT_LIBS} ${ARGN})
 endfunction()
 
-kp_ui_module(keypose_ui_skeleton skeleton)
-kp_ui_module(keypose_ui_review review)
+# The shared UI types (the time cursor) in a library of their own, so that the skeleton and
+# review libraries can use them (their moc code included) without linking the workspace.
+add_library(keypose_ui_shared STATIC ${CMAKE_CURRENT_SOURCE_DIR}/time_cursor.h)
+set_target_properties(keypose_ui_shared PROPERTIES LINKER_LANGUAGE CXX)
+target_include_directories(keypose_ui_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(keypose_ui_shared PUBLIC Qt6::Core)
+
+kp_ui_module(keypose_ui_skeleton skeleton keypose_ui_shared)
+kp_ui_module(keypose_ui_review review keypose_ui_shared)
 
 file(GLOB_RECURSE KP_UI_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 set(KP_UI_SOURCES ${KP_UI_ALL})
-list(FILTER KP_UI_SOURCES EXCLUDE REGEX "/ui/(skeleton|review)/")
+list(FILTER KP_UI_SOURCES EXCLUDE REGEX "/ui/(skeleton|review)/|/ui/time_cursor.h$")
 add_library(keypose_ui STATIC ${KP_UI_SOURCES} ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
 target_include_directories(keypose_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(keypose_ui PRIVATE KP_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(keypose_ui PUBLIC keypose_ui_skeleton keypose_ui_review keypose_core ${KP_QT_LIBS})
+target_link_libraries(keypose_ui PUBLIC keypose_ui_skeleton keypose_ui_review keypose_ui_shared keypose_core
+                      ${KP_QT_LIBS})
 
 # Translations: the build runs lupdate whenever a source changes (so the .ts files stay complete
 # and up to date), then lrelease; the .qm files are embedded under :/i18n. Nothing runs when no

@@ -1,0 +1,162 @@
+#include "skeleton/skeleton_view.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QOpenGLContext>
+#include <QStackedLayout>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "skeleton/skeleton_gl_widget.h"
+#include "time_cursor.h"
+
+namespace kp::ui {
+
+SkeletonView::SkeletonView(QWidget* parent) : QWidget(parent) {
+  setAccessibleName(tr("3D skeleton view"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  auto* bar = new QToolBar(this);
+  bar->setAccessibleName(tr("3D view camera"));
+  bar->setIconSize(QSize(16, 16));
+  layout->addWidget(bar);
+  actions_ = {addCameraAction(tr("Front"), tr("Look at the dancer from the front"),
+                              QKeySequence(Qt::Key_1), &SkeletonView::showFront),
+              addCameraAction(tr("Side"), tr("Look at the dancer from their left side"),
+                              QKeySequence(Qt::Key_2), &SkeletonView::showSide),
+              addCameraAction(tr("Top"), tr("Look down on the dancer from above"),
+                              QKeySequence(Qt::Key_3), &SkeletonView::showTop),
+              addCameraAction(tr("Frame all"), tr("Fit the whole dance into the view"),
+                              QKeySequence(Qt::Key_F), &SkeletonView::frameAll)};
+  bar->addActions(actions_);
+
+  stack_ = new QStackedLayout;
+  layout->addLayout(stack_, 1);
+  message_ = new QLabel(this);
+  message_->setAlignment(Qt::AlignCenter);
+  message_->setWordWrap(true);
+  message_->setAccessibleName(tr("3D view unavailable"));
+  stack_->addWidget(message_);
+
+  // Try a context of the kind the view needs before making the GL widget: a QOpenGLWidget whose
+  // context cannot be created just stays black (or aborts on some platforms).
+  QOpenGLContext probe;
+  probe.setFormat(requestedFormat());
+  const QString problem =
+      probe.create() ? formatProblem(probe.format()) : tr("OpenGL is not available on this display.");
+  if (!problem.isEmpty()) {
+    fallBack(problem);
+    return;
+  }
+  gl_ = new SkeletonGlWidget(&scene_, &camera_, this);
+  gl_->setFormat(requestedFormat());
+  gl_->setAccessibleName(tr("3D skeleton"));
+  gl_->setAccessibleDescription(
+      tr("Drag to turn round the dancer, middle-drag or Shift+drag to pan, wheel to zoom."));
+  stack_->addWidget(gl_);
+  stack_->setCurrentWidget(gl_);
+  connect(gl_, &SkeletonGlWidget::openGLFailed, this, &SkeletonView::fallBack);
+  connect(gl_, &SkeletonGlWidget::cameraMoved, this, [this] { auto_frame_ = false; });
+}
+
+SkeletonView::~SkeletonView() = default;
+
+QAction* SkeletonView::addCameraAction(const QString& text, const QString& tip,
+                                       const QKeySequence& key, void (SkeletonView::*slot)()) {
+  auto* action = new QAction(text, this);
+  action->setShortcut(key);
+  // Only while the view has focus: the workspace's single-letter review keys stay its own.
+  action->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  action->setToolTip(tr("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
+  action->setStatusTip(tip);
+  connect(action, &QAction::triggered, this, slot);
+  addAction(action);
+  return action;
+}
+
+QSurfaceFormat SkeletonView::requestedFormat() {
+  QSurfaceFormat format;
+  format.setRenderableType(QSurfaceFormat::OpenGL);
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setSamples(4);
+  return format;
+}
+
+QString SkeletonView::formatProblem(const QSurfaceFormat& obtained) {
+  if (obtained.renderableType() == QSurfaceFormat::OpenGLES)
+    return tr("Only OpenGL ES is available; the 3D view needs OpenGL 3.3.");
+  if (obtained.version() < qMakePair(3, 3))
+    return tr("OpenGL %1.%2 only; the 3D view needs OpenGL 3.3.")
+        .arg(obtained.majorVersion())
+        .arg(obtained.minorVersion());
+  return {};
+}
+
+void SkeletonView::fallBack(const QString& reason) {
+  problem_ = reason;
+  message_->setText(tr("The 3D view is off: %1").arg(reason));
+  stack_->setCurrentWidget(message_);
+  if (gl_) {
+    gl_->hide();
+    gl_->deleteLater();  // not now: this may run from inside one of its own calls
+    gl_ = nullptr;
+  }
+  for (QAction* action : actions_) action->setEnabled(false);
+}
+
+void SkeletonView::setClip(std::shared_ptr<const MotionClip> clip, const BodyModel& body) {
+  scene_.setClip(std::move(clip), body);
+  showFront();
+  if (gl_) gl_->sceneChanged();
+}
+
+void SkeletonView::setCentreOfMass(std::vector<Eigen::Vector3f> com) {
+  scene_.setCentreOfMass(std::move(com));
+  if (gl_) gl_->update();
+}
+
+void SkeletonView::setTimeCursor(TimeCursor* cursor) {
+  if (cursor_) disconnect(cursor_, nullptr, this, nullptr);
+  cursor_ = cursor;
+  if (!cursor) return;
+  connect(cursor, &TimeCursor::timeChanged, this, &SkeletonView::setTime);
+  setTime(cursor->time());
+}
+
+void SkeletonView::setTime(double time_s) {
+  time_s_ = time_s;
+  if (gl_) gl_->setTime(time_s);
+}
+
+void SkeletonView::showPreset(CameraPreset preset) {
+  camera_.setPreset(preset, scene_.facingAt(time_s_));
+  frameAll();
+}
+
+void SkeletonView::showFront() { showPreset(CameraPreset::Front); }
+void SkeletonView::showSide() { showPreset(CameraPreset::Side); }
+void SkeletonView::showTop() { showPreset(CameraPreset::Top); }
+
+void SkeletonView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  if (auto_frame_) frameAll();
+}
+
+void SkeletonView::frameAll() {
+  auto_frame_ = true;
+  const QSize s = gl_ ? gl_->size() : size();
+  camera_.frame(scene_.bounds(), float(s.width()) / float(std::max(1, s.height())));
+  if (gl_) gl_->update();
+}
+
+QImage SkeletonView::grabView() {
+  if (gl_) return gl_->grabFramebuffer();
+  return grab().toImage();
+}
+
+long long SkeletonView::framesDrawn() const { return gl_ ? gl_->framesDrawn() : 0; }
+
+}  // namespace kp::ui
