@@ -82,6 +82,11 @@ public:
   // Returns the id.
   int insert_key_pose(KeyPose key_pose);
   std::optional<KeyPose> remove_key_pose(int id);
+  // Removes every key pose for which drop(k) is true, in one pass (a re-run drops thousands).
+  template <typename Predicate>
+  void remove_key_poses_if(Predicate drop) {
+    std::erase_if(key_poses_, drop);
+  }
   // Each returns false when the id is absent.
   bool set_key_pose_time(int id, double time_s);
   bool set_key_pose_status(int id, KeyPoseStatus status);
@@ -102,6 +107,10 @@ public:
   int beat_index(int id) const;
   int insert_beat(Beat beat);
   std::optional<Beat> remove_beat(int id);
+  template <typename Predicate>
+  void remove_beats_if(Predicate drop) {
+    std::erase_if(beats_, drop);
+  }
   bool set_beat_time(int id, double time_s);
   bool replace_beat(const Beat& beat);
   std::vector<double> beat_times() const;

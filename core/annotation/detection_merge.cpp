@@ -1,5 +1,6 @@
 #include "annotation/detection_merge.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -21,26 +22,24 @@ Provenance provenance_of(const AnalysisResult& result, const std::string& date) 
   return p;
 }
 
+// times must be sorted ascending.
 bool near_any(double t, const std::vector<double>& times, double window) {
-  for (double u : times)
-    if (std::abs(u - t) <= window) return true;
-  return false;
+  const auto it = std::lower_bound(times.begin(), times.end(), t - window);
+  return it != times.end() && *it <= t + window;
 }
 
 void replace_beats(AnnotationDocument& d, const AnalysisResult& result, MergePolicy policy,
                    double window) {
-  std::vector<double> kept;  // times of the hand-edited beats that stay
-  std::vector<int> drop;
-  for (const Beat& b : d.beats()) {
-    if (policy == MergePolicy::KeepDecisions && b.edited)
-      kept.push_back(b.time_s);
-    else
-      drop.push_back(b.id);
-  }
-  for (int id : drop) d.remove_beat(id);
+  const bool keep_edited = policy == MergePolicy::KeepDecisions;
+  std::vector<double> kept;  // times of the hand-edited beats that stay (sorted, as the beats are)
+  for (const Beat& b : d.beats())
+    if (keep_edited && b.edited) kept.push_back(b.time_s);
+  d.remove_beats_if([&](const Beat& b) { return !(keep_edited && b.edited); });
   if (policy == MergePolicy::Overwrite) d.deleted_detected_beats().clear();
+  std::vector<double> deleted = d.deleted_detected_beats();
+  std::sort(deleted.begin(), deleted.end());
   for (double t : result.beats.times_s) {
-    if (near_any(t, kept, window) || near_any(t, d.deleted_detected_beats(), window)) continue;
+    if (near_any(t, kept, window) || near_any(t, deleted, window)) continue;
     Beat b;
     b.time_s = t;
     b.detected_time_s = t;
@@ -73,24 +72,23 @@ MergeReport merge_detection(AnnotationDocument& d, const AnalysisResult& result,
   const double beat_window = period > 0 ? period / 4 : 0.05;
 
   MergeReport report;
-  std::vector<int> drop;
-  std::vector<const KeyPose*> kept;
-  for (const KeyPose& k : d.key_poses()) {
-    if (policy == MergePolicy::KeepDecisions && k.reviewed())
-      kept.push_back(&k);
-    else
-      drop.push_back(k.id);
-  }
-  report.kept = int(kept.size());
-  report.replaced = int(drop.size());
+  const auto kept_decision = [&](const KeyPose& k) {
+    return policy == MergePolicy::KeepDecisions && k.reviewed();
+  };
   // A new detection is the same key pose as a kept decision when it is near where that one is
   // now or where it was detected (a moved key pose may have travelled away from its detection).
   std::vector<double> kept_times;
-  for (const KeyPose* k : kept) {
-    kept_times.push_back(k->time_s);
-    if (k->detected_time_s) kept_times.push_back(*k->detected_time_s);
+  for (const KeyPose& k : d.key_poses()) {
+    if (!kept_decision(k)) {
+      ++report.replaced;
+      continue;
+    }
+    ++report.kept;
+    kept_times.push_back(k.time_s);
+    if (k.detected_time_s) kept_times.push_back(*k.detected_time_s);
   }
-  for (int id : drop) d.remove_key_pose(id);
+  std::sort(kept_times.begin(), kept_times.end());
+  d.remove_key_poses_if([&](const KeyPose& k) { return !kept_decision(k); });
 
   for (const KeyPoseDetection& detection : result.keyposes) {
     if (near_any(detection.time_s, kept_times, window)) {
