@@ -100,7 +100,7 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
               bool verbose) {
   const auto set = kp::synth::measurement_set(count, first_seed, duration);
   const fs::path root = fs::temp_directory_path() / "kp_bench_analysis";
-  Tally total_default, total_paper, total_baseline;
+  Tally total_default, total_paper, total_baseline, total_no_music;
   std::printf("accuracy: %d performances of %.0f s (seeds %llu..%llu)\n", count, duration,
               (unsigned long long)set.front().seed, (unsigned long long)set.back().seed);
   for (const auto& settings : set) {
@@ -115,6 +115,12 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     kp::Parameters paper_params = params;
     paper_params.set_variant("paper");
     const kp::AnalysisResult paper = kp::analyze(c.inputs, paper_params);
+    kp::AnalysisInputs motion_only = c.inputs;  // no music: the rhythm read from the motion
+    motion_only.audio = nullptr;
+    const kp::AnalysisResult no_music = kp::analyze(motion_only, params);
+    const auto nm = times(no_music.keyposes_by_method[0]);
+    const auto snm = kp::score_keyposes(nm, reference, tol);
+    total_no_music.add(snm, decoy_detections(nm, snm, decoys, tol));
     const auto d = times(robust.keyposes_by_method[0]), p = times(paper.keyposes_by_method[0]),
                b = times(robust.keyposes_by_method[1]);
     const auto sd = kp::score_keyposes(d, reference, tol), sp = kp::score_keyposes(p, reference, tol),
@@ -123,10 +129,12 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     total_paper.add(sp, decoy_detections(p, sp, decoys, tol));
     total_baseline.add(sb, decoy_detections(b, sb, decoys, tol));
     std::printf("seed %llu  %5.1f%s BPM %3.0f fps  noise %.1f mm  gaps %d  decoys %zu: "
-                "F1 default %.3f  paper %.3f  baseline %.3f  (beats %.1f BPM)\n",
+                "F1 default %.3f  paper %.3f  baseline %.3f  no music %.3f (beats %.1f BPM%s, "
+                "from motion %.1f BPM)\n",
                 (unsigned long long)settings.seed, settings.bpm,
                 settings.accelerate_to_bpm ? "->" : "  ", settings.fps, settings.noise_mm,
-                settings.gaps, decoys.size(), sd.f1, sp.f1, sb.f1, robust.beats.bpm);
+                settings.gaps, decoys.size(), sd.f1, sp.f1, sb.f1, snm.f1, robust.beats.bpm,
+                robust.tempo_doubled ? " doubled" : "", no_music.beats.bpm);
     if (verbose) {
       for (std::size_t i = 0; i < d.size(); ++i) {
         if (sd.match[i] >= 0) continue;
@@ -149,6 +157,7 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
   print_tally("music-aware, default", total_default);
   print_tally("music-aware, paper rules", total_paper);
   print_tally("motion only (baseline [8])", total_baseline);
+  print_tally("no music (rhythm of motion)", total_no_music);
   fs::remove_all(root);
 }
 

@@ -53,11 +53,19 @@ BeatTrack beats_from_motion(const SpeedCurves& speeds, const SpeedScale& scale, 
   BeatTrack track;
   StillnessCurve c = stillness_curve(speeds, scale);
   if (c.values.size() < 8) return track;
-  // Without its mean, a long stillness is not one huge periodic pulse.
-  double mean = 0.0;
-  for (float v : c.values) mean += v;
-  mean /= double(c.values.size());
-  for (float& v : c.values) v = std::max(0.0f, float(v - mean));
+  // Minus its local mean (±0.4 s) and half-wave rectified: a long stillness (the feet and the CoM
+  // while only the arms dance) is a plateau, not a pulse, and would otherwise make the
+  // autocorrelation prefer its shortest lag.
+  const int n = int(c.values.size());
+  const int half = std::max(1, int(std::lround(0.4 * c.rate)));
+  std::vector<double> prefix(std::size_t(n) + 1, 0.0);
+  for (int i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + c.values[i];
+  std::vector<float> pulse(std::size_t(n), 0.0f);
+  for (int i = 0; i < n; ++i) {
+    const int a = std::max(0, i - half), b = std::min(n, i + half + 1);
+    pulse[i] = std::max(0.0f, float(c.values[i] - (prefix[b] - prefix[a]) / double(b - a)));
+  }
+  c.values = std::move(pulse);
   const double period = autocorrelation_period(c.values, 60.0 * c.rate / max_bpm, 60.0 * c.rate / min_bpm);
   if (!(period > 0.0)) return track;
   const std::vector<double> frames = paper_beat_frames(c.values, period);
