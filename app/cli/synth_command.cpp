@@ -31,7 +31,8 @@ constexpr const char* kSynthUsage =
     "         music:  [--sample-rate HZ] [--intro S] [--intro-kind drone|silence] [--no-drums]\n"
     "                 [--no-offbeats] [--offbeat-level X] [--stereo]\n"
     "         motion: [--noise MM] [--gaps N] [--gap-length MIN:MAX] [--jitter S] [--sloppy P]\n"
-    "                 [--decoys N] [--hold S] [--pauses P] [--format c3d|bvh|both]\n"
+    "                 [--decoys N] [--hold S] [--pauses P] [--phrase MIN:MAX] (beats between\n"
+    "                 key poses) [--format c3d|bvh|both]\n"
     "         clocks: [--offset S] [--drift PPM] (audio = offset + motion * (1 + PPM / 1e6))\n"
     "         output: [--demo] (also write DIR/demo-session.json) [--set N] (N performances in\n"
     "                 DIR/perf-01.. for measurements, seeds from --seed, default 1000) [--quiet]\n";
@@ -107,6 +108,12 @@ SynthRequest parse_request(const std::vector<std::string>& args) {
       {"--sloppy", [&](auto& o, auto& v) { s.dance.sloppy_probability = parse_number(o, v); }},
       {"--decoys", [&](auto& o, auto& v) { s.dance.decoys = int(std::clamp(parse_integer(o, v), -2ll, 1000000ll)); }},
       {"--hold", [&](auto& o, auto& v) { s.dance.hold_max_s = parse_number(o, v); }},
+      {"--phrase", [&](auto& o, auto& v) {
+         const auto colon = v.find(':');
+         if (colon == std::string::npos) throw BadArguments("--phrase needs MIN:MAX beats, not '" + v + "'");
+         s.dance.phrase_min_beats = int(std::clamp(parse_integer(o, v.substr(0, colon)), -1ll, 1000ll));
+         s.dance.phrase_max_beats = int(std::clamp(parse_integer(o, v.substr(colon + 1)), -1ll, 1000ll));
+       }},
       {"--pauses", [&](auto& o, auto& v) { s.dance.pause_probability = parse_number(o, v); }},
       {"--offset", [&](auto& o, auto& v) { s.offset_s = parse_number(o, v); }},
       {"--drift", [&](auto& o, auto& v) { s.drift_ppm = parse_number(o, v); }},

@@ -201,9 +201,10 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
   int walks = settings.decoys >= 0 ? settings.decoys : int(duration_s / 15.0);
   walks = std::clamp(walks, 0, total / 6);
   std::vector<std::pair<SegmentKind, int>> plan;
+  const int shortest = settings.phrase_min_beats, longest = settings.phrase_max_beats;
   for (int rest = total - 4 * walks; rest > 0;) {
-    int len = rest <= 4 ? rest : random.integer(2, 4);
-    if (rest - len == 1) len = len == 4 ? 3 : len + 1;
+    int len = rest <= longest ? rest : random.integer(shortest, longest);
+    if (rest - len > 0 && rest - len < shortest) len = rest - shortest >= shortest ? rest - shortest : rest;
     plan.push_back({len == 1 || random.chance(0.45) ? SegmentKind::Arms : SegmentKind::Step, len});
     rest -= len;
   }

@@ -20,6 +20,8 @@ struct DanceSettings {
   int decoys = -1;                  // walking moments that look like key poses; -1 = one per 15 s
   double hold_max_s = 0.12;         // each key pose is held still for U(0, hold_max) about its beat
   double pause_probability = 0.3;   // chance per segment that one hand pauses on an off-beat
+  int phrase_min_beats = 2;         // beats from one key pose to the next (walks take 4)
+  int phrase_max_beats = 4;
 };
 
 // The candidate groups of the method's rule: "left_hand", "right_hand", "feet", "com".

@@ -50,6 +50,9 @@ void validate(const SynthSettings& s) {
   require(s.dance.hold_max_s >= 0.0 && s.dance.hold_max_s <= 1.0, "hold must lie between 0 and 1 s");
   require(s.dance.pause_probability >= 0.0 && s.dance.pause_probability <= 1.0,
           "pause probability must lie between 0 and 1");
+  require(s.dance.phrase_min_beats >= 1 && s.dance.phrase_max_beats >= s.dance.phrase_min_beats &&
+              s.dance.phrase_max_beats <= 16,
+          "beats between key poses need 1 <= min <= max <= 16");
   tempo_map_of(s);  // throws for a malformed map
 }
 

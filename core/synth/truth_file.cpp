@@ -80,6 +80,7 @@ json settings_to_json(const SynthSettings& s) {
   j["decoys"] = s.dance.decoys;
   j["hold_max_s"] = s.dance.hold_max_s;
   j["pause_probability"] = s.dance.pause_probability;
+  j["phrase_beats"] = {s.dance.phrase_min_beats, s.dance.phrase_max_beats};
   return j;
 }
 

@@ -170,6 +170,26 @@ TEST(Dancer, JitterMovesEachPartsStopByItsRecordedAmount) {
   for (double e : errors) EXPECT_LE(std::abs(e), 2.5 * 0.03 + 1e-9);
 }
 
+TEST(Dancer, KeyPosesComeEveryPhraseOfTheChosenLength) {
+  for (const auto& [shortest, longest] : {std::pair{3, 5}, std::pair{6, 8}, std::pair{1, 1}}) {
+    SynthSettings s = exact_settings(61, 120.0, 100.0);
+    s.dance.decoys = 0;
+    s.dance.phrase_min_beats = shortest;
+    s.dance.phrase_max_beats = longest;
+    const Performance p = synthesize_performance(s);
+    int outside = 0;
+    for (std::size_t i = 1; i < p.dance.key_poses.size(); ++i) {
+      const int beats = p.dance.key_poses[i].beat_index - p.dance.key_poses[i - 1].beat_index;
+      outside += beats < shortest || beats > longest;
+    }
+    EXPECT_LE(outside, 1) << shortest << ":" << longest;  // only the last phrase may be cut
+    for (const TruthKeyPose& k : p.dance.key_poses) {
+      EXPECT_LT(body_speed(p.joints, p.motion_time(k.time_s), "LeftHand"), kStill);
+      EXPECT_LT(com_speed(p.joints, p.motion_time(k.time_s)), kStill);
+    }
+  }
+}
+
 TEST(Dancer, TargetsStayWithinReachSoPlantedFeetNeverSlide) {
   const SkeletonRig rig;
   for (uint64_t seed = 40; seed < 52; ++seed) {
