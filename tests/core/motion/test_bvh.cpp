@@ -114,16 +114,12 @@ TEST(Bvh, WriteReadRoundTripIsExactAndFrameRangesCut) {
   std::remove(path.c_str());
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
 TEST(Bvh, BadInputGivesOneClearError) {
   const std::string path = test::temp_path("bad.bvh");
   const std::string good =
       "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n"
       " End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n1 2 3\n4 5 6\n";
-  write_text(path, good);
+  test::write_text(path, good);
   EXPECT_EQ(read_bvh_document(path).frame_count, 2);
   const std::pair<std::string, std::string> cases[] = {
       {"Frames: 2", "Frames: 3"},             // fewer values than promised
@@ -140,14 +136,7 @@ TEST(Bvh, BadInputGivesOneClearError) {
   for (const auto& [from, to] : cases) {
     std::string text = good;
     text.replace(text.find(from), from.size(), to);
-    write_text(path, text);
-    try {
-      read_bvh_document(path);
-      ADD_FAILURE() << "accepted: " << to;
-    } catch (const FileError& e) {
-      EXPECT_EQ(e.file(), path);
-      EXPECT_FALSE(e.position().empty()) << e.what();
-    }
+    test::expect_file_error(path, text, [](const std::string& p) { read_bvh_document(p); });
   }
   std::remove(path.c_str());
 }

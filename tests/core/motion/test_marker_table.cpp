@@ -65,13 +65,9 @@ TEST(MarkerTable, MocapToolboxDancesReadWithStatedRateAndUnits) {
   }
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
 TEST(MarkerTable, QualisysStyleTsvWithTimeColumnAndGaps) {
   const std::string path = test::temp_path("qualisys.tsv");
-  write_text(path,
+  test::write_text(path,
              "Frame\tTime\tLFHD X\tLFHD Y\tLFHD Z\tLTOE X\tLTOE Y\tLTOE Z\n"
              "1\t0.000\t10\t20\t1700\t110\t20\t50\n"
              "2\t0.010\t11\t20\t1701\t\t\t\n"
@@ -92,7 +88,7 @@ TEST(MarkerTable, QualisysStyleTsvWithTimeColumnAndGaps) {
 
 TEST(MarkerTable, QualisysHeaderBlockAndViconTrajectoryBlock) {
   const std::string q = test::temp_path("block.tsv");
-  write_text(q,
+  test::write_text(q,
              "NO_OF_FRAMES\t2\nFREQUENCY\t200\nMARKER_NAMES\tA\tB\n"
              "1\t2\t1500\t4\t5\t100\n1\t2\t1501\t4\t5\t101\n");
   const MotionClip a = load_motion(q);
@@ -102,7 +98,7 @@ TEST(MarkerTable, QualisysHeaderBlockAndViconTrajectoryBlock) {
   EXPECT_NEAR(a.position(1, 0).z(), 1.501, 1e-6);
 
   const std::string v = test::temp_path("vicon.csv");
-  write_text(v,
+  test::write_text(v,
              "Trajectories\n100\n,,Sub:LFHD,,,Sub:LANK,,\nFrame,Sub Frame,X,Y,Z,X,Y,Z\n"
              ",,mm,mm,mm,mm,mm,mm\n1,0,1,2,1600,3,4,80\n2,0,1,2,1601,,,\n\nModel Outputs\n");
   MotionFileInfo info;
@@ -133,16 +129,9 @@ TEST(MarkerTable, BadInputGivesOneClearError) {
   const std::string cases[] = {"", "just,some,words\n1,2,3\n", "a_x,a_y,a_z\n",
                                "# 60 Hz\na_x,a_y,a_z\n1,2,abc\n",
                                "# 60 Hz\na_x,a_y,a_z\n1,inf,3\n"};
-  for (const std::string& text : cases) {
-    write_text(path, text);
-    try {
-      load_motion(path);
-      ADD_FAILURE() << "accepted: " << text;
-    } catch (const FileError& e) {
-      EXPECT_EQ(e.file(), path);
-    }
-  }
-  write_text(path, "a_x,a_y,a_z\n1,2,1500\n");  // no rate anywhere
+  for (const std::string& text : cases)
+    test::expect_file_error(path, text, [](const std::string& p) { load_motion(p); });
+  test::write_text(path, "a_x,a_y,a_z\n1,2,1500\n");  // no rate anywhere
   EXPECT_THROW(load_motion(path), FileError);
   MotionLoadOptions with_rate;
   with_rate.frame_rate = 60;
