@@ -5,7 +5,8 @@
 //     beat F-measure (mir_eval: +-70 ms, first 5 s trimmed) and tempo error per file;
 //  2. speed: a 10-minute 44.1 kHz stereo WAV read and analysed end to end (best of 5), and
 //     `aubio beat` on the same file.
-// Usage: bench_audio [--quality] [--speed] [--analyze FILE.wav]  (default: both)
+//  3. (--set DIR) the same scores on a set made by `keypose synth --set N --out DIR`.
+// Usage: bench_audio [--quality] [--speed] [--set DIR] [--analyze FILE.wav]  (default: 1 and 2)
 // `--analyze FILE` runs one end-to-end analysis and nothing else, for /usr/bin/time -v.
 #include <sndfile.h>
 #include <sys/resource.h>
@@ -23,6 +24,10 @@
 #include "audio/audio_file.h"
 #include "eval/beat_metrics.h"
 
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -36,16 +41,7 @@ struct Case {
 
 kp::testing::PieceSpec spec(double rate, double bpm0, double bpm1, bool drums, double offbeat, double intro,
                             std::uint32_t seed) {
-  kp::testing::PieceSpec s;
-  s.rate = rate;
-  s.bpm_start = bpm0;
-  s.bpm_end = bpm1;
-  s.drums = drums;
-  s.offbeat_gain = offbeat;
-  s.intro_s = intro;
-  s.duration_s = 40.0;
-  s.seed = seed;
-  return s;
+  return kp::testing::piece_spec(rate, bpm0, bpm1, drums, offbeat, intro, seed, 40.0);
 }
 
 std::vector<Case> cases() {
@@ -153,6 +149,41 @@ bool run_quality(const fs::path& dir) {
   return ok;
 }
 
+// A set written by `keypose synth --set N --out DIR` (core/synth, another generator than the one
+// above, which this tracker was not tuned on): every DIR/perf-*/music.wav against its
+// truth.json beats (audio clock).
+bool run_set(const fs::path& dir) {
+  std::vector<fs::path> folders;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory() && fs::exists(e.path() / "truth.json")) folders.push_back(e.path());
+  std::sort(folders.begin(), folders.end());
+  std::printf("%-10s %6s %6s %6s %7s %7s %8s %7s\n", "piece", "bpm", "accel", "drums", "F", "F_paper", "F_aubio",
+              "err_ms");
+  double sum = 0.0, sum_paper = 0.0, sum_aubio = 0.0;
+  int n = 0, below_aubio = 0;
+  for (const fs::path& folder : folders) {
+    std::ifstream in(folder / "truth.json");
+    const nlohmann::json truth = nlohmann::json::parse(in);
+    const std::vector<double> beats = truth.at("beats_audio").get<std::vector<double>>();
+    const std::string wav = (folder / truth.at("files").at("music").get<std::string>()).string();
+    const auto ours = analyze_file(wav, kp::BeatTrackerParams::Mode::Default);
+    const auto paper = analyze_file(wav, kp::BeatTrackerParams::Mode::Paper);
+    const double f = kp::evaluate_beats(beats, ours.beats.times_s).f_measure;
+    const double f_paper = kp::evaluate_beats(beats, paper.beats.times_s).f_measure;
+    const double f_aubio = kp::evaluate_beats(beats, aubio_beats(wav, nullptr)).f_measure;
+    const auto& g = truth.at("generator");
+    std::printf("%-10s %6.1f %6s %6s %7.4f %7.4f %8.4f %7.2f\n", folder.filename().c_str(), g.at("bpm").get<double>(),
+                g.at("accelerate_to_bpm").is_null() ? "-" : "yes", g.at("drums").get<bool>() ? "yes" : "no", f, f_paper,
+                f_aubio, mean_timing_error_ms(beats, ours.beats.times_s));
+    sum += f, sum_paper += f_paper, sum_aubio += f_aubio, ++n;
+    if (f < f_aubio) ++below_aubio;
+  }
+  if (n == 0) return false;
+  std::printf("mean F %.4f (paper %.4f, aubio %.4f) over %d pieces; below aubio on %d\n", sum / n, sum_paper / n,
+              sum_aubio / n, n, below_aubio);
+  return sum / n >= 0.95 && below_aubio == 0;
+}
+
 // 10 minutes of 44.1 kHz stereo, 16-bit: the synthetic piece in both channels with the right
 // one a little quieter.
 std::string write_long_stereo(const fs::path& dir) {
@@ -214,12 +245,14 @@ int main(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--quality") quality = true;
     else if (arg == "--speed") speed = true;
-    else if (arg == "--analyze" && i + 1 < argc) {
+    else if (arg == "--set" && i + 1 < argc) {
+      return run_set(argv[++i]) ? 0 : 1;
+    } else if (arg == "--analyze" && i + 1 < argc) {
       const double s = end_to_end(argv[++i]);
       std::printf("analysed in %.3f s\n", s);
       return 0;
     } else {
-      std::fprintf(stderr, "usage: bench_audio [--quality] [--speed] [--analyze FILE.wav]\n");
+      std::fprintf(stderr, "usage: bench_audio [--quality] [--speed] [--set DIR] [--analyze FILE.wav]\n");
       return 2;
     }
   }

@@ -106,10 +106,11 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const 
   if (period.empty()) return track;
   std::vector<double> frames = dp_beat_frames(novelty, period, p.tightness);
   // Every other beat much weaker: those are off-beats, the tempo is half (issue 3: no double
-  // tempo). The alternation is judged on D itself, where an off-beat note at 0.35 of the beat's
-  // power is plainly weaker (its square root, the tracker's input, would say 0.6).
+  // tempo). Judged on D itself, where the contrast is plainest (beat_tracker.h, AlternationRule).
   const int radius = std::max(1, int(std::lround(0.03 * d.frame_rate)));
-  if (double_period_where_alternating(d.values, frames, radius, 0.5, 60.0 * d.frame_rate / p.min_bpm, period))
+  AlternationRule rule;
+  rule.frame_rate = d.frame_rate;
+  if (double_period_where_alternating(d.values, frames, radius, rule, 60.0 * d.frame_rate / p.min_bpm, period))
     frames = dp_beat_frames(novelty, period, p.tightness);
   // The tracker works on whole frames; the beat is where D peaks, to a fraction of a frame.
   const int snap = std::max(1, int(std::lround(0.012 * d.frame_rate)));

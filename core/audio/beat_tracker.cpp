@@ -75,7 +75,7 @@ std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std:
 }
 
 bool double_period_where_alternating(const std::vector<float>& d, const std::vector<double>& beats, int radius,
-                                     double ratio, double max_period, std::vector<double>& period) {
+                                     const AlternationRule& rule, double max_period, std::vector<double>& period) {
   const std::size_t n = beats.size();
   if (n < 8 || period.empty()) return false;
   std::vector<double> strength(n, 0.0);
@@ -92,6 +92,8 @@ bool double_period_where_alternating(const std::vector<float>& d, const std::vec
     double sum[2] = {0.0, 0.0};
     for (std::size_t i = a; i < a + 8; ++i) sum[i % 2] += strength[i];
     const double strong = std::max(sum[0], sum[1]), weak = std::min(sum[0], sum[1]);
+    const double bpm = 60.0 * rule.frame_rate / period[std::size_t(std::clamp(std::lround(beats[k]), 0L, long(period.size()) - 1))];
+    const double ratio = bpm > rule.fast_bpm ? rule.fast_ratio : rule.ratio;
     alternating[k] = strong > 0.0 && weak < ratio * strong;
   }
   // Per frame: the flag of the beat nearest to it.

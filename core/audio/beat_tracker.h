@@ -18,12 +18,26 @@ std::vector<double> paper_beat_frames(const std::vector<float>& d, double period
 std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std::vector<double>& period,
                                    double tightness);
 
-// Guards against tracking twice the tempo: where the beats around a frame alternate strong and
-// weak (the weaker half's mean onset strength d below `ratio` times the stronger's, over 8
-// beats), the weak ones are off-beats and the period there doubles (when 2 * period <=
-// max_period). Returns true if any period changed.
+// When is a pulse train of alternating strength really beats and off-beats? The weaker half's
+// mean onset strength d, over 8 pulses, against the stronger's: below `ratio` the weak pulses
+// are off-beats (they are all but absent); at a pulse rate above `fast_bpm`, already below
+// `fast_ratio` (a dance beat is rarely that fast, so its alternate pulses must be nearly as
+// strong to count as beats). Kick on 1 and 3 with snare on 2 and 4 gives 0.26-0.28 and must stay
+// beats; off-beat notes under a 70-85 BPM beat give 0.08-0.56 at 140-171 BPM. Measured on the
+// synthetic sets of tests/core/audio and of `keypose synth --set 24`.
+struct AlternationRule {
+  double frame_rate = 0.0;  // frames of d per second
+  double ratio = 0.15;
+  double fast_bpm = 145.0;
+  double fast_ratio = 0.65;
+};
+
+// Guards against tracking twice the tempo: where the beats alternate by `rule`, the weak ones
+// are off-beats and the period there doubles (when 2 * period <= max_period), decided by
+// majority over each stretch of the tempo path without an octave jump. Returns true if any
+// period changed.
 bool double_period_where_alternating(const std::vector<float>& d, const std::vector<double>& beats, int radius,
-                                     double ratio, double max_period, std::vector<double>& period);
+                                     const AlternationRule& rule, double max_period, std::vector<double>& period);
 
 // Moves each beat to the largest value of d within +-radius frames, then to a fraction of a
 // frame by parabolic interpolation.

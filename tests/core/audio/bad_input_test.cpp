@@ -105,32 +105,26 @@ TEST(AudioBadInput, CancellingGivesAnEmptyResultAndProgressEndsAtOne) {
 
 fs::path temp_file(const char* name) { return fs::temp_directory_path() / name; }
 
+// Writes interleaved frames (frames.size() / channels of them) in the given libsndfile format.
+void write_sound_file(const fs::path& path, int rate, int channels, int format, const std::vector<float>& frames) {
+  SF_INFO info{};
+  info.samplerate = rate;
+  info.channels = channels;
+  info.format = format;
+  SNDFILE* f = sf_open(path.c_str(), SFM_WRITE, &info);
+  ASSERT_NE(f, nullptr) << path;
+  if (!frames.empty()) sf_writef_float(f, frames.data(), sf_count_t(frames.size() / std::size_t(channels)));
+  sf_close(f);
+}
+
 TEST(AudioBadInput, EmptyAndTruncatedFilesGiveAFileErrorOrTheSamplesThatExist) {
   // A WAV header with no frames.
   const auto empty = temp_file("kp_audio_empty.wav");
-  {
-    SF_INFO info{};
-    info.samplerate = 44100;
-    info.channels = 2;
-    info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-    SNDFILE* f = sf_open(empty.c_str(), SFM_WRITE, &info);
-    ASSERT_NE(f, nullptr);
-    sf_close(f);
-  }
+  write_sound_file(empty, 44100, 2, SF_FORMAT_WAV | SF_FORMAT_PCM_16, {});
   EXPECT_THROW(kp::load_audio(empty.string()), kp::FileError);
   // A 2-second stereo WAV cut in the middle of its data: its header promises more frames.
   const auto whole = temp_file("kp_audio_whole.wav"), cut = temp_file("kp_audio_cut.wav");
-  {
-    SF_INFO info{};
-    info.samplerate = 32000;
-    info.channels = 2;
-    info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-    SNDFILE* f = sf_open(whole.c_str(), SFM_WRITE, &info);
-    ASSERT_NE(f, nullptr);
-    std::vector<float> frames(2 * 64000, 0.25f);
-    sf_writef_float(f, frames.data(), 64000);
-    sf_close(f);
-  }
+  write_sound_file(whole, 32000, 2, SF_FORMAT_WAV | SF_FORMAT_PCM_16, std::vector<float>(2 * 64000, 0.25f));
   const auto size = fs::file_size(whole);
   fs::copy_file(whole, cut, fs::copy_options::overwrite_existing);
   fs::resize_file(cut, size / 2);
@@ -147,19 +141,10 @@ TEST(AudioBadInput, EmptyAndTruncatedFilesGiveAFileErrorOrTheSamplesThatExist) {
 
 TEST(AudioBadInput, MultichannelFilesAreMixedToMono) {
   const auto path = temp_file("kp_audio_6ch.wav");
-  {
-    SF_INFO info{};
-    info.samplerate = 48000;
-    info.channels = 6;
-    info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
-    SNDFILE* f = sf_open(path.c_str(), SFM_WRITE, &info);
-    ASSERT_NE(f, nullptr);
-    std::vector<float> frames(6 * 1000);
-    for (int i = 0; i < 1000; ++i)
-      for (int c = 0; c < 6; ++c) frames[6 * i + c] = (c == 5 && i == 10) ? std::numeric_limits<float>::quiet_NaN() : 0.1f * c;
-    sf_writef_float(f, frames.data(), 1000);
-    sf_close(f);
-  }
+  std::vector<float> frames(6 * 1000);
+  for (int i = 0; i < 1000; ++i)
+    for (int c = 0; c < 6; ++c) frames[6 * i + c] = (c == 5 && i == 10) ? std::numeric_limits<float>::quiet_NaN() : 0.1f * c;
+  write_sound_file(path, 48000, 6, SF_FORMAT_WAV | SF_FORMAT_FLOAT, frames);
   const kp::AudioBuffer a = kp::load_audio(path.string());
   EXPECT_EQ(a.source_channels, 6);
   ASSERT_EQ(a.frame_count(), 1000u);

@@ -37,12 +37,8 @@ Match match(const std::vector<double>& truth, const std::vector<double>& estimat
 class BeatTiming : public ::testing::TestWithParam<double> {};
 
 TEST_P(BeatTiming, ClicksAreFoundWhereTheyAreInBothModes) {
-  PieceSpec s;
-  s.rate = GetParam();
+  PieceSpec s = kp::testing::piece_spec(GetParam(), 97.0, 97.0, false, 0.0, 1.013, 1, 20.0);
   s.clicks_only = true;
-  s.bpm_start = s.bpm_end = 97.0;
-  s.intro_s = 1.013;
-  s.duration_s = 20.0;
   const auto piece = kp::testing::make_piece(s);
   for (auto mode : {BeatTrackerParams::Mode::Paper, BeatTrackerParams::Mode::Default}) {
     BeatTrackerParams p;
@@ -61,12 +57,7 @@ TEST_P(BeatTiming, ClicksAreFoundWhereTheyAreInBothModes) {
 
 TEST_P(BeatTiming, PluckedNotesWithAndWithoutDrumsAreOnTime) {
   for (bool drums : {false, true}) {
-    PieceSpec s;
-    s.rate = GetParam();
-    s.drums = drums;
-    s.bpm_start = s.bpm_end = 112.0;
-    s.duration_s = 20.0;
-    s.seed = 7;
+    const PieceSpec s = kp::testing::piece_spec(GetParam(), 112.0, 112.0, drums, 0.0, 0.0, 7, 20.0);
     const auto piece = kp::testing::make_piece(s);
     const kp::AudioAnalysis a = kp::analyze_audio(piece.audio, {});
     const Match m = match(piece.beats, a.beats.times_s);

@@ -18,16 +18,7 @@ using kp::BeatTrackerParams;
 using kp::testing::PieceSpec;
 
 PieceSpec piece_spec(double rate, double bpm0, double bpm1, bool drums, double offbeat, double intro, int seed) {
-  PieceSpec s;
-  s.rate = rate;
-  s.bpm_start = bpm0;
-  s.bpm_end = bpm1;
-  s.drums = drums;
-  s.offbeat_gain = offbeat;
-  s.intro_s = intro;
-  s.duration_s = 30.0;
-  s.seed = std::uint32_t(seed);
-  return s;
+  return kp::testing::piece_spec(rate, bpm0, bpm1, drums, offbeat, intro, std::uint32_t(seed), 30.0);
 }
 
 // Untrimmed F-measure (+-70 ms): the start of the piece counts too.

@@ -26,6 +26,20 @@ struct PieceSpec {
   std::uint32_t seed = 1;
 };
 
+inline PieceSpec piece_spec(double rate, double bpm_start, double bpm_end, bool drums, double offbeat_gain,
+                           double intro_s, std::uint32_t seed, double duration_s) {
+  PieceSpec s;
+  s.rate = rate;
+  s.bpm_start = bpm_start;
+  s.bpm_end = bpm_end;
+  s.drums = drums;
+  s.offbeat_gain = offbeat_gain;
+  s.intro_s = intro_s;
+  s.seed = seed;
+  s.duration_s = duration_s;
+  return s;
+}
+
 struct Piece {
   AudioBuffer audio;
   std::vector<double> beats;   // true beat times (s): the first sample of each beat's sounds
