@@ -27,13 +27,16 @@ double com_speed(const Choreography& dance, const SkeletonRig& rig, double t) {
 }  // namespace
 
 void validate(const SynthSettings& s) {
-  require(s.duration_s >= 2.0 && s.duration_s <= 7200.0, "duration must lie between 2 and 7200 s");
+  require(s.duration_s >= 2.0 && s.duration_s <= 1200.0, "duration must lie between 2 and 1200 s");
   require(s.bpm >= 30.0 && s.bpm <= 300.0, "BPM must lie between 30 and 300");
   require(!s.accelerate_to_bpm || (*s.accelerate_to_bpm >= 30.0 && *s.accelerate_to_bpm <= 300.0),
           "the accelerando's final BPM must lie between 30 and 300");
   require(s.fps >= 10.0 && s.fps <= 1000.0, "frame rate must lie between 10 and 1000 fps");
   require(s.sample_rate >= 8000.0 && s.sample_rate <= 192000.0,
           "sample rate must lie between 8000 and 192000 Hz");
+  // Bounded memory: about 1.2 kB a motion frame and 20 bytes an audio sample while generating.
+  require(s.duration_s * s.fps <= 360000.0, "duration x frame rate must stay within 360000 frames");
+  require(s.duration_s * s.sample_rate <= 60e6, "duration x sample rate must stay within 60 million samples");
   require(s.intro_s >= 0.0 && s.intro_s < s.duration_s - 1.0,
           "the intro must be at least 0 s and end a second before the performance does");
   require(s.offbeat_level >= 0.0 && s.offbeat_level <= 2.0, "off-beat level must lie between 0 and 2");

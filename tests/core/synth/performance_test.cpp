@@ -141,6 +141,14 @@ TEST(Performance, SettingsOutOfRangeAreRejectedWithTheirName) {
   s.gap_min_s = 0.5;
   s.gap_max_s = 0.1;
   EXPECT_NE(message(s).find("gap"), std::string::npos);
+  s = {};
+  s.duration_s = 1200.0;
+  s.fps = 1000.0;  // 1.2 million frames: more memory than a synthetic performance may take
+  EXPECT_NE(message(s).find("frames"), std::string::npos);
+  s = {};
+  s.duration_s = 1200.0;
+  s.sample_rate = 96000.0;
+  EXPECT_NE(message(s).find("samples"), std::string::npos);
   EXPECT_EQ(message(SynthSettings{}), "");
 }
 
