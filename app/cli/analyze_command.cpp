@@ -1,6 +1,5 @@
 // `keypose analyze` (DESIGN.md, "Command-line contract"): music and/or motion in, the
 // keypose.analysis/1 JSON out (stdout, or atomically to --out).
-#include <fstream>
 #include <future>
 #include <iostream>
 #include <memory>
@@ -25,14 +24,7 @@ constexpr const char* kName = "keypose analyze";
 constexpr double kProgressAfterSeconds = 60.0;
 
 Parameters read_parameters(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "", "cannot open the file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw FileError(path, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
+  const nlohmann::json j = read_json_file(path);
   try {
     return Parameters::from_json(j);
   } catch (const std::invalid_argument& e) {

@@ -76,15 +76,18 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
   return j;
 }
 
-AnalysisSummary read_analysis_summary(const std::string& path) {
+nlohmann::json read_json_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, "", "cannot open the file");
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw FileError(path, "byte " + std::to_string(e.byte), "not valid JSON");
   }
+}
+
+AnalysisSummary read_analysis_summary(const std::string& path) {
+  const nlohmann::json j = read_json_file(path);
   if (!j.is_object() || !j.contains("schema") || j["schema"] != kAnalysisSchema)
     throw FileError(path, "schema", std::string("not a ") + kAnalysisSchema + " file");
   AnalysisSummary s;

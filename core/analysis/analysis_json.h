@@ -31,6 +31,9 @@ struct AnalysisSummary {
   std::optional<std::vector<double>> motion;   // methods.motion when present
 };
 
+// A whole JSON file; FileError naming the file (and the byte) when it cannot be read or parsed.
+nlohmann::json read_json_file(const std::string& path);
+
 // Throws FileError (file, JSON position or member, reason) for anything that is not a
 // keypose.analysis/1 document.
 AnalysisSummary read_analysis_summary(const std::string& path);

@@ -9,17 +9,8 @@
 namespace kp {
 namespace {
 
+using test::beats_every;
 using test::SpeedCurveBuilder;
-
-BeatTrack beats_every(double period, double first, double last) {
-  BeatTrack b;
-  b.period_s = period;
-  b.bpm = 60.0 / period;
-  for (double t = first; t <= last + 1e-9; t += period) b.times_s.push_back(t);
-  b.local_period_s.assign(b.times_s.size(), period);
-  b.confidence.assign(b.times_s.size(), 1.0);
-  return b;
-}
 
 std::vector<double> times(const std::vector<KeyPoseDetection>& k) {
   std::vector<double> t;

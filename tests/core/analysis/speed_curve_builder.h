@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "audio/audio_analysis.h"
 #include "motion/speed_curves.h"
 
 namespace kp::test {
@@ -73,5 +74,16 @@ public:
 private:
   SpeedCurves curves_;
 };
+
+// A constant-tempo beat track from `first` to `last` (inclusive).
+inline BeatTrack beats_every(double period, double first, double last) {
+  BeatTrack b;
+  b.period_s = period;
+  b.bpm = 60.0 / period;
+  for (int k = 0; first + k * period <= last + 1e-9; ++k) b.times_s.push_back(first + k * period);
+  b.local_period_s.assign(b.times_s.size(), period);
+  b.confidence.assign(b.times_s.size(), 1.0);
+  return b;
+}
 
 }  // namespace kp::test

@@ -7,17 +7,8 @@
 namespace kp {
 namespace {
 
+using test::beats_every;
 using test::SpeedCurveBuilder;
-
-BeatTrack grid(double period, double first, double last) {
-  BeatTrack b;
-  b.period_s = period;
-  b.bpm = 60.0 / period;
-  for (double t = first; t <= last + 1e-9; t += period) b.times_s.push_back(t);
-  b.local_period_s.assign(b.times_s.size(), period);
-  b.confidence.assign(b.times_s.size(), 1.0);
-  return b;
-}
 
 // Key poses on beats 0, 1, 3, 4, 5, 7, ... of a 0.5 s grid (odd and even beats alike); one hand
 // also pauses alone on some off-beats (quarter past), as dancers do.
@@ -35,7 +26,7 @@ TEST(TempoGuard, DoublesABeatGridAtHalfTheTempo) {
   const auto b = dance();
   const SpeedScale scale = speed_scale(b.curves(), 95);
   bool doubled = false;
-  const BeatTrack half = grid(1.0, 1.0, 18.0);
+  const BeatTrack half = beats_every(1.0, 1.0, 18.0);
   const BeatTrack out = guard_half_tempo(b.curves(), scale, half, Parameters(), &doubled);
   EXPECT_TRUE(doubled);
   ASSERT_EQ(out.times_s.size(), 2 * half.times_s.size() - 1);
@@ -50,7 +41,7 @@ TEST(TempoGuard, KeepsTheRightTempoDespiteOffBeatPauses) {
   for (double t = 1.25; t < 18.0; t += 2.0) b.stroke(Part::RightHand, t - 0.2, t, 0.05);
   const SpeedScale scale = speed_scale(b.curves(), 95);
   bool doubled = true;
-  const BeatTrack right = grid(0.5, 1.0, 18.5);
+  const BeatTrack right = beats_every(0.5, 1.0, 18.5);
   const BeatTrack out = guard_half_tempo(b.curves(), scale, right, Parameters(), &doubled);
   EXPECT_FALSE(doubled);
   EXPECT_EQ(out.times_s, right.times_s);
