@@ -293,6 +293,7 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
       const Vector3d radial = (keys[i].wrist[s] - rig.shoulder_in_body(Side(s))).normalized();
       along -= std::max(0.0, along.dot(radial)) * radial;
       if (along.norm() < 1e-6) along = radial.cross(Vector3d::UnitZ());
+      if (along.norm() < 1e-6) along = Vector3d::UnitX();
       anchors[s].push_back({beats[keys[i].beat], 0.0, keys[i].wrist[s],
                             along.normalized() * random.uniform(0.45, 0.7)});
     }
