@@ -2,7 +2,9 @@
 
 #include <QAction>
 #include <QLabel>
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QStackedLayout>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -11,6 +13,24 @@
 #include "time_cursor.h"
 
 namespace kp::ui {
+
+namespace {
+
+// Mesa's llvmpipe/softpipe, SwiftShader, Microsoft's GDI renderer: OpenGL drawn by the CPU.
+bool software_renderer(QOpenGLContext& context) {
+  QOffscreenSurface surface;
+  surface.setFormat(context.format());
+  surface.create();
+  if (!context.makeCurrent(&surface)) return false;
+  const auto* name = reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER));
+  const QString renderer = QString::fromLatin1(name ? name : "").toLower();
+  context.doneCurrent();
+  for (const char* soft : {"llvmpipe", "softpipe", "swrast", "swiftshader", "gdi generic"})
+    if (renderer.contains(QLatin1String(soft))) return true;
+  return false;
+}
+
+}  // namespace
 
 SkeletonView::SkeletonView(QWidget* parent) : QWidget(parent) {
   setAccessibleName(tr("3D skeleton view"));
@@ -49,8 +69,12 @@ SkeletonView::SkeletonView(QWidget* parent) : QWidget(parent) {
     fallBack(problem);
     return;
   }
+  QSurfaceFormat format = requestedFormat();
+  // Multisampling doubles the cost of a frame on a software rasteriser (bench_skeleton: 22 ms
+  // instead of 10 ms of CPU per frame on llvmpipe), which would cost playback its 60 frames/s.
+  if (software_renderer(probe)) format.setSamples(0);
   gl_ = new SkeletonGlWidget(&scene_, &camera_, this);
-  gl_->setFormat(requestedFormat());
+  gl_->setFormat(format);
   gl_->setAccessibleName(tr("3D skeleton"));
   gl_->setAccessibleDescription(
       tr("Drag to turn round the dancer, middle-drag or Shift+drag to pan, wheel to zoom."));

@@ -53,7 +53,8 @@ public:
   QImage grabView();
   long long framesDrawn() const;
 
-  // What the view asks for: OpenGL 3.3 core, depth, 4x multisampling.
+  // What the view asks for: OpenGL 3.3 core, depth, 4x multisampling (none on a software
+  // renderer such as llvmpipe, where it would halve the frame rate).
   static QSurfaceFormat requestedFormat();
   // Why a context with this format cannot draw the view; empty when it can.
   static QString formatProblem(const QSurfaceFormat& obtained);
