@@ -22,6 +22,7 @@ namespace {
 
 constexpr int kMaxBones = 1000;
 constexpr std::size_t kMaxAsfBytes = 16u << 20;
+constexpr std::size_t kMaxAmcBytes = std::size_t(256) << 20;  // ~45 min of CMU's 120 fps
 
 struct Bone {
   std::string name;
@@ -241,7 +242,7 @@ MotionClip read_asf_amc_raw(const std::string& amc_path, const std::string& asf_
   const Skeleton s = parse_asf(info.skeleton_path);
   const std::vector<int> order = topological_order(s, info.skeleton_path);
 
-  const MappedFile file(amc_path);
+  const MappedFile file(amc_path, kMaxAmcBytes);
   TextScanner in(amc_path, file.bytes());
   std::unordered_map<std::string_view, int> index;  // -1 = root
   index.emplace("root", -1);
@@ -250,6 +251,7 @@ MotionClip read_asf_amc_raw(const std::string& amc_path, const std::string& asf_
   std::vector<double> values;  // frame-major
   const std::size_t per_frame = std::size_t(s.values_per_frame);
   int frames = 0;
+  std::size_t parsed = 0;  // values read from the file
   while (!in.at_end()) {
     const std::string_view first = in.peek();
     if (first[0] == '#' || first[0] == ':') {
@@ -261,6 +263,11 @@ MotionClip read_asf_amc_raw(const std::string& amc_path, const std::string& asf_
     if (std::isdigit(static_cast<unsigned char>(first[0]))) {
       in.integer("the frame number");
       ++frames;
+      // Frames may omit bones, but at least half of all values must be in the file (each takes
+      // two bytes or more): a file of bare frame numbers cannot allocate without bound.
+      if (values.size() > 2 * parsed + 2 * per_frame)
+        in.fail("frame " + std::to_string(frames) +
+                " and those before it give too few bone values");
       values.resize(values.size() + per_frame, 0.0);
       continue;
     }
@@ -271,6 +278,7 @@ MotionClip read_asf_amc_raw(const std::string& amc_path, const std::string& asf_
     const Bone& bone = it->second < 0 ? s.root : s.bones[std::size_t(it->second)];
     double* v = values.data() + std::size_t(frames - 1) * per_frame + std::size_t(bone.first_value);
     for (std::size_t d = 0; d < bone.dofs.size(); ++d) v[d] = in.number("a dof value");
+    parsed += bone.dofs.size();
   }
   if (frames == 0) throw FileError(amc_path, "", "the file has no frames");
 

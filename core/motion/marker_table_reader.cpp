@@ -251,11 +251,21 @@ MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) 
   // A row holds at least one byte per cell: bound the allocation by the file's size.
   clip.xyz.reserve(std::min(text.size(), (lines.size() - data_start) * points * 3));
   std::vector<float> row(points * 3);
+  int last_column = 0;  // every data row must reach the last marker column (bounds allocation)
+  for (std::size_t c = 0; c < column_point.size(); ++c)
+    if (column_point[c] >= 0) last_column = int(c);
   std::vector<double> times;
   for (std::size_t i = data_start; i < lines.size(); ++i) {
     const std::string_view line = lines[i].text;
     if (line.empty() || line[0] == '#') continue;
     split(line, delimiter, cells);
+    if (int(cells.size()) <= last_column) {
+      float v;
+      if (clip.frame_count > 0 && !parse_cell(cells[0], v)) break;  // Vicon's next block
+      throw FileError(path, "line " + std::to_string(lines[i].number),
+                      "the row has " + std::to_string(cells.size()) + " cells; the header has " +
+                          std::to_string(last_column + 1));
+    }
     bool numeric = false;
     std::fill(row.begin(), row.end(), NAN);
     for (std::size_t c = 0; c < cells.size() && c < column_point.size(); ++c) {

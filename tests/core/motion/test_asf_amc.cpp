@@ -151,7 +151,13 @@ TEST(AsfAmc, BadInputGivesOneClearError) {
   EXPECT_EQ(ok.frame_count, 1);
   const std::string bad_motion[] = {":DEGREES\n1\nroot 0 0 0 0 0 0\nb 90\n",
                                     ":DEGREES\n1\nroot 0 0 0 0 nan 0\n", ":DEGREES\n1\nroot 0 0\n",
-                                    ":DEGREES\n", "root 0 0 0 0 0 0\n"};
+                                    ":DEGREES\n", "root 0 0 0 0 0 0\n",
+                                    // bare frame numbers: more frames than values could fit
+                                    ":DEGREES\n" + [] {
+                                      std::string many;
+                                      for (int f = 1; f < 3000; ++f) many += "1\n";
+                                      return many;
+                                    }()};
   for (const std::string& text : bad_motion) {
     std::ofstream(amc) << text;
     EXPECT_THROW(load_motion(amc), FileError) << text;

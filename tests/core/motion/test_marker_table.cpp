@@ -68,11 +68,11 @@ TEST(MarkerTable, MocapToolboxDancesReadWithStatedRateAndUnits) {
 TEST(MarkerTable, QualisysStyleTsvWithTimeColumnAndGaps) {
   const std::string path = test::temp_path("qualisys.tsv");
   test::write_text(path,
-             "Frame\tTime\tLFHD X\tLFHD Y\tLFHD Z\tLTOE X\tLTOE Y\tLTOE Z\n"
-             "1\t0.000\t10\t20\t1700\t110\t20\t50\n"
-             "2\t0.010\t11\t20\t1701\t\t\t\n"
-             "3\t0.020\t12\t20\t1702\tNaN\tNaN\tNaN\n"
-             "4\t0.030\t13\t20\t1703\t113\t20\t50\n");
+                   "Frame\tTime\tLFHD X\tLFHD Y\tLFHD Z\tLTOE X\tLTOE Y\tLTOE Z\n"
+                   "1\t0.000\t10\t20\t1700\t110\t20\t50\n"
+                   "2\t0.010\t11\t20\t1701\t\t\t\n"
+                   "3\t0.020\t12\t20\t1702\tNaN\tNaN\tNaN\n"
+                   "4\t0.030\t13\t20\t1703\t113\t20\t50\n");
   MotionFileInfo info;
   const MotionClip clip = load_motion(path, {}, &info);
   ASSERT_EQ(clip.point_count(), 2);
@@ -89,8 +89,8 @@ TEST(MarkerTable, QualisysStyleTsvWithTimeColumnAndGaps) {
 TEST(MarkerTable, QualisysHeaderBlockAndViconTrajectoryBlock) {
   const std::string q = test::temp_path("block.tsv");
   test::write_text(q,
-             "NO_OF_FRAMES\t2\nFREQUENCY\t200\nMARKER_NAMES\tA\tB\n"
-             "1\t2\t1500\t4\t5\t100\n1\t2\t1501\t4\t5\t101\n");
+                   "NO_OF_FRAMES\t2\nFREQUENCY\t200\nMARKER_NAMES\tA\tB\n"
+                   "1\t2\t1500\t4\t5\t100\n1\t2\t1501\t4\t5\t101\n");
   const MotionClip a = load_motion(q);
   ASSERT_EQ(a.point_count(), 2);
   EXPECT_DOUBLE_EQ(a.frame_rate, 200.0);
@@ -99,8 +99,8 @@ TEST(MarkerTable, QualisysHeaderBlockAndViconTrajectoryBlock) {
 
   const std::string v = test::temp_path("vicon.csv");
   test::write_text(v,
-             "Trajectories\n100\n,,Sub:LFHD,,,Sub:LANK,,\nFrame,Sub Frame,X,Y,Z,X,Y,Z\n"
-             ",,mm,mm,mm,mm,mm,mm\n1,0,1,2,1600,3,4,80\n2,0,1,2,1601,,,\n\nModel Outputs\n");
+                   "Trajectories\n100\n,,Sub:LFHD,,,Sub:LANK,,\nFrame,Sub Frame,X,Y,Z,X,Y,Z\n"
+                   ",,mm,mm,mm,mm,mm,mm\n1,0,1,2,1600,3,4,80\n2,0,1,2,1601,,,\n\nModel Outputs\n");
   MotionFileInfo info;
   const MotionClip b = load_motion(v, {}, &info);
   ASSERT_EQ(b.point_count(), 2);
@@ -126,9 +126,12 @@ TEST(MarkerTable, OverridesReplaceWhatWasDetected) {
 
 TEST(MarkerTable, BadInputGivesOneClearError) {
   const std::string path = test::temp_path("bad.csv");
-  const std::string cases[] = {"", "just,some,words\n1,2,3\n", "a_x,a_y,a_z\n",
+  const std::string cases[] = {"",
+                               "just,some,words\n1,2,3\n",
+                               "a_x,a_y,a_z\n",
                                "# 60 Hz\na_x,a_y,a_z\n1,2,abc\n",
-                               "# 60 Hz\na_x,a_y,a_z\n1,inf,3\n"};
+                               "# 60 Hz\na_x,a_y,a_z\n1,inf,3\n",
+                               "# 60 Hz\na_x,a_y,a_z\n1,2\n"};  // short row
   for (const std::string& text : cases)
     test::expect_file_error(path, text, [](const std::string& p) { load_motion(p); });
   test::write_text(path, "a_x,a_y,a_z\n1,2,1500\n");  // no rate anywhere
