@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -211,13 +212,28 @@ StftResult compute_stft_onsets(const AudioBuffer& audio, const StftSettings& set
 
   const int threads = std::clamp(settings.threads, 1, 8);
   const long per = (frames + threads - 1) / threads;
+  // A worker's exception (out of memory) is carried to the caller instead of ending the process.
   std::vector<std::thread> workers;
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
   for (int k = 1; k < threads; ++k) {
     const long a = std::min(frames, k * per), b = std::min(frames, (k + 1) * per);
-    if (a < b) workers.emplace_back([&job, a, b] { run_frames(job, a, b); });
+    if (a < b)
+      workers.emplace_back([&job, &failures, k, a, b] {
+        try {
+          run_frames(job, a, b);
+        } catch (...) {
+          failures[std::size_t(k)] = std::current_exception();
+        }
+      });
   }
-  run_frames(job, 0, std::min(frames, per));
+  try {
+    run_frames(job, 0, std::min(frames, per));
+  } catch (...) {
+    failures[0] = std::current_exception();
+  }
   for (auto& w : workers) w.join();
+  for (const auto& f : failures)
+    if (f) std::rethrow_exception(f);
   if (cancel && cancel->load()) return StftResult{};
   return result;
 }
