@@ -28,7 +28,8 @@ std::string units_label_of(const std::string& units, double& to_metres) {
 }
 
 // Frame count: TRIAL:ACTUAL_START_FIELD / ACTUAL_END_FIELD (two 16-bit words each, low first)
-// hold counts beyond the header's 16-bit first/last frame words.
+// hold counts beyond the header's 16-bit first/last frame words. (The count is then checked
+// against the bytes the file really holds.)
 long long frame_count(const c3d::Parameters& params, long long header_first,
                       long long header_last) {
   const auto s0 = params.number("TRIAL", "ACTUAL_START_FIELD", 0);
@@ -41,6 +42,10 @@ long long frame_count(const c3d::Parameters& params, long long header_first,
     const long long last = word(*e0) + word(*e1) * 65536;
     if (last >= first && first >= 0) return last - first + 1;
   }
+  // Vicon Nexus also writes the count as a float, POINT:LONG_FRAMES.
+  if (const auto long_frames = params.number("POINT", "LONG_FRAMES");
+      long_frames && *long_frames > 65535 && *long_frames < 2e9)
+    return (long long)*long_frames;
   return header_last - header_first + 1;
 }
 
