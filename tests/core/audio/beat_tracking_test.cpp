@@ -114,6 +114,24 @@ TEST(BeatTracking, NoBeatsInAnIntroOrABreakOfSilence) {
   }
 }
 
+TEST(BeatTracking, WorksAt8And192kHz) {
+  // A 1024-sample window is 128 ms at 8 kHz and 5.3 ms at 192 kHz; the beats stay on time.
+  for (double rate : {8000.0, 192000.0}) {
+    const auto piece = kp::testing::make_piece(kp::testing::piece_spec(rate, 104, 104, true, 0.5, 2.0, 5, 20.0));
+    const kp::AudioAnalysis a = kp::analyze_audio(piece.audio, {});
+    EXPECT_GE(f_measure(piece, a.beats), 0.97) << rate;
+    double sum = 0.0;
+    int n = 0;
+    for (double b : piece.beats) {
+      double nearest = 1e9;
+      for (double t : a.beats.times_s) nearest = std::min(nearest, std::abs(t - b));
+      if (nearest < 0.07) sum += nearest, ++n;
+    }
+    ASSERT_GT(n, 20) << rate;
+    EXPECT_LT(sum / n, 0.002) << rate;
+  }
+}
+
 TEST(BeatTracking, MadmomSampleMatchesItsHandAnnotatedBeats) {
   const std::string dir = std::string(KP_SHARED_DATA_DIR) + "/beat_audio/madmom_sample/";
   std::ifstream in(dir + "sample.beats");
