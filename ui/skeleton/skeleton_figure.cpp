@@ -130,6 +130,7 @@ SkeletonFigure SkeletonFigure::build(const MotionClip& clip, const BodyModel& bo
   const int n = clip.point_count();
   f.point_count = n;
   f.side.assign(std::size_t(n + kLandmarkCount), BodySide::Centre);
+  f.hidden.assign(std::size_t(n), 0);
   for (int l = 0; l < kLandmarkCount; ++l) {
     for (int p : body.points[l])
       if (p >= 0 && p < n) f.landmarks[l].push_back(p);
@@ -143,10 +144,10 @@ SkeletonFigure SkeletonFigure::build(const MotionClip& clip, const BodyModel& bo
     // Names can still place joints the hand/foot chains do not reach (e.g. an eye).
     for (int j = 0; j < n; ++j)
       if (f.side[j] == BodySide::Centre) f.side[j] = side_from_name(clip.point_names[j]);
+    for (int j = 0; j < n; ++j) f.hidden[j] = is_reference_joint(clip, j);
     for (int j = 0; j < n; ++j) {
       const int p = clip.parent[j];
-      if (p >= 0 && p < n && !is_reference_joint(clip, p))
-        f.segments.push_back({p, j, combine(f.side[p], f.side[j])});
+      if (p >= 0 && p < n && !f.hidden[p]) f.segments.push_back({p, j, combine(f.side[p], f.side[j])});
     }
     return f;
   }

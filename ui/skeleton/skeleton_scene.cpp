@@ -64,7 +64,7 @@ void SkeletonScene::build(double time_s, FrameGeometry& out) {
   out.markers.first = begin();
   const float size = figure_.from_hierarchy ? kJointSize : kMarkerSize;
   for (int p = 0; p < figure_.point_count; ++p)
-    if (pose[p].allFinite())
+    if (pose[p].allFinite() && !figure_.hidden[p])
       v.push_back(vertex(pose[p], side_colour(figure_.side[p]), size, marker_shape(figure_.side[p])));
   if (!com_.empty()) {
     const Eigen::Vector3f com = sample_series(com_, *clip_, time_s);

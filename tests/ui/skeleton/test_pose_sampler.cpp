@@ -146,6 +146,7 @@ private slots:
     SkeletonFigure f = SkeletonFigure::build(clip, body);
     QCOMPARE(int(f.segments.size()), 1);  // Hips-Spine only
     QCOMPARE(f.segments[0].a, 1);
+    QVERIFY(f.hidden[0] && !f.hidden[1]);  // nor a marker
     clip.point_names[0] = "Pelvis";  // an ordinary root: its bone stays
     f = SkeletonFigure::build(clip, body);
     QCOMPARE(int(f.segments.size()), 2);

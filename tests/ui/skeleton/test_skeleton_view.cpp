@@ -28,7 +28,7 @@ class SkeletonViewTest : public QObject {
   }
 
   void save(const QImage& image, const char* name) {
-    // For a person to look at: build-skeleton/skeleton_view_*.png
+    // For a person to look at, in the working directory (build/tests under ctest).
     image.save(QStringLiteral("skeleton_view_%1.png").arg(name));
   }
 
