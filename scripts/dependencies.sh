@@ -9,7 +9,7 @@ KP_PACKAGES=(
   libfftw3-dev libsndfile1-dev libeigen3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good
-  libgl-dev libgl1-mesa-dri xvfb xauth fonts-noto-cjk
+  libgl-dev libgl1-mesa-dri xvfb xauth fonts-noto-cjk qt6-translations-l10n
 )
 
 kp_install_dependencies() {

@@ -463,6 +463,10 @@
         <source>The skeleton cannot be drawn: %1</source>
         <translation>骨格を描けません: %1</translation>
     </message>
+    <message>
+        <source>Thresholds</source>
+        <translation>閾値</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MessageBanner</name>
@@ -584,7 +588,7 @@
     <name>kp::ui::OnsetLane</name>
     <message>
         <source>Onsets D(t)</source>
-        <translation>発音時刻関数 D(t)</translation>
+        <translation>発音 D(t)</translation>
     </message>
     <message>
         <source>Onset function</source>
@@ -593,6 +597,49 @@
     <message>
         <source>Beats</source>
         <translation>拍</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::ParameterPanel</name>
+    <message>
+        <source>Beats</source>
+        <translation>拍</translation>
+    </message>
+    <message>
+        <source>Motion</source>
+        <translation>動き</translation>
+    </message>
+    <message>
+        <source>Hands (L red, R green)</source>
+        <translation>手(左は赤、右は緑)</translation>
+    </message>
+    <message>
+        <source>Feet</source>
+        <translation>足</translation>
+    </message>
+    <message>
+        <source>Centre of mass</source>
+        <translation>重心</translation>
+    </message>
+    <message>
+        <source>Key pose rule</source>
+        <translation>キーポーズの規則</translation>
+    </message>
+    <message>
+        <source>Thresholds</source>
+        <translation>閾値</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>プリセット</translation>
+    </message>
+    <message>
+        <source>Replace every threshold with a preset</source>
+        <translation>すべての閾値をプリセットの値に置き換える</translation>
+    </message>
+    <message>
+        <source>Preset:</source>
+        <translation>プリセット:</translation>
     </message>
 </context>
 <context>
@@ -742,7 +789,7 @@
     <name>kp::ui::SpectrogramLane</name>
     <message>
         <source>Spectrogram</source>
-        <translation>スペクトログラム</translation>
+        <translation>スペクトル</translation>
     </message>
     <message>
         <source>Beats</source>

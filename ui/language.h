@@ -20,6 +20,7 @@ public:
 
 private:
   QTranslator translator_;
+  QTranslator qt_translator_;  // Qt's own strings (standard buttons, file dialogs), when installed
   QString current_ = QStringLiteral("en");
 };
 

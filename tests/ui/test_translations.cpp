@@ -4,7 +4,9 @@
 // source, and an accelerator wherever the source has one. The checker is first tried on small
 // documents with known faults, so that a checker which finds nothing cannot pass unnoticed.
 #include <QApplication>
+#include <QDialogButtonBox>
 #include <QFile>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QSet>
 #include <QTreeWidget>
@@ -217,6 +219,17 @@ private slots:
     QVERIFY(language.set(QStringLiteral("en")));
     QTRY_COMPARE(reference.windowTitle(), QStringLiteral("Keys and Mouse"));
     QCOMPARE(preferences.windowTitle(), QStringLiteral("Preferences"));
+  }
+
+  // Qt's own buttons speak Japanese too (package qt6-translations-l10n, installed by
+  // scripts/dependencies.sh), and go back to English with the rest.
+  void standardButtonsFollowTheLanguage() {
+    kp::ui::Language language;
+    QDialogButtonBox buttons(QDialogButtonBox::Close);
+    QVERIFY(language.set(QStringLiteral("ja")));
+    QTRY_VERIFY(buttons.button(QDialogButtonBox::Close)->text().contains(QStringLiteral("閉じる")));
+    QVERIFY(language.set(QStringLiteral("en")));
+    QTRY_VERIFY(buttons.button(QDialogButtonBox::Close)->text().contains(QStringLiteral("Close")));
   }
 
   void unknownLanguageFallsBackToEnglish() {
