@@ -6,15 +6,23 @@
 #include "analysis/analysis_result.h"
 #include "audio/audio_analysis.h"
 #include "motion/motion_clip.h"
+#include "motion/motion_file.h"
 #include "motion/speed_curves.h"
+#include "runner/spectrogram_pyramid.h"
 
 namespace kp::ui {
 
 struct AnalysisSnapshot {
-  std::shared_ptr<const AudioAnalysis> audio;    // null without music
-  std::shared_ptr<const MotionClip> motion;      // gap-filled, filtered clip; null without motion
+  // Null without music. Its spectrogram keeps its shape (frames, bins, rates) but not its power
+  // values, which would double the memory of a long piece: the views draw `spectrogram` instead.
+  std::shared_ptr<const AudioAnalysis> audio;
+  std::shared_ptr<const SpectrogramPyramid> spectrogram;  // null without music
+  std::shared_ptr<const MotionClip> motion;      // the clip as loaded; null without motion
+  std::shared_ptr<const MotionFileInfo> motion_info;  // what the motion file stated; null without
   std::shared_ptr<const SpeedCurves> speeds;     // null without motion
   std::shared_ptr<const AnalysisResult> result;  // always set once any analysis finished
+  double duration_s = 0.0;  // motion clock: the longer of the music and the motion
+  int generation = 0;       // which request produced it (AnalysisRunner counts them)
 };
 
 }  // namespace kp::ui

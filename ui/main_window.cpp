@@ -1,15 +1,373 @@
 #include "main_window.h"
 
-#include <QLabel>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "action_tooltips.h"
+#include "key_reference_dialog.h"
+#include "motion/body_model.h"
+#include "playback/playback_clock.h"
+#include "playback/transport.h"
+#include "review/key_pose_model.h"
+#include "runner/analysis_runner.h"
+#include "skeleton/skeleton_view.h"
+#include "time_cursor.h"
+#include "timeline/keypose_review_binding.h"
+#include "tuning/parameter_panel.h"
+#include "timeline/timeline_mouse.h"
+#include "timeline/timeline_viewport.h"
+#include "timeline/timeline_widget.h"
+#include "workspace/file_kinds.h"
+#include "workspace/message_banner.h"
+#include "workspace/motion_import_dialog.h"
+#include "workspace/offset_control.h"
+#include "workspace/open_performance.h"
+#include "workspace/recent_files.h"
+#include "workspace/status_summary.h"
+#include "workspace/workspace_actions.h"
 
 namespace kp::ui {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle(tr("Keypose Studio"));
-  auto* label = new QLabel(tr("Open music and motion to find the key poses."), this);
-  label->setAlignment(Qt::AlignCenter);
-  setCentralWidget(label);
+struct MainWindow::Menus {
+  QMenu* file = nullptr;
+  QMenu* view = nullptr;
+  QMenu* playback = nullptr;
+  QMenu* review = nullptr;
+  QMenu* analysis = nullptr;
+  QMenu* help = nullptr;
+  QAction* open_music = nullptr;
+  QAction* open_motion = nullptr;
+  QAction* open_session = nullptr;
+  QAction* save = nullptr;
+  QAction* save_as = nullptr;
+  QAction* quit = nullptr;
+  QAction* rerun = nullptr;
+  QAction* cancel = nullptr;
+  QAction* motion_only = nullptr;
+  QAction* keys = nullptr;
+  QAction* about = nullptr;
+  QToolBar* tools = nullptr;
+};
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), cursor_(new TimeCursor(this)), viewport_(new TimelineViewport(this)),
+      performance_(new OpenPerformance(this)), runner_(new AnalysisRunner(this)),
+      transport_(new Transport(cursor_, this)), review_(new KeyPoseModel(this)),
+      menus_(std::make_unique<Menus>()) {
+  setAcceptDrops(true);
+  timeline_ = new TimelineWidget(cursor_, viewport_, this);
+  binding_ = new KeyPoseReviewBinding(review_, timeline_->keyPoseLane(), this);
+  timeline_->mouse()->setReviewBinding(binding_);
+  connect(binding_, &KeyPoseReviewBinding::changed, timeline_, [this] { timeline_->replotNow(); });
+  skeleton_ = new SkeletonView(this);
+  skeleton_->setTimeCursor(cursor_);
+  banner_ = new MessageBanner(this);
+  status_ = new StatusSummary(this);
+  offset_ = new OffsetControl(this);
+  statusBar()->addPermanentWidget(status_);
+
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  splitter->addWidget(skeleton_);
+  splitter->addWidget(timeline_);
+  splitter->setStretchFactor(0, 2);
+  splitter->setStretchFactor(1, 3);
+  splitter->setSizes({250, 650});
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(banner_);
+  layout->addWidget(splitter, 1);
+  setCentralWidget(central);
+
+  parameters_ = new ParameterPanel(this);
+  parameters_dock_ = new QDockWidget(this);
+  parameters_dock_->setObjectName(QStringLiteral("thresholds"));
+  parameters_dock_->setWidget(parameters_);
+  addDockWidget(Qt::RightDockWidgetArea, parameters_dock_);
+  parameters_dock_->hide();  // View > Thresholds: for researchers, out of a master's way
+  connect(parameters_, &ParameterPanel::parametersEdited, performance_, &OpenPerformance::setParameters);
+
+  actions_ = new WorkspaceActions(cursor_, transport_, review_, timeline_, this);
+  buildMenus();
+
+  connect(runner_, &AnalysisRunner::progressChanged, status_, &StatusSummary::showProgress);
+  connect(runner_, &AnalysisRunner::started, status_, [this] { status_->showProgress(0.0); });
+  connect(runner_, &AnalysisRunner::finished, this, &MainWindow::showSnapshot);
+  connect(runner_, &AnalysisRunner::failed, this, [this](const QString& message) {
+    status_->hideProgress();
+    showError(tr("The analysis failed: %1").arg(message));
+    emit analysisFailed(message);
+  });
+  connect(runner_, &AnalysisRunner::cancelled, status_, &StatusSummary::hideProgress);
+  connect(status_, &StatusSummary::cancelRequested, runner_, &AnalysisRunner::cancel);
+  connect(performance_, &OpenPerformance::analysisNeeded, this, &MainWindow::requestAnalysis);
+  connect(performance_, &OpenPerformance::musicChanged, transport_, &Transport::setMusic);
+  connect(performance_, &OpenPerformance::offsetChanged, transport_, &Transport::setOffset);
+  connect(performance_, &OpenPerformance::offsetChanged, offset_, &OffsetControl::setOffset);
+  connect(offset_, &OffsetControl::offsetEdited, performance_, &OpenPerformance::setOffset);
+  connect(actions_, &WorkspaceActions::offsetNudged, offset_, &OffsetControl::nudge);
+  connect(review_, &KeyPoseModel::reviewedCountChanged, status_, [this](int reviewed, int total) {
+    status_->setKeyPoseCounts(total, reviewed);
+  });
+  connect(transport_->clock(), &PlaybackClock::silentChanged, this, [this](bool, const QString& why) {
+    statusBar()->showMessage(why, 8000);
+  });
+  retranslate();
+  add_shortcuts_to_tooltips(this);
   resize(1400, 900);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+  Menus& m = *menus_;
+  m.file = menuBar()->addMenu(QString());
+  m.open_music = m.file->addAction(QString(), this, &MainWindow::openMusicDialog);
+  m.open_motion = m.file->addAction(QString(), this, &MainWindow::openMotionDialog);
+  m.open_session = m.file->addAction(QString(), this, &MainWindow::openSessionDialog);
+  m.open_session->setShortcut(QKeySequence::Open);
+  recent_ = new RecentFiles(this);
+  m.file->addMenu(recent_);
+  connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
+  m.file->addSeparator();
+  m.save = m.file->addAction(QString(), this, &MainWindow::save);
+  m.save->setShortcut(QKeySequence::Save);
+  m.save_as = m.file->addAction(QString(), this, &MainWindow::saveAs);
+  m.save_as->setShortcut(QKeySequence::SaveAs);
+  m.file->addSeparator();
+  m.quit = m.file->addAction(QString(), this, &QWidget::close);
+  m.quit->setShortcut(QKeySequence::Quit);
+
+  m.view = menuBar()->addMenu(QString());
+  m.view->addActions(actions_->viewActions());
+  m.view->addSeparator();
+  m.view->addAction(parameters_dock_->toggleViewAction());
+  parameters_dock_->toggleViewAction()->setShortcut(Qt::CTRL | Qt::Key_T);
+  m.view->addSeparator();
+  m.view->addActions(skeleton_->cameraActions());
+  m.playback = menuBar()->addMenu(QString());
+  m.playback->addActions(actions_->transportActions());
+  m.playback->addSeparator();
+  m.playback->addActions(actions_->offsetActions());
+  m.review = menuBar()->addMenu(QString());
+  m.review->addActions(actions_->reviewActions());
+
+  m.analysis = menuBar()->addMenu(QString());
+  m.rerun = m.analysis->addAction(QString(), this, &MainWindow::requestAnalysis);
+  m.rerun->setShortcut(Qt::Key_F5);
+  m.cancel = m.analysis->addAction(QString(), runner_, &AnalysisRunner::cancel);
+  m.cancel->setShortcut(Qt::Key_Escape);
+  m.motion_only = m.analysis->addAction(QString());
+  m.motion_only->setCheckable(true);
+  connect(m.motion_only, &QAction::toggled, performance_, [this](bool on) {
+    performance_->setMethod(on ? Method::Motion : Method::Music);
+  });
+
+  m.help = menuBar()->addMenu(QString());
+  m.keys = m.help->addAction(QString(), this, &MainWindow::showKeyReference);
+  m.keys->setShortcut(QKeySequence::HelpContents);
+  m.about = m.help->addAction(QString(), this, [this] {
+    QMessageBox::about(this, tr("About Keypose Studio"),
+                       tr("Keypose Studio finds the key poses of a dance from its music and its "
+                          "motion capture (Shiratori, Nakazawa and Ikeuchi)."));
+  });
+
+  m.tools = addToolBar(QString());
+  m.tools->setObjectName(QStringLiteral("transport"));
+  m.tools->addAction(actions_->playAction());
+  for (QAction* a : actions_->transportActions())
+    if (a->isCheckable() && a != actions_->playAction()) m.tools->addAction(a);
+  m.tools->addSeparator();
+  m.tools->addWidget(offset_);
+}
+
+void MainWindow::retranslate() {
+  Menus& m = *menus_;
+  setWindowTitle(tr("Keypose Studio"));
+  m.file->setTitle(tr("&File"));
+  m.open_music->setText(tr("Open &music..."));
+  m.open_motion->setText(tr("Open m&otion..."));
+  m.open_session->setText(tr("&Open session..."));
+  m.save->setText(tr("&Save session"));
+  m.save_as->setText(tr("Save session &as..."));
+  m.quit->setText(tr("&Quit"));
+  m.view->setTitle(tr("&View"));
+  m.playback->setTitle(tr("&Playback"));
+  m.review->setTitle(tr("&Review"));
+  m.analysis->setTitle(tr("&Analysis"));
+  m.rerun->setText(tr("&Run analysis again"));
+  m.cancel->setText(tr("&Cancel analysis"));
+  m.motion_only->setText(tr("&Motion only (baseline)"));
+  m.help->setTitle(tr("&Help"));
+  m.keys->setText(tr("&Keyboard reference"));
+  m.about->setText(tr("&About Keypose Studio"));
+  m.tools->setWindowTitle(tr("Transport"));
+  parameters_dock_->setWindowTitle(tr("Thresholds"));
+}
+
+void MainWindow::openFromCommandLine(const QString& session, const QString& music,
+                                     const QString& motion) {
+  if (!session.isEmpty()) {
+    openSession(session);
+    return;
+  }
+  if (!music.isEmpty()) performance_->setMusic(music);
+  if (!motion.isEmpty()) performance_->setMotion(motion);
+}
+
+void MainWindow::openFile(const QString& path) {
+  switch (file_kind(path)) {
+    case FileKind::Music: performance_->setMusic(path); break;
+    case FileKind::Motion: performance_->setMotion(path); break;
+    case FileKind::Session: openSession(path); return;
+    case FileKind::Unknown:
+      showError(tr("%1: not a music, motion or session file this program reads.").arg(path));
+      return;
+  }
+  recent_->add(path);
+}
+
+void MainWindow::openMusicDialog() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open music"), {}, tr("Music (%1)").arg(music_patterns().join(' ')));
+  if (!path.isEmpty()) openFile(path);
+}
+
+void MainWindow::openMotionDialog() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open motion"), {}, tr("Motion capture (%1)").arg(motion_patterns().join(' ')));
+  if (!path.isEmpty()) openFile(path);
+}
+
+void MainWindow::openSessionDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open session"), {},
+                                                    tr("Sessions (*.json)"));
+  if (!path.isEmpty()) openSession(path);
+}
+
+void MainWindow::openSession(const QString& path) {
+  try {
+    const Session& session = performance_->openSession(path);
+    review_->resetDocument(session.annotations);
+    parameters_->setParameters(session.parameters);
+    recent_->add(path);
+  } catch (const std::exception& e) {
+    showError(tr("The session cannot be opened: %1").arg(QString::fromStdString(e.what())));
+  }
+}
+
+bool MainWindow::save() {
+  if (performance_->sessionPath().isEmpty()) return saveAs();
+  try {
+    const nlohmann::json view = {{"timeline", {{"start_s", viewport_->start()}, {"end_s", viewport_->end()}}},
+                                 {"log_frequency", timeline_->logFrequency()}};
+    performance_->save(performance_->sessionPath(), review_->document(), view);
+    review_->undoStack()->setClean();
+    statusBar()->showMessage(tr("Saved %1").arg(performance_->sessionPath()), 5000);
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("The session cannot be saved: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+}
+
+bool MainWindow::saveAs() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save session"), {},
+                                                    tr("Sessions (*.json)"));
+  if (path.isEmpty()) return false;
+  try {
+    performance_->save(path, review_->document(), nlohmann::json());
+  } catch (const std::exception& e) {
+    showError(tr("The session cannot be saved: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  recent_->add(path);
+  return save();
+}
+
+void MainWindow::requestAnalysis() {
+  if (performance_->empty()) return;
+  banner_->hide();
+  runner_->request(performance_->job());
+}
+
+void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) {
+  status_->hideProgress();
+  snapshot_ = snapshot;
+  if (snapshot->result) review_->applyDetection(*snapshot->result, MergePolicy::KeepDecisions);
+  timeline_->setSnapshot(snapshot);
+  actions_->setSnapshot(snapshot);
+  if (snapshot->motion != shown_clip_) {
+    shown_clip_ = snapshot->motion;
+    try {
+      if (shown_clip_) skeleton_->setClip(shown_clip_, BodyModel::detect(*shown_clip_));
+    } catch (const std::exception& e) {
+      showError(tr("The skeleton cannot be drawn: %1").arg(QString::fromStdString(e.what())));
+    }
+  }
+  if (snapshot->result) {
+    const BeatTrack& beats = snapshot->result->beats;
+    status_->setTempo(beats.bpm, beats.period_s);
+    status_->setBeatCount(int(beats.times_s.size()));
+  }
+  status_->setKeyPoseCounts(review_->keyPoseCount(), review_->reviewedCount());
+  emit analysisFinished();
+  askMotionImport(*snapshot);
+}
+
+void MainWindow::askMotionImport(const AnalysisSnapshot& snapshot) {
+  if (!snapshot.motion || !snapshot.motion_info) return;
+  const QString path = performance_->motionPath();
+  // Once per file, and never when a session (or this dialog) already gave the answers.
+  if (path == import_asked_for_ || performance_->motionOptions().up_axis) return;
+  import_asked_for_ = path;
+  if (!MotionImportDialog::needsAsking(*snapshot.motion_info) || !isVisible() ||
+      property("noDialogs").toBool())
+    return;
+  auto* dialog = new MotionImportDialog(snapshot.motion, *snapshot.motion_info, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this,
+          [this, dialog] { performance_->setMotionOptions(dialog->options()); });
+  dialog->open();  // window-modal but asynchronous: the analysis already shown stays usable
+}
+
+void MainWindow::showError(const QString& text) { banner_->show(MessageBanner::Kind::Error, text); }
+
+void MainWindow::showKeyReference() {
+  KeyReferenceDialog dialog(this, this);
+  dialog.exec();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) openFile(url.toLocalFile());
+  event->acceptProposedAction();
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange && menus_->file) retranslate();
+  QMainWindow::changeEvent(event);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  transport_->pause();
+  event->accept();
 }
 
 }  // namespace kp::ui

@@ -9,6 +9,7 @@
 
 #include "language.h"
 #include "main_window.h"
+#include "workspace/open_performance.h"
 
 namespace kp::ui {
 
@@ -39,16 +40,28 @@ int run_studio(QApplication& app) {
 
   QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/keypose-studio.svg")));
   MainWindow window;
+  const bool taking_screenshot = parser.isSet(screenshot);
+  // A screenshot run must never wait for a person: no dialogs.
+  window.setProperty("noDialogs", taking_screenshot);
   window.show();
 
-  if (parser.isSet(screenshot)) {
-    const QString path = parser.value(screenshot);
-    QTimer::singleShot(300, &window, [&window, &app, path] {
-      const bool ok = window.grab().save(path, "PNG");
-      if (!ok) std::fprintf(stderr, "keypose-studio: cannot write %s\n", qPrintable(path));
+  // With --screenshot: once the first analysis has finished (or failed: the picture then shows
+  // the message) and the event loop has painted it; at once when there is nothing to analyse.
+  const QString shot_path = parser.value(screenshot);
+  auto take = [&window, &app, shot_path] {
+    QTimer::singleShot(100, &window, [&window, &app, shot_path] {
+      const bool ok = window.grab().save(shot_path, "PNG");
+      if (!ok) std::fprintf(stderr, "keypose-studio: cannot write %s\n", qPrintable(shot_path));
       app.exit(ok ? 0 : 1);
     });
+  };
+  if (taking_screenshot) {
+    QObject::connect(&window, &MainWindow::analysisFinished, &app, take, Qt::SingleShotConnection);
+    QObject::connect(&window, &MainWindow::analysisFailed, &app, take, Qt::SingleShotConnection);
   }
+  const QStringList positional = parser.positionalArguments();
+  window.openFromCommandLine(positional.value(0), parser.value(audio), parser.value(motion));
+  if (taking_screenshot && window.performance()->empty()) take();
   return app.exec();
 }
 

@@ -1,0 +1,143 @@
+// bench_ui: the workspace window on a 10-minute performance (issue 6 targets).
+//   xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/bench_ui [DIR]
+// DIR holds music.wav + motion.c3d (made with `keypose synth --seed 11 --duration 600` when
+// missing; default /tmp/kp_bench_ui_600). Reports:
+//  - open to full first paint: window created, files opened, analysis finished, timeline painted
+//    (target <= 2 s);
+//  - the longest stall of the UI thread while the analysis runs (a 2 ms timer's largest gap;
+//    target <= 50 ms);
+//  - redraw rates for zoom, pan and playback with the piece loaded (target >= 30 fps);
+//  - the process's peak resident memory (target <= 500 MB).
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QProcess>
+#include <QTimer>
+#include <qcustomplot.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "main_window.h"
+#include "time_cursor.h"
+#include "timeline/timeline_viewport.h"
+#include "timeline/timeline_widget.h"
+
+using namespace kp::ui;
+
+namespace {
+long status_kb(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(field, 0) == 0) return std::stol(line.substr(std::string(field).size()));
+  return -1;
+}
+
+// Frames per second of `step` followed by a synchronous repaint of the timeline.
+template <class Step>
+double redraw_rate(QApplication& app, TimelineWidget* timeline, int frames, Step step) {
+  QElapsedTimer clock;
+  clock.start();
+  for (int i = 0; i < frames; ++i) {
+    step(i);
+    app.processEvents();     // queued replots run here
+    timeline->plot()->repaint();  // and reach the screen before the next frame
+  }
+  return frames / (clock.nsecsElapsed() / 1e9);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QCoreApplication::setOrganizationName(QStringLiteral("KeyposeBench"));
+  const QString dir = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QStringLiteral("/tmp/kp_bench_ui_600");
+  const QString music = dir + "/music.wav", motion = dir + "/motion.c3d";
+  if (!QFile::exists(music) || !QFile::exists(motion)) {
+    // In another process, so that the synthesizer's memory is not counted as the window's.
+    std::printf("writing a 600 s performance to %s ...\n", qPrintable(dir));
+    const QString keypose = QCoreApplication::applicationDirPath() + "/keypose";
+    const int rc = QProcess::execute(keypose, {"synth", "--out", dir, "--seed", "11", "--duration", "600"});
+    if (rc != 0) {
+      std::fprintf(stderr, "%s synth failed (%d)\n", qPrintable(keypose), rc);
+      return 1;
+    }
+  }
+  const long rss_before_kb = status_kb("VmRSS:");
+
+  QElapsedTimer open_clock;
+  open_clock.start();
+  MainWindow window;
+  window.setProperty("noDialogs", true);
+  window.resize(1600, 1000);
+  window.show();
+
+  // The UI thread's responsiveness while the analysis runs: a 2 ms timer's largest gap.
+  QElapsedTimer since_tick;
+  since_tick.start();
+  qint64 worst_gap_ns = 0;
+  bool analysing = true;
+  QTimer probe;
+  probe.setInterval(2);
+  QObject::connect(&probe, &QTimer::timeout, [&] {
+    if (analysing) worst_gap_ns = std::max(worst_gap_ns, since_tick.nsecsElapsed());
+    since_tick.restart();
+  });
+  probe.start();
+
+  bool finished = false;
+  QString failure;
+  QObject::connect(&window, &MainWindow::analysisFinished, [&] { finished = true; });
+  QObject::connect(&window, &MainWindow::analysisFailed, [&](const QString& m) { failure = m; });
+  window.openFromCommandLine({}, music, motion);
+  while (!finished && failure.isEmpty()) app.processEvents(QEventLoop::WaitForMoreEvents);
+  analysing = false;
+  if (!failure.isEmpty()) {
+    std::fprintf(stderr, "analysis failed: %s\n", qPrintable(failure));
+    return 1;
+  }
+  TimelineWidget* timeline = window.timeline();
+  app.processEvents();
+  timeline->replotNow();
+  window.repaint();
+  const double open_s = open_clock.nsecsElapsed() / 1e9;
+  probe.stop();
+
+  TimelineViewport* view = window.viewport();
+  const double duration = view->duration();
+  const int frames = 90;
+  view->zoomToFit();
+  const double zoom_fps = redraw_rate(app, timeline, frames, [&](int i) {
+    // In and out again: from the whole piece down to ~5 s and back.
+    const double factor = i < frames / 2 ? 1.15 : 1 / 1.15;
+    view->zoom(factor, duration * 0.4);
+  });
+  view->setRange(0, 60);
+  const double pan_fps = redraw_rate(app, timeline, frames, [&](int) { view->pan(2.0); });
+  view->zoomToFit();
+  const double pan_all_fps = redraw_rate(app, timeline, frames, [&](int i) {
+    view->setRange(i * 2.0, duration - 120 + i * 2.0);
+  });
+  view->setRange(100, 130);
+  TimeCursor* cursor = window.cursor();
+  const double play_fps = redraw_rate(app, timeline, frames * 2, [&](int i) {
+    cursor->setTime(100.0 + i / 60.0);
+    view->follow(cursor->time());
+  });
+
+  const long rss_kb = status_kb("VmRSS:"), peak_kb = status_kb("VmHWM:");
+  std::printf("performance: %s (%.1f s)\n", qPrintable(dir), duration);
+  std::printf("open to full first paint:    %.2f s   (target <= 2 s)\n", open_s);
+  std::printf("longest UI stall, analysing: %.1f ms  (target <= 50 ms)\n", worst_gap_ns / 1e6);
+  std::printf("zoom redraw:                 %.0f fps (target >= 30)\n", zoom_fps);
+  std::printf("pan redraw (60 s view):      %.0f fps\n", pan_fps);
+  std::printf("pan redraw (whole piece):    %.0f fps\n", pan_all_fps);
+  std::printf("playback redraw:             %.0f fps\n", play_fps);
+  std::printf("memory: resident %.0f MB, peak %.0f MB (before opening %.0f MB; target <= 500 MB)\n",
+              rss_kb / 1024.0, peak_kb / 1024.0, rss_before_kb / 1024.0);
+  const bool ok = open_s <= 2.0 && worst_gap_ns <= 50'000'000 && zoom_fps >= 30 &&
+                  pan_fps >= 30 && pan_all_fps >= 30 && play_fps >= 30 && peak_kb <= 500 * 1024;
+  std::printf("%s\n", ok ? "all targets met" : "TARGETS MISSED");
+  return ok ? 0 : 3;
+}

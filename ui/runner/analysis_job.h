@@ -1,0 +1,27 @@
+#pragma once
+// Everything one analysis request needs, by value, so the worker thread owns its own copy: the
+// files (loaded in the worker, never on the UI thread), the clocks' offset and the parameters.
+#include <optional>
+
+#include <QString>
+
+#include "analysis/analysis_result.h"
+#include "analysis/parameters.h"
+#include "motion/motion_file.h"
+
+namespace kp::ui {
+
+struct AnalysisJob {
+  QString audio_path;   // empty: no music
+  QString motion_path;  // empty: no motion
+  MotionLoadOptions motion_options;  // the import dialog's answers (up axis, units, rate)
+  double offset_s = 0.0;  // audio time = motion time + offset
+  Method method = Method::Music;
+  std::optional<double> tempo_bpm;
+  std::optional<double> first_beat_s;
+  Parameters parameters;
+
+  bool empty() const { return audio_path.isEmpty() && motion_path.isEmpty(); }
+};
+
+}  // namespace kp::ui

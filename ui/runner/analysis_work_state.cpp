@@ -1,0 +1,109 @@
+#include "runner/analysis_work_state.h"
+
+#include <algorithm>
+
+namespace kp::ui {
+
+namespace {
+bool stopped(const std::atomic<bool>* cancel) { return cancel && cancel->load(); }
+
+// The audio analysis without its power values (see AnalysisSnapshot::audio).
+std::shared_ptr<const AudioAnalysis> shape_only(const AudioAnalysis& full) {
+  auto copy = std::make_shared<AudioAnalysis>();
+  copy->onset = full.onset;
+  copy->beats = full.beats;
+  copy->spectrogram.frames = full.spectrogram.frames;
+  copy->spectrogram.bins = full.spectrogram.bins;
+  copy->spectrogram.frame_rate = full.spectrogram.frame_rate;
+  copy->spectrogram.first_frame_time_s = full.spectrogram.first_frame_time_s;
+  copy->spectrogram.bin_hz = full.spectrogram.bin_hz;
+  return copy;
+}
+}  // namespace
+
+AnalysisWorkState::StageKey AnalysisWorkState::key_for(const void* input,
+                                                       const Parameters& parameters, Stage stage) {
+  StageKey key;
+  key.input = input;
+  for (const ParameterSpec& spec : parameter_specs())
+    if (spec.stage == stage) key.values[spec.key] = parameters.get(spec.key);
+  key.values["variant"] = parameters.variant() == "paper" ? 1.0 : 0.0;
+  return key;
+}
+
+std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
+    const AnalysisJob& job, int generation, const std::function<void(double)>& progress,
+    const std::atomic<bool>* cancel) {
+  auto report = [&](double f) {
+    if (progress) progress(std::clamp(f, 0.0, 1.0));
+  };
+  report(0.0);
+  AnalysisInputs inputs;
+  inputs.audio = files_.audio(job.audio_path);
+  if (stopped(cancel)) return nullptr;
+  inputs.motion = files_.motion(job.motion_path, job.motion_options);
+  if (stopped(cancel)) return nullptr;
+  inputs.offset_s = job.offset_s;
+  inputs.method = job.method;
+  inputs.tempo_bpm = job.tempo_bpm;
+  inputs.first_beat_s = job.first_beat_s;
+  report(0.05);
+
+  const StageKey audio_key = key_for(inputs.audio.get(), job.parameters, Stage::Audio);
+  const StageKey motion_key = key_for(inputs.motion.get(), job.parameters, Stage::Motion);
+  const bool audio_changed = !(audio_key == audio_key_) || (inputs.audio && !audio_);
+  const bool motion_changed = !(motion_key == motion_key_) || (inputs.motion && !speeds_);
+  if (audio_changed) {  // drop the old display data before the new one is computed
+    audio_.reset();
+    pyramid_.reset();
+    audio_key_ = {};
+  }
+  if (motion_changed) {
+    speeds_.reset();
+    motion_key_ = {};
+  }
+
+  pipeline_.set_inputs(inputs);
+  pipeline_.set_parameters(job.parameters);
+  const double pipeline_share = audio_changed ? 0.85 : 0.95;
+  const AnalysisResult& result =
+      pipeline_.run([&](double f) { report(0.05 + pipeline_share * f); }, cancel);
+  if (stopped(cancel)) return nullptr;
+
+  auto snapshot = std::make_shared<AnalysisSnapshot>();
+  snapshot->generation = generation;
+  snapshot->result = std::make_shared<const AnalysisResult>(result);
+  snapshot->motion = inputs.motion;
+  snapshot->motion_info = files_.motionInfo();
+
+  if (inputs.audio) {
+    if (audio_changed) {
+      if (const AudioAnalysis* full = pipeline_.audio_analysis()) {
+        audio_ = shape_only(*full);
+        auto pyramid = std::make_shared<SpectrogramPyramid>(
+            SpectrogramPyramid::build(full->spectrogram, cancel));
+        if (stopped(cancel)) return nullptr;
+        pyramid_ = std::move(pyramid);
+      }
+      audio_key_ = audio_key;
+    }
+    snapshot->audio = audio_;
+    snapshot->spectrogram = pyramid_;
+  }
+  if (inputs.motion) {
+    if (motion_changed) {
+      if (const SpeedCurves* s = pipeline_.speeds()) speeds_ = std::make_shared<SpeedCurves>(*s);
+      motion_key_ = motion_key;
+    }
+    snapshot->speeds = speeds_;
+  }
+
+  double duration = 0.0;
+  if (inputs.audio) duration = std::max(duration, inputs.audio->duration_s() - job.offset_s);
+  if (inputs.motion) duration = std::max(duration, inputs.motion->start_time_s + inputs.motion->duration_s());
+  snapshot->duration_s = duration;
+  report(1.0);
+  return snapshot;
+}
+
+}  // namespace kp::ui

@@ -1,0 +1,54 @@
+#include "runner/input_files.h"
+
+#include <QFileInfo>
+
+#include "audio/audio_file.h"
+
+namespace kp::ui {
+
+InputFiles::Stamp InputFiles::stamp_of(const QString& path) {
+  return {path, QFileInfo(path).lastModified()};
+}
+
+std::shared_ptr<const AudioBuffer> InputFiles::audio(const QString& path) {
+  if (path.isEmpty()) {
+    audio_stamp_ = {};
+    audio_.reset();
+    return nullptr;
+  }
+  const Stamp s = stamp_of(path);
+  if (audio_ && s == audio_stamp_) return audio_;
+  audio_.reset();  // release the old buffer before decoding a new one
+  audio_ = std::make_shared<const AudioBuffer>(load_audio(path.toStdString()));
+  audio_stamp_ = s;
+  return audio_;
+}
+
+namespace {
+bool same_options(const MotionLoadOptions& a, const MotionLoadOptions& b) {
+  return a.up_axis == b.up_axis && a.units_to_metres == b.units_to_metres &&
+         a.frame_rate == b.frame_rate && a.skeleton_path == b.skeleton_path;
+}
+}  // namespace
+
+std::shared_ptr<const MotionClip> InputFiles::motion(const QString& path,
+                                                     const MotionLoadOptions& options) {
+  if (path.isEmpty()) {
+    motion_stamp_ = {};
+    motion_.reset();
+    motion_info_.reset();
+    return nullptr;
+  }
+  const Stamp s = stamp_of(path);
+  if (motion_ && s == motion_stamp_ && same_options(options, motion_options_)) return motion_;
+  motion_.reset();
+  motion_info_.reset();
+  auto info = std::make_shared<MotionFileInfo>();
+  motion_ = std::make_shared<const MotionClip>(load_motion(path.toStdString(), options, info.get()));
+  motion_info_ = std::move(info);
+  motion_stamp_ = s;
+  motion_options_ = options;
+  return motion_;
+}
+
+}  // namespace kp::ui

@@ -1,0 +1,40 @@
+#pragma once
+// The performance's files as the worker thread loads them: each file is read once and kept while
+// its path and modification time stay the same, so re-analysing (new thresholds, a new offset)
+// never reads the disk again. Worker thread only.
+#include <memory>
+
+#include <QDateTime>
+#include <QString>
+
+#include "audio/audio_buffer.h"
+#include "motion/motion_clip.h"
+#include "motion/motion_file.h"
+
+namespace kp::ui {
+
+class InputFiles {
+public:
+  // Null for an empty path. Throws FileError when the file cannot be read.
+  std::shared_ptr<const AudioBuffer> audio(const QString& path);
+  std::shared_ptr<const MotionClip> motion(const QString& path, const MotionLoadOptions& options);
+  // What the loader found in the motion file last loaded (up axis, units, rate: stated or guessed).
+  std::shared_ptr<const MotionFileInfo> motionInfo() const { return motion_info_; }
+
+private:
+  struct Stamp {
+    QString path;
+    QDateTime modified;
+    bool operator==(const Stamp&) const = default;
+  };
+  static Stamp stamp_of(const QString& path);
+
+  Stamp audio_stamp_;
+  std::shared_ptr<const AudioBuffer> audio_;
+  Stamp motion_stamp_;
+  MotionLoadOptions motion_options_;
+  std::shared_ptr<const MotionClip> motion_;
+  std::shared_ptr<const MotionFileInfo> motion_info_;
+};
+
+}  // namespace kp::ui

@@ -1,0 +1,25 @@
+#pragma once
+// The onset function D(t) (paper eq. 1-2) with the beats found from it, on the motion clock.
+#include <QCoreApplication>
+
+#include "timeline/timeline_lane.h"
+
+namespace kp::ui {
+
+class OnsetLane : public TimelineLane {
+  Q_DECLARE_TR_FUNCTIONS(kp::ui::OnsetLane)
+public:
+  OnsetLane(QCustomPlot* plot, QCPAxisRect* rect);
+
+  int stretch() const override { return 12; }
+  void setSnapshot(const AnalysisSnapshot& snapshot) override;
+  void retranslate() override;
+  void visibleRangeChanged(double start, double end) override;
+
+private:
+  QCPGraph* onset_;
+  QCPGraph* beats_;
+  std::vector<double> beat_times_;
+};
+
+}  // namespace kp::ui

@@ -1,0 +1,44 @@
+#pragma once
+// One lane of the timeline: a QCustomPlot axis rect whose horizontal axis is the shared time axis
+// (seconds, motion clock). Each lane draws one kind of data from an AnalysisSnapshot.
+#include <vector>
+
+#include <QString>
+
+#include "analysis_snapshot.h"
+
+class QCPAxisRect;
+class QCPGraph;
+class QCustomPlot;
+
+namespace kp::ui {
+
+class TimelineLane {
+public:
+  explicit TimelineLane(QCPAxisRect* rect) : rect_(rect) {}
+  virtual ~TimelineLane() = default;
+  TimelineLane(const TimelineLane&) = delete;
+  TimelineLane& operator=(const TimelineLane&) = delete;
+
+  QCPAxisRect* rect() const { return rect_; }
+  // Relative height in the stack of lanes.
+  virtual int stretch() const { return 10; }
+  virtual void setSnapshot(const AnalysisSnapshot& snapshot) = 0;
+  // Called after the time axis moved and before the replot; lanes with level of detail resample.
+  virtual void visibleRangeChanged(double /*start*/, double /*end*/) {}
+  // Re-applies every translated string (on QEvent::LanguageChange).
+  virtual void retranslate() {}
+
+protected:
+  // Vertical lines at `times` (seconds) from the bottom of the lane to `top` (value units).
+  static void setImpulses(QCPGraph* graph, const std::vector<double>& times, double top);
+  // Level of detail for beat lines: hidden while more than one would fall on every few pixels
+  // (a 10-minute piece has a thousand beats; drawn all at once they only paint the lane over).
+  static void showImpulsesIfSparse(QCPGraph* graph, const std::vector<double>& times,
+                                   double start, double end, int pixels);
+
+private:
+  QCPAxisRect* rect_;
+};
+
+}  // namespace kp::ui

@@ -1,0 +1,82 @@
+#pragma once
+// The timeline: stacked lanes (spectrogram, onsets, the five speed curves, key poses) sharing one
+// time axis (TimelineViewport) and one play cursor (TimeCursor). Moving the cursor redraws only
+// the cursor layer, so playback costs almost nothing; moving the view resamples the spectrogram
+// at screen resolution and replots once.
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include <QWidget>
+
+#include "analysis_snapshot.h"
+
+class QCustomPlot;
+class QCPItemStraightLine;
+class QCPItemRect;
+class QCPAxisRect;
+
+namespace kp::ui {
+
+class KeyPoseLane;
+class SpectrogramLane;
+class TimeCursor;
+class TimelineLane;
+class TimelineMouse;
+class TimelineViewport;
+
+class TimelineWidget : public QWidget {
+  Q_OBJECT
+public:
+  TimelineWidget(TimeCursor* cursor, TimelineViewport* viewport, QWidget* parent = nullptr);
+  ~TimelineWidget() override;
+
+  void setSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot);
+  void setLogFrequency(bool log);
+  bool logFrequency() const;
+
+  QCustomPlot* plot() const { return plot_; }
+  KeyPoseLane* keyPoseLane() const { return key_pose_lane_; }
+  TimeCursor* cursor() const { return cursor_; }
+  TimelineViewport* viewport() const { return viewport_; }
+  TimelineMouse* mouse() const { return mouse_; }
+
+  // Pixel <-> time on the shared axis (widget coordinates of the plot).
+  double timeAt(int x) const;
+  int xAt(double time_s) const;
+  QCPAxisRect* laneRectAt(const QPoint& pos) const;
+
+  // The selected time range (Shift-drag), if any; zoomToSelection() fits the view to it.
+  std::optional<std::pair<double, double>> selection() const { return selection_; }
+  void setSelection(std::optional<std::pair<double, double>> range);
+  void zoomToSelection();
+
+  long long replotCount() const { return replots_; }
+  // Full redraw now (benchmarks and tests; normal updates are queued).
+  void replotNow();
+
+protected:
+  void changeEvent(QEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+private:
+  void addLane(TimelineLane* lane);
+  void applyRange(double start, double end);
+  void moveCursorLines(double time_s);
+
+  TimeCursor* cursor_;
+  TimelineViewport* viewport_;
+  QCustomPlot* plot_;
+  TimelineMouse* mouse_ = nullptr;
+  std::vector<std::unique_ptr<TimelineLane>> lanes_;
+  SpectrogramLane* spectrogram_lane_ = nullptr;
+  KeyPoseLane* key_pose_lane_ = nullptr;
+  std::vector<QCPItemStraightLine*> cursor_lines_;  // one per lane, on the cursor layer
+  std::vector<QCPItemRect*> selection_rects_;
+  std::optional<std::pair<double, double>> selection_;
+  std::shared_ptr<const AnalysisSnapshot> snapshot_;
+  long long replots_ = 0;
+};
+
+}  // namespace kp::ui

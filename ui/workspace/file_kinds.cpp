@@ -1,0 +1,29 @@
+#include "workspace/file_kinds.h"
+
+#include <QFileInfo>
+
+#include "motion/motion_file.h"
+
+namespace kp::ui {
+
+QStringList music_patterns() {
+  // What libsndfile decodes (audio/audio_file.h).
+  return {"*.wav", "*.flac", "*.ogg", "*.oga", "*.mp3", "*.aif", "*.aiff", "*.au", "*.opus"};
+}
+
+QStringList motion_patterns() {
+  QStringList out;
+  for (const std::string& ext : kp::motion_file_extensions())
+    out << QStringLiteral("*") + QString::fromStdString(ext);
+  return out;
+}
+
+FileKind file_kind(const QString& path) {
+  const QString pattern = QStringLiteral("*.") + QFileInfo(path).suffix().toLower();
+  if (pattern == QLatin1String("*.json")) return FileKind::Session;
+  if (music_patterns().contains(pattern)) return FileKind::Music;
+  if (motion_patterns().contains(pattern)) return FileKind::Motion;
+  return FileKind::Unknown;
+}
+
+}  // namespace kp::ui

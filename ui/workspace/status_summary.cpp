@@ -1,0 +1,86 @@
+#include "workspace/status_summary.h"
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QToolButton>
+
+namespace kp::ui {
+
+StatusSummary::StatusSummary(QWidget* parent)
+    : QWidget(parent), tempo_(new QLabel(this)), beats_(new QLabel(this)),
+      key_poses_(new QLabel(this)), progress_(new QProgressBar(this)), cancel_(new QToolButton(this)) {
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(14);
+  layout->addWidget(progress_);
+  layout->addWidget(cancel_);
+  layout->addWidget(tempo_);
+  layout->addWidget(beats_);
+  layout->addWidget(key_poses_);
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(180);
+  progress_->setTextVisible(false);
+  progress_->hide();
+  cancel_->hide();
+  connect(cancel_, &QToolButton::clicked, this, &StatusSummary::cancelRequested);
+  retranslate();
+}
+
+void StatusSummary::retranslate() {
+  progress_->setAccessibleName(tr("Analysis progress"));
+  cancel_->setText(tr("Cancel"));
+  cancel_->setAccessibleName(tr("Cancel the analysis"));
+  cancel_->setToolTip(tr("Stop the analysis that is running"));
+  tempo_->setAccessibleName(tr("Tempo"));
+  beats_->setAccessibleName(tr("Beat count"));
+  key_poses_->setAccessibleName(tr("Key poses reviewed"));
+  tempo_->setText(tempoText());
+  beats_->setText(beatText());
+  key_poses_->setText(keyPoseText());
+}
+
+QString StatusSummary::tempoText() const {
+  if (bpm_ <= 0) return tr("Tempo: —");
+  return tr("Tempo: %1 BPM (beat %2 s)").arg(bpm_, 0, 'f', 1).arg(period_s_, 0, 'f', 3);
+}
+QString StatusSummary::beatText() const { return tr("%n beat(s)", "", beat_count_); }
+QString StatusSummary::keyPoseText() const {
+  return tr("%n key pose(s), %1 reviewed", "", key_pose_count_).arg(reviewed_);
+}
+
+void StatusSummary::setTempo(double bpm, double period_s) {
+  bpm_ = bpm;
+  period_s_ = period_s;
+  tempo_->setText(tempoText());
+}
+
+void StatusSummary::setBeatCount(int beats) {
+  beat_count_ = beats;
+  beats_->setText(beatText());
+}
+
+void StatusSummary::setKeyPoseCounts(int key_poses, int reviewed) {
+  key_pose_count_ = key_poses;
+  reviewed_ = reviewed;
+  key_poses_->setText(keyPoseText());
+}
+
+void StatusSummary::showProgress(double fraction) {
+  progress_->setValue(int(fraction * 1000));
+  progress_->show();
+  cancel_->show();
+}
+
+void StatusSummary::hideProgress() {
+  progress_->hide();
+  cancel_->hide();
+}
+
+void StatusSummary::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
+}
+
+}  // namespace kp::ui
