@@ -9,10 +9,13 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QScreen>
 #include <QSet>
 #include <QToolBar>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 #include "action_tooltips.h"
 
@@ -150,7 +153,9 @@ KeyReferenceDialog::KeyReferenceDialog(QWidget* source, QWidget* parent)
   tree_ = new QTreeWidget(this);
   tree_->setColumnCount(3);
   tree_->setRootIsDecorated(false);
-  tree_->setUniformRowHeights(true);
+  // Long descriptions (Japanese, large text) wrap onto more lines rather than being cut off.
+  tree_->setWordWrap(true);
+  tree_->setTextElideMode(Qt::ElideNone);
   tree_->header()->setStretchLastSection(true);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
 
@@ -165,15 +170,25 @@ KeyReferenceDialog::KeyReferenceDialog(QWidget* source, QWidget* parent)
   connect(filter_, &QLineEdit::textChanged, this, &KeyReferenceDialog::set_filter);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   retranslate();
-  resize(820, 640);
+  // Wide enough for the longest rows at the current text size, within the screen.
+  const QFontMetrics metrics(font());
+  QSize wanted(metrics.averageCharWidth() * 130, metrics.height() * 36);
+  if (const QScreen* screen = this->screen())
+    wanted = wanted.boundedTo(screen->availableGeometry().size() * 0.9);
+  resize(wanted);
 }
 
 void KeyReferenceDialog::rebuild() {
   tree_->clear();
   for (const KeyReferenceGroup& group : key_reference(source_)) add_group(*tree_, group);
   for (const KeyReferenceGroup& group : mouse_reference()) add_group(*tree_, group);
-  tree_->resizeColumnToContents(0);
-  tree_->resizeColumnToContents(1);
+  // Action and keys as wide as they need, but never more than a third of the view each, so the
+  // description keeps room to wrap in.
+  for (int column : {0, 1}) {
+    tree_->resizeColumnToContents(column);
+    tree_->setColumnWidth(column,
+                          std::min(tree_->columnWidth(column), tree_->viewport()->width() / 3));
+  }
   set_filter(filter_->text());
 }
 
