@@ -467,6 +467,10 @@
         <source>Thresholds</source>
         <translation>閾値</translation>
     </message>
+    <message>
+        <source>&amp;Preferences...</source>
+        <translation>環境設定(&amp;P)...</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MessageBanner</name>

@@ -51,6 +51,7 @@ struct MainWindow::Menus {
   QAction* open_session = nullptr;
   QAction* save = nullptr;
   QAction* save_as = nullptr;
+  QAction* preferences = nullptr;
   QAction* quit = nullptr;
   QAction* rerun = nullptr;
   QAction* cancel = nullptr;
@@ -147,6 +148,9 @@ void MainWindow::buildMenus() {
   m.save_as = m.file->addAction(QString(), this, &MainWindow::saveAs);
   m.save_as->setShortcut(QKeySequence::SaveAs);
   m.file->addSeparator();
+  m.preferences = m.file->addAction(QString(), this, &MainWindow::preferencesRequested);
+  m.preferences->setShortcut(QKeySequence::Preferences);
+  m.preferences->setMenuRole(QAction::PreferencesRole);
   m.quit = m.file->addAction(QString(), this, &QWidget::close);
   m.quit->setShortcut(QKeySequence::Quit);
 
@@ -202,6 +206,7 @@ void MainWindow::retranslate() {
   m.open_session->setText(tr("&Open session..."));
   m.save->setText(tr("&Save session"));
   m.save_as->setText(tr("Save session &as..."));
+  m.preferences->setText(tr("&Preferences..."));
   m.quit->setText(tr("&Quit"));
   m.view->setTitle(tr("&View"));
   m.playback->setTitle(tr("&Playback"));

@@ -9,6 +9,7 @@
 
 #include "language.h"
 #include "main_window.h"
+#include "preferences_dialog.h"
 #include "workspace/open_performance.h"
 
 namespace kp::ui {
@@ -37,12 +38,17 @@ int run_studio(QApplication& app) {
     return 2;
   }
   language.set(code);
+  apply_interface_font(100, language.current());  // Japanese glyphs for kanji from the start
 
   QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/keypose-studio.svg")));
   MainWindow window;
   const bool taking_screenshot = parser.isSet(screenshot);
   // A screenshot run must never wait for a person: no dialogs.
   window.setProperty("noDialogs", taking_screenshot);
+  QObject::connect(&window, &MainWindow::preferencesRequested, &window, [&language, &window] {
+    PreferencesDialog preferences(language, &window);
+    preferences.exec();
+  });
   window.show();
 
   // With --screenshot: once the first analysis has finished (or failed: the picture then shows
