@@ -2,6 +2,185 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ja_JP" sourcelanguage="en">
 <context>
+    <name>kp::ParameterSpec</name>
+    <message>
+        <source>Slowest tempo</source>
+        <translation>最も遅いテンポ</translation>
+    </message>
+    <message>
+        <source>Slowest tempo the beat tracker considers, for music and for a rhythm read from the motion.</source>
+        <translation>拍の追跡で考える最も遅いテンポ。音楽にも、動きから読み取るリズムにも使います。</translation>
+    </message>
+    <message>
+        <source>Fastest tempo</source>
+        <translation>最も速いテンポ</translation>
+    </message>
+    <message>
+        <source>Fastest tempo the beat tracker considers.</source>
+        <translation>拍の追跡で考える最も速いテンポ。</translation>
+    </message>
+    <message>
+        <source>Low-pass cut-off</source>
+        <translation>ローパスの遮断周波数</translation>
+    </message>
+    <message>
+        <source>Zero-phase Butterworth cut-off applied to every point before speeds are taken.</source>
+        <translation>速さを求める前に、すべての点にかけるゼロ位相バターワースフィルタの遮断周波数。</translation>
+    </message>
+    <message>
+        <source>Longest gap filled</source>
+        <translation>補間する最長の欠落</translation>
+    </message>
+    <message>
+        <source>Marker gaps up to this long are interpolated; longer ones give no candidates.</source>
+        <translation>この長さまでのマーカーの欠落は補間します。それより長い欠落からは候補を出しません。</translation>
+    </message>
+    <message>
+        <source>Reference speed percentile</source>
+        <translation>基準の速さのパーセンタイル</translation>
+    </message>
+    <message>
+        <source>Each part&apos;s thresholds are fractions of this percentile of its own speed, so slow and fast dances need no tuning.</source>
+        <translation>各部位の閾値は、その部位自身の速さのこのパーセンタイルに対する割合です。そのため遅い踊りでも速い踊りでも調整は要りません。</translation>
+    </message>
+    <message>
+        <source>Beat window</source>
+        <translation>拍の許容幅</translation>
+    </message>
+    <message>
+        <source>A part supports a beat when its stop lies within ± this fraction of the (local) beat period of it.</source>
+        <translation>部位の停止が、拍から(その場の)拍周期のこの割合 ± 以内にあれば、その部位はその拍を支持します。</translation>
+    </message>
+    <message>
+        <source>Limbs needed</source>
+        <translation>必要な手足の数</translation>
+    </message>
+    <message>
+        <source>How many of {left hand, right hand, feet} must stop at a beat (with the CoM) for a key pose.</source>
+        <translation>キーポーズとするために、{左手、右手、足} のうちいくつが(重心とともに)拍で止まる必要があるか。</translation>
+    </message>
+    <message>
+        <source>Arrival window</source>
+        <translation>到達の許容幅</translation>
+    </message>
+    <message>
+        <source>Default variant: a limb must have come to rest within this many beat periods before the beat, so a pose held over several beats is one key pose, not one per beat.</source>
+        <translation>既定の方式: 手足はその拍より前のこの拍周期数以内に静止していなければなりません。数拍にわたって保たれた姿勢は、拍ごとではなく一つのキーポーズになります。</translation>
+    </message>
+    <message>
+        <source>Hands: still spans</source>
+        <translation>手: 静止区間</translation>
+    </message>
+    <message>
+        <source>Default variant: a hand supports a beat when it is still anywhere in the window (the flat bottom of a minimum-jerk stop), not only when its arg-min falls there.</source>
+        <translation>既定の方式: 手の速さの最小点が幅の中になくても、幅の中のどこかで手が静止していれば(躍度最小の停止の平らな底)、その拍を支持します。</translation>
+    </message>
+    <message>
+        <source>CoM and feet: stillness</source>
+        <translation>重心と足: 静止</translation>
+    </message>
+    <message>
+        <source>Default variant: the CoM and the feet support a beat when they are still in its window, however long they have been still (long stillness while only the arms dance).</source>
+        <translation>既定の方式: 重心と足は、拍の幅の中で静止していれば、どれだけ長く静止していてもその拍を支持します(腕だけが踊る間の長い静止)。</translation>
+    </message>
+    <message>
+        <source>Local beat period</source>
+        <translation>その場の拍周期</translation>
+    </message>
+    <message>
+        <source>Default variant: each beat&apos;s window follows the local beat period (tempo drift).</source>
+        <translation>既定の方式: 各拍の幅はその場の拍周期に合わせます(テンポの揺れ)。</translation>
+    </message>
+    <message>
+        <source>Require an arrival</source>
+        <translation>到達を必須にする</translation>
+    </message>
+    <message>
+        <source>Default variant: some limb must come to rest for the beat (within the arrival window), so a held pose is one key pose.</source>
+        <translation>既定の方式: その拍のために(到達の許容幅の中で)どれかの手足が静止しなければなりません。保たれた姿勢は一つのキーポーズになります。</translation>
+    </message>
+    <message>
+        <source>Half-tempo guard</source>
+        <translation>半分のテンポの防止</translation>
+    </message>
+    <message>
+        <source>Default variant: when the dancer stops halfway between the beats about as often as on them, the beat tracker has halved the tempo and the grid is doubled.</source>
+        <translation>既定の方式: 踊り手が拍の上と同じくらい拍と拍の中間でも止まるなら、拍の追跡がテンポを半分にしたとみなし、拍の格子を倍にします。</translation>
+    </message>
+    <message>
+        <source>Hand stop speed</source>
+        <translation>手の停止の速さ</translation>
+    </message>
+    <message>
+        <source>A hand is stopped while slower than this fraction of its reference speed.</source>
+        <translation>手の速さが基準の速さのこの割合より遅い間、手は止まっているとみなします。</translation>
+    </message>
+    <message>
+        <source>Hand peak speed</source>
+        <translation>手の山の速さ</translation>
+    </message>
+    <message>
+        <source>Paper rules: two hand minima are separate stops only if the hand moves faster than this fraction between them.</source>
+        <translation>論文の規則: 手の二つの極小は、その間に手がこの割合より速く動いたときだけ別々の停止とみなします。</translation>
+    </message>
+    <message>
+        <source>Hand noise floor</source>
+        <translation>手のノイズ下限</translation>
+    </message>
+    <message>
+        <source>The hand stop speed is never below this, so marker noise alone is not motion.</source>
+        <translation>手の停止の速さはこれを下回りません。マーカーのノイズだけでは動きとみなしません。</translation>
+    </message>
+    <message>
+        <source>CoM stop speed</source>
+        <translation>重心の停止の速さ</translation>
+    </message>
+    <message>
+        <source>The centre of mass is stopped while slower than this fraction of its reference speed.</source>
+        <translation>重心の速さが基準の速さのこの割合より遅い間、重心は止まっているとみなします。</translation>
+    </message>
+    <message>
+        <source>CoM peak speed</source>
+        <translation>重心の山の速さ</translation>
+    </message>
+    <message>
+        <source>Paper rules: two CoM minima are separate stops only if the CoM moves faster than this fraction between them.</source>
+        <translation>論文の規則: 重心の二つの極小は、その間に重心がこの割合より速く動いたときだけ別々の停止とみなします。</translation>
+    </message>
+    <message>
+        <source>CoM noise floor</source>
+        <translation>重心のノイズ下限</translation>
+    </message>
+    <message>
+        <source>The CoM stop speed is never below this (a still body&apos;s CoM still jitters).</source>
+        <translation>重心の停止の速さはこれを下回りません(静止した体でも重心はわずかに揺れます)。</translation>
+    </message>
+    <message>
+        <source>Foot moving speed</source>
+        <translation>足の移動の速さ</translation>
+    </message>
+    <message>
+        <source>A foot is moving while faster than this fraction of its reference speed.</source>
+        <translation>足の速さが基準の速さのこの割合より速い間、足は動いているとみなします。</translation>
+    </message>
+    <message>
+        <source>Foot noise floor</source>
+        <translation>足のノイズ下限</translation>
+    </message>
+    <message>
+        <source>The foot moving speed is never below this, so a planted foot&apos;s jitter is not a step.</source>
+        <translation>足の移動の速さはこれを下回りません。着いた足の揺れは一歩とみなしません。</translation>
+    </message>
+    <message>
+        <source>Shortest step</source>
+        <translation>最短の一歩</translation>
+    </message>
+    <message>
+        <source>A foot movement counts only if the foot travels farther than this.</source>
+        <translation>足がこれより遠くへ動いたときだけ、足の動きとして数えます。</translation>
+    </message>
+</context>
+<context>
     <name>kp::ui::ActionTooltips</name>
     <message>
         <source>%1 (%2)</source>

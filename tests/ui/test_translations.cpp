@@ -13,8 +13,10 @@
 #include <QXmlStreamReader>
 #include <QtTest>
 
+#include "analysis/parameters.h"
 #include "key_reference_dialog.h"
 #include "language.h"
+#include "parameter_spec_texts.h"
 #include "preferences_dialog.h"
 
 namespace {
@@ -230,6 +232,21 @@ private slots:
     QTRY_VERIFY(buttons.button(QDialogButtonBox::Close)->text().contains(QStringLiteral("閉じる")));
     QVERIFY(language.set(QStringLiteral("en")));
     QTRY_VERIFY(buttons.button(QDialogButtonBox::Close)->text().contains(QStringLiteral("Close")));
+  }
+
+  // The thresholds' labels and descriptions come from core (no Qt, so no lupdate there): each one
+  // must be marked in ui/parameter_spec_texts.cpp and translated.
+  void everyThresholdIsTranslated() {
+    kp::ui::Language language;
+    QVERIFY(language.set(QStringLiteral("ja")));
+    QStringList untranslated;
+    for (const kp::ParameterSpec& spec : kp::parameter_specs())
+      for (const std::string& text : {spec.label, spec.description})
+        if (kp::ui::translated_parameter_text(text) == QString::fromStdString(text))
+          untranslated << QString::fromStdString(spec.key + ": " + text);
+    QVERIFY(kp::parameter_specs().size() > 10);
+    QVERIFY2(untranslated.isEmpty(), qPrintable(untranslated.join(QStringLiteral("\n  "))));
+    QVERIFY(language.set(QStringLiteral("en")));
   }
 
   void unknownLanguageFallsBackToEnglish() {
