@@ -104,40 +104,59 @@ int main(int argc, char** argv) {
   const double open_s = open_clock.nsecsElapsed() / 1e9;
   probe.stop();
 
-  TimelineViewport* view = window.viewport();
-  const double duration = view->duration();
-  const int frames = 90;
-  view->zoomToFit();
-  const double zoom_fps = redraw_rate(app, timeline, frames, [&](int i) {
-    // In and out again: from the whole piece down to ~5 s and back.
-    const double factor = i < frames / 2 ? 1.15 : 1 / 1.15;
-    view->zoom(factor, duration * 0.4);
-  });
-  view->setRange(0, 60);
-  const double pan_fps = redraw_rate(app, timeline, frames, [&](int) { view->pan(2.0); });
-  view->zoomToFit();
-  const double pan_all_fps = redraw_rate(app, timeline, frames, [&](int i) {
-    view->setRange(i * 2.0, duration - 120 + i * 2.0);
-  });
-  view->setRange(100, 130);
-  TimeCursor* cursor = window.cursor();
-  const double play_fps = redraw_rate(app, timeline, frames * 2, [&](int i) {
-    cursor->setTime(100.0 + i / 60.0);
-    view->follow(cursor->time());
-  });
+  struct Rates {
+    double zoom, pan, pan_all, play;
+  };
+  auto measure = [&](TimelineWidget* timeline, TimelineViewport* view, TimeCursor* cursor) {
+    const double duration = view->duration();
+    const int frames = 90;
+    Rates r;
+    view->zoomToFit();
+    r.zoom = redraw_rate(app, timeline, frames, [&](int i) {
+      // In and out again: from the whole piece down to ~5 s and back.
+      view->zoom(i < frames / 2 ? 1.15 : 1 / 1.15, duration * 0.4);
+    });
+    view->setRange(0, 60);
+    r.pan = redraw_rate(app, timeline, frames, [&](int) { view->pan(2.0); });
+    view->zoomToFit();
+    r.pan_all = redraw_rate(app, timeline, frames, [&](int i) {
+      view->setRange(i * 2.0, duration - 120 + i * 2.0);
+    });
+    view->setRange(100, 130);
+    r.play = redraw_rate(app, timeline, frames * 2, [&](int i) {
+      cursor->setTime(100.0 + i / 60.0);
+      view->follow(cursor->time());
+    });
+    return r;
+  };
+  // The whole window: with the 3D view's QOpenGLWidget in it, every repaint of the window is
+  // composed through OpenGL (llvmpipe in software here).
+  const Rates in_window = measure(window.timeline(), window.viewport(), window.cursor());
+  // The same timeline, same data, in a window of its own without OpenGL composition.
+  TimeCursor solo_cursor;
+  TimelineViewport solo_view;
+  TimelineWidget solo(&solo_cursor, &solo_view);
+  solo.resize(1600, 650);
+  solo.show();
+  solo.setSnapshot(window.snapshot());
+  app.processEvents();
+  const Rates alone = measure(&solo, &solo_view, &solo_cursor);
+  const double duration = window.viewport()->duration();
 
   const long rss_kb = status_kb("VmRSS:"), peak_kb = status_kb("VmHWM:");
   std::printf("performance: %s (%.1f s)\n", qPrintable(dir), duration);
   std::printf("open to full first paint:    %.2f s   (target <= 2 s)\n", open_s);
   std::printf("longest UI stall, analysing: %.1f ms  (target <= 50 ms)\n", worst_gap_ns / 1e6);
-  std::printf("zoom redraw:                 %.0f fps (target >= 30)\n", zoom_fps);
-  std::printf("pan redraw (60 s view):      %.0f fps\n", pan_fps);
-  std::printf("pan redraw (whole piece):    %.0f fps\n", pan_all_fps);
-  std::printf("playback redraw:             %.0f fps\n", play_fps);
+  std::printf("redraw, frames/s (target >= 30)   in the window   timeline alone\n");
+  std::printf("  zoom (whole piece <-> 5 s)       %6.0f          %6.0f\n", in_window.zoom, alone.zoom);
+  std::printf("  pan, 60 s view                   %6.0f          %6.0f\n", in_window.pan, alone.pan);
+  std::printf("  pan, 8-minute view               %6.0f          %6.0f\n", in_window.pan_all, alone.pan_all);
+  std::printf("  playback (cursor + page turns)   %6.0f          %6.0f\n", in_window.play, alone.play);
   std::printf("memory: resident %.0f MB, peak %.0f MB (before opening %.0f MB; target <= 500 MB)\n",
               rss_kb / 1024.0, peak_kb / 1024.0, rss_before_kb / 1024.0);
-  const bool ok = open_s <= 2.0 && worst_gap_ns <= 50'000'000 && zoom_fps >= 30 &&
-                  pan_fps >= 30 && pan_all_fps >= 30 && play_fps >= 30 && peak_kb <= 500 * 1024;
+  const bool ok = open_s <= 2.0 && worst_gap_ns <= 50'000'000 && in_window.zoom >= 30 &&
+                  in_window.pan >= 30 && in_window.pan_all >= 30 && in_window.play >= 30 &&
+                  peak_kb <= 500 * 1024;
   std::printf("%s\n", ok ? "all targets met" : "TARGETS MISSED");
   return ok ? 0 : 3;
 }

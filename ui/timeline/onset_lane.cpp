@@ -11,7 +11,7 @@ OnsetLane::OnsetLane(QCustomPlot* plot, QCPAxisRect* rect) : TimelineLane(rect) 
   QCPAxis* y = rect->axis(QCPAxis::atLeft);
   beats_ = plot->addGraph(x, y);
   beats_->setLineStyle(QCPGraph::lsImpulse);
-  beats_->setPen(QPen(QColor(40, 90, 200, 170), 1.5));
+  beats_->setPen(QPen(QColor(40, 90, 200, 170), 1));
   onset_ = plot->addGraph(x, y);
   onset_->setPen(QPen(QColor(50, 50, 50), 1));
   onset_->setAdaptiveSampling(true);

@@ -61,7 +61,7 @@ SpeedLane::SpeedLane(QCustomPlot* plot, QCPAxisRect* rect, Part part)
   QCPAxis* y = rect->axis(QCPAxis::atLeft);
   const QColor c = colour(part);
   speed_ = plot->addGraph(x, y);
-  speed_->setPen(QPen(c, 1.2));
+  speed_->setPen(QPen(c, 1));
   speed_->setAdaptiveSampling(true);
   candidates_ = plot->addGraph(x, y);
   candidates_->setLineStyle(QCPGraph::lsNone);

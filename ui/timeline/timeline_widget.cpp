@@ -28,6 +28,11 @@ TimelineWidget::TimelineWidget(TimeCursor* cursor, TimelineViewport* viewport, Q
   setMinimumHeight(360);
 
   plot_->setNoAntialiasingOnDrag(true);
+  // Antialiased curves of 70,000 points cost the raster engine most of a frame; the lanes are
+  // read for timing, not beauty. Scatter shapes (key poses, candidates) stay smooth.
+  plot_->setNotAntialiasedElements(QCP::aePlottables | QCP::aeItems | QCP::aeGrid | QCP::aeSubGrid |
+                                   QCP::aeFills | QCP::aeZeroLine);
+  plot_->setAntialiasedElements(QCP::aeScatters);
   plot_->setPlottingHint(QCP::phCacheLabels, true);
   plot_->plotLayout()->clear();
   plot_->plotLayout()->setRowSpacing(0);
@@ -87,7 +92,7 @@ void TimelineWidget::addLane(TimelineLane* lane) {
   line->setClipAxisRect(rect);
   for (QCPItemPosition* p : {line->point1, line->point2})
     p->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-  line->setPen(QPen(QColor(230, 0, 120), 1.5));
+  line->setPen(QPen(QColor(230, 0, 120), 2));
   cursor_lines_.push_back(line);
 
   auto* sel = new QCPItemRect(plot_);
