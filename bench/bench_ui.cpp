@@ -152,6 +152,10 @@ int main(int argc, char** argv) {
   std::printf("  pan, 60 s view                   %6.0f          %6.0f\n", in_window.pan, alone.pan);
   std::printf("  pan, 8-minute view               %6.0f          %6.0f\n", in_window.pan_all, alone.pan_all);
   std::printf("  playback (cursor + page turns)   %6.0f          %6.0f\n", in_window.play, alone.play);
+  if (auto snap = window.snapshot(); snap && snap->spectrogram)
+    std::printf("spectrogram: %d frames x %d bins; display pyramid %.0f MB\n",
+                snap->spectrogram->frames(), snap->spectrogram->bins(),
+                snap->spectrogram->memory_bytes() / 1048576.0);
   std::printf("memory: resident %.0f MB, peak %.0f MB (before opening %.0f MB; target <= 500 MB)\n",
               rss_kb / 1024.0, peak_kb / 1024.0, rss_before_kb / 1024.0);
   const bool ok = open_s <= 2.0 && worst_gap_ns <= 50'000'000 && in_window.zoom >= 30 &&
