@@ -650,6 +650,155 @@
         <source>&amp;Preferences...</source>
         <translation>環境設定(&amp;P)...</translation>
     </message>
+    <message>
+        <source>&amp;Import reference...</source>
+        <translation>基準を読み込む(&amp;I)...</translation>
+    </message>
+    <message>
+        <source>Load a reference annotation (JSON, CSV, Audacity labels or ELAN .eaf) to score the key poses against</source>
+        <translation>キーポーズを採点するための基準の注釈(JSON、CSV、Audacity のラベル、ELAN .eaf)を読み込みます</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>書き出し(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Key poses as &amp;CSV...</source>
+        <translation>キーポーズを CSV で(&amp;C)...</translation>
+    </message>
+    <message>
+        <source>Write the active key poses as a CSV table</source>
+        <translation>有効なキーポーズを CSV の表として書き出します</translation>
+    </message>
+    <message>
+        <source>Key poses as &amp;JSON...</source>
+        <translation>キーポーズを JSON で(&amp;J)...</translation>
+    </message>
+    <message>
+        <source>Write the whole review and the parameters as JSON</source>
+        <translation>確認の結果すべてとパラメータを JSON で書き出します</translation>
+    </message>
+    <message>
+        <source>&amp;Audacity labels...</source>
+        <translation>Audacity のラベル(&amp;A)...</translation>
+    </message>
+    <message>
+        <source>Write the active key poses as an Audacity label track</source>
+        <translation>有効なキーポーズを Audacity のラベルトラックとして書き出します</translation>
+    </message>
+    <message>
+        <source>&amp;ELAN .eaf...</source>
+        <translation>ELAN .eaf(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Write the key poses and beats as ELAN tiers linked to the music</source>
+        <translation>キーポーズと拍を、音楽に結び付いた ELAN の層として書き出します</translation>
+    </message>
+    <message>
+        <source>C3D with key pose e&amp;vents...</source>
+        <translation>キーポーズをイベントにした C3D(&amp;V)...</translation>
+    </message>
+    <message>
+        <source>Write the motion capture as C3D with one event per key pose</source>
+        <translation>モーションキャプチャを、キーポーズごとに一つのイベントを持つ C3D として書き出します</translation>
+    </message>
+    <message>
+        <source>C&amp;lips per primitive...</source>
+        <translation>動作プリミティブごとのクリップ(&amp;L)...</translation>
+    </message>
+    <message>
+        <source>Write one motion file per motion primitive into a folder</source>
+        <translation>動作プリミティブごとに一つのモーションファイルをフォルダへ書き出します</translation>
+    </message>
+    <message>
+        <source>Key pose &amp;sheet (PDF)...</source>
+        <translation>キーポーズ一覧表 (PDF)(&amp;S)...</translation>
+    </message>
+    <message>
+        <source>Write a printable PDF sheet of the key poses with stick figures</source>
+        <translation>棒人形つきのキーポーズ一覧表を、印刷できる PDF で書き出します</translation>
+    </message>
+    <message>
+        <source>Timeline as &amp;PNG...</source>
+        <translation>タイムラインを PNG で(&amp;P)...</translation>
+    </message>
+    <message>
+        <source>Save a picture of the timeline as it is shown</source>
+        <translation>表示中のタイムラインを画像として保存します</translation>
+    </message>
+    <message>
+        <source>Timeline as P&amp;DF...</source>
+        <translation>タイムラインを PDF で(&amp;D)...</translation>
+    </message>
+    <message>
+        <source>Save the timeline as it is shown as a PDF page</source>
+        <translation>表示中のタイムラインを PDF のページとして保存します</translation>
+    </message>
+    <message>
+        <source>a session never saved</source>
+        <translation>一度も保存していないセッション</translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation>保存していない作業の復元</translation>
+    </message>
+    <message>
+        <source>Keypose Studio did not close cleanly. Edits of %1 autosaved at %2 can be recovered.</source>
+        <translation>キーポーズ・スタジオは正常に終了しませんでした。%2 に自動保存された %1 の編集を復元できます。</translation>
+    </message>
+    <message>
+        <source>&amp;Recover</source>
+        <translation>復元(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Discard</source>
+        <translation>破棄(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Recover the autosaved edits</source>
+        <translation>自動保存された編集を復元します</translation>
+    </message>
+    <message>
+        <source>Discard the autosaved edits</source>
+        <translation>自動保存された編集を破棄します</translation>
+    </message>
+    <message>
+        <source>The recovery file cannot be read: %1</source>
+        <translation>復元用ファイルを読めません: %1</translation>
+    </message>
+    <message>
+        <source>Import reference</source>
+        <translation>基準の読み込み</translation>
+    </message>
+    <message>
+        <source>References (*.json *.csv *.tsv *.txt *.eaf);;All files (*)</source>
+        <translation>基準 (*.json *.csv *.tsv *.txt *.eaf);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>The reference cannot be imported: %1</source>
+        <translation>基準を読み込めません: %1</translation>
+    </message>
+    <message>
+        <source>Export clips into</source>
+        <translation>クリップの書き出し先</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>書き出し</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 を書き出しました</translation>
+    </message>
+    <message>
+        <source>en</source>
+        <comment>language code of the key pose sheet: en or ja</comment>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>The export failed: %1</source>
+        <translation>書き出しに失敗しました: %1</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MessageBanner</name>
@@ -823,6 +972,38 @@
     <message>
         <source>Preset:</source>
         <translation>プリセット:</translation>
+    </message>
+    <message>
+        <source>Save...</source>
+        <translation>保存...</translation>
+    </message>
+    <message>
+        <source>Save preset</source>
+        <translation>プリセットを保存</translation>
+    </message>
+    <message>
+        <source>Save the thresholds in use as a preset of your own</source>
+        <translation>使用中の閾値を自分のプリセットとして保存します</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>削除</translation>
+    </message>
+    <message>
+        <source>Delete preset</source>
+        <translation>プリセットを削除</translation>
+    </message>
+    <message>
+        <source>Delete the selected preset of your own</source>
+        <translation>選んだ自分のプリセットを削除します</translation>
+    </message>
+    <message>
+        <source>%1 (yours)</source>
+        <translation>%1(自分用)</translation>
+    </message>
+    <message>
+        <source>Preset name:</source>
+        <translation>プリセット名:</translation>
     </message>
 </context>
 <context>
@@ -1067,6 +1248,18 @@
         <translation>
             <numerusform>キーポーズ %n 個(確認済み %1)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Score against the reference</source>
+        <translation>基準との比較</translation>
+    </message>
+    <message>
+        <source>Detection rate, false detections and F1 of the key poses against the imported reference</source>
+        <translation>読み込んだ基準に対するキーポーズの検出率、過検出、F1</translation>
+    </message>
+    <message>
+        <source>Reference: detection %1%, %2 false, F1 %3</source>
+        <translation>基準: 検出率 %1%、過検出 %2、F1 %3</translation>
     </message>
 </context>
 <context>
