@@ -1,5 +1,7 @@
 #include "tuning/parameter_panel.h"
 
+#include "tuning/tuning_results_view.h"
+
 #include <cmath>
 
 #include <QCheckBox>
@@ -9,7 +11,9 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLabel>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -19,6 +23,9 @@ namespace kp::ui {
 
 namespace {
 constexpr int kSliderSteps = 1000;
+// Combo item data: which kind of preset an entry is, then its name.
+const QString kBuiltIn = QStringLiteral("builtin:");
+const QString kUser = QStringLiteral("user:");
 
 int slider_of(const ParameterSpec& s, double v) {
   return int(std::lround((v - s.min) / (s.max - s.min) * kSliderSteps));
@@ -44,7 +51,8 @@ QString ParameterPanel::groupTitle(const std::string& group) {
   return QString::fromStdString(group);
 }
 
-ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
+ParameterPanel::ParameterPanel(QWidget* parent, QString settings_file)
+    : QWidget(parent), user_presets_(std::move(settings_file)) {
   setAccessibleName(tr("Thresholds"));
   throttle_.setSingleShot(true);
   throttle_.setInterval(kThrottleMs);
@@ -55,15 +63,34 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   presets_ = new QComboBox(this);
   presets_->setAccessibleName(tr("Preset"));
   presets_->setToolTip(tr("Replace every threshold with a preset"));
-  for (const std::string& name : Parameters::preset_names())
-    presets_->addItem(QString::fromStdString(name), QString::fromStdString(name));
-  connect(presets_, &QComboBox::activated, this,
-          [this](int i) { applyPreset(presets_->itemData(i).toString()); });
+  fillPresets();
+  connect(presets_, &QComboBox::activated, this, [this](int i) {
+    const QString data = presets_->itemData(i).toString();
+    if (data.startsWith(kUser))
+      applyUserPreset(data.mid(kUser.size()));
+    else
+      applyPreset(data.mid(kBuiltIn.size()));
+  });
+  connect(presets_, &QComboBox::currentIndexChanged, this, [this] { updateDeleteButton(); });
   auto* preset_label = new QLabel(tr("Preset:"), this);
   preset_label->setBuddy(presets_);
+  save_preset_ = new QPushButton(tr("Save..."), this);
+  save_preset_->setAccessibleName(tr("Save preset"));
+  save_preset_->setToolTip(tr("Save the thresholds in use as a preset of your own"));
+  connect(save_preset_, &QPushButton::clicked, this, &ParameterPanel::askPresetName);
+  delete_preset_ = new QPushButton(tr("Delete"), this);
+  delete_preset_->setAccessibleName(tr("Delete preset"));
+  delete_preset_->setToolTip(tr("Delete the selected preset of your own"));
+  connect(delete_preset_, &QPushButton::clicked, this, [this] {
+    const QString data = presets_->currentData().toString();
+    if (data.startsWith(kUser)) deleteUserPreset(data.mid(kUser.size()));
+  });
   preset_row->addWidget(preset_label);
   preset_row->addWidget(presets_, 1);
+  preset_row->addWidget(save_preset_);
+  preset_row->addWidget(delete_preset_);
   outer->addLayout(preset_row);
+  updateDeleteButton();
 
   auto* scroll = new QScrollArea(this);
   scroll->setWidgetResizable(true);
@@ -88,8 +115,60 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   groups->addStretch();
   scroll->setWidget(inner);
   outer->addWidget(scroll, 1);
+  results_ = new TuningResultsView(this);
+  outer->addWidget(results_);
   showValues();
 }
+
+void ParameterPanel::fillPresets(const QString& select_user) {
+  const QSignalBlocker b(presets_);
+  presets_->clear();
+  for (const std::string& name : Parameters::preset_names())
+    presets_->addItem(QString::fromStdString(name), kBuiltIn + QString::fromStdString(name));
+  for (const QString& name : user_presets_.names()) {
+    presets_->addItem(tr("%1 (yours)").arg(name), kUser + name);
+    if (name == select_user) presets_->setCurrentIndex(presets_->count() - 1);
+  }
+  if (delete_preset_) updateDeleteButton();
+}
+
+void ParameterPanel::updateDeleteButton() {
+  delete_preset_->setEnabled(presets_->currentData().toString().startsWith(kUser));
+}
+
+void ParameterPanel::askPresetName() {
+  bool ok = false;
+  const QString name = QInputDialog::getText(this, tr("Save preset"), tr("Preset name:"),
+                                             QLineEdit::Normal, QString(), &ok)
+                           .trimmed();
+  if (ok && !name.isEmpty()) saveUserPreset(name);
+}
+
+void ParameterPanel::saveUserPreset(const QString& name) {
+  user_presets_.save(name, parameters_);
+  fillPresets(name);
+}
+
+void ParameterPanel::deleteUserPreset(const QString& name) {
+  user_presets_.remove(name);
+  fillPresets();
+}
+
+bool ParameterPanel::applyUserPreset(const QString& name) {
+  const std::optional<Parameters> p = user_presets_.load(name);
+  if (!p) return false;
+  parameters_ = *p;
+  showValues();
+  throttle_.stop();
+  emit parametersEdited(parameters_);
+  return true;
+}
+
+void ParameterPanel::setReference(std::vector<double> times_s) {
+  results_->setReference(std::move(times_s));
+}
+
+void ParameterPanel::showResult(const AnalysisResult& result) { results_->showResult(result); }
 
 QWidget* ParameterPanel::makeRow(const ParameterSpec& spec) {
   Row row;

@@ -3,34 +3,54 @@
 // groups them (beats, motion, hands, feet, CoM, rule), each with a slider and a spin box (or a
 // check box for on/off switches), its unit, and a tooltip saying what it does; a preset chooser.
 // Edits are throttled: the newest parameter set is sent at most once per kThrottleMs, never a
-// queue of stale ones (and the runner supersedes whatever is still running).
+// queue of stale ones (and the runner supersedes whatever is still running). Below the
+// thresholds, both methods' results for them (TuningResultsView); beside the built-in presets,
+// the user's own, saved by name (UserPresets).
 #include <map>
 #include <string>
+#include <vector>
 
 #include <QTimer>
 #include <QWidget>
 
+#include "analysis/analysis_result.h"
 #include "analysis/parameters.h"
+#include "tuning/user_presets.h"
 
 class QComboBox;
 class QCheckBox;
 class QDoubleSpinBox;
+class QPushButton;
 class QSlider;
 
 namespace kp::ui {
 
+class TuningResultsView;
+
 class ParameterPanel : public QWidget {
   Q_OBJECT
 public:
-  explicit ParameterPanel(QWidget* parent = nullptr);
+  // `settings_file`: where user presets live (empty: the application's settings).
+  explicit ParameterPanel(QWidget* parent = nullptr, QString settings_file = {});
 
   const Parameters& parameters() const { return parameters_; }
   static constexpr int kThrottleMs = 30;
+  TuningResultsView* results() const { return results_; }
+  UserPresets& userPresets() { return user_presets_; }
 
 public slots:
   // Shows these values (a session opened); emits nothing.
   void setParameters(const Parameters& parameters);
-  void applyPreset(const QString& name);
+  void applyPreset(const QString& name);  // a built-in one
+  // Applies a user preset; false when there is none by that name.
+  bool applyUserPreset(const QString& name);
+  // Saves the thresholds in use under `name` and selects it.
+  void saveUserPreset(const QString& name);
+  void deleteUserPreset(const QString& name);
+  // Reference key pose times (motion clock, s) to score against; empty: none.
+  void setReference(std::vector<double> times_s);
+  // A re-run finished: shows both methods' counts (and scores).
+  void showResult(const kp::AnalysisResult& result);
 
 signals:
   void parametersEdited(const kp::Parameters& parameters);
@@ -46,10 +66,17 @@ private:
   void edited(const std::string& key, double value);
   void showValues();
   static QString groupTitle(const std::string& group);
+  void fillPresets(const QString& select_user = {});
+  void askPresetName();
+  void updateDeleteButton();
 
   Parameters parameters_;
   std::map<std::string, Row> rows_;
   QComboBox* presets_ = nullptr;
+  QPushButton* save_preset_ = nullptr;
+  QPushButton* delete_preset_ = nullptr;
+  TuningResultsView* results_ = nullptr;
+  UserPresets user_presets_;
   QTimer throttle_;
   bool showing_ = false;  // true while showValues() sets the controls
 };
