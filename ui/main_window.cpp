@@ -4,17 +4,21 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QLocale>
 #include <QMimeData>
+#include <QPushButton>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QVBoxLayout>
 
 #include "action_tooltips.h"
+#include "annotation/reference_import.h"
 #include "key_reference_dialog.h"
 #include "motion/body_model.h"
 #include "playback/playback_clock.h"
@@ -34,10 +38,41 @@
 #include "workspace/offset_control.h"
 #include "workspace/open_performance.h"
 #include "workspace/recent_files.h"
+#include "workspace/session_recovery.h"
 #include "workspace/status_summary.h"
 #include "workspace/workspace_actions.h"
 
 namespace kp::ui {
+namespace {
+
+// The File > Export entries, in menu order (lupdate reads the texts here; retranslate() tr()s them).
+struct ExportLabel {
+  ReviewExport format;
+  const char* text;
+  const char* tip;
+};
+constexpr ExportLabel kExportLabels[] = {
+    {ReviewExport::Csv, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Key poses as &CSV..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the active key poses as a CSV table")},
+    {ReviewExport::Json, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Key poses as &JSON..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the whole review and the parameters as JSON")},
+    {ReviewExport::Audacity, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "&Audacity labels..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the active key poses as an Audacity label track")},
+    {ReviewExport::Elan, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "&ELAN .eaf..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the key poses and beats as ELAN tiers linked to the music")},
+    {ReviewExport::C3dEvents, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "C3D with key pose e&vents..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the motion capture as C3D with one event per key pose")},
+    {ReviewExport::Clips, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "C&lips per primitive..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write one motion file per motion primitive into a folder")},
+    {ReviewExport::KeyPoseSheet, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Key pose &sheet (PDF)..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write a printable PDF sheet of the key poses with stick figures")},
+    {ReviewExport::TimelinePng, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Timeline as &PNG..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Save a picture of the timeline as it is shown")},
+    {ReviewExport::TimelinePdf, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Timeline as P&DF..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Save the timeline as it is shown as a PDF page")},
+};
+
+}  // namespace
 
 struct MainWindow::Menus {
   QMenu* file = nullptr;
@@ -51,6 +86,9 @@ struct MainWindow::Menus {
   QAction* open_session = nullptr;
   QAction* save = nullptr;
   QAction* save_as = nullptr;
+  QAction* import_reference = nullptr;
+  QMenu* export_menu = nullptr;
+  std::vector<QAction*> exports;  // in the order of kExportLabels
   QAction* preferences = nullptr;
   QAction* quit = nullptr;
   QAction* rerun = nullptr;
@@ -101,6 +139,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(parameters_, &ParameterPanel::parametersEdited, performance_, &OpenPerformance::setParameters);
 
   actions_ = new WorkspaceActions(cursor_, transport_, review_, timeline_, this);
+  recovery_ = new SessionRecovery(performance_, review_, this);
+  connect(recovery_, &SessionRecovery::failed, this, &MainWindow::showError);
   buildMenus();
 
   connect(runner_, &AnalysisRunner::progressChanged, status_, &StatusSummary::showProgress);
@@ -122,6 +162,10 @@ MainWindow::MainWindow(QWidget* parent)
   connect(review_, &KeyPoseModel::reviewedCountChanged, status_, [this](int reviewed, int total) {
     status_->setKeyPoseCounts(total, reviewed);
   });
+  for (auto signal : {&KeyPoseModel::referenceChanged, &KeyPoseModel::keyPosesChanged,
+                      &KeyPoseModel::documentReset})
+    connect(review_, signal, this, &MainWindow::showReferenceScore);
+  connect(review_, &KeyPoseModel::keyPoseChanged, this, &MainWindow::showReferenceScore);
   connect(transport_->clock(), &PlaybackClock::silentChanged, this, [this](bool, const QString& why) {
     statusBar()->showMessage(why, 8000);
   });
@@ -147,6 +191,13 @@ void MainWindow::buildMenus() {
   m.save->setShortcut(QKeySequence::Save);
   m.save_as = m.file->addAction(QString(), this, &MainWindow::saveAs);
   m.save_as->setShortcut(QKeySequence::SaveAs);
+  m.file->addSeparator();
+  m.import_reference = m.file->addAction(QString(), this, &MainWindow::importReferenceDialog);
+  m.export_menu = m.file->addMenu(QString());
+  for (const ExportLabel& label : kExportLabels)
+    m.exports.push_back(m.export_menu->addAction(QString(), this, [this, format = label.format] {
+      exportDialog(format);
+    }));
   m.file->addSeparator();
   m.preferences = m.file->addAction(QString(), this, &MainWindow::preferencesRequested);
   m.preferences->setShortcut(QKeySequence::Preferences);
@@ -206,6 +257,14 @@ void MainWindow::retranslate() {
   m.open_session->setText(tr("&Open session..."));
   m.save->setText(tr("&Save session"));
   m.save_as->setText(tr("Save session &as..."));
+  m.import_reference->setText(tr("&Import reference..."));
+  m.import_reference->setToolTip(tr("Load a reference annotation (JSON, CSV, Audacity labels or "
+                                    "ELAN .eaf) to score the key poses against"));
+  m.export_menu->setTitle(tr("&Export"));
+  for (std::size_t i = 0; i < m.exports.size(); ++i) {
+    m.exports[i]->setText(tr(kExportLabels[i].text));
+    m.exports[i]->setToolTip(tr(kExportLabels[i].tip));
+  }
   m.preferences->setText(tr("&Preferences..."));
   m.quit->setText(tr("&Quit"));
   m.view->setTitle(tr("&View"));
@@ -267,6 +326,7 @@ void MainWindow::openSession(const QString& path) {
     const Session& session = performance_->openSession(path);
     review_->resetDocument(session.annotations);
     parameters_->setParameters(session.parameters);
+    recovery_->sessionOpened(performance_->sessionPath());
     recent_->add(path);
   } catch (const std::exception& e) {
     showError(tr("The session cannot be opened: %1").arg(QString::fromStdString(e.what())));
@@ -280,6 +340,7 @@ bool MainWindow::save() {
                                  {"log_frequency", timeline_->logFrequency()}};
     performance_->save(performance_->sessionPath(), review_->document(), view);
     review_->undoStack()->setClean();
+    recovery_->sessionSaved(performance_->sessionPath());
     statusBar()->showMessage(tr("Saved %1").arg(performance_->sessionPath()), 5000);
     return true;
   } catch (const std::exception& e) {
@@ -300,6 +361,100 @@ bool MainWindow::saveAs() {
   }
   recent_->add(path);
   return save();
+}
+
+void MainWindow::offerRecovery() {
+  const QList<RecoveryFile> found = recovery_->pending();
+  if (found.isEmpty() || property("noDialogs").toBool()) return;
+  const RecoveryFile& newest = found.front();
+  const QString of = newest.sessionPath.isEmpty() ? tr("a session never saved") : newest.sessionPath;
+  QMessageBox box(QMessageBox::Question, tr("Recover unsaved work"),
+                  tr("Keypose Studio did not close cleanly. Edits of %1 autosaved at %2 can be "
+                     "recovered.")
+                      .arg(of, QLocale().toString(newest.savedAt, QLocale::ShortFormat)),
+                  QMessageBox::NoButton, this);
+  QPushButton* recover = box.addButton(tr("&Recover"), QMessageBox::AcceptRole);
+  QPushButton* discard = box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
+  recover->setAccessibleName(tr("Recover the autosaved edits"));
+  discard->setAccessibleName(tr("Discard the autosaved edits"));
+  box.setDefaultButton(recover);
+  box.exec();
+  if (box.clickedButton() == recover)
+    restoreRecovery(newest.path);
+  else
+    QFile::remove(newest.path);
+}
+
+bool MainWindow::restoreRecovery(const QString& recovery_path) {
+  try {
+    Session session = loadRecovery(recovery_path);
+    const QString of = QString::fromStdString(session.recovery_of.value_or(std::string()));
+    const Session& restored = performance_->restoreSession(std::move(session), of);
+    review_->resetDocument(restored.annotations);
+    parameters_->setParameters(restored.parameters);
+    recovery_->recovered(recovery_path, of);
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("The recovery file cannot be read: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+}
+
+void MainWindow::importReferenceDialog() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Import reference"), {},
+      tr("References (*.json *.csv *.tsv *.txt *.eaf);;All files (*)"));
+  if (!path.isEmpty()) importReference(path);
+}
+
+bool MainWindow::importReference(const QString& path) {
+  try {
+    review_->setReference(import_reference(path.toStdString()));
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("The reference cannot be imported: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+}
+
+void MainWindow::showReferenceScore() {
+  const AnnotationDocument& document = review_->document();
+  if (document.reference)
+    status_->setReferenceScore(score_against_reference(document));
+  else
+    status_->setReferenceScore(std::nullopt);
+}
+
+void MainWindow::exportDialog(ReviewExport format) {
+  QString path;
+  if (writes_folder(format)) {
+    path = QFileDialog::getExistingDirectory(this, tr("Export clips into"));
+  } else {
+    const QString suffix = file_suffix(format);
+    path = QFileDialog::getSaveFileName(this, tr("Export"), {}, QStringLiteral("*.%1").arg(suffix));
+    if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) path += "." + suffix;
+  }
+  if (!path.isEmpty() && exportReview(format, path))
+    statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
+}
+
+bool MainWindow::exportReview(ReviewExport format, const QString& path) {
+  const Session& session = performance_->session();
+  ReviewExportInputs inputs;
+  inputs.document = &review_->document();
+  inputs.source = {session.music_path, session.motion_path, session.offset_s};
+  inputs.clip = snapshot_ ? snapshot_->motion.get() : nullptr;
+  inputs.timeline = timeline_;
+  inputs.title = QFileInfo(performance_->sessionPath()).completeBaseName().toStdString();
+  // The sheet in the interface's language: the translation says which.
+  inputs.language = tr("en", "language code of the key pose sheet: en or ja").toStdString();
+  try {
+    export_review(format, path, inputs);
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("The export failed: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
 }
 
 void MainWindow::requestAnalysis() {
@@ -372,6 +527,7 @@ void MainWindow::changeEvent(QEvent* event) {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   transport_->pause();
+  recovery_->windowClosing();
   event->accept();
 }
 

@@ -7,6 +7,7 @@
 #include <QMainWindow>
 
 #include "analysis_snapshot.h"
+#include "workspace/review_export.h"
 
 class QDockWidget;
 class QMenu;
@@ -21,6 +22,7 @@ class OffsetControl;
 class OpenPerformance;
 class ParameterPanel;
 class RecentFiles;
+class SessionRecovery;
 class SkeletonView;
 class StatusSummary;
 class TimeCursor;
@@ -38,6 +40,13 @@ public:
   // What the command line asks for: a session, or music and/or motion. Errors go to the banner.
   void openFromCommandLine(const QString& session, const QString& music, const QString& motion);
   void openFile(const QString& path);  // by kind (music, motion, session)
+  // At start-up (the launcher calls it once the window shows): offers the newest recovery file
+  // newer than its session, Recover or Discard.
+  void offerRecovery();
+  bool restoreRecovery(const QString& recovery_path);
+  // File > Import reference and File > Export without their dialogs. Errors go to the banner.
+  bool importReference(const QString& path);
+  bool exportReview(ReviewExport format, const QString& path);
 
   // The parts, for tests and benchmarks.
   TimeCursor* cursor() const { return cursor_; }
@@ -48,6 +57,7 @@ public:
   KeyPoseModel* review() const { return review_; }
   StatusSummary* statusSummary() const { return status_; }
   MessageBanner* banner() const { return banner_; }
+  SessionRecovery* recovery() const { return recovery_; }
   WorkspaceActions* workspaceActions() const { return actions_; }
   OpenPerformance* performance() const { return performance_; }
   ParameterPanel* parameterPanel() const { return parameters_; }
@@ -77,6 +87,9 @@ private:
   bool save();
   bool saveAs();
   void showKeyReference();
+  void importReferenceDialog();
+  void exportDialog(ReviewExport format);
+  void showReferenceScore();
   void askMotionImport(const AnalysisSnapshot& snapshot);
 
   TimeCursor* cursor_;
@@ -93,6 +106,7 @@ private:
   OffsetControl* offset_;
   WorkspaceActions* actions_;
   RecentFiles* recent_;
+  SessionRecovery* recovery_;
   ParameterPanel* parameters_;
   QDockWidget* parameters_dock_;
   std::shared_ptr<const AnalysisSnapshot> snapshot_;

@@ -66,6 +66,8 @@ int run_studio(QApplication& app) {
     QObject::connect(&window, &MainWindow::analysisFailed, &app, take, Qt::SingleShotConnection);
   }
   const QStringList positional = parser.positionalArguments();
+  // A crash's autosave is offered when nothing else was asked for (noDialogs skips it).
+  if (positional.isEmpty() && !parser.isSet(audio) && !parser.isSet(motion)) window.offerRecovery();
   window.openFromCommandLine(positional.value(0), parser.value(audio), parser.value(motion));
   if (taking_screenshot && window.performance()->empty()) take();
   return app.exec();

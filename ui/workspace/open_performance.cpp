@@ -20,9 +20,13 @@ AnalysisJob OpenPerformance::job() const {
 }
 
 const Session& OpenPerformance::openSession(const QString& path) {
-  Session loaded = read_session(path.toStdString());
-  session_ = std::move(loaded);
-  session_path_ = QFileInfo(path).absoluteFilePath();
+  return restoreSession(read_session(path.toStdString()), path);
+}
+
+const Session& OpenPerformance::restoreSession(Session session, const QString& path) {
+  session_ = std::move(session);
+  session_.recovery_of.reset();
+  session_path_ = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
   motion_options_ = {};
   emit musicChanged(musicPath());
   emit offsetChanged(session_.offset_s);

@@ -27,6 +27,8 @@ public:
 
   // Throws FileError (from the session reader). The annotations are in the returned session.
   const Session& openSession(const QString& path);
+  // A session read elsewhere (a recovery file) as if opened from `path` ("" = never saved).
+  const Session& restoreSession(Session session, const QString& path);
   // Writes atomically; throws FileError. The annotations and view come from the caller.
   void save(const QString& path, const AnnotationDocument& annotations, const nlohmann::json& view);
 

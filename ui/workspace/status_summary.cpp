@@ -10,7 +10,7 @@ namespace kp::ui {
 
 StatusSummary::StatusSummary(QWidget* parent)
     : QWidget(parent), tempo_(new QLabel(this)), beats_(new QLabel(this)),
-      key_poses_(new QLabel(this)), progress_(new QProgressBar(this)), cancel_(new QToolButton(this)) {
+      key_poses_(new QLabel(this)), score_(new QLabel(this)), progress_(new QProgressBar(this)), cancel_(new QToolButton(this)) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(14);
@@ -19,6 +19,8 @@ StatusSummary::StatusSummary(QWidget* parent)
   layout->addWidget(tempo_);
   layout->addWidget(beats_);
   layout->addWidget(key_poses_);
+  layout->addWidget(score_);
+  score_->hide();
   progress_->setRange(0, 1000);
   progress_->setMaximumWidth(180);
   progress_->setTextVisible(false);
@@ -39,6 +41,10 @@ void StatusSummary::retranslate() {
   tempo_->setText(tempoText());
   beats_->setText(beatText());
   key_poses_->setText(keyPoseText());
+  score_->setAccessibleName(tr("Score against the reference"));
+  score_->setToolTip(tr("Detection rate, false detections and F1 of the key poses against the "
+                        "imported reference"));
+  score_->setText(scoreText());
 }
 
 QString StatusSummary::tempoText() const {
@@ -48,6 +54,20 @@ QString StatusSummary::tempoText() const {
 QString StatusSummary::beatText() const { return tr("%n beat(s)", "", beat_count_); }
 QString StatusSummary::keyPoseText() const {
   return tr("%n key pose(s), %1 reviewed", "", key_pose_count_).arg(reviewed_);
+}
+
+QString StatusSummary::scoreText() const {
+  if (!score_value_) return {};
+  return tr("Reference: detection %1%, %2 false, F1 %3")
+      .arg(100.0 * score_value_->detection_rate, 0, 'f', 1)
+      .arg(score_value_->false_detections)
+      .arg(score_value_->f1, 0, 'f', 3);
+}
+
+void StatusSummary::setReferenceScore(std::optional<KeyPoseScore> score) {
+  score_value_ = std::move(score);
+  score_->setText(scoreText());
+  score_->setVisible(score_value_.has_value());
 }
 
 void StatusSummary::setTempo(double bpm, double period_s) {

@@ -1,0 +1,154 @@
+// The review's files in the workspace window, on a generated performance: File > Import reference
+// loads a CSV reference into the model (undoably) and the status bar shows the score that
+// score_keyposes computes on its own; File > Export > CSV writes one row per active key pose of
+// the model; an autosave recovers the review after it is lost.
+#include <QFile>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "annotation/reference_import.h"
+#include "eval/keypose_matching.h"
+#include "main_window.h"
+#include "review/key_pose_model.h"
+#include "synthetic_performance.h"
+#include "workspace/message_banner.h"
+#include "workspace/session_recovery.h"
+#include "workspace/status_summary.h"
+
+using namespace kp::ui;
+
+namespace {
+std::vector<double> active_times(const kp::AnnotationDocument& d) { return d.active_key_pose_times(); }
+
+double tolerance_of(const kp::AnnotationDocument& d) {
+  return d.beat_period_s > 0 ? kp::default_keypose_tolerance(d.beat_period_s) : 0.1;
+}
+}  // namespace
+
+class ReviewIoTest : public QObject {
+  Q_OBJECT
+  SyntheticPerformance* perf_ = nullptr;
+  MainWindow* window_ = nullptr;
+  QTemporaryDir dir_;
+
+private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("KeyposeTests"));
+    perf_ = new SyntheticPerformance(20.0, 100.0);
+    window_ = new MainWindow;
+    window_->setProperty("noDialogs", true);
+    window_->recovery()->autosave()->setRecoveryDirectory(dir_.filePath(QStringLiteral("recovery")));
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_));
+    QSignalSpy finished(window_, &MainWindow::analysisFinished);
+    window_->openFromCommandLine({}, perf_->music, perf_->motion);
+    QVERIFY2(finished.wait(120000), "the analysis never finished");
+    QVERIFY(window_->review()->keyPoseCount() >= 6);
+  }
+  void cleanupTestCase() {
+    delete window_;
+    delete perf_;
+  }
+
+  void importedReferenceIsScoredInTheStatusBar() {
+    const kp::AnnotationDocument& doc = window_->review()->document();
+    const std::vector<double> detected = active_times(doc);
+    // A reference that differs from the detection in known ways: every third key pose missing,
+    // the others 30 ms late, and two key poses far from any detection.
+    std::vector<double> reference;
+    for (std::size_t i = 0; i < detected.size(); ++i)
+      if (i % 3 != 0) reference.push_back(detected[i] + 0.030);
+    reference.push_back(detected.back() + 5.0);
+    reference.push_back(detected.back() + 7.0);
+    const QString path = dir_.filePath(QStringLiteral("reference.csv"));
+    {
+      QFile file(path);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write("time_s\n");
+      for (double t : reference) file.write(QByteArray::number(t, 'f', 6) + "\n");
+    }
+    const kp::KeyPoseScore expected = kp::score_keyposes(detected, reference, tolerance_of(doc));
+    QVERIFY(expected.f1 > 0.0 && expected.f1 < 1.0);
+    QVERIFY(expected.false_detections > 0);
+
+    QSignalSpy changed(window_->review(), &KeyPoseModel::referenceChanged);
+    QVERIFY(window_->importReference(path));
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(doc.reference.has_value());
+    QCOMPARE(int(doc.reference->times_s.size()), int(reference.size()));
+    const QString text = window_->statusSummary()->scoreText();
+    QVERIFY2(text.contains(QString::number(expected.f1, 'f', 3)), qPrintable(text));
+    QVERIFY2(text.contains(QString::number(100.0 * expected.detection_rate, 'f', 1) + "%"),
+             qPrintable(text));
+    QVERIFY2(text.contains(QString::number(expected.false_detections)), qPrintable(text));
+
+    // Undoable: the score goes with the reference, and comes back with it.
+    window_->review()->undoStack()->undo();
+    QVERIFY(!doc.reference.has_value());
+    QVERIFY(window_->statusSummary()->scoreText().isEmpty());
+    window_->review()->undoStack()->redo();
+    QVERIFY(window_->statusSummary()->scoreText().contains(QString::number(expected.f1, 'f', 3)));
+  }
+
+  void badReferenceGoesToTheBanner() {
+    const QString path = dir_.filePath(QStringLiteral("broken.csv"));
+    {
+      QFile file(path);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write("time_s\nnot a number\n");
+    }
+    QVERIFY(!window_->importReference(path));
+    QCOMPARE(window_->banner()->kind(), MessageBanner::Kind::Error);
+    QVERIFY(window_->banner()->text().contains(QStringLiteral("broken.csv")));
+  }
+
+  void csvExportHasTheModelsKeyPoses() {
+    KeyPoseModel* model = window_->review();
+    model->rejectKeyPose(model->idAtRow(0));  // a rejected one is left out of the CSV
+    const QString path = dir_.filePath(QStringLiteral("out.csv"));
+    QVERIFY(window_->exportReview(ReviewExport::Csv, path));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QList<QByteArray> rows;
+    for (const QByteArray& line : file.readAll().split('\n'))
+      if (!line.isEmpty() && !line.startsWith('#')) rows.push_back(line);
+    QVERIFY(!rows.isEmpty());
+    const QList<QByteArray> header = rows.takeFirst().split(',');
+    const int id_column = header.indexOf("id"), time_column = header.indexOf("time_s");
+    QVERIFY(id_column >= 0 && time_column >= 0);
+    std::vector<const kp::KeyPose*> active;
+    for (const kp::KeyPose& k : model->document().key_poses())
+      if (k.status != kp::KeyPoseStatus::Rejected) active.push_back(&k);
+    QCOMPARE(rows.size(), qsizetype(active.size()));
+    for (qsizetype i = 0; i < rows.size(); ++i) {
+      const QList<QByteArray> cells = rows[i].split(',');
+      QCOMPARE(cells.value(id_column).toInt(), active[i]->id);
+      QVERIFY(std::abs(cells.value(time_column).toDouble() - active[i]->time_s) < 1e-6);
+    }
+  }
+
+  void exportToAMissingFolderGoesToTheBanner() {
+    QVERIFY(!window_->exportReview(ReviewExport::Csv, dir_.filePath(QStringLiteral("no/such/x.csv"))));
+    QCOMPARE(window_->banner()->kind(), MessageBanner::Kind::Error);
+  }
+
+  void autosaveRecoversTheReview() {
+    SessionAutosave* autosave = window_->recovery()->autosave();
+    const kp::AnnotationDocument before = window_->review()->document();
+    autosave->noteEdit();
+    QVERIFY(autosave->saveNow());
+    const QString recovery = autosave->recoveryPath();
+    QVERIFY(QFile::exists(recovery));
+    window_->review()->resetDocument({});  // the review is lost
+    QCOMPARE(window_->review()->keyPoseCount(), 0);
+    QVERIFY(window_->restoreRecovery(recovery));
+    QVERIFY(window_->review()->document().key_poses() == before.key_poses());
+    QVERIFY(window_->review()->document().reference == before.reference);
+  }
+};
+
+QTEST_MAIN(ReviewIoTest)
+#include "test_review_io.moc"
