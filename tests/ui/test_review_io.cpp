@@ -3,6 +3,7 @@
 // score_keyposes computes on its own; File > Export > CSV writes one row per active key pose of
 // the model; an autosave recovers the review after it is lost.
 #include <QFile>
+#include <QImage>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -11,6 +12,8 @@
 #include "annotation/reference_import.h"
 #include "eval/keypose_matching.h"
 #include "main_window.h"
+#include "motion/motion_file.h"
+#include "timeline/timeline_widget.h"
 #include "review/key_pose_model.h"
 #include "synthetic_performance.h"
 #include "workspace/message_banner.h"
@@ -128,6 +131,29 @@ private slots:
       QCOMPARE(cells.value(id_column).toInt(), active[i]->id);
       QVERIFY(std::abs(cells.value(time_column).toDouble() - active[i]->time_s) < 1e-6);
     }
+  }
+
+  void picturesSheetAndC3dAreWritten() {
+    const auto pdf_header = [](const QString& path) {
+      QFile file(path);
+      return file.open(QIODevice::ReadOnly) ? file.read(5) : QByteArray();
+    };
+    const QString png = dir_.filePath(QStringLiteral("timeline.png"));
+    QVERIFY(window_->exportReview(ReviewExport::TimelinePng, png));
+    const QImage image(png);
+    QVERIFY(!image.isNull());
+    QCOMPARE(image.size(), window_->timeline()->grab().size());
+    const QString timeline_pdf = dir_.filePath(QStringLiteral("timeline.pdf"));
+    QVERIFY(window_->exportReview(ReviewExport::TimelinePdf, timeline_pdf));
+    QCOMPARE(pdf_header(timeline_pdf), QByteArray("%PDF-"));
+    const QString sheet = dir_.filePath(QStringLiteral("sheet.pdf"));
+    QVERIFY(window_->exportReview(ReviewExport::KeyPoseSheet, sheet));
+    QCOMPARE(pdf_header(sheet), QByteArray("%PDF-"));
+    // The C3D carries one event per active key pose.
+    const QString c3d = dir_.filePath(QStringLiteral("events.c3d"));
+    QVERIFY(window_->exportReview(ReviewExport::C3dEvents, c3d));
+    const kp::MotionClip clip = kp::load_motion(c3d.toStdString());
+    QCOMPARE(clip.events.size(), window_->review()->document().active_key_pose_times().size());
   }
 
   void exportToAMissingFolderGoesToTheBanner() {
