@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "annotation/annotation_document.h"
 #include "annotation/annotation_export.h"
 
@@ -56,8 +58,11 @@ inline std::string read_file(const std::filesystem::path& p) {
   return s.str();
 }
 
+// One folder per process: ctest runs each test of a fixture as its own process, in parallel, so a
+// shared name would let one test's set-up delete another's files.
 inline std::filesystem::path fresh_directory(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("kp_annotation_" + name);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("kp_annotation_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+
+#include <unistd.h>
 #include <fstream>
 
 #include "audio/audio_file.h"
@@ -30,7 +32,8 @@ protected:
     s.offset_s = 0.1;
     s.dance.decoys = 0;
     performance_ = new Performance(synthesize_performance(s));
-    dir_ = (fs::temp_directory_path() / "kp_synth_files_test").string();
+    // One folder per process: ctest runs these tests as parallel processes of their own.
+    dir_ = (fs::temp_directory_path() / ("kp_synth_files_test_" + std::to_string(::getpid()))).string();
     fs::remove_all(dir_);
     files_ = write_performance(*performance_, dir_, MotionFormat::Both);
   }
