@@ -1278,6 +1278,63 @@
     </message>
 </context>
 <context>
+    <name>kp::ui::TuningResultsView</name>
+    <message>
+        <source>Results</source>
+        <translation>結果</translation>
+    </message>
+    <message>
+        <source>Tuning results</source>
+        <translation>調整の結果</translation>
+    </message>
+    <message>
+        <source>Music-aware</source>
+        <translation>音楽を考慮</translation>
+    </message>
+    <message>
+        <source>Motion only</source>
+        <translation>動きのみ</translation>
+    </message>
+    <message>
+        <source>Key poses</source>
+        <translation>キーポーズ</translation>
+    </message>
+    <message>
+        <source>Detection rate</source>
+        <translation>検出率</translation>
+    </message>
+    <message>
+        <source>False detections</source>
+        <translation>過検出</translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation>F1</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1、%2</translation>
+    </message>
+    <message>
+        <source>Scoring tolerance</source>
+        <translation>照合の許容幅</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>Load a reference to score the thresholds.</source>
+        <translation>基準を読み込むと、閾値ごとの成績を表示します。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n reference key pose(s), matched within %1 s.</source>
+        <translation>
+            <numerusform>基準キーポーズ %n 個(許容幅 %1 秒で照合)。</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>kp::ui::WorkspaceActions</name>
     <message>
         <source>Play / pause</source>
