@@ -419,6 +419,8 @@ bool MainWindow::importReference(const QString& path) {
 
 void MainWindow::showReferenceScore() {
   const AnnotationDocument& document = review_->document();
+  // The tuning panel scores both methods against the same reference.
+  parameters_->setReference(document.reference ? document.reference->times_s : std::vector<double>{});
   if (document.reference)
     status_->setReferenceScore(score_against_reference(document));
   else
@@ -466,7 +468,10 @@ void MainWindow::requestAnalysis() {
 void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) {
   status_->hideProgress();
   snapshot_ = snapshot;
-  if (snapshot->result) review_->applyDetection(*snapshot->result, MergePolicy::KeepDecisions);
+  if (snapshot->result) {
+    review_->applyDetection(*snapshot->result, MergePolicy::KeepDecisions);
+    parameters_->showResult(*snapshot->result);
+  }
   timeline_->setSnapshot(snapshot);
   actions_->setSnapshot(snapshot);
   if (snapshot->motion != shown_clip_) {
