@@ -22,7 +22,12 @@ if [[ ! -f "$demo" && -x build/bin/keypose ]]; then
     --decoys 2 --demo --quiet || echo "run.sh: could not generate the demo session" >&2
 fi
 args=("$@")
-[[ ${#args[@]} -eq 0 && -f "$demo" ]] && args=("$demo")
+# Open the demo unless the arguments name a session or files of their own (e.g. --lang ja alone).
+opens_files=false
+for a in "$@"; do
+  case "$a" in *.json|--audio|--motion|-a|-m) opens_files=true ;; esac
+done
+[[ $opens_files == false && -f "$demo" ]] && args=("$demo" "${args[@]}")
 
 if [[ -z "${DISPLAY:-}" && -z "${WAYLAND_DISPLAY:-}" ]]; then
   cat >&2 <<MSG
