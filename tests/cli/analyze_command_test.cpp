@@ -15,28 +15,15 @@ namespace kp {
 namespace {
 
 namespace fs = std::filesystem;
-using test::run_keypose;
 
 const std::string kData = KP_SHARED_DATA_DIR;
 const std::string kMacarena = kData + "/asf_amc/cmu_dance/143_35.amc";
 
-class AnalyzeCommand : public ::testing::Test {
+class AnalyzeCommand : public test::CommandTest {
 protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / "kp_cli_analyze" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  test::ProcessResult run(const std::vector<std::string>& args) { return run_keypose(args, dir_ / "io"); }
-  // A failure: the given status and exactly one line on stderr containing `needle`.
+  // The contract's failure, and nothing on stdout.
   void expect_failure(const std::vector<std::string>& args, int status, const std::string& needle) {
-    const auto r = run(args);
-    EXPECT_EQ(r.exit_code, status) << r.err;
-    ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
-    EXPECT_TRUE(r.out.empty());
+    EXPECT_TRUE(CommandTest::expect_failure(args, status, needle).out.empty());
   }
   std::string clicks_wav(double period, double first, double duration) {
     AudioBuffer a;
@@ -52,7 +39,6 @@ protected:
     write_wav(path, a);
     return path;
   }
-  fs::path dir_;
 };
 
 TEST_F(AnalyzeCommand, MotionOnlyGivesTheContractJson) {

@@ -14,30 +14,23 @@ namespace kp {
 namespace {
 
 namespace fs = std::filesystem;
-using test::run_keypose;
 
 const std::string kMacarena = std::string(KP_SHARED_DATA_DIR) + "/asf_amc/cmu_dance/143_35.amc";
 
-class EvaluateCommand : public ::testing::Test {
+class EvaluateCommand : public test::CommandTest {
 protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "kp_cli_evaluate" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    CommandTest::SetUp();
     analysis_ = (dir_ / "a.json").string();
     const auto r = run({"analyze", "--motion", kMacarena, "--out", analysis_});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     a_ = nlohmann::json::parse(test::read_text(analysis_));
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  test::ProcessResult run(const std::vector<std::string>& args) { return run_keypose(args, dir_ / "io"); }
   std::string write(const std::string& name, const std::string& text) {
     std::ofstream((dir_ / name).string(), std::ios::binary) << text;
     return (dir_ / name).string();
   }
   std::vector<double> music() const { return a_["methods"]["music"].get<std::vector<double>>(); }
-  fs::path dir_;
   std::string analysis_;
   nlohmann::json a_;
 };

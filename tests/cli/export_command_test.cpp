@@ -17,10 +17,11 @@ namespace fs = std::filesystem;
 const std::string kBvh =
     std::string(KP_SHARED_DATA_DIR) + "/bvh/bandai_namco_dataset1/dataset-1_dance-short_normal_001.bvh";
 
-class ExportCommand : public ::testing::Test {
+class ExportCommand : public test::CommandTest {
 protected:
   void SetUp() override {
-    dir_ = test::fresh_directory("cli_export") / "会津磐梯山";
+    CommandTest::SetUp();
+    dir_ /= "会津磐梯山";  // a Japanese folder name on the way to every file
     fs::create_directories(dir_);
     session_.motion_path = kBvh;
     session_.music_path = (dir_ / "会津磐梯山.wav").string();
@@ -29,18 +30,11 @@ protected:
     session_path_ = (dir_ / "会津磐梯山.json").string();
     write_session(session_path_, session_);
   }
-  test::ProcessResult run(const std::vector<std::string>& args) {
+  test::ProcessResult run(const std::vector<std::string>& args) override {
     std::vector<std::string> all = {"export"};
     all.insert(all.end(), args.begin(), args.end());
     return test::run_keypose(all, dir_ / "io");
   }
-  void expect_failure(const std::vector<std::string>& args, int status, const std::string& needle) {
-    const auto r = run(args);
-    EXPECT_EQ(r.exit_code, status) << r.err;
-    ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
-  }
-  fs::path dir_;
   Session session_;
   std::string session_path_;
 };

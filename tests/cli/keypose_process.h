@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 namespace kp::test {
 
 struct ProcessResult {
@@ -56,5 +58,29 @@ inline ProcessResult run_keypose(const std::vector<std::string>& args,
   r.err = read_text(err);
   return r;
 }
+
+// The fixture every command's tests share: a scratch folder of the test's own (removed after),
+// `run` for the command line, and the error contract of DESIGN.md (exit status, one stderr line).
+class CommandTest : public ::testing::Test {
+protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = std::filesystem::temp_directory_path() /
+           ("kp_cli_" + std::string(info->test_suite_name())) / info->name();
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  virtual ProcessResult run(const std::vector<std::string>& args) { return run_keypose(args, dir_ / "io"); }
+  // A failure: the given status and exactly one line on stderr containing `needle`.
+  ProcessResult expect_failure(const std::vector<std::string>& args, int status, const std::string& needle) {
+    const ProcessResult r = run(args);
+    EXPECT_EQ(r.exit_code, status) << r.err;
+    EXPECT_EQ(r.err_lines().size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    return r;
+  }
+  std::filesystem::path dir_;
+};
 
 }  // namespace kp::test

@@ -14,26 +14,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::read_text;
-using test::run_keypose;
 
-class SynthCommand : public ::testing::Test {
+class SynthCommand : public test::CommandTest {
 protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / "kp_cli_synth" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  test::ProcessResult run(const std::vector<std::string>& args) { return run_keypose(args, dir_ / "io"); }
+  // The contract's failure, naming the command.
   void expect_failure(const std::vector<std::string>& args, int status, const std::string& needle) {
-    const auto r = run(args);
-    EXPECT_EQ(r.exit_code, status) << r.err;
-    ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    const auto r = CommandTest::expect_failure(args, status, needle);
     EXPECT_NE(r.err.find("keypose synth"), std::string::npos) << r.err;
   }
-  fs::path dir_;
 };
 
 TEST_F(SynthCommand, BadArgumentsExitTwoWithOneLine) {
