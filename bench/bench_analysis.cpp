@@ -7,9 +7,10 @@
 //  2. speed: a 10-minute performance (44.1 kHz stereo WAV + 120 fps 39-marker C3D): the rule
 //     stage re-run alone (best of 20), and the whole analysis from the files (best of 3).
 // Usage: bench_analysis [--accuracy [COUNT [DURATION_S]]] [--speed] [--verbose]
-//                       [--first-seed N] [--set KEY=VALUE]...
+//                       [--first-seed N] [--set KEY=VALUE]... [--no-music-only]
 //        (default: both; COUNT 16, DURATION 45 s, seeds from 1000; --set changes a parameter
-//        of both rule variants, for development sweeps on other seeds)
+//        of both rule variants, for development sweeps on other seeds; --no-music-only skips the
+//        music-aware analyses, for quick sweeps of the rhythm read from the motion)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,8 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "analysis/pipeline.h"
 #include "audio/audio_file.h"
@@ -96,11 +99,52 @@ void print_tally(const char* name, const Tally& t) {
               t.reference, t.false_detections, t.decoy_hits, t.f1());
 }
 
+// How a tempo read from the motion relates to the true one (medians of the beat intervals).
+enum class TempoLevel { Right, Double, Half, Other };
+TempoLevel tempo_level(double estimated_period, double true_period) {
+  if (!(estimated_period > 0) || !(true_period > 0)) return TempoLevel::Other;
+  const double r = estimated_period / true_period;
+  if (std::fabs(r - 1.0) < 0.04) return TempoLevel::Right;
+  if (std::fabs(r - 0.5) < 0.02) return TempoLevel::Double;
+  if (std::fabs(r - 2.0) < 0.08) return TempoLevel::Half;
+  return TempoLevel::Other;
+}
+
+// The true beats from the first key pose to the last (where the motion shows a rhythm) that
+// have an estimated beat within a tenth of their period (the rule's window); their errors.
+struct BeatMatch {
+  int truth = 0, matched = 0;
+  std::vector<double> errors_s;
+  void add(const std::vector<double>& truth_beats, const std::vector<double>& reference,
+           const std::vector<double>& estimated) {
+    if (reference.empty() || estimated.empty()) return;
+    for (std::size_t i = 0; i < truth_beats.size(); ++i) {
+      const double b = truth_beats[i];
+      if (b < reference.front() - 1e-6 || b > reference.back() + 1e-6) continue;
+      const double period = i + 1 < truth_beats.size() ? truth_beats[i + 1] - b : b - truth_beats[i - 1];
+      const auto it = std::lower_bound(estimated.begin(), estimated.end(), b);
+      double e = 1e9;
+      if (it != estimated.end()) e = std::min(e, std::fabs(*it - b));
+      if (it != estimated.begin()) e = std::min(e, std::fabs(*(it - 1) - b));
+      ++truth;
+      if (e <= 0.1 * period) ++matched, errors_s.push_back(e);
+    }
+  }
+  double median_error_ms() {
+    if (errors_s.empty()) return 0.0;
+    std::nth_element(errors_s.begin(), errors_s.begin() + std::ptrdiff_t(errors_s.size() / 2), errors_s.end());
+    return 1e3 * errors_s[errors_s.size() / 2];
+  }
+};
+
 void accuracy(int count, double duration, uint64_t first_seed, const kp::Parameters& params,
-              bool verbose) {
+              bool verbose, bool no_music_only) {
   const auto set = kp::synth::measurement_set(count, first_seed, duration);
-  const fs::path root = fs::temp_directory_path() / "kp_bench_analysis";
+  // One folder per process: two sweeps running at once must not delete each other's files.
+  const fs::path root = fs::temp_directory_path() / ("kp_bench_analysis_" + std::to_string(getpid()));
   Tally total_default, total_paper, total_baseline, total_no_music;
+  int levels[4] = {0, 0, 0, 0};
+  BeatMatch beat_match;
   std::printf("accuracy: %d performances of %.0f s (seeds %llu..%llu)\n", count, duration,
               (unsigned long long)set.front().seed, (unsigned long long)set.back().seed);
   for (const auto& settings : set) {
@@ -111,16 +155,27 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     for (auto& d : decoys) d.time_s = c.truth.motion_time(d.time_s);
     const double tol = kp::default_keypose_tolerance(median_interval(c.truth.beats_s));
 
-    const kp::AnalysisResult robust = kp::analyze(c.inputs, params);
-    kp::Parameters paper_params = params;
-    paper_params.set_variant("paper");
-    const kp::AnalysisResult paper = kp::analyze(c.inputs, paper_params);
     kp::AnalysisInputs motion_only = c.inputs;  // no music: the rhythm read from the motion
     motion_only.audio = nullptr;
     const kp::AnalysisResult no_music = kp::analyze(motion_only, params);
     const auto nm = times(no_music.keyposes_by_method[0]);
     const auto snm = kp::score_keyposes(nm, reference, tol);
     total_no_music.add(snm, decoy_detections(nm, snm, decoys, tol));
+    const TempoLevel level = tempo_level(median_interval(no_music.beats.times_s), median_interval(c.truth.beats_s));
+    ++levels[int(level)];
+    beat_match.add(c.truth.beats_s, reference, no_music.beats.times_s);
+    const char* level_name[] = {"right", "DOUBLE", "HALF", "OTHER"};
+    if (no_music_only) {
+      std::printf("seed %llu  %5.1f%s BPM %3.0f fps: no music F1 %.3f (from motion %.1f BPM%s, %s)\n",
+                  (unsigned long long)settings.seed, settings.bpm, settings.accelerate_to_bpm ? "->" : "  ",
+                  settings.fps, snm.f1, no_music.beats.bpm, no_music.tempo_doubled ? " doubled" : "",
+                  level_name[int(level)]);
+      continue;
+    }
+    const kp::AnalysisResult robust = kp::analyze(c.inputs, params);
+    kp::Parameters paper_params = params;
+    paper_params.set_variant("paper");
+    const kp::AnalysisResult paper = kp::analyze(c.inputs, paper_params);
     const auto d = times(robust.keyposes_by_method[0]), p = times(paper.keyposes_by_method[0]),
                b = times(robust.keyposes_by_method[1]);
     const auto sd = kp::score_keyposes(d, reference, tol), sp = kp::score_keyposes(p, reference, tol),
@@ -130,11 +185,12 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     total_baseline.add(sb, decoy_detections(b, sb, decoys, tol));
     std::printf("seed %llu  %5.1f%s BPM %3.0f fps  noise %.1f mm  gaps %d  decoys %zu: "
                 "F1 default %.3f  paper %.3f  baseline %.3f  no music %.3f (beats %.1f BPM%s, "
-                "from motion %.1f BPM)\n",
+                "from motion %.1f BPM%s, %s)\n",
                 (unsigned long long)settings.seed, settings.bpm,
                 settings.accelerate_to_bpm ? "->" : "  ", settings.fps, settings.noise_mm,
                 settings.gaps, decoys.size(), sd.f1, sp.f1, sb.f1, snm.f1, robust.beats.bpm,
-                robust.tempo_doubled ? " doubled" : "", no_music.beats.bpm);
+                robust.tempo_doubled ? " doubled" : "", no_music.beats.bpm,
+                no_music.tempo_doubled ? " doubled" : "", level_name[int(level)]);
     if (verbose) {
       for (std::size_t i = 0; i < d.size(); ++i) {
         if (sd.match[i] >= 0) continue;
@@ -154,10 +210,18 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     }
   }
   std::printf("totals:\n");
-  print_tally("music-aware, default", total_default);
-  print_tally("music-aware, paper rules", total_paper);
-  print_tally("motion only (baseline [8])", total_baseline);
+  if (!no_music_only) {
+    print_tally("music-aware, default", total_default);
+    print_tally("music-aware, paper rules", total_paper);
+    print_tally("motion only (baseline [8])", total_baseline);
+  }
   print_tally("no music (rhythm of motion)", total_no_music);
+  std::printf("  tempo read from the motion (median beat interval within 4 %% of the truth's): right %d, "
+              "double %d, half %d, other %d of %d\n", levels[0], levels[1], levels[2], levels[3], count);
+  std::printf("  beats from the motion: %.1f%% of the true beats from the first key pose to the last "
+              "within a tenth of a period (%d/%d), median error %.1f ms\n",
+              beat_match.truth ? 100.0 * beat_match.matched / beat_match.truth : 0.0, beat_match.matched,
+              beat_match.truth, beat_match.median_error_ms());
   fs::remove_all(root);
 }
 
@@ -230,7 +294,7 @@ void speed() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool do_accuracy = false, do_speed = false, verbose = false;
+  bool do_accuracy = false, do_speed = false, verbose = false, no_music_only = false;
   int count = 16;
   double duration = 45.0;
   uint64_t first_seed = kp::synth::kMeasurementFirstSeed;
@@ -255,6 +319,8 @@ int main(int argc, char** argv) {
       do_speed = true;
     } else if (!std::strcmp(argv[i], "--verbose")) {
       verbose = true;
+    } else if (!std::strcmp(argv[i], "--no-music-only")) {
+      no_music_only = true;
     } else {
       std::fprintf(stderr, "usage: bench_analysis [--accuracy [COUNT [DURATION_S]]] [--speed] [--verbose]\n");
       return 2;
@@ -262,7 +328,7 @@ int main(int argc, char** argv) {
   }
   if (!do_accuracy && !do_speed) do_accuracy = do_speed = true;
   try {
-    if (do_accuracy) accuracy(count, duration, first_seed, params, verbose);
+    if (do_accuracy) accuracy(count, duration, first_seed, params, verbose, no_music_only);
     if (do_speed) speed();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_analysis: %s\n", e.what());

@@ -3,21 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/motion_tempo.h"
 #include "audio/beat_tracker.h"
 #include "audio/tempo_estimator.h"
 
 namespace kp {
 namespace {
 
-std::vector<double> intervals_as_local_periods(const std::vector<double>& t, double fallback) {
-  std::vector<double> p(t.size(), fallback);
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const bool prev = i > 0, next = i + 1 < t.size();
-    if (prev && next) p[i] = 0.5 * (t[i + 1] - t[i - 1]);
-    else if (next) p[i] = t[i + 1] - t[i];
-    else if (prev) p[i] = t[i] - t[i - 1];
-  }
-  return p;
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
 }
 
 }  // namespace
@@ -25,7 +21,7 @@ std::vector<double> intervals_as_local_periods(const std::vector<double>& t, dou
 StillnessCurve stillness_curve(const SpeedCurves& speeds, const SpeedScale& scale) {
   StillnessCurve c;
   if (speeds.frame_count <= 0 || speeds.frame_rate <= 0) return c;
-  const int k = std::max(1, int(std::lround(speeds.frame_rate / 50.0)));
+  const int k = std::max(1, int(std::lround(speeds.frame_rate / kStillnessRate)));
   const int n = speeds.frame_count / k;
   c.rate = speeds.frame_rate / k;
   c.first_time_s = speeds.time(0) + 0.5 * (k - 1) / speeds.frame_rate;  // a block's centre
@@ -51,29 +47,30 @@ StillnessCurve stillness_curve(const SpeedCurves& speeds, const SpeedScale& scal
 BeatTrack beats_from_motion(const SpeedCurves& speeds, const SpeedScale& scale, double min_bpm,
                             double max_bpm) {
   BeatTrack track;
-  StillnessCurve c = stillness_curve(speeds, scale);
-  if (c.values.size() < 8) return track;
-  // Minus its local mean (±0.4 s) and half-wave rectified: a long stillness (the feet and the CoM
-  // while only the arms dance) is a plateau, not a pulse, and would otherwise make the
-  // autocorrelation prefer its shortest lag.
-  const int n = int(c.values.size());
-  const int half = std::max(1, int(std::lround(0.4 * c.rate)));
-  std::vector<double> prefix(std::size_t(n) + 1, 0.0);
-  for (int i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + c.values[i];
-  std::vector<float> pulse(std::size_t(n), 0.0f);
-  for (int i = 0; i < n; ++i) {
-    const int a = std::max(0, i - half), b = std::min(n, i + half + 1);
-    pulse[i] = std::max(0.0f, float(c.values[i] - (prefix[b] - prefix[a]) / double(b - a)));
+  const StillnessCurve c = stillness_curve(speeds, scale);
+  if (c.values.size() < 8 || !(max_bpm > min_bpm) || !(min_bpm > 0)) return track;
+  const std::vector<float> pulse = stop_pulse(c);
+  std::vector<double> period = motion_local_period_frames(pulse, c.rate, min_bpm, max_bpm);
+  if (period.empty()) return track;
+  // Beats by dynamic programming over the local tempo, as the music's default tracker does: the
+  // stops pull the beats to them, the tempo carries the beats through the moves between stops.
+  std::vector<double> frames = dp_beat_frames(pulse, period, kMotionTightness);
+  if (frames.size() < 2) return track;
+  // The tracker's beats stay on the whole samples of the pulse (10 ms): moving them onto the
+  // stillness peaks nearby (the paper's Fig. 3) put fewer of them within the rule's window on the
+  // development seeds (90 % instead of 96 % of the true beats), as a stop's peak is broad and the
+  // parts' stops stray from the beat by their own timing errors.
+  track.confidence = beat_confidence(pulse, std::max(1, int(std::lround(0.05 * median(period)))), frames);
+  for (double f : frames) {
+    track.times_s.push_back(c.first_time_s + f / c.rate);
+    const std::size_t i = std::size_t(std::clamp(std::lround(f), 0L, long(period.size()) - 1));
+    track.local_period_s.push_back(period[i] / c.rate);
   }
-  c.values = std::move(pulse);
-  const double period = autocorrelation_period(c.values, 60.0 * c.rate / max_bpm, 60.0 * c.rate / min_bpm);
-  if (!(period > 0.0)) return track;
-  const std::vector<double> frames = paper_beat_frames(c.values, period);
-  track.period_s = period / c.rate;
+  std::vector<double> intervals;
+  for (std::size_t k = 1; k < track.times_s.size(); ++k)
+    intervals.push_back(track.times_s[k] - track.times_s[k - 1]);
+  track.period_s = median(intervals);
   track.bpm = 60.0 / track.period_s;
-  for (double f : frames) track.times_s.push_back(c.first_time_s + f / c.rate);
-  track.confidence = beat_confidence(c.values, 1, frames);
-  track.local_period_s = intervals_as_local_periods(track.times_s, track.period_s);
   return track;
 }
 
@@ -85,16 +82,17 @@ BeatTrack beats_from_tempo(double bpm, std::optional<double> first_beat_s, doubl
   double phase = start_s;
   if (first_beat_s) {
     phase = *first_beat_s;
-  } else if (stillness && stillness->rate > 0 && !stillness->values.empty()) {
-    // The phase whose beat grid collects the most stillness.
+  } else if (stillness && stillness->rate > 0 && stillness->values.size() >= 8) {
+    // The phase whose beat grid collects the most stops (the stop pulse: a long stillness is a
+    // plateau there and does not pull the phase).
+    const std::vector<float> pulse = stop_pulse(*stillness);
     const int steps = std::max(1, int(std::lround(period * stillness->rate)));
     double best = -1.0;
     for (int s = 0; s < steps; ++s) {
       const double offset = s / stillness->rate;
       double sum = 0.0;
-      for (double t = offset; t < double(stillness->values.size()) / stillness->rate; t += period)
-        sum += stillness->values[std::size_t(std::lround(t * stillness->rate)) %
-                                 stillness->values.size()];
+      for (double t = offset; t < double(pulse.size()) / stillness->rate; t += period)
+        sum += pulse[std::size_t(std::lround(t * stillness->rate)) % pulse.size()];
       if (sum > best) best = sum, phase = stillness->first_time_s + offset;
     }
   }

@@ -9,9 +9,10 @@
 
 namespace kp {
 
-// How still the body is at each moment, sampled at about 50 Hz: the sum over the hands, feet and
-// CoM of (1 - v / (half the part's reference speed))², clipped at 0. It peaks where parts stop, so
-// its period is the dance's pulse and its peaks are the stops (not the decelerations before them).
+// How still the body is at each moment, sampled at about 100 Hz (motion_tempo.h): the sum over
+// the hands, feet and CoM of (1 - v / (half the part's reference speed))², clipped at 0. It peaks
+// where parts stop, so its period is the dance's pulse and its peaks are the stops (not the
+// decelerations before them).
 struct StillnessCurve {
   double rate = 0.0;          // samples per second
   double first_time_s = 0.0;  // time of sample 0
@@ -19,9 +20,11 @@ struct StillnessCurve {
 };
 StillnessCurve stillness_curve(const SpeedCurves& speeds, const SpeedScale& scale);
 
-// Beat period from the autocorrelation of the stillness curve (the paper's eq. 3 on the motion)
-// and beats from its pulse-train phase with each beat moved to the nearby stillness peak (eq. 4,
-// Fig. 3). Empty when the motion shows no periodicity within [min_bpm, max_bpm].
+// Beats read from the stops: a local tempo from a tempogram of the stop pulse scored by a comb
+// that knows a dancer stops on some beats only (motion_tempo.h), then the beats by dynamic
+// programming over that tempo (dp_beat_frames, as the music's default tracker), each on its stop's
+// peak. Follows a changing tempo. Empty when the motion shows no periodicity within
+// [min_bpm, max_bpm].
 BeatTrack beats_from_motion(const SpeedCurves& speeds, const SpeedScale& scale, double min_bpm,
                             double max_bpm);
 

@@ -50,14 +50,28 @@ float dot(const float* a, const float* b, long n) {
   return sum;
 }
 
+// Tempo candidates spaced by 1 % in tempo.
+constexpr double kCandidateRatio = 1.01;
+
 }  // namespace
 
-std::vector<double> local_period_frames(const std::vector<float>& novelty, const LocalTempoSettings& s) {
-  const long T = long(novelty.size());
-  if (T < 4 || !(s.frame_rate > 0.0) || !(s.min_bpm > 0.0) || !(s.max_bpm > s.min_bpm)) return {};
+std::vector<double> tempo_candidate_periods(const LocalTempoSettings& s) {
+  if (!(s.frame_rate > 0.0) || !(s.min_bpm > 0.0) || !(s.max_bpm > s.min_bpm)) return {};
   const double min_period = 60.0 * s.frame_rate / s.max_bpm;
   const double max_period = 60.0 * s.frame_rate / s.min_bpm;
-  const int lags = int(std::ceil(2.0 * max_period)) + 2;  // R(tau) and R(2 tau)
+  const int candidates = int(std::floor(std::log(max_period / min_period) / std::log(kCandidateRatio))) + 1;
+  std::vector<double> period(static_cast<std::size_t>(candidates));
+  for (int j = 0; j < candidates; ++j) period[std::size_t(j)] = min_period * std::pow(kCandidateRatio, j);
+  return period;
+}
+
+std::vector<double> local_period_frames(const std::vector<float>& novelty, const LocalTempoSettings& s,
+                                        const PeriodObservation& observe) {
+  const long T = long(novelty.size());
+  if (T < 4 || !(s.frame_rate > 0.0) || !(s.min_bpm > 0.0) || !(s.max_bpm > s.min_bpm)) return {};
+  const double max_period = 60.0 * s.frame_rate / s.min_bpm;
+  const int lags = s.lag_span_s > 0.0 ? int(std::ceil(s.lag_span_s * s.frame_rate)) + 2
+                                      : int(std::ceil(2.0 * max_period)) + 2;  // R(tau) and R(2 tau)
   const int step = std::max(1, int(std::lround(s.step_s * s.frame_rate)));
   const int blocks = int((T + step - 1) / step);
   const int half_window = std::max(1, int(std::lround(0.5 * s.window_s / s.step_s)));
@@ -75,16 +89,13 @@ std::vector<double> local_period_frames(const std::vector<float>& novelty, const
     }
   }
 
-  // Tempo candidates spaced by 1 % in tempo.
-  const double ratio = 1.01;
-  const int candidates = int(std::floor(std::log(max_period / min_period) / std::log(ratio))) + 1;
-  std::vector<double> period(static_cast<std::size_t>(candidates));
+  const std::vector<double> period = tempo_candidate_periods(s);
+  const int candidates = int(period.size());
   std::vector<double> prior(static_cast<std::size_t>(candidates));
   for (int j = 0; j < candidates; ++j) {
-    period[std::size_t(j)] = min_period * std::pow(ratio, j);
     const double bpm = 60.0 * s.frame_rate / period[std::size_t(j)];
     const double octaves = std::log2(bpm / s.prior_bpm);
-    prior[std::size_t(j)] = std::exp(-0.5 * octaves * octaves / (0.9 * 0.9));
+    prior[std::size_t(j)] = std::exp(-0.5 * octaves * octaves / (s.prior_octaves * s.prior_octaves));
   }
 
   // Observation per block and candidate: the windowed autocorrelation at tau plus half of it
@@ -99,9 +110,13 @@ std::vector<double> local_period_frames(const std::vector<float>& novelty, const
       for (int L = 0; L < lags; ++L) window[std::size_t(L)] += block[std::size_t(k) * lags + L];
     double best = 0.0;
     double* o = &obs[std::size_t(b) * candidates];
+    if (observe) observe(window.data(), lags, o);
     for (int j = 0; j < candidates; ++j) {
-      const double p = period[std::size_t(j)];
-      const double v = lag_value(window.data(), lags, p) + 0.5 * lag_value(window.data(), lags, 2.0 * p);
+      double v = o[j];
+      if (!observe) {
+        const double p = period[std::size_t(j)];
+        v = lag_value(window.data(), lags, p) + 0.5 * lag_value(window.data(), lags, 2.0 * p);
+      }
       o[j] = std::max(0.0, v) * prior[std::size_t(j)];
       best = std::max(best, o[j]);
     }
@@ -117,7 +132,7 @@ std::vector<double> local_period_frames(const std::vector<float>& novelty, const
   constexpr int kMaxStep = 16;  // at most 16 % per block: a change beyond that takes two blocks
   // ... except a jump of an octave (the same pulse, counted at another metrical level), which
   // must not drag through the tempi between: it costs as much as 12 % of gradual change.
-  const int octave = int(std::lround(std::log(2.0) / std::log(ratio)));
+  const int octave = int(std::lround(std::log(2.0) / std::log(kCandidateRatio)));
   const double octave_cost = 0.5;
   std::vector<double> score(static_cast<std::size_t>(candidates), 0.0);
   std::vector<double> next(static_cast<std::size_t>(candidates), 0.0);

@@ -1,6 +1,7 @@
 #pragma once
 // Beat period from the onset function D(t): the paper's global autocorrelation (eq. 3), and a
 // local tempo curve for music whose tempo drifts or changes (the paper's stated limitation).
+#include <functional>
 #include <vector>
 
 namespace kp {
@@ -17,11 +18,24 @@ struct LocalTempoSettings {
   double window_s = 8.0;    // span of each local autocorrelation
   double step_s = 0.5;      // distance between local estimates
   double prior_bpm = 110.0; // centre of the log-normal tempo prior (resolves octave ties)
+  double prior_octaves = 0.9;  // its standard deviation, in octaves
+  double lag_span_s = 0.0;  // each window's autocorrelation up to this lag (<= 0: 2 x slowest period)
 };
+
+// The tempo candidates of the tempogram, as periods in frames: from the fastest tempo to the
+// slowest in steps of 1 % of tempo.
+std::vector<double> tempo_candidate_periods(const LocalTempoSettings& s);
+
+// Scores every tempo candidate (tempo_candidate_periods order) against one window's
+// autocorrelation r[0 .. lags): obs[j] >= 0, larger where candidate j explains r better. The
+// tempogram multiplies it by the tempo prior.
+using PeriodObservation = std::function<void(const double* r, int lags, double* obs)>;
 
 // The local beat period (frames) at every frame of `novelty`, from a tempogram of windowed
 // autocorrelations and a Viterbi path through it that favours slow tempo changes. Empty when
-// the novelty holds no periodicity.
-std::vector<double> local_period_frames(const std::vector<float>& novelty, const LocalTempoSettings& s);
+// the novelty holds no periodicity. `observe` scores the candidates of each window (empty: the
+// music's score, R(tau) + R(2 tau) / 2).
+std::vector<double> local_period_frames(const std::vector<float>& novelty, const LocalTempoSettings& s,
+                                        const PeriodObservation& observe = {});
 
 }  // namespace kp
