@@ -27,6 +27,7 @@
 #include "runner/analysis_runner.h"
 #include "skeleton/skeleton_view.h"
 #include "time_cursor.h"
+#include "timeline/beat_edit_binding.h"
 #include "timeline/keypose_review_binding.h"
 #include "tuning/parameter_panel.h"
 #include "timeline/timeline_mouse.h"
@@ -109,6 +110,7 @@ MainWindow::MainWindow(QWidget* parent)
   binding_ = new KeyPoseReviewBinding(review_, timeline_->keyPoseLane(), this);
   timeline_->mouse()->setReviewBinding(binding_);
   connect(binding_, &KeyPoseReviewBinding::changed, timeline_, [this] { timeline_->replotNow(); });
+  timeline_->mouse()->setBeatBinding(new BeatEditBinding(review_, timeline_, this));
   skeleton_ = new SkeletonView(this);
   skeleton_->setTimeCursor(cursor_);
   banner_ = new MessageBanner(this);
@@ -137,6 +139,9 @@ MainWindow::MainWindow(QWidget* parent)
   addDockWidget(Qt::RightDockWidgetArea, parameters_dock_);
   parameters_dock_->hide();  // View > Thresholds: for researchers, out of a master's way
   connect(parameters_, &ParameterPanel::parametersEdited, performance_, &OpenPerformance::setParameters);
+  // A threshold line dragged on the timeline is an edit in the panel (its controls follow; its
+  // throttle paces the re-runs).
+  connect(timeline_, &TimelineWidget::thresholdDragged, parameters_, &ParameterPanel::editValue);
 
   actions_ = new WorkspaceActions(cursor_, transport_, review_, timeline_, this);
   recovery_ = new SessionRecovery(performance_, review_, this);

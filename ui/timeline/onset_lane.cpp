@@ -6,12 +6,11 @@
 
 namespace kp::ui {
 
-OnsetLane::OnsetLane(QCustomPlot* plot, QCPAxisRect* rect) : TimelineLane(rect) {
+OnsetLane::OnsetLane(QCustomPlot* plot, QCPAxisRect* rect)
+    : TimelineLane(rect),
+      beats_(plot, rect, QPen(QColor(40, 90, 200, 170), 1), QPen(QColor(230, 120, 0), 2), 1.05) {
   QCPAxis* x = rect->axis(QCPAxis::atBottom);
   QCPAxis* y = rect->axis(QCPAxis::atLeft);
-  beats_ = plot->addGraph(x, y);
-  beats_->setLineStyle(QCPGraph::lsImpulse);
-  beats_->setPen(QPen(QColor(40, 90, 200, 170), 1));
   onset_ = plot->addGraph(x, y);
   onset_->setPen(QPen(QColor(50, 50, 50), 1));
   onset_->setAdaptiveSampling(true);
@@ -24,7 +23,7 @@ OnsetLane::OnsetLane(QCustomPlot* plot, QCPAxisRect* rect) : TimelineLane(rect) 
 void OnsetLane::retranslate() {
   rect()->axis(QCPAxis::atLeft)->setLabel(tr("Onsets D(t)"));
   onset_->setName(tr("Onset function"));
-  beats_->setName(tr("Beats"));
+  beats_.setNames(tr("Beats"), tr("Edited beats"));
 }
 
 void OnsetLane::setSnapshot(const AnalysisSnapshot& snapshot) {
@@ -44,12 +43,11 @@ void OnsetLane::setSnapshot(const AnalysisSnapshot& snapshot) {
     }
   }
   onset_->setData(keys, values, true);
-  beat_times_ = snapshot.result ? snapshot.result->beats.times_s : std::vector<double>{};
-  setImpulses(beats_, beat_times_, 1.05);
+  beats_.setSnapshotBeats(snapshot.result ? snapshot.result->beats.times_s : std::vector<double>{});
 }
 
 void OnsetLane::visibleRangeChanged(double start, double end) {
-  showImpulsesIfSparse(beats_, beat_times_, start, end, rect()->width());
+  beats_.visibleRangeChanged(start, end, rect()->width());
 }
 
 }  // namespace kp::ui

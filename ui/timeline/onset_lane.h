@@ -1,7 +1,9 @@
 #pragma once
-// The onset function D(t) (paper eq. 1-2) with the beats found from it, on the motion clock.
+// The onset function D(t) (paper eq. 1-2) with the beats found from it (and those a master
+// corrected, BeatLines), on the motion clock.
 #include <QCoreApplication>
 
+#include "timeline/beat_lines.h"
 #include "timeline/timeline_lane.h"
 
 namespace kp::ui {
@@ -15,11 +17,11 @@ public:
   void setSnapshot(const AnalysisSnapshot& snapshot) override;
   void retranslate() override;
   void visibleRangeChanged(double start, double end) override;
+  BeatLines& beatLines() { return beats_; }
 
 private:
+  BeatLines beats_;  // before the curve: the curve is drawn over the lines
   QCPGraph* onset_;
-  QCPGraph* beats_;
-  std::vector<double> beat_times_;
 };
 
 }  // namespace kp::ui

@@ -11,31 +11,31 @@ constexpr double kMinimumLogHz = 40.0;
 constexpr int kMaximumColumns = 2400;
 }  // namespace
 
-SpectrogramLane::SpectrogramLane(QCustomPlot* plot, QCPAxisRect* rect) : TimelineLane(rect) {
-  QCPAxis* x = rect->axis(QCPAxis::atBottom);
+SpectrogramLane::SpectrogramLane(QCustomPlot* plot, QCPAxisRect* rect)
+    : TimelineLane(rect),
+      map_(new QCPColorMap(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft))),
+      // Edited beats: solid and twice as wide as the dashed detected ones, in amber, which the
+      // thermal colours of a quiet spectrogram do not reach.
+      beats_(plot, rect, QPen(QColor(120, 220, 255, 210), 1, Qt::DashLine),
+             QPen(QColor(255, 200, 0), 2), 4096.0) {
   QCPAxis* y = rect->axis(QCPAxis::atLeft);
-  map_ = new QCPColorMap(x, y);
   map_->setGradient(QCPColorGradient(QCPColorGradient::gpThermal));
   map_->setDataRange(QCPRange(0, 255));
   map_->setInterpolate(false);
   map_->setTightBoundary(true);
-  beats_ = plot->addGraph(x, y);
-  beats_->setLineStyle(QCPGraph::lsImpulse);
-  beats_->setPen(QPen(QColor(120, 220, 255, 210), 1, Qt::DashLine));
   y->setRange(0, 1);
   retranslate();
 }
 
 void SpectrogramLane::retranslate() {
   rect()->axis(QCPAxis::atLeft)->setLabel(tr("Spectrogram"));
-  beats_->setName(tr("Beats"));
+  beats_.setNames(tr("Beats"), tr("Edited beats"));
 }
 
 void SpectrogramLane::setSnapshot(const AnalysisSnapshot& snapshot) {
   pyramid_ = snapshot.spectrogram;
   offset_s_ = snapshot.result ? snapshot.result->offset_s : 0.0;
-  beat_times_ = snapshot.result ? snapshot.result->beats.times_s : std::vector<double>{};
-  setImpulses(beats_, beat_times_, 4096.0);
+  beats_.setSnapshotBeats(snapshot.result ? snapshot.result->beats.times_s : std::vector<double>{});
   visibleRangeChanged(start_, end_);
 }
 
@@ -48,7 +48,7 @@ void SpectrogramLane::setLogFrequency(bool log) {
 void SpectrogramLane::visibleRangeChanged(double start, double end) {
   start_ = start;
   end_ = end;
-  showImpulsesIfSparse(beats_, beat_times_, start, end, rect()->width());
+  beats_.visibleRangeChanged(start, end, rect()->width());
   QCPColorMapData* data = map_->data();
   if (!pyramid_ || pyramid_->empty()) {
     data->setSize(1, 1);

@@ -1,7 +1,8 @@
 #pragma once
 // The spectrogram lane: a QCPColorMap resampled, on every change of the visible range, from the
 // level of the SpectrogramPyramid that has about one frame per pixel, so the cost of a redraw
-// depends on the lane's size in pixels, not on the length of the piece. Beat lines on top.
+// depends on the lane's size in pixels, not on the length of the piece. Beat lines on top
+// (detected and edited ones, BeatLines).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -9,6 +10,7 @@
 #include <QCoreApplication>
 #include <QSize>
 
+#include "timeline/beat_lines.h"
 #include "timeline/timeline_lane.h"
 
 class QCPColorMap;
@@ -29,18 +31,18 @@ public:
   void refreshIfResized();
   void setLogFrequency(bool log);
   bool logFrequency() const { return log_frequency_; }
+  BeatLines& beatLines() { return beats_; }
 
 private:
   void updateFrequencyTicks(int rows);
 
   QCPColorMap* map_;
-  QCPGraph* beats_;
+  BeatLines beats_;
   std::shared_ptr<const SpectrogramPyramid> pyramid_;
   double offset_s_ = 0.0;
   bool log_frequency_ = true;
   double start_ = 0.0, end_ = 10.0;
   std::vector<std::uint8_t> cells_;  // reused between redraws
-  std::vector<double> beat_times_;
   QSize sampled_size_;
 };
 

@@ -22,6 +22,9 @@ public:
   void retranslate() override;
 
   Part part() const { return part_; }
+  // The threshold lines (m/s), for ThresholdDrag to move while one is dragged.
+  QCPItemStraightLine* stopLine() const { return stop_line_; }
+  QCPItemStraightLine* peakLine() const { return peak_line_; }
   static QColor colour(Part part);
   static QString label(Part part);  // translated, e.g. "L hand"
 

@@ -29,14 +29,6 @@ public:
   // Re-applies every translated string (on QEvent::LanguageChange).
   virtual void retranslate() {}
 
-protected:
-  // Vertical lines at `times` (seconds) from the bottom of the lane to `top` (value units).
-  static void setImpulses(QCPGraph* graph, const std::vector<double>& times, double top);
-  // Level of detail for beat lines: hidden while more than one would fall on every few pixels
-  // (a 10-minute piece has a thousand beats; drawn all at once they only paint the lane over).
-  static void showImpulsesIfSparse(QCPGraph* graph, const std::vector<double>& times,
-                                   double start, double end, int pixels);
-
 private:
   QCPAxisRect* rect_;
 };

@@ -9,6 +9,7 @@
 #include "timeline/onset_lane.h"
 #include "timeline/spectrogram_lane.h"
 #include "timeline/speed_lane.h"
+#include "timeline/threshold_drag.h"
 #include "timeline/timeline_mouse.h"
 #include "timeline/timeline_viewport.h"
 
@@ -53,8 +54,14 @@ TimelineWidget::TimelineWidget(TimeCursor* cursor, TimelineViewport* viewport, Q
   auto* spectrogram = new SpectrogramLane(plot_, new_rect());
   spectrogram_lane_ = spectrogram;
   addLane(spectrogram);
-  addLane(new OnsetLane(plot_, new_rect()));
-  for (Part part : kAllParts) addLane(new SpeedLane(plot_, new_rect(), part));
+  onset_lane_ = new OnsetLane(plot_, new_rect());
+  addLane(onset_lane_);
+  for (Part part : kAllParts) {
+    speed_lanes_.push_back(new SpeedLane(plot_, new_rect(), part));
+    addLane(speed_lanes_.back());
+  }
+  threshold_drag_ = new ThresholdDrag(plot_, speed_lanes_, this);
+  connect(threshold_drag_, &ThresholdDrag::valueDragged, this, &TimelineWidget::thresholdDragged);
   key_pose_lane_ = new KeyPoseLane(plot_, new_rect());
   addLane(key_pose_lane_);
   // Only the bottom lane labels the time axis.
@@ -113,6 +120,8 @@ void TimelineWidget::setSnapshot(std::shared_ptr<const AnalysisSnapshot> snapsho
   if (!snapshot_) return;
   const bool first = viewport_->duration() <= 0;
   for (const auto& lane : lanes_) lane->setSnapshot(*snapshot_);
+  threshold_drag_->setSnapshot(snapshot_);
+  threshold_drag_->reapply();  // a re-run during a threshold drag: the line stays under the pointer
   if (snapshot_->duration_s > 0) {
     cursor_->setDuration(snapshot_->duration_s);
     if (first) viewport_->zoomToFit();
@@ -123,6 +132,14 @@ void TimelineWidget::setSnapshot(std::shared_ptr<const AnalysisSnapshot> snapsho
 void TimelineWidget::setLogFrequency(bool log) {
   spectrogram_lane_->setLogFrequency(log);
   plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+std::vector<BeatLines*> TimelineWidget::beatLines() const {
+  return {&spectrogram_lane_->beatLines(), &onset_lane_->beatLines()};
+}
+
+std::vector<QCPAxisRect*> TimelineWidget::beatLaneRects() const {
+  return {spectrogram_lane_->rect(), onset_lane_->rect()};
 }
 
 bool TimelineWidget::logFrequency() const { return spectrogram_lane_->logFrequency(); }

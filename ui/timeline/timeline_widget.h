@@ -19,8 +19,12 @@ class QCPAxisRect;
 
 namespace kp::ui {
 
+class BeatLines;
 class KeyPoseLane;
+class OnsetLane;
 class SpectrogramLane;
+class SpeedLane;
+class ThresholdDrag;
 class TimeCursor;
 class TimelineLane;
 class TimelineMouse;
@@ -41,6 +45,12 @@ public:
   TimeCursor* cursor() const { return cursor_; }
   TimelineViewport* viewport() const { return viewport_; }
   TimelineMouse* mouse() const { return mouse_; }
+  // The beat lines of the spectrogram and onset lanes (BeatEditBinding edits them).
+  std::vector<BeatLines*> beatLines() const;
+  std::vector<QCPAxisRect*> beatLaneRects() const;
+  const std::vector<SpeedLane*>& speedLanes() const { return speed_lanes_; }
+  ThresholdDrag* thresholdDrag() const { return threshold_drag_; }
+  std::shared_ptr<const AnalysisSnapshot> snapshot() const { return snapshot_; }
 
   // Pixel <-> time on the shared axis (widget coordinates of the plot).
   double timeAt(int x) const;
@@ -55,6 +65,12 @@ public:
   long long replotCount() const { return replots_; }
   // Full redraw now (benchmarks and tests; normal updates are queued).
   void replotNow();
+
+signals:
+  // A threshold line was dragged on its speed curve: the parameter's new value, in its own unit
+  // (a fraction of the reference speed). Once per change of value, not throttled: the parameter
+  // panel throttles the re-runs.
+  void thresholdDragged(const QString& parameter_key, double value);
 
 protected:
   void changeEvent(QEvent* event) override;
@@ -71,7 +87,10 @@ private:
   TimelineMouse* mouse_ = nullptr;
   std::vector<std::unique_ptr<TimelineLane>> lanes_;
   SpectrogramLane* spectrogram_lane_ = nullptr;
+  OnsetLane* onset_lane_ = nullptr;
+  std::vector<SpeedLane*> speed_lanes_;
   KeyPoseLane* key_pose_lane_ = nullptr;
+  ThresholdDrag* threshold_drag_ = nullptr;
   std::vector<QCPItemStraightLine*> cursor_lines_;  // one per lane, on the cursor layer
   std::vector<QCPItemRect*> selection_rects_;
   std::optional<std::pair<double, double>> selection_;

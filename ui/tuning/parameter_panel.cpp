@@ -213,6 +213,10 @@ void ParameterPanel::edited(const std::string& key, double value) {
   if (!throttle_.isActive()) throttle_.start();
 }
 
+void ParameterPanel::editValue(const QString& key, double value) {
+  if (find_parameter_spec(key.toStdString()) && std::isfinite(value)) edited(key.toStdString(), value);
+}
+
 void ParameterPanel::setParameters(const Parameters& parameters) {
   parameters_ = parameters;
   showValues();

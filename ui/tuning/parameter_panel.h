@@ -41,6 +41,9 @@ public:
 public slots:
   // Shows these values (a session opened); emits nothing.
   void setParameters(const Parameters& parameters);
+  // One value changed elsewhere (a threshold line dragged on the timeline), handled as an edit in
+  // the panel: the controls show it and the throttled re-run follows. An unknown key is ignored.
+  void editValue(const QString& key, double value);
   void applyPreset(const QString& name);  // a built-in one
   // Applies a user preset; false when there is none by that name.
   bool applyUserPreset(const QString& name);

@@ -15,6 +15,23 @@
 
 namespace kp::ui {
 
+namespace {
+// The id of the item (key pose or beat) nearest time_s within tolerance_s, or 0.
+template <class Items>
+int nearest_id(const Items& items, double time_s, double tolerance_s) {
+  int best = 0;
+  double best_distance = tolerance_s;
+  for (const auto& item : items) {
+    const double d = std::abs(item.time_s - time_s);
+    if (d <= best_distance) {
+      best_distance = d;
+      best = item.id;
+    }
+  }
+  return best;
+}
+}  // namespace
+
 WorkspaceActions::WorkspaceActions(TimeCursor* cursor, Transport* transport, KeyPoseModel* review_model,
                                    TimelineWidget* timeline, QWidget* window)
     : QObject(window), cursor_(cursor), transport_engine_(transport), review_model_(review_model),
@@ -67,6 +84,18 @@ WorkspaceActions::WorkspaceActions(TimeCursor* cursor, Transport* transport, Key
   connect(make(review_, tr("Delete key pose"), Qt::Key_Delete, tr("Remove the key pose at the cursor")),
           &QAction::triggered, this, [this] {
             if (const int id = keyPoseAtCursor()) review_model_->deleteKeyPose(id);
+          });
+  // Beat lines a master corrects (issue 8); dragging one on the timeline moves it.
+  connect(make(review_, tr("Add beat"), Qt::Key_B, tr("Add a beat line at the cursor")),
+          &QAction::triggered, this, [this] {
+            if (!beatAtCursor(cursorTolerance())) review_model_->addBeat(cursor_->time());
+          });
+  connect(make(review_, tr("Delete beat"), Qt::SHIFT | Qt::Key_B,
+               tr("Remove the beat line nearest the cursor (within a quarter of a beat)")),
+          &QAction::triggered, this, [this] {
+            const double period = review_model_->document().beat_period_s;
+            if (const int id = beatAtCursor(period > 0 ? period / 4 : 0.1))
+              review_model_->deleteBeat(id);
           });
   QAction* undo = review_model_->undoStack()->createUndoAction(this, tr("Undo"));
   undo->setShortcut(QKeySequence::Undo);
@@ -139,19 +168,17 @@ void WorkspaceActions::goToKeyPose(int direction) {
   moveCursorTo(direction > 0 ? next_time(times, t) : previous_time(times, t));
 }
 
-int WorkspaceActions::keyPoseAtCursor() const {
+double WorkspaceActions::cursorTolerance() const {
   const MotionClip* clip = snapshot_ && snapshot_->motion ? snapshot_->motion.get() : nullptr;
-  const double tolerance = clip && clip->frame_rate > 0 ? std::max(0.5 / clip->frame_rate, 0.04) : 0.04;
-  int best = 0;
-  double best_distance = tolerance;
-  for (const KeyPose& k : review_model_->document().key_poses()) {
-    const double d = std::abs(k.time_s - cursor_->time());
-    if (d <= best_distance) {
-      best_distance = d;
-      best = k.id;
-    }
-  }
-  return best;
+  return clip && clip->frame_rate > 0 ? std::max(0.5 / clip->frame_rate, 0.04) : 0.04;
+}
+
+int WorkspaceActions::beatAtCursor(double tolerance_s) const {
+  return nearest_id(review_model_->document().beats(), cursor_->time(), tolerance_s);
+}
+
+int WorkspaceActions::keyPoseAtCursor() const {
+  return nearest_id(review_model_->document().key_poses(), cursor_->time(), cursorTolerance());
 }
 
 void WorkspaceActions::review(bool accept) {

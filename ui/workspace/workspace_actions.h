@@ -3,7 +3,8 @@
 // shortcut, so menus, tool bars and the key reference window are all built from the same objects:
 // Space play/pause; Left/Right one frame (Alt: ten); Ctrl+Left/Right previous/next key pose;
 // PgUp/PgDn previous/next beat; A accept and next; R reject and next; Enter add a key pose at
-// the cursor; Delete remove it; plus slow playback, zoom and pan, and nudging the offset.
+// the cursor; Delete remove it; B add a beat at the cursor, Shift+B delete the nearest; plus slow
+// playback, zoom and pan, and nudging the offset.
 #include <memory>
 
 #include <QList>
@@ -38,6 +39,8 @@ public:
 
   // The key pose the review keys act on: the one at the cursor (within half a frame or 40 ms).
   int keyPoseAtCursor() const;
+  // The beat nearest the cursor within tolerance_s (its id), or 0: what B and Shift+B act on.
+  int beatAtCursor(double tolerance_s) const;
   static constexpr double kOffsetNudge_s = 0.010;
 
 signals:
@@ -51,6 +54,7 @@ private:
   void goToKeyPose(int direction);
   void review(bool accept);
   void moveCursorTo(double t);
+  double cursorTolerance() const;  // half a frame, at least 40 ms
 
   TimeCursor* cursor_;
   Transport* transport_engine_;
