@@ -34,6 +34,7 @@
 #include "timeline/timeline_viewport.h"
 #include "timeline/timeline_widget.h"
 #include "workspace/file_kinds.h"
+#include "workspace/key_pose_panel.h"
 #include "workspace/message_banner.h"
 #include "workspace/motion_import_dialog.h"
 #include "workspace/offset_control.h"
@@ -144,6 +145,13 @@ MainWindow::MainWindow(QWidget* parent)
   connect(timeline_, &TimelineWidget::thresholdDragged, parameters_, &ParameterPanel::editValue);
 
   actions_ = new WorkspaceActions(cursor_, transport_, review_, timeline_, this);
+  key_poses_ = new KeyPosePanel(review_, cursor_, [this] { return actions_->keyPoseAtCursor(); }, this);
+  key_poses_dock_ = new QDockWidget(this);
+  key_poses_dock_->setObjectName(QStringLiteral("key_poses"));
+  key_poses_dock_->setWidget(key_poses_);
+  addDockWidget(Qt::BottomDockWidgetArea, key_poses_dock_);
+  resizeDocks({key_poses_dock_}, {250}, Qt::Vertical);  // two rows of small thumbnails fit
+  connect(this, &MainWindow::analysisFinished, key_poses_, [this] { key_poses_->setClip(snapshot_->motion); });
   recovery_ = new SessionRecovery(performance_, review_, this);
   connect(recovery_, &SessionRecovery::failed, this, &MainWindow::showError);
   buildMenus();
@@ -214,6 +222,8 @@ void MainWindow::buildMenus() {
   m.view->addActions(actions_->viewActions());
   m.view->addSeparator();
   m.view->addAction(parameters_dock_->toggleViewAction());
+  m.view->addAction(key_poses_dock_->toggleViewAction());
+  key_poses_dock_->toggleViewAction()->setShortcut(Qt::CTRL | Qt::Key_G);
   parameters_dock_->toggleViewAction()->setShortcut(Qt::CTRL | Qt::Key_T);
   m.view->addSeparator();
   m.view->addActions(skeleton_->cameraActions());
@@ -284,6 +294,7 @@ void MainWindow::retranslate() {
   m.about->setText(tr("&About Keypose Studio"));
   m.tools->setWindowTitle(tr("Transport"));
   parameters_dock_->setWindowTitle(tr("Thresholds"));
+  key_poses_dock_->setWindowTitle(tr("Key poses"));
 }
 
 void MainWindow::openFromCommandLine(const QString& session, const QString& music,

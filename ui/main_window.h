@@ -16,6 +16,7 @@ namespace kp::ui {
 
 class AnalysisRunner;
 class KeyPoseModel;
+class KeyPosePanel;
 class KeyPoseReviewBinding;
 class MessageBanner;
 class OffsetControl;
@@ -61,6 +62,7 @@ public:
   WorkspaceActions* workspaceActions() const { return actions_; }
   OpenPerformance* performance() const { return performance_; }
   ParameterPanel* parameterPanel() const { return parameters_; }
+  KeyPosePanel* keyPosePanel() const { return key_poses_; }
   std::shared_ptr<const AnalysisSnapshot> snapshot() const { return snapshot_; }
 
 signals:
@@ -109,6 +111,8 @@ private:
   SessionRecovery* recovery_;
   ParameterPanel* parameters_;
   QDockWidget* parameters_dock_;
+  KeyPosePanel* key_poses_;
+  QDockWidget* key_poses_dock_;
   std::shared_ptr<const AnalysisSnapshot> snapshot_;
   std::shared_ptr<const MotionClip> shown_clip_;
   QString import_asked_for_;  // the motion file the import dialog was shown for

@@ -1,5 +1,6 @@
 #include "skeleton/key_pose_gallery.h"
 
+#include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
 #include <QScrollArea>
@@ -8,10 +9,16 @@
 #include <cmath>
 
 #include "skeleton/key_pose_thumbnail.h"
-#include "skeleton/pose_sampler.h"
 #include "time_cursor.h"
 
 namespace kp::ui {
+
+namespace {
+constexpr int kSpacing = 4;
+// Thumbnail heights (px) between which they follow the strip's height, and their shape.
+constexpr int kMinHeight = 90, kMaxHeight = 150;
+constexpr double kAspect = 104.0 / 150.0;
+}  // namespace
 
 KeyPoseGallery::KeyPoseGallery(QWidget* parent) : QWidget(parent) {
   setAccessibleName(tr("Key pose gallery"));
@@ -21,35 +28,39 @@ KeyPoseGallery::KeyPoseGallery(QWidget* parent) : QWidget(parent) {
   scroll_->setWidgetResizable(true);
   scroll_->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   scroll_->setAccessibleName(tr("Key pose thumbnails"));
+  scroll_->viewport()->installEventFilter(this);
+  thumb_size_ = QSize(int(kMaxHeight * kAspect), kMaxHeight);
   layout->addWidget(scroll_);
   empty_ = new QLabel(tr("No key poses yet."), this);
   empty_->setAlignment(Qt::AlignCenter);
   layout->addWidget(empty_);
-  rebuild();
+  rebuild({});
 }
 
 void KeyPoseGallery::setClip(std::shared_ptr<const MotionClip> clip, const BodyModel& body) {
   clip_ = std::move(clip);
-  figure_ = clip_ ? std::make_shared<const SkeletonFigure>(SkeletonFigure::build(*clip_, body)) : nullptr;
-  rebuild();
+  figures_.setClip(clip_, clip_ ? std::make_shared<const SkeletonFigure>(SkeletonFigure::build(*clip_, body))
+                                : nullptr);
+  for (auto* list : {&key_thumbs_, &reference_thumbs_})
+    for (KeyPoseThumbnail* t : *list) t->update();
 }
 
 void KeyPoseGallery::setKeyPoses(const std::vector<KeyPose>& key_poses) {
   key_poses_ = key_poses;
   std::stable_sort(key_poses_.begin(), key_poses_.end(),
                    [](const KeyPose& a, const KeyPose& b) { return a.time_s < b.time_s; });
-  rebuild();
+  refresh();
 }
 
 void KeyPoseGallery::setReferencePoses(std::vector<double> times_s) {
   reference_ = std::move(times_s);
   std::sort(reference_.begin(), reference_.end());
-  rebuild();
+  refresh();
 }
 
 void KeyPoseGallery::setMatchTolerance(double seconds) {
   tolerance_ = std::max(0.0, seconds);
-  rebuild();
+  refresh();
 }
 
 void KeyPoseGallery::setTimeCursor(TimeCursor* cursor) {
@@ -61,49 +72,74 @@ void KeyPoseGallery::setTimeCursor(TimeCursor* cursor) {
 }
 
 KeyPoseThumbnail* KeyPoseGallery::makeThumbnail(double time_s, std::optional<KeyPoseStatus> status) {
-  std::vector<Eigen::Vector3f> pose;
-  if (clip_ && figure_) sample_pose(*clip_, *figure_, time_s, pose);
-  auto* thumb = new KeyPoseThumbnail(time_s, status, figure_, std::move(pose), strip_);
-  connect(thumb, &QAbstractButton::clicked, this, [this, time_s] {
-    if (cursor_) cursor_->setTime(time_s);
-    emit poseClicked(time_s);
+  auto* thumb = new KeyPoseThumbnail(time_s, status, &figures_, strip_);
+  thumb->setFixedSize(thumb_size_);
+  connect(thumb, &QAbstractButton::clicked, this, [this, thumb] {
+    const double t = thumb->time();  // read now: the thumbnail may have been updated in place
+    if (cursor_) cursor_->setTime(t);
+    emit poseClicked(t);
   });
   return thumb;
 }
 
-void KeyPoseGallery::rebuild() {
+std::vector<KeyPoseGallery::Column> KeyPoseGallery::planColumns() const {
+  // Merge the two sorted lists into columns: a detected and a reference pose within the
+  // tolerance of each other share one; anything unmatched has a column of its own.
+  std::vector<Column> columns;
+  std::size_t k = 0, r = 0;
+  while (k < key_poses_.size() || r < reference_.size()) {
+    const bool has_k = k < key_poses_.size(), has_r = r < reference_.size();
+    const bool together = has_k && has_r && std::abs(key_poses_[k].time_s - reference_[r]) <= tolerance_;
+    const bool key_first = has_k && (!has_r || key_poses_[k].time_s <= reference_[r]);
+    Column c;
+    if (together || key_first) c.key = int(k++);
+    if (together || !key_first) c.reference = int(r++);
+    columns.push_back(c);
+  }
+  return columns;
+}
+
+void KeyPoseGallery::refresh() {
+  std::vector<Column> columns = planColumns();
+  if (columns != columns_) {
+    rebuild(std::move(columns));
+    return;
+  }
+  // Same columns: the same thumbnails show the new times and statuses (lists are in time order).
+  for (std::size_t i = 0; i < key_thumbs_.size(); ++i)
+    key_thumbs_[i]->setKeyPose(key_poses_[i].time_s, key_poses_[i].status);
+  for (std::size_t i = 0; i < reference_thumbs_.size(); ++i)
+    reference_thumbs_[i]->setKeyPose(reference_[i], std::nullopt);
+  if (cursor_) highlight(cursor_->time());
+}
+
+void KeyPoseGallery::rebuild(std::vector<Column> columns) {
+  ++rebuilds_;
+  columns_ = std::move(columns);
   key_thumbs_.clear();
   reference_thumbs_.clear();
   strip_ = new QWidget;  // the scroll area deletes the old strip and its thumbnails
   grid_ = new QGridLayout(strip_);
-  grid_->setSpacing(4);
-  grid_->setContentsMargins(4, 4, 4, 4);
-  const bool with_reference = !reference_.empty();
-  if (with_reference) {  // row titles, only needed when there are two rows
+  grid_->setSpacing(kSpacing);
+  grid_->setContentsMargins(kSpacing, kSpacing, kSpacing, kSpacing);
+  if (!reference_.empty()) {  // row titles, only needed when there are two rows
     auto* detected = new QLabel(tr("Detected"), strip_);
     auto* reference = new QLabel(tr("Reference"), strip_);
     grid_->addWidget(detected, 0, 0);
     grid_->addWidget(reference, 1, 0);
   }
-  // Merge the two sorted lists into columns: a detected and a reference pose within the
-  // tolerance of each other share one; anything unmatched has a column of its own.
-  std::size_t k = 0, r = 0;
   int column = 1;
-  while (k < key_poses_.size() || r < reference_.size()) {
-    const bool has_k = k < key_poses_.size(), has_r = r < reference_.size();
-    const bool together = has_k && has_r && std::abs(key_poses_[k].time_s - reference_[r]) <= tolerance_;
-    const bool key_first = has_k && (!has_r || key_poses_[k].time_s <= reference_[r]);
-    if (together || key_first) {
-      KeyPoseThumbnail* t = makeThumbnail(key_poses_[k].time_s, key_poses_[k].status);
+  for (const Column& c : columns_) {
+    if (c.key >= 0) {
+      const KeyPose& k = key_poses_[std::size_t(c.key)];
+      KeyPoseThumbnail* t = makeThumbnail(k.time_s, k.status);
       grid_->addWidget(t, 0, column);
       key_thumbs_.push_back(t);
-      ++k;
     }
-    if (together || !key_first) {
-      KeyPoseThumbnail* t = makeThumbnail(reference_[r], std::nullopt);
+    if (c.reference >= 0) {
+      KeyPoseThumbnail* t = makeThumbnail(reference_[std::size_t(c.reference)], std::nullopt);
       grid_->addWidget(t, 1, column);
       reference_thumbs_.push_back(t);
-      ++r;
     }
     ++column;
   }
@@ -113,7 +149,24 @@ void KeyPoseGallery::rebuild() {
   const bool empty = key_thumbs_.empty() && reference_thumbs_.empty();
   empty_->setVisible(empty);
   scroll_->setVisible(!empty);
+  fitThumbnails();
   if (cursor_) highlight(cursor_->time());
+}
+
+bool KeyPoseGallery::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == scroll_->viewport() && event->type() == QEvent::Resize) fitThumbnails();
+  return QWidget::eventFilter(watched, event);
+}
+
+void KeyPoseGallery::fitThumbnails() {
+  const int rows = reference_.empty() ? 1 : 2;
+  const int available = scroll_->viewport()->height() - 2 * kSpacing - (rows - 1) * kSpacing;
+  const int height = std::clamp(available / rows, kMinHeight, kMaxHeight);
+  const QSize size(int(std::lround(height * kAspect)), height);
+  if (size == thumb_size_) return;
+  thumb_size_ = size;
+  for (auto* list : {&key_thumbs_, &reference_thumbs_})
+    for (KeyPoseThumbnail* t : *list) t->setFixedSize(size);
 }
 
 void KeyPoseGallery::highlight(double time_s) {

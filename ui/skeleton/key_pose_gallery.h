@@ -4,6 +4,13 @@
 // row, each under the detected one it matches (within the match tolerance) so that misses and
 // false detections show as gaps. A click moves the shared cursor to the pose; the pose at the
 // cursor is highlighted and scrolled into view.
+//
+// Cheap with hundreds of key poses: figures are drawn only when a thumbnail is first shown and
+// then cached (PoseThumbnailCache); a change that keeps the columns (accept, reject, a note, a
+// key pose dragged among its neighbours) updates the thumbnails in place, and only a change of
+// the columns (add, delete, a move past a neighbour, a new reference) builds the strip again.
+// The thumbnails fit the strip's height (one row, or two with a reference), so the dock they sit
+// in decides how large they are.
 #include <QPointer>
 #include <QWidget>
 #include <memory>
@@ -12,6 +19,7 @@
 #include "annotation/annotation_document.h"
 #include "motion/body_model.h"
 #include "motion/motion_clip.h"
+#include "skeleton/pose_thumbnail_cache.h"
 #include "skeleton/skeleton_figure.h"
 
 class QGridLayout;
@@ -41,17 +49,36 @@ public:
 
   const std::vector<KeyPoseThumbnail*>& keyPoseThumbnails() const { return key_thumbs_; }
   const std::vector<KeyPoseThumbnail*>& referenceThumbnails() const { return reference_thumbs_; }
+  const PoseThumbnailCache& figures() const { return figures_; }
+  int rebuildCount() const { return rebuilds_; }  // strips built so far (tests, benchmarks)
+
+  QSize thumbnailSize() const { return thumb_size_; }
 
 signals:
   void poseClicked(double time_s);
 
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
-  void rebuild();
+  // One column of the strip: the index of its detected key pose and of its reference pose
+  // (-1 when it has none).
+  struct Column {
+    int key = -1, reference = -1;
+    bool operator==(const Column&) const = default;
+  };
+  std::vector<Column> planColumns() const;
+  void refresh();  // in place when the columns stay, else rebuild()
+  void rebuild(std::vector<Column> columns);
   KeyPoseThumbnail* makeThumbnail(double time_s, std::optional<KeyPoseStatus> status);
   void highlight(double time_s);
+  void fitThumbnails();  // to the height of the scroll area's viewport
 
   std::shared_ptr<const MotionClip> clip_;
-  std::shared_ptr<const SkeletonFigure> figure_;
+  PoseThumbnailCache figures_;
+  std::vector<Column> columns_;
+  QSize thumb_size_;
+  int rebuilds_ = 0;
   std::vector<KeyPose> key_poses_;
   std::vector<double> reference_;
   double tolerance_ = 0.2;

@@ -3,7 +3,7 @@
 #include <QPainter>
 #include <QPainterPath>
 
-#include "skeleton/pose_thumbnail_painter.h"
+#include "skeleton/pose_thumbnail_cache.h"
 #include "skeleton/skeleton_style.h"
 
 namespace kp::ui {
@@ -13,15 +13,25 @@ constexpr int kWidth = 104, kHeight = 150, kFrame = 4, kTextHeight = 18, kBadge 
 }
 
 KeyPoseThumbnail::KeyPoseThumbnail(double time_s, std::optional<KeyPoseStatus> status,
-                                   std::shared_ptr<const SkeletonFigure> figure,
-                                   std::vector<Eigen::Vector3f> pose, QWidget* parent)
-    : QAbstractButton(parent), time_s_(time_s), status_(status), figure_(std::move(figure)),
-      pose_(std::move(pose)) {
+                                   PoseThumbnailCache* figures, QWidget* parent)
+    : QAbstractButton(parent), time_s_(time_s), status_(status), figures_(figures) {
   setFocusPolicy(Qt::StrongFocus);
   setCursor(Qt::PointingHandCursor);
-  const QString when = tr("%1 s").arg(time_s, 0, 'f', 2);
-  setAccessibleName(status ? tr("Key pose at %1, %2").arg(when, statusName(*status))
-                           : tr("Reference key pose at %1").arg(when));
+  describe();
+}
+
+void KeyPoseThumbnail::setKeyPose(double time_s, std::optional<KeyPoseStatus> status) {
+  if (time_s == time_s_ && status == status_) return;
+  time_s_ = time_s;
+  status_ = status;
+  describe();
+  update();
+}
+
+void KeyPoseThumbnail::describe() {
+  const QString when = tr("%1 s").arg(time_s_, 0, 'f', 2);
+  setAccessibleName(status_ ? tr("Key pose at %1, %2").arg(when, statusName(*status_))
+                            : tr("Reference key pose at %1").arg(when));
   setToolTip(accessibleName() + QLatin1Char('\n') + tr("Click to move the cursor here"));
 }
 
@@ -72,11 +82,10 @@ void KeyPoseThumbnail::paintEvent(QPaintEvent*) {
   }
 
   const QRectF figure_area = inner.adjusted(2, 2, -2, -kTextHeight);
-  if (figure_) {
-    const OrbitCamera camera =
-        thumbnail_camera(pose_, *figure_, float(figure_area.width() / figure_area.height()));
-    const bool rejected = status_ == KeyPoseStatus::Rejected;
-    paint_pose(painter, figure_area, pose_, *figure_, camera, rejected ? 0.35 : 1.0);
+  if (figures_ && figures_->hasFigure()) {
+    const QRect area = figure_area.toAlignedRect();
+    painter.drawPixmap(area.topLeft(), figures_->figure(time_s_, area.size(), devicePixelRatioF(),
+                                                        status_ == KeyPoseStatus::Rejected));
   }
 
   painter.setPen(skeleton_colours::kCentre.toQColor());

@@ -3,28 +3,28 @@
 // review status as a coloured frame AND a symbol (? detected, check accepted, arrows moved, cross
 // rejected, plus added). Status colours avoid red and green, which mean left and right here.
 // Reference key poses have a plain grey frame and no symbol. A click (or Space) presses it.
+// The figure comes from the gallery's PoseThumbnailCache when the thumbnail first paints.
 #include <QAbstractButton>
-#include <memory>
 #include <optional>
-#include <vector>
-
-#include <Eigen/Core>
 
 #include "annotation/annotation_document.h"
-#include "skeleton/skeleton_figure.h"
 
 namespace kp::ui {
+
+class PoseThumbnailCache;
 
 class KeyPoseThumbnail : public QAbstractButton {
   Q_OBJECT
 public:
-  // status: none for a reference key pose.
-  KeyPoseThumbnail(double time_s, std::optional<KeyPoseStatus> status,
-                   std::shared_ptr<const SkeletonFigure> figure, std::vector<Eigen::Vector3f> pose,
+  // status: none for a reference key pose. figures: may be null (no figure drawn); it must
+  // outlive the thumbnail (the gallery owns both).
+  KeyPoseThumbnail(double time_s, std::optional<KeyPoseStatus> status, PoseThumbnailCache* figures,
                    QWidget* parent = nullptr);
 
   double time() const { return time_s_; }
   std::optional<KeyPoseStatus> status() const { return status_; }
+  // The same column of the gallery showing a key pose that was moved or reviewed.
+  void setKeyPose(double time_s, std::optional<KeyPoseStatus> status);
   void setCurrent(bool current);  // the cursor is at this key pose
   bool isCurrent() const { return current_; }
 
@@ -38,11 +38,11 @@ protected:
 
 private:
   void paintSymbol(QPainter& painter, const QRectF& badge) const;
+  void describe();
 
   double time_s_;
   std::optional<KeyPoseStatus> status_;
-  std::shared_ptr<const SkeletonFigure> figure_;
-  std::vector<Eigen::Vector3f> pose_;
+  PoseThumbnailCache* figures_;
   bool current_ = false;
 };
 

@@ -140,6 +140,48 @@ private slots:
     QVERIFY(gallery.referenceThumbnails().empty());
   }
 
+  void figuresAreDrawnWhenShownAndOnlyOnce() {
+    // 200 key poses, far more than fit: only those on screen are drawn, each once.
+    const auto dancer = kp::test::t_pose(true, 2001, 10.0);
+    kp::ui::KeyPoseGallery gallery;
+    gallery.setClip(dancer.clip, dancer.body);
+    std::vector<KeyPose> keys;
+    for (int i = 0; i < 200; ++i) keys.push_back(key(0.5 + i, KeyPoseStatus::Detected));
+    gallery.setKeyPoses(keys);
+    QCOMPARE(gallery.figures().renderCount(), 0);  // nothing drawn before it shows
+    gallery.resize(600, 220);
+    gallery.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&gallery));
+    const auto& thumbs = gallery.keyPoseThumbnails();
+    int on_screen = 0;
+    for (KeyPoseThumbnail* t : thumbs) on_screen += !t->visibleRegion().isEmpty();
+    QVERIFY(on_screen >= 3 && on_screen < 10);
+    QTRY_COMPARE(gallery.figures().renderCount(), on_screen);
+    gallery.repaint();
+    QCOMPARE(gallery.figures().renderCount(), on_screen);  // cached
+
+    // A review decision updates the thumbnail in place; its figure (greyed) is drawn once.
+    const int rebuilds = gallery.rebuildCount();
+    KeyPoseThumbnail* second = thumbs[1];
+    keys[1].status = KeyPoseStatus::Rejected;
+    gallery.setKeyPoses(keys);
+    QCOMPARE(gallery.rebuildCount(), rebuilds);
+    QCOMPARE(gallery.keyPoseThumbnails()[1], second);
+    QCOMPARE(*second->status(), KeyPoseStatus::Rejected);
+    QCOMPARE(kp::test::census(second->grab().toImage(), kp::test::Hue::Left).count, 0);
+    QCOMPARE(gallery.figures().renderCount(), on_screen + 1);
+
+    // Adding one builds the strip again, but the figures already drawn are reused.
+    keys.push_back(key(0.75, KeyPoseStatus::Added));
+    gallery.setKeyPoses(keys);
+    QCOMPARE(gallery.rebuildCount(), rebuilds + 1);
+    QCOMPARE(int(gallery.keyPoseThumbnails().size()), 201);
+    QCOMPARE(*gallery.keyPoseThumbnails()[1]->status(), KeyPoseStatus::Added);
+    QCoreApplication::processEvents();
+    gallery.repaint();
+    QVERIFY(gallery.figures().renderCount() <= on_screen + 3);
+  }
+
   void emptyGallerySaysSo() {
     kp::ui::KeyPoseGallery gallery;
     gallery.setKeyPoses({key(1.0, KeyPoseStatus::Detected)});  // no clip: thumbnails without a figure
