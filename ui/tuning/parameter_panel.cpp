@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -26,6 +27,7 @@ constexpr int kSliderSteps = 1000;
 // Combo item data: which kind of preset an entry is, then its name.
 const QString kBuiltIn = QStringLiteral("builtin:");
 const QString kUser = QStringLiteral("user:");
+const QString kModified = QStringLiteral("modified:");  // the entry saying "edited since"
 
 int slider_of(const ParameterSpec& s, double v) {
   return int(std::lround((v - s.min) / (s.max - s.min) * kSliderSteps));
@@ -51,6 +53,28 @@ QString ParameterPanel::groupTitle(const std::string& group) {
   return QString::fromStdString(group);
 }
 
+QString ParameterPanel::presetTitle(const std::string& name) {
+  if (name == "default") return tr("Default");
+  if (name == "paper") return tr("Paper's rules");
+  if (name == "slow") return tr("Slow dance");
+  if (name == "fast") return tr("Fast dance");
+  return QString::fromStdString(name);
+}
+
+QString ParameterPanel::unitText(const std::string& unit) {
+  if (unit == "BPM") return tr("BPM", "unit: beats per minute");
+  if (unit == "Hz") return tr("Hz", "unit: hertz");
+  if (unit == "s") return tr("s", "unit: seconds");
+  if (unit == "m") return tr("m", "unit: metres");
+  if (unit == "m/s") return tr("m/s", "unit: metres per second");
+  if (unit == "%") return tr("%", "unit: percent");
+  if (unit == "count") return tr("limbs", "unit of a count of limbs");
+  if (unit == "×t_rhythm") return tr("× beat period", "unit: times the beat period");
+  if (unit == "×reference") return tr("× reference", "unit: times the part's reference speed");
+  if (unit == "on/off") return {};
+  return QString::fromStdString(unit);
+}
+
 ParameterPanel::ParameterPanel(QWidget* parent, QString settings_file)
     : QWidget(parent), user_presets_(std::move(settings_file)) {
   setAccessibleName(tr("Thresholds"));
@@ -61,31 +85,26 @@ ParameterPanel::ParameterPanel(QWidget* parent, QString settings_file)
   auto* outer = new QVBoxLayout(this);
   auto* preset_row = new QHBoxLayout;
   presets_ = new QComboBox(this);
-  presets_->setAccessibleName(tr("Preset"));
-  presets_->setToolTip(tr("Replace every threshold with a preset"));
-  fillPresets();
+  base_preset_ = kBuiltIn + QStringLiteral("default");
   connect(presets_, &QComboBox::activated, this, [this](int i) {
     const QString data = presets_->itemData(i).toString();
     if (data.startsWith(kUser))
       applyUserPreset(data.mid(kUser.size()));
-    else
+    else if (data.startsWith(kBuiltIn))
       applyPreset(data.mid(kBuiltIn.size()));
+    // the "(modified)" entry is the thresholds in use: nothing to apply
   });
   connect(presets_, &QComboBox::currentIndexChanged, this, [this] { updateDeleteButton(); });
-  auto* preset_label = new QLabel(tr("Preset:"), this);
-  preset_label->setBuddy(presets_);
-  save_preset_ = new QPushButton(tr("Save..."), this);
-  save_preset_->setAccessibleName(tr("Save preset"));
-  save_preset_->setToolTip(tr("Save the thresholds in use as a preset of your own"));
+  preset_label_ = new QLabel(this);
+  preset_label_->setBuddy(presets_);
+  save_preset_ = new QPushButton(this);
   connect(save_preset_, &QPushButton::clicked, this, &ParameterPanel::askPresetName);
-  delete_preset_ = new QPushButton(tr("Delete"), this);
-  delete_preset_->setAccessibleName(tr("Delete preset"));
-  delete_preset_->setToolTip(tr("Delete the selected preset of your own"));
+  delete_preset_ = new QPushButton(this);
   connect(delete_preset_, &QPushButton::clicked, this, [this] {
     const QString data = presets_->currentData().toString();
     if (data.startsWith(kUser)) deleteUserPreset(data.mid(kUser.size()));
   });
-  preset_row->addWidget(preset_label);
+  preset_row->addWidget(preset_label_);
   preset_row->addWidget(presets_, 1);
   preset_row->addWidget(save_preset_);
   preset_row->addWidget(delete_preset_);
@@ -100,15 +119,14 @@ ParameterPanel::ParameterPanel(QWidget* parent, QString settings_file)
   for (const ParameterSpec& spec : parameter_specs()) {
     QFormLayout*& form = forms[spec.group];
     if (!form) {
-      auto* box = new QGroupBox(groupTitle(spec.group), inner);
+      auto* box = new QGroupBox(inner);
+      group_boxes_[spec.group] = box;
       form = new QFormLayout(box);
       groups->addWidget(box);
     }
-    auto* label = new QLabel(QCoreApplication::translate("kp::ParameterSpec", spec.label.c_str()), inner);
-    const QString tip = QCoreApplication::translate("kp::ParameterSpec", spec.description.c_str());
-    label->setToolTip(tip);
+    auto* label = new QLabel(inner);
     QWidget* row = makeRow(spec);
-    row->setToolTip(tip);
+    rows_[spec.key].label = label;
     label->setBuddy(row);
     form->addRow(label, row);
   }
@@ -117,17 +135,102 @@ ParameterPanel::ParameterPanel(QWidget* parent, QString settings_file)
   outer->addWidget(scroll, 1);
   results_ = new TuningResultsView(this);
   outer->addWidget(results_);
+  retranslate();
   showValues();
 }
 
-void ParameterPanel::fillPresets(const QString& select_user) {
+void ParameterPanel::retranslate() {
+  setAccessibleName(tr("Thresholds"));
+  presets_->setAccessibleName(tr("Preset"));
+  presets_->setToolTip(tr("Replace every threshold with a preset"));
+  preset_label_->setText(tr("Preset:"));
+  save_preset_->setText(tr("Save..."));
+  save_preset_->setAccessibleName(tr("Save preset"));
+  save_preset_->setToolTip(tr("Save the thresholds in use as a preset of your own"));
+  delete_preset_->setText(tr("Delete"));
+  delete_preset_->setAccessibleName(tr("Delete preset"));
+  delete_preset_->setToolTip(tr("Delete the selected preset of your own"));
+  for (auto& [group, box] : group_boxes_) box->setTitle(groupTitle(group));
+  for (auto& [key, row] : rows_) {
+    const ParameterSpec& spec = *row.spec;
+    const QString name = QCoreApplication::translate("kp::ParameterSpec", spec.label.c_str());
+    const QString tip = QCoreApplication::translate("kp::ParameterSpec", spec.description.c_str());
+    row.label->setText(name);
+    row.label->setToolTip(tip);
+    QWidget* control = row.check ? static_cast<QWidget*>(row.check) : row.slider->parentWidget();
+    control->setToolTip(tip);
+    if (row.check) {
+      row.check->setAccessibleName(name);
+      continue;
+    }
+    row.slider->setAccessibleName(name);
+    row.spin->setAccessibleName(name);
+    const QString unit = unitText(spec.unit);
+    row.spin->setSuffix(unit.isEmpty() ? QString() : QStringLiteral(" ") + unit);
+  }
+  fillPresets();
+}
+
+void ParameterPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange && preset_label_) retranslate();
+  QWidget::changeEvent(event);
+}
+
+void ParameterPanel::fillPresets() {
+  {
+    const QSignalBlocker b(presets_);
+    presets_->clear();
+    known_presets_.clear();
+    for (const std::string& name : Parameters::preset_names()) {
+      const QString data = kBuiltIn + QString::fromStdString(name);
+      presets_->addItem(presetTitle(name), data);
+      known_presets_.emplace_back(data, Parameters::preset(name));
+    }
+    for (const QString& name : user_presets_.names()) {
+      //: A preset the user saved, by the name they gave it.
+      presets_->addItem(tr("%1 (yours)").arg(name), kUser + name);
+      if (const std::optional<Parameters> p = user_presets_.load(name))
+        known_presets_.emplace_back(kUser + name, *p);
+    }
+  }
+  showPresetState();
+}
+
+QString ParameterPanel::presetName(const QString& data) const {
+  if (data.startsWith(kBuiltIn)) return presetTitle(data.mid(kBuiltIn.size()).toStdString());
+  if (data.startsWith(kUser)) return data.mid(kUser.size());
+  return {};
+}
+
+void ParameterPanel::showPresetState() {
+  const auto equals_in_use = [this](const QString& data) {
+    for (const auto& [d, p] : known_presets_)
+      if (d == data) return p == parameters_;
+    return false;
+  };
+  // The preset last chosen first, so that of two equal presets the chosen one stays shown.
+  QString match = equals_in_use(base_preset_) ? base_preset_ : QString();
+  for (std::size_t i = 0; match.isEmpty() && i < known_presets_.size(); ++i)
+    if (known_presets_[i].second == parameters_) match = known_presets_[i].first;
+
   const QSignalBlocker b(presets_);
-  presets_->clear();
-  for (const std::string& name : Parameters::preset_names())
-    presets_->addItem(QString::fromStdString(name), kBuiltIn + QString::fromStdString(name));
-  for (const QString& name : user_presets_.names()) {
-    presets_->addItem(tr("%1 (yours)").arg(name), kUser + name);
-    if (name == select_user) presets_->setCurrentIndex(presets_->count() - 1);
+  int modified = presets_->findData(kModified);
+  if (!match.isEmpty()) {
+    base_preset_ = match;
+    if (modified >= 0) presets_->removeItem(modified);
+    presets_->setCurrentIndex(presets_->findData(match));
+  } else {
+    const bool known = presets_->findData(base_preset_) >= 0;
+    //: The preset chooser once a threshold was changed away from the preset chosen.
+    const QString text = known ? tr("%1 (modified)").arg(presetName(base_preset_))
+                               //: Thresholds that are no preset (e.g. a session's own).
+                               : tr("Custom");
+    if (modified < 0) {
+      presets_->addItem(text, kModified);
+      modified = presets_->count() - 1;
+    }
+    presets_->setItemText(modified, text);
+    presets_->setCurrentIndex(modified);
   }
   if (delete_preset_) updateDeleteButton();
 }
@@ -146,7 +249,8 @@ void ParameterPanel::askPresetName() {
 
 void ParameterPanel::saveUserPreset(const QString& name) {
   user_presets_.save(name, parameters_);
-  fillPresets(name);
+  base_preset_ = kUser + name;
+  fillPresets();
 }
 
 void ParameterPanel::deleteUserPreset(const QString& name) {
@@ -158,7 +262,9 @@ bool ParameterPanel::applyUserPreset(const QString& name) {
   const std::optional<Parameters> p = user_presets_.load(name);
   if (!p) return false;
   parameters_ = *p;
+  base_preset_ = kUser + name;
   showValues();
+  showPresetState();
   throttle_.stop();
   emit parametersEdited(parameters_);
   return true;
@@ -173,10 +279,8 @@ void ParameterPanel::showResult(const AnalysisResult& result) { results_->showRe
 QWidget* ParameterPanel::makeRow(const ParameterSpec& spec) {
   Row row;
   row.spec = &spec;
-  const QString name = QCoreApplication::translate("kp::ParameterSpec", spec.label.c_str());
   if (spec.unit == "on/off") {
     row.check = new QCheckBox(this);
-    row.check->setAccessibleName(name);
     connect(row.check, &QCheckBox::toggled, this,
             [this, key = spec.key](bool on) { edited(key, on ? 1.0 : 0.0); });
     rows_[spec.key] = row;
@@ -187,13 +291,10 @@ QWidget* ParameterPanel::makeRow(const ParameterSpec& spec) {
   layout->setContentsMargins(0, 0, 0, 0);
   row.slider = new QSlider(Qt::Horizontal, box);
   row.slider->setRange(0, kSliderSteps);
-  row.slider->setAccessibleName(name);
   row.spin = new QDoubleSpinBox(box);
   row.spin->setRange(spec.min, spec.max);
   row.spin->setSingleStep(spec.step);
   row.spin->setDecimals(decimals_of(spec.step));
-  row.spin->setSuffix(QStringLiteral(" ") + QString::fromStdString(spec.unit));
-  row.spin->setAccessibleName(name);
   row.spin->setKeyboardTracking(false);
   layout->addWidget(row.slider, 1);
   layout->addWidget(row.spin);
@@ -210,6 +311,7 @@ void ParameterPanel::edited(const std::string& key, double value) {
   if (showing_) return;
   parameters_.set(key, value);
   showValues();  // the other control of the row follows
+  showPresetState();
   if (!throttle_.isActive()) throttle_.start();
 }
 
@@ -219,12 +321,16 @@ void ParameterPanel::editValue(const QString& key, double value) {
 
 void ParameterPanel::setParameters(const Parameters& parameters) {
   parameters_ = parameters;
+  base_preset_.clear();  // e.g. a session's: "Custom" unless they equal a preset
   showValues();
+  showPresetState();
 }
 
 void ParameterPanel::applyPreset(const QString& name) {
   parameters_ = Parameters::preset(name.toStdString());
+  base_preset_ = kBuiltIn + name;
   showValues();
+  showPresetState();
   throttle_.stop();
   emit parametersEdited(parameters_);
 }

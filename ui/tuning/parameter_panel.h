@@ -5,7 +5,10 @@
 // Edits are throttled: the newest parameter set is sent at most once per kThrottleMs, never a
 // queue of stale ones (and the runner supersedes whatever is still running). Below the
 // thresholds, both methods' results for them (TuningResultsView); beside the built-in presets,
-// the user's own, saved by name (UserPresets).
+// the user's own, saved by name (UserPresets). The chooser always tells the truth about the
+// thresholds in use: the preset they equal, or "<preset> (modified)" once edited away from the
+// last one chosen ("Custom" when none was, e.g. a session's own thresholds); choosing a preset
+// again restores it.
 #include <map>
 #include <string>
 #include <vector>
@@ -20,6 +23,8 @@
 class QComboBox;
 class QCheckBox;
 class QDoubleSpinBox;
+class QGroupBox;
+class QLabel;
 class QPushButton;
 class QSlider;
 
@@ -37,6 +42,10 @@ public:
   static constexpr int kThrottleMs = 30;
   TuningResultsView* results() const { return results_; }
   UserPresets& userPresets() { return user_presets_; }
+  QComboBox* presetChooser() const { return presets_; }
+  // A built-in preset's name ("default", "paper", "slow", "fast") and a spec's unit, as shown.
+  static QString presetTitle(const std::string& name);
+  static QString unitText(const std::string& unit);
 
 public slots:
   // Shows these values (a session opened); emits nothing.
@@ -58,18 +67,25 @@ public slots:
 signals:
   void parametersEdited(const kp::Parameters& parameters);
 
+protected:
+  void changeEvent(QEvent* event) override;
+
 private:
   struct Row {
     const ParameterSpec* spec = nullptr;
     QSlider* slider = nullptr;
     QDoubleSpinBox* spin = nullptr;
     QCheckBox* check = nullptr;
+    QLabel* label = nullptr;
   };
   QWidget* makeRow(const ParameterSpec& spec);
   void edited(const std::string& key, double value);
   void showValues();
   static QString groupTitle(const std::string& group);
-  void fillPresets(const QString& select_user = {});
+  void fillPresets();
+  void showPresetState();  // selects the preset in use, or says the thresholds were modified
+  QString presetName(const QString& data) const;
+  void retranslate();
   void askPresetName();
   void updateDeleteButton();
 
@@ -78,6 +94,10 @@ private:
   QComboBox* presets_ = nullptr;
   QPushButton* save_preset_ = nullptr;
   QPushButton* delete_preset_ = nullptr;
+  QLabel* preset_label_ = nullptr;
+  std::map<std::string, QGroupBox*> group_boxes_;
+  QString base_preset_;  // combo data of the preset last chosen (or matched); empty: none
+  std::vector<std::pair<QString, Parameters>> known_presets_;  // combo data -> its values
   TuningResultsView* results_ = nullptr;
   UserPresets user_presets_;
   QTimer throttle_;
