@@ -13,13 +13,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "interface_preferences.h"
 #include "language.h"
 
 namespace kp::ui {
 namespace {
 
-constexpr int kMinPercent = 50;
-constexpr int kMaxPercent = 300;
+constexpr int kMinPercent = InterfacePreferences::kMinTextPercent;
+constexpr int kMaxPercent = InterfacePreferences::kMaxTextPercent;
 
 // Fonts that draw kana and kanji with Japanese glyph shapes, most common on Linux first; missing
 // ones are skipped by Qt. The install step brings Noto Sans CJK.
@@ -59,8 +60,9 @@ int interface_font_percent() {
   return static_cast<int>(std::lround(100.0 * size_of(QApplication::font()) / base));
 }
 
-PreferencesDialog::PreferencesDialog(Language& language, QWidget* parent)
-    : QDialog(parent), language_(language) {
+PreferencesDialog::PreferencesDialog(Language& language, QWidget* parent,
+                                     InterfacePreferences* remember)
+    : QDialog(parent), language_(language), remember_(remember) {
   language_label_ = new QLabel(this);
   language_box_ = new QComboBox(this);
   // Each language is named in itself, never translated: someone who cannot read the current
@@ -101,10 +103,12 @@ void PreferencesDialog::choose_language(int index) {
     language_box_->setCurrentIndex(std::max(0, language_box_->findData(language_.current())));
   }
   apply_interface_font(font_scale_->value(), language_.current());
+  if (remember_) remember_->setLanguage(language_.current());
 }
 
 void PreferencesDialog::choose_font_scale(int percent) {
   apply_interface_font(percent, language_.current());
+  if (remember_) remember_->setTextPercent(percent);
 }
 
 void PreferencesDialog::changeEvent(QEvent* event) {

@@ -1,7 +1,8 @@
 #pragma once
 // Edit > Preferences: the interface language (switched at once, without a restart: the Language
 // installs the new catalogue and every widget retranslates on the LanguageChange Qt sends) and
-// the size of the interface text. Changes apply as soon as they are made.
+// the size of the interface text. Changes apply as soon as they are made, and are remembered
+// for the next run when the dialog is given InterfacePreferences.
 #include <QDialog>
 #include <QFont>
 #include <QString>
@@ -12,6 +13,7 @@ class QSpinBox;
 
 namespace kp::ui {
 
+class InterfacePreferences;
 class Language;
 
 // The interface font: the platform's general font scaled by percent (clamped to 50..300), with
@@ -26,7 +28,9 @@ int interface_font_percent();
 class PreferencesDialog : public QDialog {
   Q_OBJECT
 public:
-  PreferencesDialog(Language& language, QWidget* parent = nullptr);
+  // remember: where the choices are kept for the next run (null: this run only).
+  PreferencesDialog(Language& language, QWidget* parent = nullptr,
+                    InterfacePreferences* remember = nullptr);
 
   QComboBox* language_box() const { return language_box_; }
   QSpinBox* font_scale_box() const { return font_scale_; }
@@ -40,6 +44,7 @@ private:
   void choose_font_scale(int percent);
 
   Language& language_;
+  InterfacePreferences* remember_;
   QLabel* language_label_ = nullptr;
   QComboBox* language_box_ = nullptr;
   QLabel* font_label_ = nullptr;

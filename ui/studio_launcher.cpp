@@ -7,6 +7,7 @@
 
 #include <cstdio>
 
+#include "interface_preferences.h"
 #include "language.h"
 #include "main_window.h"
 #include "preferences_dialog.h"
@@ -31,23 +32,26 @@ int run_studio(QApplication& app) {
   parser.addPositionalArgument("session", QStringLiteral("Session file to open."), "[SESSION.json]");
   parser.process(app);
 
+  // What File > Preferences chose last time, unless --lang says otherwise for this run.
+  InterfacePreferences preferences;
   Language language;
-  const QString code = parser.isSet(lang) ? parser.value(lang) : Language::system_default();
+  const QString code = preferences.startLanguage(parser.isSet(lang) ? parser.value(lang) : QString());
   if (code != "ja" && code != "en") {
     std::fprintf(stderr, "keypose-studio: --lang must be ja or en\n");
     return 2;
   }
   language.set(code);
-  apply_interface_font(100, language.current());  // Japanese glyphs for kanji from the start
+  // Japanese glyphs for kanji from the start
+  apply_interface_font(preferences.startTextPercent(), language.current());
 
   QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/keypose-studio.svg")));
   MainWindow window;
   const bool taking_screenshot = parser.isSet(screenshot);
   // A screenshot run must never wait for a person: no dialogs.
   window.setProperty("noDialogs", taking_screenshot);
-  QObject::connect(&window, &MainWindow::preferencesRequested, &window, [&language, &window] {
-    PreferencesDialog preferences(language, &window);
-    preferences.exec();
+  QObject::connect(&window, &MainWindow::preferencesRequested, &window, [&language, &window, &preferences] {
+    PreferencesDialog dialog(language, &window, &preferences);
+    dialog.exec();
   });
   window.show();
 
