@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "audio/tempo_estimator.h"
 
@@ -17,15 +18,21 @@ constexpr double kLagSpanS = 4.0;
 constexpr double kToothHalfWidth = 0.1;
 // How far the local tempo may stray from the dance's metrical level (a factor either way).
 constexpr double kLevelSpan = 1.3;
-// The slowest tempo of stops searched for the metrical level: a 2.4-s period, four beats at
-// 100 BPM. Slower, the phrase structure (seen at 18 BPM on a development seed) can win.
-constexpr double kSlowestStopBpm = 25.0;
+// What the motion's tempo path pays per 1 % step between windows (music: 0.04). Ten times the
+// music's: a window holds only a few stops, and near the ends of a dance they can make a wrong
+// tempo score well (an accelerando's last 2.5 s drifted to 102 BPM at 0.04 in a test); on the
+// development seeds F1 0.985 / 0.984 / 0.994 at 0.04, 0.989 / 0.985 / 0.994 at 0.15 to 1.0.
+constexpr double kMotionChangeCost = 0.4;
+// The slowest tempo of stops searched for the metrical level: a 2-s period, four beats at
+// 120 BPM. Slower, the phrase structure (peaks at 18 and 26 BPM on two development seeds) can win.
+constexpr double kSlowestStopBpm = 30.0;
 // A finer level is the beat when its summed comb score is at least this share of the best.
-// Measured on development seeds 6000-6023 and 7000-7023: the beat scores 0.29-1.0 of the best,
-// twice the beat at most 0.15, 3/2 of it at most 0.25.
+// Measured on development seeds 6000-6023, 7000-7023 and 8000-8023: the beat scores 0.28-1.0 of
+// the best, twice the beat at most 0.15.
 constexpr double kFinerLevelShare = 0.22;
-// A multiple's score is the best within this (log) distance of it: an accelerando smears it.
-constexpr double kMultipleTolerance = 0.04;
+// A multiple's score is the best within this (log) distance of it, about ±10 %: an accelerando
+// of 15 % smears each level over ±7 %.
+constexpr double kMultipleTolerance = 0.1;
 
 }  // namespace
 
@@ -116,7 +123,13 @@ std::vector<double> motion_local_period_frames(const std::vector<float>& pulse, 
   if (local_period_frames(pulse, s, pool).empty()) return {};
   const double top = *std::max_element(pooled.begin(), pooled.end());
   if (!(top > 0.0)) return {};
-  const std::size_t winner = std::size_t(std::max_element(pooled.begin(), pooled.end()) - pooled.begin());
+  // The stops' level: the best peak of the summed scores, not the slow end of the search (a
+  // score still rising there belongs to the phrases, seen at 25 BPM on a development seed).
+  std::size_t winner = std::size_t(std::max_element(pooled.begin(), pooled.end()) - pooled.begin());
+  double peak = -1.0;
+  for (std::size_t j = 0; j + 1 < pooled.size(); ++j)
+    if (pooled[j] >= pooled[j + 1] && (j == 0 || pooled[j] >= pooled[j - 1]) && pooled[j] > peak)
+      peak = pooled[j], winner = j;
   const double winner_bpm = 60.0 * rate / periods[winner];
   // The beat: of the multiples of the stops' tempo that the stops still support (whose comb
   // scores at least kFinerLevelShare of the best), the one nearest the tempo prior. A dancer
@@ -125,30 +138,40 @@ std::vector<double> motion_local_period_frames(const std::vector<float>& pulse, 
   // beat the stops alone cannot tell when they all fall an even number of beats apart (a dance
   // stopping every beat at 60 BPM looks like one stopping every other beat at 120): the prior
   // decides, as a listener's preference for about 110 BPM does (bench/README.md, "Analysis").
-  const auto score_near = [&](double bpm) {
-    double best = -1.0;
-    for (std::size_t j = 0; j < periods.size(); ++j)
-      if (std::fabs(std::log(60.0 * rate / periods[j] / bpm)) < kMultipleTolerance) best = std::max(best, pooled[j]);
+  // The best candidate within kMultipleTolerance of `bpm`: {score, its tempo}; score -1 if none.
+  const auto peak_near = [&](double bpm) {
+    std::pair<double, double> best{-1.0, bpm};
+    for (std::size_t j = 0; j < periods.size(); ++j) {
+      const double b = 60.0 * rate / periods[j];
+      if (std::fabs(std::log(b / bpm)) < kMultipleTolerance && pooled[j] > best.first) best = {pooled[j], b};
+    }
     return best;
   };
   // Levels are nested: from the stops' level, either by twos (2, 4, 8) or by threes (3, 6, 12),
-  // whichever its first step supports better; each step is taken while the stops support it.
-  const int step = score_near(3.0 * winner_bpm) > score_near(2.0 * winner_bpm) ? 3 : 2;
+  // whichever its first step supports better; each step is taken while the stops support it, to
+  // the best-scoring tempo near the multiple (an accelerando smears each level over ±7 %).
+  const int step = peak_near(3.0 * winner_bpm).first > peak_near(2.0 * winner_bpm).first ? 3 : 2;
+  std::vector<double> levels = {winner_bpm};
+  for (;;) {
+    const auto [score, bpm] = peak_near(step * levels.back());
+    if (score < kFinerLevelShare * top) break;
+    levels.push_back(bpm);
+  }
   double level_bpm = 0.0;
-  for (double bpm = winner_bpm; bpm <= max_bpm; bpm *= step) {
-    if (bpm > winner_bpm && score_near(bpm) < kFinerLevelShare * top) break;
-    if (bpm < min_bpm) continue;
+  for (double bpm : levels) {
+    if (bpm < min_bpm || bpm > max_bpm) continue;
     if (!(level_bpm > 0.0) || std::fabs(std::log(bpm / s.prior_bpm)) < std::fabs(std::log(level_bpm / s.prior_bpm)))
       level_bpm = bpm;
   }
   // No supported level inside the range: the first level of the chain inside it.
-  for (double bpm = winner_bpm; !(level_bpm > 0.0) && bpm <= max_bpm; bpm *= step)
+  for (double bpm = levels.back(); !(level_bpm > 0.0) && bpm <= max_bpm; bpm *= step)
     if (bpm >= min_bpm) level_bpm = bpm;
   if (!(level_bpm > 0.0)) return {};
   // Then the tempo over time at that level: within kLevelSpan of it either way (an accelerando or
   // a ritardando that large stays followed; a jump to another metrical level cannot happen).
   LocalTempoSettings narrow = s;
   narrow.prior_octaves = 1e3;  // the level is chosen: no pull towards the prior within it
+  narrow.change_cost = kMotionChangeCost;
   narrow.min_bpm = std::max(min_bpm, level_bpm / kLevelSpan);
   narrow.max_bpm = std::min(max_bpm, level_bpm * kLevelSpan);
   if (!(narrow.max_bpm > narrow.min_bpm)) return {};

@@ -128,7 +128,7 @@ std::vector<double> local_period_frames(const std::vector<float>& novelty, const
   if (std::find(active.begin(), active.end(), 1) == active.end()) return {};
 
   // Viterbi: reward the observation, charge for every 1 % step of tempo change between blocks.
-  const double change_cost = 0.04;
+  const double change_cost = s.change_cost;
   constexpr int kMaxStep = 16;  // at most 16 % per block: a change beyond that takes two blocks
   // ... except a jump of an octave (the same pulse, counted at another metrical level), which
   // must not drag through the tempi between: it costs as much as 12 % of gradual change.

@@ -20,6 +20,8 @@ struct LocalTempoSettings {
   double prior_bpm = 110.0; // centre of the log-normal tempo prior (resolves octave ties)
   double prior_octaves = 0.9;  // its standard deviation, in octaves
   double lag_span_s = 0.0;  // each window's autocorrelation up to this lag (<= 0: 2 x slowest period)
+  // What the tempo path pays for each 1 % step of tempo between consecutive windows.
+  double change_cost = 0.04;
 };
 
 // The tempo candidates of the tempogram, as periods in frames: from the fastest tempo to the
