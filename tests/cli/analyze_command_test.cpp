@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -109,6 +110,63 @@ TEST_F(AnalyzeCommand, ParamsFileAndTypedTempo) {
   EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 103.0, 1e-9);
   std::ofstream(params) << R"({"hands.stop_ratio": 5})";
   expect_failure({"analyze", "--motion", kMacarena, "--params", params}, 1, "hands.stop_ratio");
+}
+
+// --tempo without --first-beat on a generated dance (truth known): the grid is exactly the typed
+// tempo and its phase is read from the stops, so it lands on the true beats and the key poses are
+// found; with --first-beat the grid goes through the given time. Without --tempo the rhythm is
+// read from the motion alone and finds the same tempo.
+TEST_F(AnalyzeCommand, TypedTempoOnAGeneratedDance) {
+  const fs::path perf = dir_ / "perf";
+  ASSERT_EQ(run({"synth", "--out", perf.string(), "--seed", "731", "--duration", "24", "--bpm", "110",
+                 "--format", "c3d", "--quiet"}).exit_code, 0);
+  const auto truth = nlohmann::json::parse(std::ifstream(perf / "truth.json"));
+  std::vector<double> beats, keyposes;
+  for (const auto& b : truth["beats"]) beats.push_back(b.get<double>());
+  for (const auto& k : truth["keyposes"]) keyposes.push_back(k["time_s"].get<double>());
+  ASSERT_GT(beats.size(), 20u);
+  ASSERT_GT(keyposes.size(), 5u);
+  const double period = 60.0 / 110.0;
+  const std::string motion = (perf / "motion.c3d").string();
+  // Share of the true beats from the first key pose on with an analysed beat within period / 10,
+  // and of the true key poses with a detected one within a quarter period.
+  auto near_share = [](const std::vector<double>& truth_times, const nlohmann::json& found, double tol,
+                       double from) {
+    int n = 0, hit = 0;
+    for (double t : truth_times) {
+      if (t < from) continue;
+      ++n;
+      for (const auto& f : found)
+        if (std::fabs((f.is_object() ? f["time_s"].get<double>() : f.get<double>()) - t) <= tol) {
+          ++hit;
+          break;
+        }
+    }
+    return n ? double(hit) / n : 0.0;
+  };
+  auto r = run({"analyze", "--motion", motion, "--tempo", "110"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["beat_source"], "tempo");
+  EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 110.0, 1e-9);
+  ASSERT_GT(j["beats"].size(), 2u);
+  EXPECT_NEAR(j["beats"][1].get<double>() - j["beats"][0].get<double>(), period, 1e-9);
+  EXPECT_GE(near_share(beats, j["beats"], 0.1 * period, keyposes.front()), 0.95);
+  EXPECT_GE(near_share(keyposes, j["keyposes"], 0.25 * period, 0.0), 0.9);
+
+  r = run({"analyze", "--motion", motion, "--tempo", "110", "--first-beat", "2.0"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  bool through = false;
+  for (const auto& b : j["beats"]) through |= std::fabs(b.get<double>() - 2.0) < 1e-9;
+  EXPECT_TRUE(through);
+
+  r = run({"analyze", "--motion", motion});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["beat_source"], "motion");
+  EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 110.0, 2.5);
+  EXPECT_GE(near_share(keyposes, j["keyposes"], 0.25 * period, 0.0), 0.9);
 }
 
 TEST_F(AnalyzeCommand, MusicGivesBeatsOnTheMotionClock) {
