@@ -14,12 +14,13 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "analysed_window.h"
 #include "annotation/session_file.h"
 #include "main_window.h"
 #include "review/key_pose_model.h"
 #include "skeleton/key_pose_gallery.h"
 #include "skeleton/key_pose_thumbnail.h"
-#include "synthetic_performance.h"
+#include "skeleton/pixel_census.h"  // tests/ui/skeleton/, next to this file
 #include "time_cursor.h"
 #include "workspace/key_pose_note_editor.h"
 #include "workspace/key_pose_panel.h"
@@ -34,14 +35,7 @@ namespace {
 
 // The share of the image's pixels that are (nearly) this colour.
 double share_of(const QImage& image, const QColor& colour) {
-  int n = 0;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const QColor c = image.pixelColor(x, y);
-      n += std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
-               std::abs(c.blue() - colour.blue()) < 12;
-    }
-  return double(n) / (image.width() * image.height());
+  return double(kp::test::count_colour(image, colour)) / (image.width() * image.height());
 }
 
 QAction* action_named(QWidget* window, const QString& text) {
@@ -84,13 +78,10 @@ private slots:
     // A minute: more key poses than the window is wide, so scrolling into view is needed.
     perf_ = new SyntheticPerformance(60.0, 100.0);
     window_ = new MainWindow;
-    window_->setProperty("noDialogs", true);
-    window_->recovery()->autosave()->setRecoveryDirectory(dir_.filePath(QStringLiteral("recovery")));
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_));
-    QSignalSpy finished(window_, &MainWindow::analysisFinished);
-    window_->openFromCommandLine({}, perf_->music, perf_->motion);
-    QVERIFY2(finished.wait(180000), "the analysis never finished");
+    QVERIFY2(open_analysed(*window_, *perf_, dir_.filePath(QStringLiteral("recovery"))),
+             "the analysis never finished");
     QVERIFY(window_->review()->keyPoseCount() >= 20);
     window_->activateWindow();
   }

@@ -15,9 +15,9 @@
 #include <QTranslator>
 #include <QtTest>
 
+#include "analysed_window.h"
 #include "main_window.h"
 #include "review/key_pose_model.h"
-#include "synthetic_performance.h"
 #include "tuning/parameter_panel.h"
 #include "workspace/open_performance.h"
 #include "workspace/session_recovery.h"
@@ -174,11 +174,9 @@ private slots:
     Parameters tuned;
     {
       kp::ui::MainWindow window;
-      window.setProperty("noDialogs", true);
-      window.recovery()->autosave()->setRecoveryDirectory(dir_.filePath(QStringLiteral("recovery1")));
+      QVERIFY2(open_analysed(window, perf, dir_.filePath(QStringLiteral("recovery1"))),
+               "the analysis never finished");
       QSignalSpy finished(&window, &kp::ui::MainWindow::analysisFinished);
-      window.openFromCommandLine({}, perf.music, perf.motion);
-      QVERIFY2(finished.wait(120000), "the analysis never finished");
       ParameterPanel* panel = window.parameterPanel();
       spin_of(*panel, kKey)->setValue(0.25);
       QCOMPARE(panel->presetChooser()->currentText(), QStringLiteral("Default (modified)"));

@@ -2,6 +2,7 @@
 // Where the skeleton's colours are in a rendered image: counts, centroids and extents of the red
 // (left), green (right), near-white (centre) and yellow (centre of mass) pixels. Thresholds sit
 // well inside the colours of skeleton_style.h and well away from the grey floor grid.
+#include <QColor>
 #include <QImage>
 #include <algorithm>
 #include <functional>
@@ -26,6 +27,18 @@ struct Census {
   double mean_x = 0, mean_y = 0;
   int min_x = 1 << 30, max_x = -1, min_y = 1 << 30, max_y = -1;
 };
+
+// How many pixels of the image are (nearly) this colour: channel differences summing below 12.
+inline int count_colour(const QImage& image, const QColor& colour) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n += std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
+               std::abs(c.blue() - colour.blue()) < 12;
+    }
+  return n;
+}
 
 inline Census census(const QImage& image, Hue hue) {
   Census c;

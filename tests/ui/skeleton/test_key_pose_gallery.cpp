@@ -27,18 +27,6 @@ KeyPose key(double t, KeyPoseStatus s) {
   return k;
 }
 
-// How many pixels of the image are (nearly) this colour.
-int count_colour(const QImage& image, QColor colour) {
-  int n = 0;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const QColor c = image.pixelColor(x, y);
-      n += std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
-               std::abs(c.blue() - colour.blue()) < 12;
-    }
-  return n;
-}
-
 }  // namespace
 
 class KeyPoseGalleryTest : public QObject {
@@ -67,7 +55,7 @@ private slots:
       const QColor status = KeyPoseThumbnail::statusColour(t->status());
       // The frame round the thumbnail (at least its perimeter x 4 px, less the badge) is the
       // status colour...
-      const int frame = count_colour(image, status);
+      const int frame = kp::test::count_colour(image, status);
       QVERIFY2(frame > 2 * (image.width() + image.height()) * 3,
                qPrintable(QString("%1: %2 px").arg(KeyPoseThumbnail::statusName(*t->status())).arg(frame)));
       seen.insert(status.rgb());
