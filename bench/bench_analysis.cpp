@@ -10,7 +10,8 @@
 //                       [--first-seed N] [--set KEY=VALUE]... [--no-music-only]
 //        (default: both; COUNT 16, DURATION 45 s, seeds from 1000; --set changes a parameter
 //        of both rule variants, for development sweeps on other seeds; --no-music-only skips the
-//        music-aware analyses, for quick sweeps of the rhythm read from the motion)
+//        music-aware analyses, for quick sweeps of the rhythm read from the motion; --verbose
+//        lists each false and missed key pose, without music its nearest true beat and pose)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -165,11 +166,29 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     ++levels[int(level)];
     beat_match.add(c.truth.beats_s, reference, no_music.beats.times_s);
     const char* level_name[] = {"right", "DOUBLE", "HALF", "OTHER"};
+    std::string nm_detail;  // verbose: the no-music rule's false detections, near which truth
+    if (verbose) {
+      for (std::size_t i = 0; i < nm.size(); ++i) {
+        if (snm.match[i] >= 0) continue;
+        std::string parts;
+        for (const auto& part : no_music.keyposes_by_method[0][i].parts) parts += " " + part;
+        double beat = 1e9, pose = 1e9;
+        for (double b : c.truth.beats_s)
+          if (std::fabs(b - nm[i]) < std::fabs(beat)) beat = b - nm[i];
+        for (double r : reference)
+          if (std::fabs(r - nm[i]) < std::fabs(pose)) pose = r - nm[i];
+        char line[256];
+        std::snprintf(line, sizeof line, "    no music false %.3f:%s (nearest true beat %+.3f s, key pose %+.3f s)\n",
+                      nm[i], parts.c_str(), beat, pose);
+        nm_detail += line;
+      }
+    }
     if (no_music_only) {
       std::printf("seed %llu  %5.1f%s BPM %3.0f fps: no music F1 %.3f (from motion %.1f BPM%s, %s)\n",
                   (unsigned long long)settings.seed, settings.bpm, settings.accelerate_to_bpm ? "->" : "  ",
                   settings.fps, snm.f1, no_music.beats.bpm, no_music.tempo_doubled ? " doubled" : "",
                   level_name[int(level)]);
+      std::fputs(nm_detail.c_str(), stdout);
       continue;
     }
     const kp::AnalysisResult robust = kp::analyze(c.inputs, params);
@@ -191,6 +210,7 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
                 settings.gaps, decoys.size(), sd.f1, sp.f1, sb.f1, snm.f1, robust.beats.bpm,
                 robust.tempo_doubled ? " doubled" : "", no_music.beats.bpm,
                 no_music.tempo_doubled ? " doubled" : "", level_name[int(level)]);
+    std::fputs(nm_detail.c_str(), stdout);
     if (verbose) {
       for (std::size_t i = 0; i < d.size(); ++i) {
         if (sd.match[i] >= 0) continue;
