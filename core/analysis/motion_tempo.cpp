@@ -5,6 +5,7 @@
 #include <numbers>
 #include <utility>
 
+#include "audio/beat_tracker.h"
 #include "audio/tempo_estimator.h"
 
 namespace kp {
@@ -37,23 +38,7 @@ constexpr double kMultipleTolerance = 0.1;
 }  // namespace
 
 std::vector<float> stop_pulse(const StillnessCurve& stillness, double half_window_s) {
-  const std::vector<float>& v = stillness.values;
-  const int n = int(v.size());
-  const int half = std::max(1, int(std::lround(half_window_s * stillness.rate)));
-  std::vector<double> prefix(std::size_t(n) + 1, 0.0);
-  for (int i = 0; i < n; ++i) prefix[std::size_t(i) + 1] = prefix[std::size_t(i)] + v[std::size_t(i)];
-  std::vector<float> pulse(std::size_t(n), 0.0f);
-  double sum2 = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const int a = std::max(0, i - half), b = std::min(n, i + half + 1);
-    const double mean = (prefix[std::size_t(b)] - prefix[std::size_t(a)]) / double(b - a);
-    pulse[std::size_t(i)] = float(std::max(0.0, v[std::size_t(i)] - mean));
-    sum2 += double(pulse[std::size_t(i)]) * pulse[std::size_t(i)];
-  }
-  const double rms = std::sqrt(sum2 / double(std::max(1, n)));
-  if (rms > 0.0)
-    for (float& x : pulse) x = float(x / rms);
-  return pulse;
+  return detrended_novelty(stillness.values, std::lround(half_window_s * stillness.rate));
 }
 
 StopComb::StopComb(const std::vector<double>& periods, int lags, int min_lag)

@@ -42,27 +42,6 @@ BeatTrack paper_track(const OnsetFunction& d, const BeatTrackerParams& p) {
   return track;
 }
 
-// Compressed, minus its local mean (so that a dense passage does not look like one long onset),
-// half-wave rectified, unit RMS.
-std::vector<float> detrended(std::vector<float> c, double frame_rate) {
-  const long T = long(c.size());
-  const long half = std::max(1L, std::lround(0.25 * frame_rate));
-  std::vector<double> prefix(std::size_t(T) + 1, 0.0);
-  for (long t = 0; t < T; ++t) prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + c[std::size_t(t)];
-  std::vector<float> n(c.size());
-  double sum2 = 0.0;
-  for (long t = 0; t < T; ++t) {
-    const long a = std::max(0L, t - half), b = std::min(T, t + half + 1);
-    const double mean = (prefix[std::size_t(b)] - prefix[std::size_t(a)]) / double(b - a);
-    n[std::size_t(t)] = float(std::max(0.0, c[std::size_t(t)] - mean));
-    sum2 += double(n[std::size_t(t)]) * n[std::size_t(t)];
-  }
-  const double rms = std::sqrt(sum2 / double(std::max(1L, T)));
-  if (rms > 0.0)
-    for (float& v : n) v = float(v / rms);
-  return n;
-}
-
 // Where bass notes and kicks start: the rise of the bass band's amplitude (sqrt of its power,
 // smoothed over +-12 ms so that neither a low note's own period nor the brief spectral splash of
 // a higher note's attack counts) across 24 ms. In amplitude, like sqrt(D), so that the two add
@@ -88,7 +67,8 @@ std::vector<float> novelty_curve(const OnsetFunction& d, const std::vector<float
   const std::vector<float> bass = bass_gain > 0.0 ? bass_rise(low_power, d.frame_rate) : std::vector<float>(c.size(), 0.0f);
   for (std::size_t t = 0; t < c.size(); ++t)
     c[t] = std::sqrt(std::max(0.0f, d.values[t])) + float(bass_gain) * bass[t];
-  return detrended(std::move(c), d.frame_rate);
+  // Compressed (the square root above), minus its local mean over ±0.25 s, rectified, unit RMS.
+  return detrended_novelty(c, std::lround(0.25 * d.frame_rate));
 }
 
 BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const std::vector<float>& low,

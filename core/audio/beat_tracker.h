@@ -6,6 +6,11 @@
 
 namespace kp {
 
+// The curve a tempo and beat tracker reads: `c` minus its mean over ±half_window values (so that a
+// dense passage, or a long stillness, does not look like one long event), half-wave rectified, at
+// unit RMS.
+std::vector<float> detrended_novelty(const std::vector<float>& c, long half_window);
+
 // Paper: the phase t_st in [0, period) maximising R_DP (eq. 4) for a pulse train of the given
 // period, the grid t_st + k * period over the whole signal, and each grid beat moved to the
 // maximum of D within +-15 % of a period (Fig. 3), refined to a fraction of a frame.
