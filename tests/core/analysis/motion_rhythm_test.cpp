@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -81,10 +82,12 @@ struct KnownDance {
   std::vector<double> beats, keyposes;  // motion clock
 };
 
-KnownDance known_dance(uint64_t seed, double bpm, std::optional<double> accelerate_to, double fps) {
+KnownDance known_dance(uint64_t seed, double bpm, std::optional<double> accelerate_to, double fps,
+                       const std::string& tempo_map = "", double duration = 40.0) {
   synth::SynthSettings s;
   s.seed = seed;
-  s.duration_s = 40.0;
+  s.duration_s = duration;
+  s.tempo_map = tempo_map;
   s.bpm = bpm;
   s.accelerate_to_bpm = accelerate_to;
   s.fps = fps;
@@ -162,6 +165,20 @@ TEST(MotionRhythm, FollowsAnAccelerando) {
           << from << " -> " << to << " at " << at << " s";
     }
   }
+}
+
+// A tempo step (90 to 110 BPM within 2 s, `keypose synth --tempo-map`): the local period is each
+// side's, away from the step, and the key poses' beats are found on both sides.
+TEST(MotionRhythm, FollowsATempoStep) {
+  const KnownDance d = known_dance(733, 90.0, std::nullopt, 150.0, "0:90,20:90,22:110,45:110", 45.0);
+  const BeatTrack beats = motion_beats(d);
+  ASSERT_GT(beats.times_s.size(), 20u);
+  for (auto [at, bpm] : {std::pair{10.0, 90.0}, std::pair{32.0, 110.0}}) {
+    const auto e = std::lower_bound(beats.times_s.begin(), beats.times_s.end(), at) - beats.times_s.begin();
+    ASSERT_LT(std::size_t(e), beats.times_s.size());
+    EXPECT_NEAR(beats.local_period_s[std::size_t(e)] * bpm / 60.0, 1.0, 0.04) << at << " s";
+  }
+  EXPECT_GE(beats_found(d, beats.times_s, 0.1), 0.85);
 }
 
 }  // namespace
