@@ -81,6 +81,8 @@ private slots:
     spin->setValue(original + 0.05);  // as typed in
     QCOMPARE(chooser->currentText(), QStringLiteral("Default (modified)"));
     QVERIFY(panel.parameters() != Parameters());
+    panel.resize(420, 900);
+    panel.grab().save(QStringLiteral("tuning_presets_modified.png"));  // to look at
     QVERIFY(edited.wait(1000));
 
     // Choosing the preset again restores it and the "(modified)" entry goes.
