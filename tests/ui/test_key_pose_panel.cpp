@@ -263,6 +263,19 @@ private slots:
     field->clearFocus();
     QCOMPARE(window_->review()->undoStack()->index(), steps + 1);
 
+    // Typing, then going on to the next key pose (Ctrl+Right, a click): the typing is kept for
+    // the key pose it was typed for, as one more undo step.
+    const kp::KeyPose next = document().key_poses()[4];
+    field->setFocus();
+    QTest::keyClicks(field, QStringLiteral(", fan"));
+    window_->cursor()->setTime(next.time_s);
+    QCOMPARE(document().key_pose(key.id)->note, std::string("rest and arms, fan"));
+    QCOMPARE(editor->keyPoseId(), next.id);
+    QCOMPARE(field->text(), QString());
+    QCOMPARE(window_->review()->undoStack()->index(), steps + 2);
+    window_->review()->undoStack()->undo();
+    QCOMPARE(document().key_pose(key.id)->note, std::string("rest and arms"));
+
     // Away from any key pose, there is nothing to annotate.
     window_->cursor()->setTime(0.5 * (document().key_poses()[0].time_s + document().key_poses()[1].time_s));
     QCOMPARE(editor->keyPoseId(), 0);

@@ -29,17 +29,17 @@ KeyPoseNoteEditor::KeyPoseNoteEditor(QWidget* parent) : QWidget(parent) {
 }
 
 void KeyPoseNoteEditor::showKeyPose(const KeyPose* key_pose) {
+  // Copied first: committing edits the document key_pose points into.
   const int id = key_pose ? key_pose->id : 0;
+  const double time_s = key_pose ? key_pose->time_s : 0.0;
+  const KeyPoseStatus status = key_pose ? key_pose->status : KeyPoseStatus::Detected;
+  const QString note = key_pose ? QString::fromStdString(key_pose->note) : QString();
   // Leaving a key pose while typing keeps what was typed, for the one it was typed for.
   if (id != id_ && note_->isModified()) commit();
   id_ = id;
-  if (key_pose) {
-    time_s_ = key_pose->time_s;
-    status_ = key_pose->status;
-    stored_ = QString::fromStdString(key_pose->note);
-  } else {
-    stored_.clear();
-  }
+  time_s_ = time_s;
+  status_ = status;
+  stored_ = note;
   // An undo or another view changed the note: show it, unless it is being typed right now.
   if (!note_->isModified() && note_->text() != stored_) note_->setText(stored_);
   note_->setEnabled(id_ != 0);
