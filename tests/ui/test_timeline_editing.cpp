@@ -3,7 +3,8 @@
 // frames, Shift free, a guide line, one undo step, Esc cancels, edited beats drawn apart, key
 // poses snap to the corrected beat), beats added and deleted with B and Shift+B, and threshold
 // lines dragged on their speed curves (the parameter panel follows, the analysis re-runs with the
-// new value, Esc puts it back). Real QMouseEvents on the QCustomPlot; the model is checked.
+// new value, Esc puts it back), and the lanes' text at 150 % (no overlaps). Real QMouseEvents
+// on the QCustomPlot; the model is checked.
 #include <qcustomplot.h>
 #include <QAction>
 #include <QDoubleSpinBox>
@@ -335,8 +336,10 @@ private slots:
     QCOMPARE(panel->parameters().get("hands.stop_ratio"), before_ratio);
 
     QSignalSpy dragged(timeline(), &TimelineWidget::thresholdDragged);
+    // Up by a fifth of the lane's height, in steps (the ratio stays inside its range).
+    const int up = std::max(4, left->rect()->height() / 5);
     QTest::mousePress(plot(), Qt::LeftButton, {}, {x, y});
-    for (int dy = 4; dy <= 16; dy += 4) drag_move(plot(), {x, y - dy});
+    for (int dy = 1; dy <= up; ++dy) drag_move(plot(), {x, y - dy});
     QVERIFY(timeline()->thresholdDrag()->dragging());
     QVERIFY(!dragged.isEmpty());
     QCOMPARE(dragged.last().at(0).toString(), QStringLiteral("hands.stop_ratio"));
@@ -364,9 +367,9 @@ private slots:
     if (ratio * reference > used.get("hands.stop_floor")) {
       const double half_step_px = 0.005 * reference / axis->range().size() * left->rect()->height();
       QVERIFY2(
-          std::abs(axis->coordToPixel(line) - (y - 16)) <= half_step_px + 1,
+          std::abs(axis->coordToPixel(line) - (y - up)) <= half_step_px + 1,
           qPrintable(
-              QString("line at %1 px, pointer at %2").arg(axis->coordToPixel(line)).arg(y - 16)));
+              QString("line at %1 px, pointer at %2").arg(axis->coordToPixel(line)).arg(y - up)));
     }
     QVERIFY(timeline()->thresholdDrag()->labelText().contains(QStringLiteral("m/s")));
     picture(window_, "threshold-drag");
@@ -376,7 +379,7 @@ private slots:
             .reference[int(kp::Part::RightHand)];
     QVERIFY(std::abs(right->stopLine()->point1->coords().y() -
                      std::max(ratio * right_reference, used.get("hands.stop_floor"))) < 1e-9);
-    QTest::mouseRelease(plot(), Qt::LeftButton, {}, {x, y - 16});
+    QTest::mouseRelease(plot(), Qt::LeftButton, {}, {x, y - up});
     QVERIFY(!timeline()->thresholdDrag()->dragging());
 
     // The panel's throttled path re-runs the analysis with the new value; its lines are where the
@@ -403,6 +406,44 @@ private slots:
     QVERIFY(std::abs(spin->value() - ratio) < 1e-9);
     QTest::mouseRelease(plot(), Qt::LeftButton, {}, {x, y2 + 8});
     QVERIFY(std::abs(left->stopLine()->point1->coords().y() - line) < 1e-9);
+  }
+
+  // Last: it changes the interface font. At 150 % text every lane is at least a few lines high
+  // (the lanes scroll rather than shrink), no label is longer than its lane, and no two tick
+  // labels of a lane, nor a lane's top tick and the lane above, come closer than a line.
+  void laneTextFitsAtALargeTextSize() {
+    const QFont normal = QApplication::font();
+    const int normal_height = plot()->minimumHeight();
+    QFont large = normal;
+    large.setPointSizeF(normal.pointSizeF() * 1.5);
+    QApplication::setFont(large);
+    QApplication::processEvents();
+    timeline()->replotNow();
+    timeline()->replotNow();  // the first one thins the ticks for the new sizes
+    const int line = QFontMetrics(large).height();
+    QVERIFY(line > QFontMetrics(normal).height());
+    QVERIFY2(plot()->minimumHeight() > normal_height * 1.3,
+             qPrintable(QString("%1 -> %2").arg(normal_height).arg(plot()->minimumHeight())));
+    for (SpeedLane* lane : timeline()->speedLanes()) {
+      QCPAxis* axis = lane->rect()->axis(QCPAxis::atLeft);
+      QCOMPARE(axis->labelFont().pointSizeF(), large.pointSizeF());
+      QVERIFY(lane->rect()->height() >= 2 * line);
+      QVERIFY2(QFontMetrics(axis->labelFont()).horizontalAdvance(axis->label()) <=
+                   lane->rect()->outerRect().height(),
+               qPrintable(axis->label()));
+      const QVector<double> ticks = axis->tickVector();
+      std::vector<double> shown;
+      for (double t : ticks)
+        if (axis->range().contains(t)) shown.push_back(axis->coordToPixel(t));
+      QVERIFY(!shown.empty());
+      for (std::size_t i = 1; i < shown.size(); ++i)
+        QVERIFY2(std::abs(shown[i] - shown[i - 1]) >= line, qPrintable(axis->label()));
+      const double top = *std::min_element(shown.begin(), shown.end());
+      QVERIFY2(top - lane->rect()->top() >= 0.5 * line - 1, qPrintable(axis->label()));
+    }
+    QApplication::setFont(normal);
+    QApplication::processEvents();
+    QCOMPARE(plot()->minimumHeight(), normal_height);
   }
 };
 

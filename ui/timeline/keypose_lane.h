@@ -25,6 +25,7 @@ public:
   KeyPoseLane(QCustomPlot* plot, QCPAxisRect* rect);
 
   int stretch() const override { return 8; }
+  double minimumTextLines() const override { return 2.8; }  // two rows of marks, each labelled
   // Shows the detected key poses until a review model supplies marks of its own.
   void setSnapshot(const AnalysisSnapshot& snapshot) override;
   void retranslate() override;

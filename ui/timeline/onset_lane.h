@@ -14,6 +14,7 @@ public:
   OnsetLane(QCustomPlot* plot, QCPAxisRect* rect);
 
   int stretch() const override { return 12; }
+  double minimumTextLines() const override { return 2.2; }  // no ticks
   void setSnapshot(const AnalysisSnapshot& snapshot) override;
   void retranslate() override;
   void visibleRangeChanged(double start, double end) override;

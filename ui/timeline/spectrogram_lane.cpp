@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <QFontMetrics>
+
 #include <qcustomplot.h>
 
 namespace kp::ui {
@@ -91,10 +93,17 @@ void SpectrogramLane::updateFrequencyTicks(int rows) {
   };
   const double log_ticks[] = {100, 300, 1000, 3000, 10000};
   const double linear_ticks[] = {2000, 4000, 8000, 12000, 16000, 20000};
+  // Ticks whose labels would touch the one below are left out (a low lane, a large text size).
+  const double line = QFontMetrics(rect()->axis(QCPAxis::atLeft)->tickLabelFont()).height();
+  const double pixels_per_row = double(std::max(1, rect()->height())) / rows;
+  double last_row = -1e9;
   auto add = [&](double hz) {
     if (hz >= nyquist) return;
+    const double row = row_of(hz);
+    if ((row - last_row) * pixels_per_row < 1.1 * line) return;
+    last_row = row;
     const QString label = hz >= 1000 ? tr("%1 kHz").arg(hz / 1000) : tr("%1 Hz").arg(hz);
-    ticker->addTick(row_of(hz), label);
+    ticker->addTick(row, label);
   };
   if (log_frequency_)
     for (double hz : log_ticks) add(hz);

@@ -23,6 +23,7 @@ public:
   SpectrogramLane(QCustomPlot* plot, QCPAxisRect* rect);
 
   int stretch() const override { return 26; }
+  double minimumTextLines() const override { return 3.0; }
   void setSnapshot(const AnalysisSnapshot& snapshot) override;
   void visibleRangeChanged(double start, double end) override;
   void retranslate() override;

@@ -52,7 +52,8 @@ ThresholdDrag::Line ThresholdDrag::lineAt(const QPoint& pos, int pixels) const {
   Line best;
   double best_distance = pixels;
   for (SpeedLane* lane : lanes_) {
-    if (!lane->rect()->rect().contains(pos)) continue;
+    // A line on the lane's edge can be grabbed from just outside it too.
+    if (!lane->rect()->rect().adjusted(0, -pixels, 0, pixels).contains(pos)) continue;
     for (bool peak : {false, true}) {
       const Line candidate{lane, peak};
       QCPItemStraightLine* item = itemOf(candidate);

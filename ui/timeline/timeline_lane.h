@@ -23,6 +23,8 @@ public:
   QCPAxisRect* rect() const { return rect_; }
   // Relative height in the stack of lanes.
   virtual int stretch() const { return 10; }
+  // The least height, in lines of text, at which the lane's label and ticks stay readable.
+  virtual double minimumTextLines() const { return 3.0; }
   virtual void setSnapshot(const AnalysisSnapshot& snapshot) = 0;
   // Called after the time axis moved and before the replot; lanes with level of detail resample.
   virtual void visibleRangeChanged(double /*start*/, double /*end*/) {}

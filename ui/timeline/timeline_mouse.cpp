@@ -195,8 +195,7 @@ bool TimelineMouse::eventFilter(QObject* watched, QEvent* event) {
 Qt::CursorShape TimelineMouse::shapeAt(const QPoint& pos) const {
   const double t = timeline_->timeAt(pos.x());
   QCPAxisRect* rect = timeline_->laneRectAt(pos);
-  if (!rect) return Qt::ArrowCursor;
-  if (rect == timeline_->keyPoseLane()->rect())
+  if (rect && rect == timeline_->keyPoseLane()->rect())
     return binding_ && binding_->keyPoseNear(t, kGrabPixels * secondsPerPixel())
                ? Qt::SizeHorCursor
                : Qt::ArrowCursor;

@@ -1,6 +1,7 @@
 #include "timeline/timeline_widget.h"
 
 #include <QEvent>
+#include <QScrollArea>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -20,13 +21,21 @@ const QString kCursorLayer = QStringLiteral("cursor");
 }
 
 TimelineWidget::TimelineWidget(TimeCursor* cursor, TimelineViewport* viewport, QWidget* parent)
-    : QWidget(parent), cursor_(cursor), viewport_(viewport), plot_(new QCustomPlot(this)) {
+    : QWidget(parent), cursor_(cursor), viewport_(viewport), plot_(new QCustomPlot(this)),
+      text_fit_(plot_) {
   setAccessibleName(tr("Timeline"));
   plot_->setAccessibleName(tr("Timeline lanes"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(plot_);
-  setMinimumHeight(360);
+  // The lanes scroll when the window is too low for all of them at a readable size (a large
+  // text size): they are never squeezed until their text overlaps.
+  scroll_ = new QScrollArea(this);
+  scroll_->setFrameShape(QFrame::NoFrame);
+  scroll_->setWidgetResizable(true);
+  scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll_->setWidget(plot_);
+  layout->addWidget(scroll_);
+  setMinimumHeight(kMinimumHeight);
 
   plot_->setNoAntialiasingOnDrag(true);
   // Antialiased curves of 70,000 points cost the raster engine most of a frame; the lanes are
@@ -73,7 +82,13 @@ TimelineWidget::TimelineWidget(TimeCursor* cursor, TimelineViewport* viewport, Q
   ticker->setTimeFormat(QStringLiteral("%m:%s.%z"));
   for (const auto& lane : lanes_) lane->rect()->axis(QCPAxis::atBottom)->setTicker(ticker);
 
-  connect(plot_, &QCustomPlot::afterLayout, this, [this] { spectrogram_lane_->refreshIfResized(); });
+  for (const auto& lane : lanes_) text_fit_.addLane(lane->rect(), lane->minimumTextLines());
+  applyFont();
+  connect(plot_, &QCustomPlot::afterLayout, this, [this] {
+    spectrogram_lane_->refreshIfResized();
+    // Labels shortened or ticks thinned for the new sizes: one more replot shows the ticks.
+    if (text_fit_.fit()) plot_->replot(QCustomPlot::rpQueuedReplot);
+  });
   connect(plot_, &QCustomPlot::afterReplot, this, [this] { ++replots_; });
   connect(viewport_, &TimelineViewport::rangeChanged, this, &TimelineWidget::applyRange);
   connect(cursor_, &TimeCursor::timeChanged, this, [this](double t) {
@@ -193,7 +208,16 @@ void TimelineWidget::zoomToSelection() {
 
 void TimelineWidget::replotNow() { plot_->replot(QCustomPlot::rpImmediateRefresh); }
 
+void TimelineWidget::applyFont() {
+  text_fit_.setFont(font());
+  plot_->setMinimumHeight(text_fit_.minimumHeight());
+}
+
 void TimelineWidget::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::FontChange || event->type() == QEvent::ApplicationFontChange) {
+    applyFont();
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+  }
   if (event->type() == QEvent::LanguageChange) {
     for (const auto& lane : lanes_) lane->retranslate();
     key_pose_lane_->rect()->axis(QCPAxis::atBottom)->setLabel(tr("Time (s)"));

@@ -11,8 +11,10 @@
 #include <QWidget>
 
 #include "analysis_snapshot.h"
+#include "timeline/lane_text_fit.h"
 
 class QCustomPlot;
+class QScrollArea;
 class QCPItemStraightLine;
 class QCPItemRect;
 class QCPAxisRect;
@@ -78,12 +80,17 @@ protected:
 
 private:
   void addLane(TimelineLane* lane);
+  // The interface font for the lanes' text, and the least height at which all of it is readable
+  // (below it, the lanes scroll).
+  void applyFont();
+  static constexpr int kMinimumHeight = 360;
   void applyRange(double start, double end);
   void moveCursorLines(double time_s);
 
   TimeCursor* cursor_;
   TimelineViewport* viewport_;
   QCustomPlot* plot_;
+  QScrollArea* scroll_ = nullptr;
   TimelineMouse* mouse_ = nullptr;
   std::vector<std::unique_ptr<TimelineLane>> lanes_;
   SpectrogramLane* spectrogram_lane_ = nullptr;
@@ -96,6 +103,7 @@ private:
   std::optional<std::pair<double, double>> selection_;
   std::shared_ptr<const AnalysisSnapshot> snapshot_;
   long long replots_ = 0;
+  LaneTextFit text_fit_;
 };
 
 }  // namespace kp::ui
