@@ -4,6 +4,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -145,7 +146,10 @@ void KeyPoseGallery::rebuild(std::vector<Column> columns) {
   }
   grid_->setColumnStretch(column, 1);
   grid_->setRowStretch(2, 1);
+  // The new strip keeps the old one's scroll position (e.g. after adding a key pose at 8 min).
+  const int scrolled = scroll_->horizontalScrollBar()->value();
   scroll_->setWidget(strip_);
+  scroll_->horizontalScrollBar()->setValue(scrolled);
   const bool empty = key_thumbs_.empty() && reference_thumbs_.empty();
   empty_->setVisible(empty);
   scroll_->setVisible(!empty);

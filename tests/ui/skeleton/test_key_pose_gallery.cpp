@@ -170,6 +170,38 @@ private slots:
     QVERIFY(gallery.figures().renderCount() <= on_screen + 3);
   }
 
+  void rebuildingKeepsTheViewWhereItWas() {
+    const auto dancer = kp::test::t_pose(true, 2001, 10.0);
+    kp::ui::KeyPoseGallery gallery;
+    kp::ui::TimeCursor cursor;
+    cursor.setDuration(200.0);
+    gallery.setClip(dancer.clip, dancer.body);
+    gallery.setTimeCursor(&cursor);
+    std::vector<KeyPose> keys;
+    for (int i = 0; i < 200; ++i) keys.push_back(key(0.5 + i, KeyPoseStatus::Detected));
+    gallery.setKeyPoses(keys);
+    gallery.resize(600, 220);
+    gallery.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&gallery));
+    cursor.setTime(keys[150].time_s);  // far along the strip
+    QTRY_VERIFY(!gallery.keyPoseThumbnails()[150]->visibleRegion().isEmpty());
+    // Adding one next to it builds the strip again: the view must not jump back to the start.
+    keys.push_back(key(keys[150].time_s + 0.3, KeyPoseStatus::Added));
+    gallery.setKeyPoses(keys);
+    QCoreApplication::processEvents();
+    const auto& thumbs = gallery.keyPoseThumbnails();
+    QVERIFY(thumbs[150]->isCurrent());
+    QVERIFY(!thumbs[150]->visibleRegion().isEmpty());
+    QVERIFY(!thumbs[151]->visibleRegion().isEmpty());  // the one added
+    QVERIFY(thumbs[0]->visibleRegion().isEmpty());
+    // With the cursor on no key pose, the strip stays where it was too.
+    cursor.setTime(keys[150].time_s + 0.6);
+    keys.erase(keys.begin() + 10);
+    gallery.setKeyPoses(keys);
+    QCoreApplication::processEvents();
+    QVERIFY(!gallery.keyPoseThumbnails()[149]->visibleRegion().isEmpty());
+  }
+
   void emptyGallerySaysSo() {
     kp::ui::KeyPoseGallery gallery;
     gallery.setKeyPoses({key(1.0, KeyPoseStatus::Detected)});  // no clip: thumbnails without a figure
