@@ -12,6 +12,7 @@
 #include <QLocale>
 #include <QMimeData>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
@@ -485,7 +486,12 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
   status_->hideProgress();
   snapshot_ = snapshot;
   if (snapshot->result) {
-    review_->applyDetection(*snapshot->result, MergePolicy::KeepDecisions);
+    {
+      // The merge re-marks the key pose lane; its immediate replot would be thrown away at once,
+      // as the timeline replots with the whole snapshot next (one full replot, not two).
+      const QSignalBlocker no_replot(binding_);
+      review_->applyDetection(*snapshot->result, MergePolicy::KeepDecisions);
+    }
     parameters_->showResult(*snapshot->result);
   }
   timeline_->setSnapshot(snapshot);

@@ -56,10 +56,12 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   if (audio_changed) {  // drop the old display data before the new one is computed
     audio_.reset();
     pyramid_.reset();
+    onset_plot_.reset();
     audio_key_ = {};
   }
   if (motion_changed) {
     speeds_.reset();
+    speed_plot_.reset();
     motion_key_ = {};
   }
 
@@ -87,15 +89,22 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
       }
       audio_key_ = audio_key;
     }
+    if (audio_ && (!onset_plot_ || onset_plot_->offset_s != result.offset_s))
+      onset_plot_ = std::make_shared<const OnsetPlotData>(onset_plot_data(audio_->onset, result.offset_s));
     snapshot->audio = audio_;
     snapshot->spectrogram = pyramid_;
+    snapshot->onset_plot = onset_plot_;
   }
   if (inputs.motion) {
     if (motion_changed) {
-      if (const SpeedCurves* s = pipeline_.speeds()) speeds_ = std::make_shared<SpeedCurves>(*s);
+      if (const SpeedCurves* s = pipeline_.speeds()) {
+        speeds_ = std::make_shared<SpeedCurves>(*s);
+        speed_plot_ = std::make_shared<const SpeedPlotData>(speed_plot_data(*speeds_));
+      }
       motion_key_ = motion_key;
     }
     snapshot->speeds = speeds_;
+    snapshot->speed_plot = speed_plot_;
   }
 
   double duration = 0.0;

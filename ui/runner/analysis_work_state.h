@@ -38,6 +38,8 @@ private:
   std::shared_ptr<const AudioAnalysis> audio_;
   std::shared_ptr<const SpectrogramPyramid> pyramid_;
   std::shared_ptr<const SpeedCurves> speeds_;
+  std::shared_ptr<const SpeedPlotData> speed_plot_;
+  std::shared_ptr<const OnsetPlotData> onset_plot_;  // rebuilt when the audio or offset changes
 };
 
 }  // namespace kp::ui

@@ -1,9 +1,13 @@
 #include "skeleton/skeleton_gl_widget.h"
 
+#include <QCoreApplication>
 #include <QMouseEvent>
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
 #include <QOpenGLVersionFunctionsFactory>
+#include <QPainter>
 #include <QTimer>
 #include <QWheelEvent>
 
@@ -11,78 +15,139 @@
 
 namespace kp::ui {
 
-SkeletonGlWidget::SkeletonGlWidget(SkeletonScene* scene, OrbitCamera* camera, QWidget* parent)
-    : QOpenGLWidget(parent), scene_(scene), camera_(camera) {
+SkeletonGlWidget::SkeletonGlWidget(SkeletonScene* scene, OrbitCamera* camera,
+                                   std::unique_ptr<QOpenGLContext> context, int samples,
+                                   QWidget* parent)
+    : QWidget(parent), scene_(scene), camera_(camera), context_(std::move(context)),
+      samples_(samples) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(160, 120);
+  // Every pixel comes from the frame: nothing to erase first.
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  initializeGl();
 }
 
 SkeletonGlWidget::~SkeletonGlWidget() {
-  makeCurrent();
-  releaseGl();
-  doneCurrent();
+  if (context_ && surface_ && context_->makeCurrent(surface_.get())) {
+    renderer_.release();
+    fbo_.reset();
+    context_->doneCurrent();
+  }
 }
 
 void SkeletonGlWidget::setTime(double time_s) {
   if (time_s == time_s_) return;
   time_s_ = time_s;
-  update();
+  redraw();
 }
 
 void SkeletonGlWidget::sceneChanged() {
   grid_stale_ = true;
-  update();
+  redraw();
 }
 
-void SkeletonGlWidget::contextGoingAway() {
-  makeCurrent();
-  releaseGl();
-  doneCurrent();
+void SkeletonGlWidget::redraw() {
+  stale_ = true;
+  if (render_queued_) return;
+  render_queued_ = true;
+  QTimer::singleShot(0, this, [this] {
+    render_queued_ = false;
+    if (!stale_ || !isVisible() || failed_) return;  // a hidden view renders when next painted
+    renderFrame();
+    if (!stale_) update();  // never again and again when OpenGL fails
+  });
 }
 
-void SkeletonGlWidget::releaseGl() {
-  renderer_.release();
-  ready_ = false;
+void SkeletonGlWidget::fail(const QString& reason) {
+  failed_ = true;
+  // Not from inside a paint event: the view replaces this widget in response.
+  QTimer::singleShot(0, this, [this, reason] { emit openGLFailed(reason); });
 }
 
-void SkeletonGlWidget::initializeGL() {
-  // The context is re-created when the widget moves to another window: start again cleanly.
-  releaseGl();
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &SkeletonGlWidget::contextGoingAway,
-          Qt::UniqueConnection);
-  const QSurfaceFormat got = context()->format();
+QString SkeletonGlWidget::noOpenGL() {
+  // The view's own words for it (and their translation): the same problem, said once.
+  return QCoreApplication::translate("kp::ui::SkeletonView",
+                                     "OpenGL is not available on this display.");
+}
+
+bool SkeletonGlWidget::initializeGl() {
+  if (ready_) return true;
+  if (failed_) return false;
+  if (!context_ || !context_->isValid()) {
+    fail(noOpenGL());
+    return false;
+  }
+  surface_ = std::make_unique<QOffscreenSurface>();
+  surface_->setFormat(context_->format());
+  surface_->create();
+  if (!surface_->isValid() || !context_->makeCurrent(surface_.get())) {
+    fail(noOpenGL());
+    return false;
+  }
+  const QSurfaceFormat got = context_->format();
   QString problem;
-  auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(context());
+  auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(context_.get());
   if (got.version() < qMakePair(3, 3) || !gl || !gl->initializeOpenGLFunctions())
     problem = tr("OpenGL %1.%2 only; the 3D view needs OpenGL 3.3.")
                   .arg(got.majorVersion())
                   .arg(got.minorVersion());
   else
     problem = renderer_.initialize(gl, float(devicePixelRatioF()));
+  context_->doneCurrent();
   if (!problem.isEmpty()) {
-    // Not from inside initializeGL: the view replaces this widget in response.
-    QTimer::singleShot(0, this, [this, problem] { emit openGLFailed(problem); });
-    return;
+    fail(problem);
+    return false;
   }
   ready_ = true;
   grid_stale_ = true;
+  return true;
 }
 
-void SkeletonGlWidget::paintGL() {
-  auto* gl = context()->functions();
+void SkeletonGlWidget::renderFrame() {
+  if (!initializeGl() || !context_->makeCurrent(surface_.get())) return;
+  const QSize viewport = (size() * devicePixelRatioF()).expandedTo(QSize(1, 1));
+  if (!fbo_ || fbo_->size() != viewport) {
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+    format.setSamples(samples_);
+    fbo_ = std::make_unique<QOpenGLFramebufferObject>(viewport, format);
+  }
+  fbo_->bind();
+  auto* gl = context_->functions();
   const Rgba bg = skeleton_colours::kBackground;
   gl->glClearColor(bg.r, bg.g, bg.b, 1.0f);
   gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (!ready_) return;
   if (grid_stale_) {
     renderer_.setFloorGrid(scene_->floorGrid());
     grid_stale_ = false;
   }
   scene_->build(time_s_, frame_);
-  const QSize viewport = size() * devicePixelRatioF();
   const float aspect = float(viewport.width()) / float(std::max(1, viewport.height()));
   renderer_.draw(frame_, camera_->projection(aspect) * camera_->view(), viewport);
+  // Shown opaque, as a QOpenGLWidget shows its frame: translucent strokes blended over the
+  // background leave alpha below 1 that must not let the widget behind shine through.
+  image_ = fbo_->toImage(true);
+  image_.reinterpretAsFormat(QImage::Format_RGB32);
+  image_.setDevicePixelRatio(devicePixelRatioF());
+  fbo_->release();
+  context_->doneCurrent();
+  stale_ = false;
   ++frames_drawn_;
+}
+
+QImage SkeletonGlWidget::grabFramebuffer() {
+  if (stale_ || image_.isNull() || image_.size() != size() * devicePixelRatioF()) renderFrame();
+  return ready_ ? image_ : QImage();
+}
+
+void SkeletonGlWidget::paintEvent(QPaintEvent*) {
+  // Out of date (new size, first show): the last frame now, the new one in a moment.
+  if (stale_ || image_.size() != size() * devicePixelRatioF()) redraw();
+  QPainter painter(this);
+  const Rgba bg = skeleton_colours::kBackground;
+  if (image_.size() != size() * devicePixelRatioF())
+    painter.fillRect(rect(), QColor::fromRgbF(bg.r, bg.g, bg.b));
+  if (!image_.isNull()) painter.drawImage(QPoint(0, 0), image_);
 }
 
 void SkeletonGlWidget::mousePressEvent(QMouseEvent* event) {
@@ -106,7 +171,7 @@ void SkeletonGlWidget::mouseMoveEvent(QMouseEvent* event) {
   else
     camera_->pan(float(delta.x()), float(delta.y()), height());
   emit cameraMoved();
-  update();
+  redraw();
 }
 
 void SkeletonGlWidget::mouseReleaseEvent(QMouseEvent* event) {
@@ -117,7 +182,7 @@ void SkeletonGlWidget::mouseReleaseEvent(QMouseEvent* event) {
 void SkeletonGlWidget::wheelEvent(QWheelEvent* event) {
   camera_->zoom(float(event->angleDelta().y()) / 120.0f);  // one notch = 120
   emit cameraMoved();
-  update();
+  redraw();
   event->accept();
 }
 

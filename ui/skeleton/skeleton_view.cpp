@@ -59,22 +59,20 @@ SkeletonView::SkeletonView(QWidget* parent) : QWidget(parent) {
   message_->setAccessibleName(tr("3D view unavailable"));
   stack_->addWidget(message_);
 
-  // Try a context of the kind the view needs before making the GL widget: a QOpenGLWidget whose
-  // context cannot be created just stays black (or aborts on some platforms).
-  QOpenGLContext probe;
-  probe.setFormat(requestedFormat());
-  const QString problem =
-      probe.create() ? formatProblem(probe.format()) : tr("OpenGL is not available on this display.");
+  // Try a context of the kind the view needs before making the GL surface, so the reason can be
+  // shown in its place from the start (a platform without OpenGL has no context at all).
+  auto context = std::make_unique<QOpenGLContext>();
+  context->setFormat(requestedFormat());
+  const QString problem = context->create() ? formatProblem(context->format())
+                                            : tr("OpenGL is not available on this display.");
   if (!problem.isEmpty()) {
     fallBack(problem);
     return;
   }
-  QSurfaceFormat format = requestedFormat();
   // Multisampling doubles the cost of a frame on a software rasteriser (bench_skeleton: 22 ms
   // instead of 10 ms of CPU per frame on llvmpipe), which would cost playback its 60 frames/s.
-  if (software_renderer(probe)) format.setSamples(0);
-  gl_ = new SkeletonGlWidget(&scene_, &camera_, this);
-  gl_->setFormat(format);
+  const int samples = software_renderer(*context) ? 0 : requestedFormat().samples();
+  gl_ = new SkeletonGlWidget(&scene_, &camera_, std::move(context), samples, this);
   gl_->setAccessibleName(tr("3D skeleton"));
   gl_->setAccessibleDescription(
       tr("Drag to turn round the dancer, middle-drag or Shift+drag to pan, wheel to zoom."));
@@ -139,7 +137,7 @@ void SkeletonView::setClip(std::shared_ptr<const MotionClip> clip, const BodyMod
 
 void SkeletonView::setCentreOfMass(std::vector<Eigen::Vector3f> com) {
   scene_.setCentreOfMass(std::move(com));
-  if (gl_) gl_->update();
+  if (gl_) gl_->redraw();
 }
 
 void SkeletonView::setTimeCursor(TimeCursor* cursor) {
@@ -173,7 +171,7 @@ void SkeletonView::frameAll() {
   auto_frame_ = true;
   const QSize s = gl_ ? gl_->size() : size();
   camera_.frame(scene_.bounds(), float(s.width()) / float(std::max(1, s.height())));
-  if (gl_) gl_->update();
+  if (gl_) gl_->redraw();
 }
 
 QImage SkeletonView::grabView() {

@@ -27,22 +27,11 @@ void OnsetLane::retranslate() {
 }
 
 void OnsetLane::setSnapshot(const AnalysisSnapshot& snapshot) {
-  const double offset = snapshot.result ? snapshot.result->offset_s : 0.0;
-  QVector<double> keys, values;
-  if (snapshot.audio) {
-    const OnsetFunction& d = snapshot.audio->onset;
-    keys.resize(qsizetype(d.values.size()));
-    values.resize(keys.size());
-    // Scaled so the loudest onset reaches the top: D has no physical unit worth an axis.
-    float peak = 0.0f;
-    for (float v : d.values) peak = std::max(peak, v);
-    const double scale = peak > 0 ? 1.0 / peak : 1.0;
-    for (qsizetype i = 0; i < keys.size(); ++i) {
-      keys[i] = d.time(int(i)) - offset;  // motion clock
-      values[i] = d.values[std::size_t(i)] * scale;
-    }
-  }
-  onset_->setData(keys, values, true);
+  // D(t), scaled and on the motion clock, was prepared in the analysis worker (no copy here).
+  if (snapshot.onset_plot && snapshot.onset_plot->curve)
+    onset_->setData(snapshot.onset_plot->curve);
+  else
+    onset_->setData(QSharedPointer<QCPGraphDataContainer>::create());  // never clear a shared one
   beats_.setSnapshotBeats(snapshot.result ? snapshot.result->beats.times_s : std::vector<double>{});
 }
 

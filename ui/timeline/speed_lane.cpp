@@ -83,31 +83,15 @@ void SpeedLane::retranslate() {
 }
 
 void SpeedLane::setSnapshot(const AnalysisSnapshot& snapshot) {
-  QVector<double> keys, values;
+  // The curve and its axis top were prepared in the analysis worker: swapping the container in
+  // copies nothing on the UI thread.
   double top = 0.0;
-  if (snapshot.speeds && snapshot.speeds->frame_rate > 0) {
-    const SpeedCurves& curves = *snapshot.speeds;
-    const SpeedCurve& curve = curves[part_];
-    const qsizetype n = qsizetype(curve.speed.size());
-    keys.resize(n);
-    values.resize(n);
-    std::vector<float> sorted;
-    sorted.reserve(std::size_t(n));
-    for (qsizetype i = 0; i < n; ++i) {
-      keys[i] = curves.time(int(i));
-      const float v = curve.speed[std::size_t(i)];
-      const bool ok = curve.valid.empty() || curve.valid[std::size_t(i)];
-      values[i] = ok && std::isfinite(v) ? v : qQNaN();  // a gap shows as a break in the line
-      if (ok && std::isfinite(v)) sorted.push_back(v);
-    }
-    // The axis reaches a little over the 99.5th percentile: one spike must not flatten the rest.
-    if (!sorted.empty()) {
-      auto nth = sorted.begin() + std::ptrdiff_t(0.995 * double(sorted.size() - 1));
-      std::nth_element(sorted.begin(), nth, sorted.end());
-      top = *nth * 1.1;
-    }
+  if (snapshot.speed_plot && snapshot.speed_plot->curves[int(part_)]) {
+    speed_->setData(snapshot.speed_plot->curves[int(part_)]);
+    top = snapshot.speed_plot->tops[int(part_)];
+  } else {
+    speed_->setData(QSharedPointer<QCPGraphDataContainer>::create());  // never clear a shared one
   }
-  speed_->setData(keys, values, true);
 
   QVector<double> ck, cv;
   if (snapshot.result) {

@@ -3,10 +3,10 @@
 // whichever way the dancer faces; the view follows the shared cursor by time, interpolating
 // between frames; the centre of mass shows; nothing but the floor without a clip.
 #include <QApplication>
-#include <QOpenGLWidget>
 #include <QtTest>
 
 #include "pixel_census.h"
+#include "skeleton/skeleton_gl_widget.h"
 #include "skeleton/skeleton_view.h"
 #include "skeleton_test_poses.h"
 #include "time_cursor.h"
@@ -173,7 +173,7 @@ private slots:
     const auto dancer = kp::test::t_pose(true);
     view.setClip(dancer.clip, dancer.body);
     render(view);
-    QWidget* surface = view.findChild<QOpenGLWidget*>();
+    QWidget* surface = view.findChild<kp::ui::SkeletonGlWidget*>();
     QVERIFY(surface);
     const float azimuth = view.camera().azimuth(), distance = view.camera().distance();
     const Eigen::Vector3f target = view.camera().target();
@@ -204,6 +204,30 @@ private slots:
     QTest::keyClick(surface, Qt::Key_1);
     QVERIFY(std::abs(view.camera().azimuth() - azimuth) < 1e-4f);
     QVERIFY(std::abs(view.camera().distance() - distance) < 1e-3f);
+  }
+
+  void showsTheFrameItRendered() {
+    // The surface paints the very frame grabView() returns (rendered once, read back, drawn as an
+    // image in the raster window): what a person sees is what the other tests measure.
+    kp::ui::SkeletonView view;
+    const auto dancer = kp::test::t_pose(true);
+    view.setClip(dancer.clip, dancer.body);
+    view.showFront();
+    const QImage frame = render(view).convertToFormat(QImage::Format_RGB32);
+    auto* surface = view.findChild<kp::ui::SkeletonGlWidget*>();
+    QVERIFY(surface);
+    const long long drawn = view.framesDrawn();
+    const QImage shown = surface->grab().toImage().convertToFormat(QImage::Format_RGB32);
+    QCOMPARE(view.framesDrawn(), drawn);  // painting again reuses the frame
+    QCOMPARE(shown.size(), frame.size());
+    const auto left = census(frame, Hue::Left), shown_left = census(shown, Hue::Left);
+    QVERIFY(left.count > 200);
+    QCOMPARE(shown_left.count, left.count);
+    QCOMPARE(census(shown, Hue::Right).count, census(frame, Hue::Right).count);
+    // A new time draws a new frame.
+    view.setTime(0.25);
+    view.grabView();
+    QCOMPARE(view.framesDrawn(), drawn + 1);
   }
 
   void cameraActionsHaveShortcutsAndTips() {
