@@ -1,9 +1,12 @@
 // The language and text size chosen in File > Preferences are remembered between runs (issue 10):
 // the dialog writes them to the settings, a later run (a new InterfacePreferences on the same
-// settings) starts in them, and --lang on the command line still wins. Settings live in a
-// temporary folder, never in the user's own.
+// settings) starts in them, and --lang on the command line still wins; keypose-studio itself is
+// run to show it. Settings live in a temporary folder, never in the user's own.
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
+#include <QImage>
+#include <QProcess>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -87,6 +90,46 @@ private slots:
     // ...and they are in the temporary folder, where QSettings was pointed.
     QVERIFY(QFile::exists(QSettings().fileName()));
     QVERIFY2(QSettings().fileName().startsWith(dir_.path()), qPrintable(QSettings().fileName()));
+  }
+
+  // keypose-studio with a remembered language starts in it; --lang overrides it for the run.
+  // Told apart by the window's picture: the same window in the same language gives the same
+  // pixels, another language other ones.
+  void studioStartsInTheRememberedLanguage() {
+    const QString studio = QStringLiteral(KP_BIN_DIR "/keypose-studio");
+    QVERIFY2(QFile::exists(studio), "build keypose-studio first");
+    const auto run = [&](const QString& home, const QString& remembered, const QStringList& args) {
+      QDir(home).mkpath(QStringLiteral("config/Keypose"));
+      if (!remembered.isEmpty()) {
+        QSettings settings(home + QStringLiteral("/config/Keypose/Keypose Studio.conf"), QSettings::IniFormat);
+        settings.setValue(QStringLiteral("interface/language"), remembered);
+      }
+      QProcess process;
+      QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+      env.insert(QStringLiteral("HOME"), home);
+      env.insert(QStringLiteral("XDG_CONFIG_HOME"), home + QStringLiteral("/config"));
+      env.insert(QStringLiteral("XDG_DATA_HOME"), home + QStringLiteral("/data"));
+      env.insert(QStringLiteral("XDG_CACHE_HOME"), home + QStringLiteral("/cache"));
+      env.insert(QStringLiteral("XDG_STATE_HOME"), home + QStringLiteral("/state"));
+      env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));  // the system says English
+      env.insert(QStringLiteral("LC_ALL"), QStringLiteral("C.UTF-8"));
+      process.setProcessEnvironment(env);
+      const QString shot = home + QStringLiteral("/shot.png");
+      process.start(studio, args + QStringList{QStringLiteral("--screenshot"), shot});
+      if (!process.waitForFinished(60000) || process.exitCode() != 0) {
+        qWarning() << process.readAllStandardError();
+        return QImage();
+      }
+      return QImage(shot);
+    };
+    const QImage remembered_ja = run(file(QStringLiteral("run1")), QStringLiteral("ja"), {});
+    const QImage told_ja = run(file(QStringLiteral("run2")), {}, {QStringLiteral("--lang"), QStringLiteral("ja")});
+    const QImage system_en = run(file(QStringLiteral("run3")), {}, {});
+    const QImage overridden = run(file(QStringLiteral("run4")), QStringLiteral("ja"), {QStringLiteral("--lang"), QStringLiteral("en")});
+    for (const QImage* image : {&remembered_ja, &told_ja, &system_en, &overridden}) QVERIFY(!image->isNull());
+    QVERIFY(told_ja != system_en);        // the two languages look different...
+    QVERIFY(remembered_ja == told_ja);    // ...the remembered one is used...
+    QVERIFY(overridden == system_en);     // ...unless --lang says otherwise
   }
 
   void valuesEditedByHandAreIgnored() {
