@@ -5,12 +5,14 @@
 // lines dragged on their speed curves (the parameter panel follows, the analysis re-runs with the
 // new value, Esc puts it back), and the lanes' text at 150 % (no overlaps). Real QMouseEvents
 // on the QCustomPlot; the model is checked.
-#include <qcustomplot.h>
 #include <QAction>
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
+#include <qcustomplot.h>
 
+#include "analysed_window.h"
 #include "analysis/part_candidates.h"
 #include "main_window.h"
 #include "review/key_pose_model.h"
@@ -72,6 +74,7 @@ class TimelineEditingTest : public QObject {
   Q_OBJECT
   SyntheticPerformance* perf_ = nullptr;
   MainWindow* window_ = nullptr;
+  QTemporaryDir recovery_;  // autosaves go here, never to the user's folder
 
   TimelineWidget* timeline() const { return window_->timeline(); }
   QCustomPlot* plot() const { return window_->timeline()->plot(); }
@@ -97,15 +100,12 @@ private slots:
     QCoreApplication::setOrganizationName(QStringLiteral("KeyposeTests"));
     perf_ = new SyntheticPerformance(20.0, 100.0);
     window_ = new MainWindow;
-    window_->setProperty("noDialogs", true);
     window_->resize(1400, 900);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_));
     window_->activateWindow();  // window shortcuts (B, Shift+B) need the active window
     QVERIFY(QTest::qWaitForWindowActive(window_));
-    QSignalSpy finished(window_, &MainWindow::analysisFinished);
-    window_->openFromCommandLine({}, perf_->music, perf_->motion);
-    QVERIFY2(finished.wait(120000), "the analysis never finished");
+    QVERIFY2(open_analysed(*window_, *perf_, recovery_.path()), "the analysis never finished");
     window_->viewport()->setRange(4.0, 10.0);  // 100 BPM: a beat every 0.6 s, ~100 px apart
     timeline()->replotNow();
     QVERIFY(review()->document().beats().size() > 20);
@@ -158,6 +158,17 @@ private slots:
     QCOMPARE(plot()->cursor().shape(), Qt::SizeVerCursor);
     hover(plot(), {x + 40, onsetY()});
     QCOMPARE(plot()->cursor().shape(), Qt::ArrowCursor);
+    // A key pose in its lane.
+    const kp::KeyPose* pose = nullptr;
+    for (const kp::KeyPose& k : review()->document().key_poses())
+      if (k.time_s > window_->viewport()->start() + 0.5 &&
+          k.time_s < window_->viewport()->end() - 0.5)
+        pose = &k;
+    QVERIFY(pose);
+    const int ky = timeline()->keyPoseLane()->rect()->axis(QCPAxis::atLeft)->coordToPixel(1.0);
+    hover(plot(), {timeline()->xAt(pose->time_s) + 3, ky});
+    QCOMPARE(plot()->cursor().shape(), Qt::SizeHorCursor);
+    hover(plot(), {timeline()->xAt(pose->time_s) + 3, onsetY()});
   }
 
   void beatDragSnapsShowsAGuideAndIsOneUndoStep() {
@@ -406,6 +417,26 @@ private slots:
     QVERIFY(std::abs(spin->value() - ratio) < 1e-9);
     QTest::mouseRelease(plot(), Qt::LeftButton, {}, {x, y2 + 8});
     QVERIFY(std::abs(left->stopLine()->point1->coords().y() - line) < 1e-9);
+
+    // A peak line held at the stop speed lies on the stop line: a drag up takes the peak line, a
+    // drag down the stop line.
+    for (const auto& [dy, key] :
+         {std::pair{-6, "hands.peak_ratio"}, std::pair{6, "hands.stop_ratio"}}) {
+      const double at = left->stopLine()->point1->coords().y();
+      left->peakLine()->point1->setCoords(0, at);
+      left->peakLine()->point2->setCoords(1, at);
+      left->peakLine()->setVisible(true);
+      const int ly = int(std::lround(axis->coordToPixel(at)));
+      dragged.clear();
+      QTest::mousePress(plot(), Qt::LeftButton, {}, {x, ly});
+      drag_move(plot(), {x, ly + dy / 2});
+      drag_move(plot(), {x, ly + dy});
+      QVERIFY(!dragged.isEmpty());
+      QCOMPARE(dragged.last().at(0).toString(), QString::fromLatin1(key));
+      QTest::keyClick(plot(), Qt::Key_Escape);
+      QTest::mouseRelease(plot(), Qt::LeftButton, {}, {x, ly + dy});
+    }
+    QCOMPARE(panel->parameters().get("hands.stop_ratio"), ratio);
   }
 
   // Last: it changes the interface font. At 150 % text every lane is at least a few lines high

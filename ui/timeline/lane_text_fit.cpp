@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <QFontMetrics>
 #include <qcustomplot.h>
+#include <QFontMetrics>
 
 namespace kp::ui {
 
