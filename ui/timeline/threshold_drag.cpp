@@ -8,6 +8,7 @@
 #include <QLocale>
 
 #include "timeline/speed_lane.h"
+#include "tuning/parameter_panel.h"
 
 namespace kp::ui {
 
@@ -164,7 +165,7 @@ QString ThresholdDrag::labelText() const {
   if (!line_) return {};
   const ParameterSpec* spec = find_parameter_spec(key_);
   const QString name = QCoreApplication::translate("kp::ParameterSpec", spec->label.c_str());
-  const QString unit = QString::fromStdString(spec->unit);
+  const QString unit = ParameterPanel::unitText(spec->unit);  // as the panel's spin box shows it
   const QLocale locale;
   const double ratio = parameters_.get(key_);
   const double speed = lineSpeed();
