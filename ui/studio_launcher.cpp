@@ -35,7 +35,8 @@ int run_studio(QApplication& app) {
   // What File > Preferences chose last time, unless --lang says otherwise for this run.
   InterfacePreferences preferences;
   Language language;
-  const QString code = preferences.startLanguage(parser.isSet(lang) ? parser.value(lang) : QString());
+  const QString code =
+      preferences.startLanguage(parser.isSet(lang) ? parser.value(lang) : QString());
   if (code != "ja" && code != "en") {
     std::fprintf(stderr, "keypose-studio: --lang must be ja or en\n");
     return 2;
@@ -49,10 +50,11 @@ int run_studio(QApplication& app) {
   const bool taking_screenshot = parser.isSet(screenshot);
   // A screenshot run must never wait for a person: no dialogs.
   window.setProperty("noDialogs", taking_screenshot);
-  QObject::connect(&window, &MainWindow::preferencesRequested, &window, [&language, &window, &preferences] {
-    PreferencesDialog dialog(language, &window, &preferences);
-    dialog.exec();
-  });
+  QObject::connect(&window, &MainWindow::preferencesRequested, &window,
+                   [&language, &window, &preferences] {
+                     PreferencesDialog dialog(language, &window, &preferences);
+                     dialog.exec();
+                   });
   window.show();
 
   // With --screenshot: once the first analysis has finished (or failed: the picture then shows

@@ -29,8 +29,10 @@ private slots:
     QVERIFY(dir_.isValid());
     // The application's own settings (what the launcher uses) go to the temporary folder too.
     QStandardPaths::setTestModeEnabled(true);
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.filePath(QStringLiteral("app")));
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir_.filePath(QStringLiteral("app")));
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                       dir_.filePath(QStringLiteral("app")));
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
+                       dir_.filePath(QStringLiteral("app")));
     QCoreApplication::setOrganizationName(QStringLiteral("KeyposeTests"));
     QCoreApplication::setApplicationName(QStringLiteral("interface_preferences"));
   }
@@ -101,7 +103,8 @@ private slots:
     const auto run = [&](const QString& home, const QString& remembered, const QStringList& args) {
       QDir(home).mkpath(QStringLiteral("config/Keypose"));
       if (!remembered.isEmpty()) {
-        QSettings settings(home + QStringLiteral("/config/Keypose/Keypose Studio.conf"), QSettings::IniFormat);
+        QSettings settings(home + QStringLiteral("/config/Keypose/Keypose Studio.conf"),
+                           QSettings::IniFormat);
         settings.setValue(QStringLiteral("interface/language"), remembered);
       }
       QProcess process;
@@ -123,13 +126,16 @@ private slots:
       return QImage(shot);
     };
     const QImage remembered_ja = run(file(QStringLiteral("run1")), QStringLiteral("ja"), {});
-    const QImage told_ja = run(file(QStringLiteral("run2")), {}, {QStringLiteral("--lang"), QStringLiteral("ja")});
+    const QImage told_ja =
+        run(file(QStringLiteral("run2")), {}, {QStringLiteral("--lang"), QStringLiteral("ja")});
     const QImage system_en = run(file(QStringLiteral("run3")), {}, {});
-    const QImage overridden = run(file(QStringLiteral("run4")), QStringLiteral("ja"), {QStringLiteral("--lang"), QStringLiteral("en")});
-    for (const QImage* image : {&remembered_ja, &told_ja, &system_en, &overridden}) QVERIFY(!image->isNull());
-    QVERIFY(told_ja != system_en);        // the two languages look different...
-    QVERIFY(remembered_ja == told_ja);    // ...the remembered one is used...
-    QVERIFY(overridden == system_en);     // ...unless --lang says otherwise
+    const QImage overridden = run(file(QStringLiteral("run4")), QStringLiteral("ja"),
+                                  {QStringLiteral("--lang"), QStringLiteral("en")});
+    for (const QImage* image : {&remembered_ja, &told_ja, &system_en, &overridden})
+      QVERIFY(!image->isNull());
+    QVERIFY(told_ja != system_en);      // the two languages look different...
+    QVERIFY(remembered_ja == told_ja);  // ...the remembered one is used...
+    QVERIFY(overridden == system_en);   // ...unless --lang says otherwise
   }
 
   void valuesEditedByHandAreIgnored() {

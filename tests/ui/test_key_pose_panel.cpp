@@ -150,11 +150,12 @@ private slots:
     QTest::keyClick(window_, Qt::Key_R);
     QCOMPARE(document().key_pose(key.id)->status, KeyPoseStatus::Rejected);
     QCOMPARE(*thumb->status(), KeyPoseStatus::Rejected);
-    QVERIFY(thumb->accessibleName().contains(KeyPoseThumbnail::statusName(KeyPoseStatus::Rejected)));
+    QVERIFY(
+        thumb->accessibleName().contains(KeyPoseThumbnail::statusName(KeyPoseStatus::Rejected)));
     const QImage image = thumb->grab().toImage();
     QVERIFY(share_of(image, rejected) > 0.1);
     QVERIFY(share_of(image, detected) < 0.01);
-    QCOMPARE(gallery()->rebuildCount(), rebuilds);  // updated in place, not rebuilt
+    QCOMPARE(gallery()->rebuildCount(), rebuilds);    // updated in place, not rebuilt
     QVERIFY(window_->cursor()->time() > key.time_s);  // on to the next
     checkGalleryMatchesTheModel();
 
@@ -182,7 +183,8 @@ private slots:
     QCOMPARE(gallery()->figures().renderCount(), renders + 1);
     // Adding makes a new column; undoing it removes the column again.
     const std::size_t before = gallery()->keyPoseThumbnails().size();
-    const double free_time = 0.5 * (document().key_poses()[10].time_s + document().key_poses()[11].time_s);
+    const double free_time =
+        0.5 * (document().key_poses()[10].time_s + document().key_poses()[11].time_s);
     const int added = model->addKeyPose(free_time);
     QVERIFY(added > 0);
     QCOMPARE(gallery()->keyPoseThumbnails().size(), before + 1);
@@ -277,7 +279,8 @@ private slots:
     QCOMPARE(document().key_pose(key.id)->note, std::string("rest and arms"));
 
     // Away from any key pose, there is nothing to annotate.
-    window_->cursor()->setTime(0.5 * (document().key_poses()[0].time_s + document().key_poses()[1].time_s));
+    window_->cursor()->setTime(
+        0.5 * (document().key_poses()[0].time_s + document().key_poses()[1].time_s));
     QCOMPARE(editor->keyPoseId(), 0);
     QVERIFY(!field->isEnabled());
 

@@ -42,7 +42,8 @@ QDoubleSpinBox* spin_of(ParameterPanel& panel, const std::string& key) {
 void choose(QComboBox* box, const QString& text) {
   box->setFocus();
   QTest::keyClick(box, Qt::Key_Home);
-  for (int i = 0; i < box->count() && box->currentText() != text; ++i) QTest::keyClick(box, Qt::Key_Down);
+  for (int i = 0; i < box->count() && box->currentText() != text; ++i)
+    QTest::keyClick(box, Qt::Key_Down);
 }
 
 // Every text of the panel's context wrapped in brackets: shows which strings went through tr().
@@ -154,16 +155,19 @@ private slots:
     QCoreApplication::processEvents();  // LanguageChange is posted
     QCOMPARE(panel.presetChooser()->currentText(), QStringLiteral("[Default]"));
     QStringList entries;
-    for (int i = 0; i < panel.presetChooser()->count(); ++i) entries << panel.presetChooser()->itemText(i);
+    for (int i = 0; i < panel.presetChooser()->count(); ++i)
+      entries << panel.presetChooser()->itemText(i);
     QVERIFY2(entries.contains(QStringLiteral("[Slow dance]")), qPrintable(entries.join(", ")));
     QCOMPARE(bpm->suffix(), QStringLiteral(" [BPM]"));
     QCOMPARE(spin_of(panel, "hands.stop_floor")->suffix(), QStringLiteral(" [m/s]"));
     QCOMPARE(spin_of(panel, "feet.min_distance")->suffix(), QStringLiteral(" [m]"));
     bool titled = false;
-    for (QGroupBox* box : panel.findChildren<QGroupBox*>()) titled |= box->title() == QStringLiteral("[Beats]");
+    for (QGroupBox* box : panel.findChildren<QGroupBox*>())
+      titled |= box->title() == QStringLiteral("[Beats]");
     QVERIFY(titled);
     bpm->setValue(bpm->value() + 5);
-    QCOMPARE(panel.presetChooser()->currentText(), QStringLiteral("[%1 (modified)]").arg("[Default]"));
+    QCOMPARE(panel.presetChooser()->currentText(),
+             QStringLiteral("[%1 (modified)]").arg("[Default]"));
     QCoreApplication::removeTranslator(&brackets);
     QCoreApplication::processEvents();
     QCOMPARE(panel.presetChooser()->currentText(), QStringLiteral("Default (modified)"));
@@ -184,13 +188,15 @@ private slots:
       QCOMPARE(panel->presetChooser()->currentText(), QStringLiteral("Default (modified)"));
       tuned = panel->parameters();
       QCOMPARE(tuned.get(kKey), 0.25);
-      QVERIFY2(finished.wait(120000), "the re-run never finished");  // the edit re-runs the analysis
+      QVERIFY2(finished.wait(120000),
+               "the re-run never finished");  // the edit re-runs the analysis
       QVERIFY(window.performance()->session().parameters == tuned);
       window.performance()->save(session, window.review()->document(), nlohmann::json());
     }
     kp::ui::MainWindow reopened;
     reopened.setProperty("noDialogs", true);
-    reopened.recovery()->autosave()->setRecoveryDirectory(dir_.filePath(QStringLiteral("recovery2")));
+    reopened.recovery()->autosave()->setRecoveryDirectory(
+        dir_.filePath(QStringLiteral("recovery2")));
     QSignalSpy finished(&reopened, &kp::ui::MainWindow::analysisFinished);
     reopened.openFile(session);
     QVERIFY(reopened.performance()->session().parameters == tuned);

@@ -40,8 +40,9 @@ KeyPoseGallery::KeyPoseGallery(QWidget* parent) : QWidget(parent) {
 
 void KeyPoseGallery::setClip(std::shared_ptr<const MotionClip> clip, const BodyModel& body) {
   clip_ = std::move(clip);
-  figures_.setClip(clip_, clip_ ? std::make_shared<const SkeletonFigure>(SkeletonFigure::build(*clip_, body))
-                                : nullptr);
+  figures_.setClip(
+      clip_, clip_ ? std::make_shared<const SkeletonFigure>(SkeletonFigure::build(*clip_, body))
+                   : nullptr);
   for (auto* list : {&key_thumbs_, &reference_thumbs_})
     for (KeyPoseThumbnail* t : *list) t->update();
 }
@@ -90,7 +91,8 @@ std::vector<KeyPoseGallery::Column> KeyPoseGallery::planColumns() const {
   std::size_t k = 0, r = 0;
   while (k < key_poses_.size() || r < reference_.size()) {
     const bool has_k = k < key_poses_.size(), has_r = r < reference_.size();
-    const bool together = has_k && has_r && std::abs(key_poses_[k].time_s - reference_[r]) <= tolerance_;
+    const bool together =
+        has_k && has_r && std::abs(key_poses_[k].time_s - reference_[r]) <= tolerance_;
     const bool key_first = has_k && (!has_r || key_poses_[k].time_s <= reference_[r]);
     Column c;
     if (together || key_first) c.key = int(k++);

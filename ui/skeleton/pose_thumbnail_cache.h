@@ -20,7 +20,8 @@ namespace kp::ui {
 class PoseThumbnailCache {
 public:
   // The motion the figures show; forgets every pixmap.
-  void setClip(std::shared_ptr<const MotionClip> clip, std::shared_ptr<const SkeletonFigure> figure);
+  void setClip(std::shared_ptr<const MotionClip> clip,
+               std::shared_ptr<const SkeletonFigure> figure);
   bool hasFigure() const { return clip_ && figure_; }
 
   // The pose at time_s framed in a transparent pixmap of `size` (device-independent pixels),

@@ -48,7 +48,9 @@ void KeyPoseNoteEditor::showKeyPose(const KeyPose* key_pose) {
 
 QString KeyPoseNoteEditor::summary() const {
   if (!id_) return tr("No key pose at the cursor");
-  return tr("Key pose at %1 s, %2").arg(time_s_, 0, 'f', 2).arg(KeyPoseThumbnail::statusName(status_));
+  return tr("Key pose at %1 s, %2")
+      .arg(time_s_, 0, 'f', 2)
+      .arg(KeyPoseThumbnail::statusName(status_));
 }
 
 void KeyPoseNoteEditor::commit() {
@@ -61,7 +63,8 @@ void KeyPoseNoteEditor::commit() {
 }
 
 bool KeyPoseNoteEditor::eventFilter(QObject* watched, QEvent* event) {
-  if (watched != note_ || (event->type() != QEvent::ShortcutOverride && event->type() != QEvent::KeyPress))
+  if (watched != note_ ||
+      (event->type() != QEvent::ShortcutOverride && event->type() != QEvent::KeyPress))
     return QWidget::eventFilter(watched, event);
   const int key = static_cast<QKeyEvent*>(event)->key();
   // While typing, Enter and Escape belong to the field, not to the window's keys (Enter adds a
@@ -89,8 +92,9 @@ void KeyPoseNoteEditor::retranslate() {
   label_->setText(tr("&Note:"));
   note_->setPlaceholderText(tr("A note on this key pose"));
   note_->setAccessibleName(tr("Key pose note"));
-  note_->setToolTip(tr("A note on the key pose at the cursor; saved in the session and exported. "
-                       "Enter keeps it, Escape forgets the typing."));
+  note_->setToolTip(
+      tr("A note on the key pose at the cursor; saved in the session and exported. "
+         "Enter keeps it, Escape forgets the typing."));
   what_->setAccessibleName(tr("Selected key pose"));
   what_->setText(summary());
 }

@@ -13,8 +13,12 @@ namespace kp::ui {
 
 KeyPosePanel::KeyPosePanel(KeyPoseModel* model, TimeCursor* cursor,
                            std::function<int()> key_pose_at_cursor, QWidget* parent)
-    : QWidget(parent), model_(model), cursor_(cursor), key_pose_at_cursor_(std::move(key_pose_at_cursor)),
-      gallery_(new KeyPoseGallery(this)), editor_(new KeyPoseNoteEditor(this)) {
+    : QWidget(parent),
+      model_(model),
+      cursor_(cursor),
+      key_pose_at_cursor_(std::move(key_pose_at_cursor)),
+      gallery_(new KeyPoseGallery(this)),
+      editor_(new KeyPoseNoteEditor(this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
@@ -56,8 +60,8 @@ void KeyPosePanel::showReference() {
   const AnnotationDocument& document = model_->document();
   const auto& reference = document.reference;
   // Columns match as the score does (File > Import reference), so a gap is a miss it counts.
-  gallery_->setMatchTolerance(document.beat_period_s > 0 ? default_keypose_tolerance(document.beat_period_s)
-                                                         : 0.1);
+  gallery_->setMatchTolerance(
+      document.beat_period_s > 0 ? default_keypose_tolerance(document.beat_period_s) : 0.1);
   gallery_->setReferencePoses(reference ? reference->times_s : std::vector<double>{});
 }
 
