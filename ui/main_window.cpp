@@ -177,6 +177,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(review_, &KeyPoseModel::reviewedCountChanged, status_, [this](int reviewed, int total) {
     status_->setKeyPoseCounts(total, reviewed);
   });
+  // The beats the master works with: detected ones merged with those added, moved or deleted.
+  connect(review_, &KeyPoseModel::beatsChanged, status_,
+          [this] { status_->setBeatCount(int(review_->document().beats().size())); });
   for (auto signal : {&KeyPoseModel::referenceChanged, &KeyPoseModel::keyPosesChanged,
                       &KeyPoseModel::documentReset})
     connect(review_, signal, this, &MainWindow::showReferenceScore);
@@ -508,7 +511,7 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
   if (snapshot->result) {
     const BeatTrack& beats = snapshot->result->beats;
     status_->setTempo(beats.bpm, beats.period_s);
-    status_->setBeatCount(int(beats.times_s.size()));
+    status_->setBeatCount(int(review_->document().beats().size()));
   }
   status_->setKeyPoseCounts(review_->keyPoseCount(), review_->reviewedCount());
   emit analysisFinished();

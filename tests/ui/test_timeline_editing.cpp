@@ -27,6 +27,7 @@
 #include "timeline/timeline_viewport.h"
 #include "timeline/timeline_widget.h"
 #include "tuning/parameter_panel.h"
+#include "workspace/status_summary.h"
 
 using namespace kp::ui;
 
@@ -290,6 +291,14 @@ private slots:
     drag_move(plot(), {timeline()->xAt(corrected) + 3, ky});
     QTest::mouseRelease(plot(), Qt::LeftButton, {}, {timeline()->xAt(corrected) + 3, ky});
     QCOMPARE(review()->document().key_pose(pose_id)->time_s, corrected);
+    // Esc during a key pose drag puts it back too.
+    QTest::mousePress(plot(), Qt::LeftButton, {}, {timeline()->xAt(corrected), ky});
+    drag_move(plot(), {timeline()->xAt(corrected) + 40, ky});
+    QVERIFY(review()->document().key_pose(pose_id)->time_s != corrected);
+    QTest::keyClick(plot(), Qt::Key_Escape);
+    QCOMPARE(review()->document().key_pose(pose_id)->time_s, corrected);
+    QTest::mouseRelease(plot(), Qt::LeftButton, {}, {timeline()->xAt(corrected) + 40, ky});
+    QCOMPARE(review()->document().key_pose(pose_id)->time_s, corrected);
     review()->undoStack()->undo();
     review()->undoStack()->undo();
     QCOMPARE(review()->document().key_pose(pose_id)->time_s, pose_time);
@@ -309,6 +318,9 @@ private slots:
     window_->cursor()->setTime(t);
     QTest::keyClick(window_, Qt::Key_B);
     QCOMPARE(review()->document().beats().size(), n + 1);
+    // The status bar counts the beats in use.
+    QVERIFY2(window_->statusSummary()->beatText().contains(QString::number(n + 1)),
+             qPrintable(window_->statusSummary()->beatText()));
     bool found = false;
     for (const kp::Beat& x : review()->document().beats())
       if (x.time_s == window_->cursor()->time()) found = x.edited && !x.detected_time_s;
