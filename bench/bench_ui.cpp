@@ -8,6 +8,8 @@
 //    target <= 50 ms);
 //  - redraw rates for zoom, pan and playback with the piece loaded (target >= 30 fps);
 //  - the process's peak resident memory (target <= 500 MB).
+// Beside each wall-clock figure, the process's CPU time (all threads): on a machine shared with
+// other work, CPU time is what an idle machine's wall time would be.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFile>
@@ -16,10 +18,12 @@
 #include <qcustomplot.h>
 
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <string>
 
 #include "main_window.h"
+#include "skeleton/skeleton_view.h"
 #include "time_cursor.h"
 #include "timeline/timeline_viewport.h"
 #include "timeline/timeline_widget.h"
@@ -35,17 +39,30 @@ long status_kb(const char* field) {
   return -1;
 }
 
+// CPU time of the whole process, all threads, in seconds.
+double cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + t.tv_nsec / 1e9;
+}
+
+struct Rate {
+  double fps = 0.0;           // wall clock
+  double cpu_ms_per_frame = 0.0;
+};
+
 // Frames per second of `step` followed by a synchronous repaint of the timeline.
 template <class Step>
-double redraw_rate(QApplication& app, TimelineWidget* timeline, int frames, Step step) {
+Rate redraw_rate(QApplication& app, TimelineWidget* timeline, int frames, Step step) {
   QElapsedTimer clock;
   clock.start();
+  const double cpu0 = cpu_s();
   for (int i = 0; i < frames; ++i) {
     step(i);
     app.processEvents();     // queued replots run here
     timeline->plot()->repaint();  // and reach the screen before the next frame
   }
-  return frames / (clock.nsecsElapsed() / 1e9);
+  return {frames / (clock.nsecsElapsed() / 1e9), (cpu_s() - cpu0) * 1e3 / frames};
 }
 }  // namespace
 
@@ -68,6 +85,7 @@ int main(int argc, char** argv) {
 
   QElapsedTimer open_clock;
   open_clock.start();
+  const double open_cpu0 = cpu_s();
   MainWindow window;
   window.setProperty("noDialogs", true);
   window.resize(1600, 1000);
@@ -101,11 +119,11 @@ int main(int argc, char** argv) {
   app.processEvents();
   timeline->replotNow();
   window.repaint();
-  const double open_s = open_clock.nsecsElapsed() / 1e9;
+  const double open_s = open_clock.nsecsElapsed() / 1e9, open_cpu_s = cpu_s() - open_cpu0;
   probe.stop();
 
   struct Rates {
-    double zoom, pan, pan_all, play;
+    Rate zoom, pan, pan_all, play;
   };
   auto measure = [&](TimelineWidget* timeline, TimelineViewport* view, TimeCursor* cursor) {
     const double duration = view->duration();
@@ -129,10 +147,14 @@ int main(int argc, char** argv) {
     });
     return r;
   };
-  // The whole window: with the 3D view's QOpenGLWidget in it, every repaint of the window is
-  // composed through OpenGL (llvmpipe in software here).
+  // The whole window, 3D view included (which draws with OpenGL into an image of its own, so
+  // the window itself stays raster).
+  auto* skeleton = window.findChild<SkeletonView*>();
+  const long long frames_3d_before = skeleton ? skeleton->framesDrawn() : 0;
   const Rates in_window = measure(window.timeline(), window.viewport(), window.cursor());
-  // The same timeline, same data, in a window of its own without OpenGL composition.
+  // Playback moves the 3D view too: how many frames it drew while the window was measured.
+  const long long frames_3d = (skeleton ? skeleton->framesDrawn() : 0) - frames_3d_before;
+  // The same timeline, same data, in a window of its own: what the rest of the window costs.
   TimeCursor solo_cursor;
   TimelineViewport solo_view;
   TimelineWidget solo(&solo_cursor, &solo_view);
@@ -145,22 +167,27 @@ int main(int argc, char** argv) {
 
   const long rss_kb = status_kb("VmRSS:"), peak_kb = status_kb("VmHWM:");
   std::printf("performance: %s (%.1f s)\n", qPrintable(dir), duration);
-  std::printf("open to full first paint:    %.2f s   (target <= 2 s)\n", open_s);
+  std::printf("open to full first paint:    %.2f s   (CPU %.2f s; target <= 2 s)\n", open_s, open_cpu_s);
   std::printf("longest UI stall, analysing: %.1f ms  (target <= 50 ms)\n", worst_gap_ns / 1e6);
-  std::printf("redraw, frames/s (target >= 30)   in the window   timeline alone\n");
-  std::printf("  zoom (whole piece <-> 5 s)       %6.0f          %6.0f\n", in_window.zoom, alone.zoom);
-  std::printf("  pan, 60 s view                   %6.0f          %6.0f\n", in_window.pan, alone.pan);
-  std::printf("  pan, 8-minute view               %6.0f          %6.0f\n", in_window.pan_all, alone.pan_all);
-  std::printf("  playback (cursor + page turns)   %6.0f          %6.0f\n", in_window.play, alone.play);
+  std::printf("redraw, frames/s (CPU ms/frame); target >= 30   in the window    timeline alone\n");
+  auto row = [](const char* what, Rate w, Rate a) {
+    std::printf("  %-32s %6.0f (%5.1f)   %6.0f (%5.1f)\n", what, w.fps, w.cpu_ms_per_frame, a.fps,
+                a.cpu_ms_per_frame);
+  };
+  row("zoom (whole piece <-> 5 s)", in_window.zoom, alone.zoom);
+  row("pan, 60 s view", in_window.pan, alone.pan);
+  row("pan, 8-minute view", in_window.pan_all, alone.pan_all);
+  row("playback (cursor + page turns)", in_window.play, alone.play);
+  std::printf("3D view frames drawn while the window was measured: %lld\n", frames_3d);
   if (auto snap = window.snapshot(); snap && snap->spectrogram)
     std::printf("spectrogram: %d frames x %d bins; display pyramid %.0f MB\n",
                 snap->spectrogram->frames(), snap->spectrogram->bins(),
                 snap->spectrogram->memory_bytes() / 1048576.0);
   std::printf("memory: resident %.0f MB, peak %.0f MB (before opening %.0f MB; target <= 500 MB)\n",
               rss_kb / 1024.0, peak_kb / 1024.0, rss_before_kb / 1024.0);
-  const bool ok = open_s <= 2.0 && worst_gap_ns <= 50'000'000 && in_window.zoom >= 30 &&
-                  in_window.pan >= 30 && in_window.pan_all >= 30 && in_window.play >= 30 &&
-                  peak_kb <= 500 * 1024;
+  const bool ok = open_s <= 2.0 && worst_gap_ns <= 50'000'000 && in_window.zoom.fps >= 30 &&
+                  in_window.pan.fps >= 30 && in_window.pan_all.fps >= 30 &&
+                  in_window.play.fps >= 30 && peak_kb <= 500 * 1024;
   std::printf("%s\n", ok ? "all targets met" : "TARGETS MISSED");
   return ok ? 0 : 3;
 }

@@ -51,6 +51,10 @@ const AudioAnalysis* AnalysisPipeline::audio_analysis() const { return audio_ ? 
 const SpeedCurves* AnalysisPipeline::speeds() const { return motion_ ? &motion_->speeds : nullptr; }
 const ProcessedMotion* AnalysisPipeline::processed_motion() const { return motion_ ? &*motion_ : nullptr; }
 
+void AnalysisPipeline::release_spectrogram_power() {
+  if (audio_) std::vector<float>().swap(audio_->spectrogram.power);  // gives the memory back
+}
+
 // run_audio and run_motion may run at the same time: each writes only its own members.
 bool AnalysisPipeline::run_audio(const ProgressCallback& progress, const std::atomic<bool>* cancel) {
   audio_.reset();

@@ -59,6 +59,11 @@ public:
   const AnalysisResult& result() const { return result_; }
   const StageRunCounts& stage_runs() const { return runs_; }
 
+  // Frees the spectrogram's power values (29 MB for a 10-minute piece) once the caller has drawn
+  // what it wanted from them: no later stage reads them. The spectrogram keeps its shape; the
+  // onsets and beats stay; the next run of the audio stage computes them all again.
+  void release_spectrogram_power();
+
 private:
   bool run_audio(const ProgressCallback& progress, const std::atomic<bool>* cancel);
   void run_motion();

@@ -80,17 +80,23 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
 
   if (inputs.audio) {
     if (audio_changed) {
-      if (const AudioAnalysis* full = pipeline_.audio_analysis()) {
+      // The power values are released once the pyramid is built from them (the views draw only
+      // the pyramid); they come back whenever the audio stage runs again, as a changed audio key
+      // always makes it do.
+      const AudioAnalysis* full = pipeline_.audio_analysis();
+      if (full && !full->spectrogram.power.empty()) {
         audio_ = shape_only(*full);
         auto pyramid = std::make_shared<SpectrogramPyramid>(
             SpectrogramPyramid::build(full->spectrogram, cancel));
         if (stopped(cancel)) return nullptr;
         pyramid_ = std::move(pyramid);
+        pipeline_.release_spectrogram_power();
       }
       audio_key_ = audio_key;
     }
     if (audio_ && (!onset_plot_ || onset_plot_->offset_s != result.offset_s))
-      onset_plot_ = std::make_shared<const OnsetPlotData>(onset_plot_data(audio_->onset, result.offset_s));
+      onset_plot_ =
+          std::make_shared<const OnsetPlotData>(onset_plot_data(audio_->onset, result.offset_s));
     snapshot->audio = audio_;
     snapshot->spectrogram = pyramid_;
     snapshot->onset_plot = onset_plot_;
