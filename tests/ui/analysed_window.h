@@ -1,6 +1,7 @@
 #pragma once
 // A workspace window for tests, on a synthetic performance: no dialogs, autosaves into the test's
 // own folder (never the user's), music and motion opened and the first analysis finished.
+#include <QAction>
 #include <QSignalSpy>
 #include <QString>
 
@@ -16,4 +17,11 @@ inline bool open_analysed(kp::ui::MainWindow& window, const SyntheticPerformance
   QSignalSpy finished(&window, &kp::ui::MainWindow::analysisFinished);
   window.openFromCommandLine({}, performance.music, performance.motion);
   return finished.wait(timeout_ms);
+}
+
+// The window's action on that key (the documented keys are actions), or null.
+inline QAction* action_with(QWidget* window, const QKeySequence& key) {
+  for (QAction* a : window->actions())
+    if (a->shortcuts().contains(key)) return a;
+  return nullptr;
 }

@@ -33,12 +33,6 @@ using namespace kp::ui;
 
 namespace {
 
-QAction* action_with(QWidget* window, const QKeySequence& key) {
-  for (QAction* a : window->actions())
-    if (a->shortcuts().contains(key)) return a;
-  return nullptr;
-}
-
 // A move with the left button held and the given modifiers (QTest::mouseMove has no modifiers).
 void drag_move(QWidget* w, QPoint to, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
   QMouseEvent e(QEvent::MouseMove, QPointF(to), w->mapToGlobal(QPointF(to)), Qt::NoButton,

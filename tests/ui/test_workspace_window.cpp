@@ -10,6 +10,7 @@
 #include <QtTest>
 #include <qcustomplot.h>
 
+#include "analysed_window.h"
 #include "main_window.h"
 #include "playback/playback_clock.h"
 #include "playback/transport.h"
@@ -22,14 +23,6 @@
 #include "workspace/status_summary.h"
 
 using namespace kp::ui;
-
-namespace {
-QAction* action_with(QWidget* window, const QKeySequence& key) {
-  for (QAction* a : window->actions())
-    if (a->shortcuts().contains(key)) return a;
-  return nullptr;
-}
-}  // namespace
 
 class WorkspaceWindowTest : public QObject {
   Q_OBJECT
