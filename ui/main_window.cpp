@@ -151,7 +151,7 @@ MainWindow::MainWindow(QWidget* parent)
   key_poses_dock_->setObjectName(QStringLiteral("key_poses"));
   key_poses_dock_->setWidget(key_poses_);
   addDockWidget(Qt::BottomDockWidgetArea, key_poses_dock_);
-  resizeDocks({key_poses_dock_}, {250}, Qt::Vertical);  // two rows of small thumbnails fit
+  resizeDocks({key_poses_dock_}, {230}, Qt::Vertical);  // two rows of small thumbnails fit
   connect(this, &MainWindow::analysisFinished, key_poses_,
           [this] { key_poses_->setClip(snapshot_ ? snapshot_->motion : nullptr); });
   recovery_ = new SessionRecovery(performance_, review_, this);

@@ -1,10 +1,10 @@
 #include "workspace/key_pose_note_editor.h"
 
 #include <QEvent>
-#include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
+#include <QVBoxLayout>
 
 #include "skeleton/key_pose_thumbnail.h"
 
@@ -13,16 +13,20 @@ namespace kp::ui {
 KeyPoseNoteEditor::KeyPoseNoteEditor(QWidget* parent) : QWidget(parent) {
   what_ = new QLabel(this);
   what_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  what_->setWordWrap(true);
   label_ = new QLabel(this);
   note_ = new QLineEdit(this);
   note_->installEventFilter(this);
   label_->setBuddy(note_);
-  auto* layout = new QHBoxLayout(this);
-  layout->setContentsMargins(4, 2, 4, 2);
+  // A column beside the gallery, so that the strip keeps the dock's whole height.
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(what_);
-  layout->addSpacing(8);
+  layout->addSpacing(4);
   layout->addWidget(label_);
-  layout->addWidget(note_, 1);
+  layout->addWidget(note_);
+  layout->addStretch(1);
+  fitWidth();
   connect(note_, &QLineEdit::editingFinished, this, &KeyPoseNoteEditor::commit);
   retranslate();
   showKeyPose(nullptr);
@@ -83,8 +87,13 @@ bool KeyPoseNoteEditor::eventFilter(QObject* watched, QEvent* event) {
   return QWidget::eventFilter(watched, event);
 }
 
+void KeyPoseNoteEditor::fitWidth() {
+  setFixedWidth(fontMetrics().height() * 12);
+}
+
 void KeyPoseNoteEditor::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslate();
+  if (event->type() == QEvent::FontChange) fitWidth();  // File > Preferences, text size
   QWidget::changeEvent(event);
 }
 

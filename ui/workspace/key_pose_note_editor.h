@@ -1,7 +1,8 @@
 #pragma once
 // The selected key pose (the one at the cursor, which the A, R and Delete keys act on): its time
-// and review status, and its note in a line edit. The note is handed on when editing finishes
-// (Enter or leaving the field), so one edit is one undo step; Escape puts the stored note back.
+// and review status, and its note in a line edit, in a narrow column. The note is handed on when
+// editing finishes (Enter or leaving the field), so one edit is one undo step; Escape puts the
+// stored note back.
 #include <QWidget>
 
 #include "annotation/annotation_document.h"
@@ -32,6 +33,7 @@ protected:
 private:
   void retranslate();
   void commit();
+  void fitWidth();  // as wide as twelve lines of text are high: follows the text size
 
   QLabel* label_ = nullptr;
   QLabel* what_ = nullptr;

@@ -1,6 +1,6 @@
 #include "workspace/key_pose_panel.h"
 
-#include <QVBoxLayout>
+#include <QHBoxLayout>
 
 #include "eval/keypose_matching.h"
 #include "motion/body_model.h"
@@ -19,7 +19,7 @@ KeyPosePanel::KeyPosePanel(KeyPoseModel* model, TimeCursor* cursor,
       key_pose_at_cursor_(std::move(key_pose_at_cursor)),
       gallery_(new KeyPoseGallery(this)),
       editor_(new KeyPoseNoteEditor(this)) {
-  auto* layout = new QVBoxLayout(this);
+  auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
   layout->addWidget(editor_);
