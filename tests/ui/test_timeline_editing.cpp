@@ -5,12 +5,12 @@
 // lines dragged on their speed curves (the parameter panel follows, the analysis re-runs with the
 // new value, Esc puts it back), and the lanes' text at 150 % (no overlaps). Real QMouseEvents
 // on the QCustomPlot; the model is checked.
+#include <qcustomplot.h>
 #include <QAction>
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
-#include <qcustomplot.h>
 
 #include "analysed_window.h"
 #include "analysis/part_candidates.h"
@@ -235,6 +235,35 @@ private slots:
     QCOMPARE(undo->index(), steps);
     // Esc without a drag is the window's again (Analysis > Cancel): the filter is gone.
     QVERIFY(!timeline()->mouse()->cancelDrag());
+  }
+
+  void aBeatDroppedNearAnOnsetLandsOnIt() {
+    // The music has a strong onset on every beat: take the loudest frame of D(t) near a beat.
+    const auto snapshot = window_->snapshot();
+    const kp::OnsetFunction& d = snapshot->audio->onset;
+    const double offset = snapshot->result->offset_s;
+    const kp::Beat before = beatInView(8.5);
+    int peak = -1;
+    for (int i = 0; i < int(d.values.size()); ++i) {
+      const double t = d.time(i) - offset;
+      if (std::abs(t - before.time_s) < 0.1 && (peak < 0 || d.values[i] > d.values[peak])) peak = i;
+    }
+    QVERIFY(peak > 0);
+    const double onset = d.time(peak) - offset;
+    // Drag the beat 40 px away, then back to 3 px beside the onset, and drop it there.
+    const int x = timeline()->xAt(before.time_s);
+    QTest::mousePress(plot(), Qt::LeftButton, {}, {x, onsetY()});
+    drag_move(plot(), {x + 40, onsetY()});
+    QVERIFY(std::abs(beat_by_id(*review(), before.id)->time_s - onset) > 0.1);
+    const int near = timeline()->xAt(onset) + 3;
+    drag_move(plot(), {near, onsetY()});
+    QTest::mouseRelease(plot(), Qt::LeftButton, {}, {near, onsetY()});
+    QVERIFY2(
+        std::abs(beat_by_id(*review(), before.id)->time_s - onset) < 1e-9,
+        qPrintable(
+            QString("%1 vs onset %2").arg(beat_by_id(*review(), before.id)->time_s).arg(onset)));
+    if (beat_by_id(*review(), before.id)->time_s != before.time_s) review()->undoStack()->undo();
+    QCOMPARE(beat_by_id(*review(), before.id)->time_s, before.time_s);
   }
 
   void spectrogramLaneDragsBeatsToo() {
