@@ -1,7 +1,7 @@
 // Drawn frames per second of the 3D skeleton view while the cursor moves as in playback: the
 // target is >= 60 on Mesa llvmpipe with 40 markers (issue 7). Plain main rather than Google
-// Benchmark: what counts is frames the widget really drew (paintGL calls) per second of wall
-// time, Qt's compositing included, not a loop around one function.
+// Benchmark: what counts is frames the widget really showed (rendered, then painted) per second
+// of wall time, the window's own drawing included, not a loop around one function.
 //
 //   xvfb-run -a -s '-screen 0 1600x1000x24' build/bin/bench_skeleton [seconds] [width height]
 //

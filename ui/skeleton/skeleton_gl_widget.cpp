@@ -132,7 +132,6 @@ void SkeletonGlWidget::renderFrame() {
   fbo_->release();
   context_->doneCurrent();
   stale_ = false;
-  ++frames_drawn_;
 }
 
 QImage SkeletonGlWidget::grabFramebuffer() {
@@ -147,7 +146,12 @@ void SkeletonGlWidget::paintEvent(QPaintEvent*) {
   const Rgba bg = skeleton_colours::kBackground;
   if (image_.size() != size() * devicePixelRatioF())
     painter.fillRect(rect(), QColor::fromRgbF(bg.r, bg.g, bg.b));
-  if (!image_.isNull()) painter.drawImage(QPoint(0, 0), image_);
+  if (image_.isNull()) return;
+  painter.drawImage(QPoint(0, 0), image_);
+  if (image_.cacheKey() != painted_frame_) {
+    painted_frame_ = image_.cacheKey();
+    ++frames_drawn_;
+  }
 }
 
 void SkeletonGlWidget::mousePressEvent(QMouseEvent* event) {

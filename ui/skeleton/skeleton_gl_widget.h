@@ -42,6 +42,8 @@ public:
   // Draw again (the camera moved). The frame is rendered in an event of its own, not inside
   // the window's paint, so neither waits for the other on the UI thread.
   void redraw();
+  // Frames that reached the widget: rendered and then painted (a frame rendered and replaced
+  // before any paint showed it does not count; nor does one only grabbed).
   long long framesDrawn() const { return frames_drawn_; }
   // The frame as the widget shows it, rendered now when out of date; null without OpenGL.
   QImage grabFramebuffer();
@@ -82,6 +84,7 @@ private:
   bool render_queued_ = false;
   bool grid_stale_ = true;
   long long frames_drawn_ = 0;
+  qint64 painted_frame_ = 0;  // cacheKey() of the image last painted
   enum class Drag { None, Orbit, Pan } drag_ = Drag::None;
   QPoint last_mouse_;
 };

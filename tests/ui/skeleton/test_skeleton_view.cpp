@@ -216,17 +216,19 @@ private slots:
     const QImage frame = render(view).convertToFormat(QImage::Format_RGB32);
     auto* surface = view.findChild<kp::ui::SkeletonGlWidget*>();
     QVERIFY(surface);
+    QTRY_VERIFY(view.framesDrawn() > 0);  // the window showed it
     const long long drawn = view.framesDrawn();
     const QImage shown = surface->grab().toImage().convertToFormat(QImage::Format_RGB32);
-    QCOMPARE(view.framesDrawn(), drawn);  // painting again reuses the frame
+    QCOMPARE(view.framesDrawn(), drawn);  // painting the same frame again is no new frame
     QCOMPARE(shown.size(), frame.size());
     const auto left = census(frame, Hue::Left), shown_left = census(shown, Hue::Left);
     QVERIFY(left.count > 200);
     QCOMPARE(shown_left.count, left.count);
     QCOMPARE(census(shown, Hue::Right).count, census(frame, Hue::Right).count);
-    // A new time draws a new frame.
+    // A new time draws one new frame and shows it.
     view.setTime(0.25);
-    view.grabView();
+    QTRY_COMPARE(view.framesDrawn(), drawn + 1);
+    QTest::qWait(50);
     QCOMPARE(view.framesDrawn(), drawn + 1);
   }
 
