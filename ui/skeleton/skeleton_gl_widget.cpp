@@ -31,6 +31,7 @@ SkeletonGlWidget::~SkeletonGlWidget() {
   if (context_ && surface_ && context_->makeCurrent(surface_.get())) {
     renderer_.release();
     fbo_.reset();
+    resolved_.reset();
     context_->doneCurrent();
   }
 }
@@ -111,6 +112,10 @@ void SkeletonGlWidget::renderFrame() {
     format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
     format.setSamples(samples_);
     fbo_ = std::make_unique<QOpenGLFramebufferObject>(viewport, format);
+    // A multisampled frame is resolved into a plain one before it is read (kept, not made for
+    // every frame as QOpenGLFramebufferObject::toImage would).
+    resolved_.reset();
+    if (samples_ > 0) resolved_ = std::make_unique<QOpenGLFramebufferObject>(viewport);
   }
   fbo_->bind();
   auto* gl = context_->functions();
@@ -126,7 +131,11 @@ void SkeletonGlWidget::renderFrame() {
   renderer_.draw(frame_, camera_->projection(aspect) * camera_->view(), viewport);
   // Shown opaque, as a QOpenGLWidget shows its frame: translucent strokes blended over the
   // background leave alpha below 1 that must not let the widget behind shine through.
-  image_ = fbo_->toImage(true);
+  if (resolved_) {
+    const QRect all(QPoint(0, 0), viewport);
+    QOpenGLFramebufferObject::blitFramebuffer(resolved_.get(), all, fbo_.get(), all);
+  }
+  image_ = (resolved_ ? resolved_ : fbo_)->toImage(true);
   image_.reinterpretAsFormat(QImage::Format_RGB32);
   image_.setDevicePixelRatio(devicePixelRatioF());
   fbo_->release();

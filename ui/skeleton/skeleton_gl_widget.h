@@ -74,6 +74,7 @@ private:
   int samples_ = 0;
   std::unique_ptr<QOffscreenSurface> surface_;
   std::unique_ptr<QOpenGLFramebufferObject> fbo_;
+  std::unique_ptr<QOpenGLFramebufferObject> resolved_;  // with multisampling only
   SkeletonRenderer renderer_;
   FrameGeometry frame_;
   QImage image_;  // the last frame, as shown

@@ -3,6 +3,7 @@
 // whichever way the dancer faces; the view follows the shared cursor by time, interpolating
 // between frames; the centre of mass shows; nothing but the floor without a clip.
 #include <QApplication>
+#include <QOpenGLContext>
 #include <QtTest>
 
 #include "pixel_census.h"
@@ -230,6 +231,37 @@ private slots:
     QTRY_COMPARE(view.framesDrawn(), drawn + 1);
     QTest::qWait(50);
     QCOMPARE(view.framesDrawn(), drawn + 1);
+  }
+
+  void multisampledFramesShowTheSameDancer() {
+    // Real GPUs get 4x multisampling (llvmpipe none, for speed): the multisampled frame is
+    // resolved before it is read back, and shows the same dancer in the same place.
+    const auto dancer = kp::test::t_pose(true);
+    auto draw = [&](int samples) {
+      kp::ui::SkeletonScene scene;
+      scene.setClip(dancer.clip, dancer.body);
+      kp::ui::OrbitCamera camera;
+      camera.setPreset(kp::ui::CameraPreset::Front, scene.facingAt(0.0));
+      camera.frame(scene.bounds(), 640.0f / 480.0f);
+      auto context = std::make_unique<QOpenGLContext>();
+      context->setFormat(kp::ui::SkeletonView::requestedFormat());
+      if (!context->create()) return QImage();
+      kp::ui::SkeletonGlWidget surface(&scene, &camera, std::move(context), samples);
+      surface.resize(640, 480);
+      surface.show();
+      if (!QTest::qWaitForWindowExposed(&surface)) return QImage();
+      return surface.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    };
+    const QImage plain = draw(0), smooth = draw(4);
+    QVERIFY(!plain.isNull() && !smooth.isNull());
+    QCOMPARE(smooth.size(), plain.size());
+    for (Hue hue : {Hue::Left, Hue::Right}) {
+      const auto a = census(plain, hue), b = census(smooth, hue);
+      QVERIFY2(a.count > 200 && b.count > 0.5 * a.count,
+               qPrintable(QString("%1 vs %2 pixels").arg(a.count).arg(b.count)));
+      QVERIFY(std::abs(a.mean_x - b.mean_x) < 4 && std::abs(a.mean_y - b.mean_y) < 4);
+    }
+    QVERIFY(smooth != plain);  // edges blended: really another frame, not the same one twice
   }
 
   void cameraActionsHaveShortcutsAndTips() {
