@@ -10,6 +10,7 @@
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QToolTip>
 #include <QtTest>
 
 #include "analysed_window.h"
@@ -21,6 +22,7 @@
 #include "timeline/beat_lines.h"
 #include "timeline/beat_snap.h"
 #include "timeline/keypose_lane.h"
+#include "timeline/lane_text_fit.h"
 #include "timeline/speed_lane.h"
 #include "timeline/threshold_drag.h"
 #include "timeline/timeline_mouse.h"
@@ -507,6 +509,14 @@ private slots:
       const double top = *std::min_element(shown.begin(), shown.end());
       QVERIFY2(top - lane->rect()->top() >= 0.5 * line - 1, qPrintable(axis->label()));
     }
+    // A shortened label shows whole as the tooltip over it.
+    QCPAxisRect* spectrogram = timeline()->beatLaneRects()[0];
+    QCPAxis* label_axis = spectrogram->axis(QCPAxis::atLeft);
+    QVERIFY2(label_axis->label() != QStringLiteral("Spectrogram"), qPrintable(label_axis->label()));
+    QCOMPARE(LaneTextFit::fullLabel(label_axis), QStringLiteral("Spectrogram"));
+    hover(plot(), {spectrogram->outerRect().left() + 4, spectrogram->rect().center().y()});
+    QTRY_COMPARE(QToolTip::text(), QStringLiteral("Spectrogram"));
+    hover(plot(), {spectrogram->rect().center().x(), spectrogram->rect().center().y()});
     QApplication::setFont(normal);
     QApplication::processEvents();
     QCOMPARE(plot()->minimumHeight(), normal_height);

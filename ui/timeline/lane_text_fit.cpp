@@ -55,6 +55,12 @@ int LaneTextFit::minimumHeight() const {
   return int(std::ceil(lines * line)) + 6 * int(lanes_.size()) + int(2.5 * line) + 12;
 }
 
+QString LaneTextFit::fullLabel(const QCPAxis* axis) {
+  const QString full = axis->property(kFullLabel).toString();
+  return axis->label() == axis->property(kShownLabel).toString() && !full.isEmpty() ? full
+                                                                                    : axis->label();
+}
+
 bool LaneTextFit::fit() {
   bool changed = false;
   for (const Lane& lane : lanes_) {

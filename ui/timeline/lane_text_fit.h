@@ -8,6 +8,7 @@
 
 #include <QFont>
 
+class QCPAxis;
 class QCPAxisRect;
 class QCustomPlot;
 
@@ -26,6 +27,8 @@ public:
   // After a layout: labels and tick counts for the lanes' sizes now. True when something changed
   // (then one more replot shows it).
   bool fit();
+  // An axis label as its lane set it, before it was shortened (the tooltip over the label).
+  static QString fullLabel(const QCPAxis* axis);
 
 private:
   struct Lane {

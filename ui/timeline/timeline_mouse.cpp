@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QKeyEvent>
+#include <QToolTip>
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <qcustomplot.h>
@@ -12,6 +13,7 @@
 #include "timeline/beat_edit_binding.h"
 #include "timeline/keypose_lane.h"
 #include "timeline/keypose_review_binding.h"
+#include "timeline/lane_text_fit.h"
 #include "timeline/threshold_drag.h"
 #include "timeline/timeline_viewport.h"
 #include "timeline/timeline_widget.h"
@@ -127,7 +129,10 @@ void TimelineMouse::move(QMouseEvent* event) {
       timeline_->viewport()->pan(-(pos.x() - last_.x()) * secondsPerPixel());
       break;
     case Mode::None:
-      if (event->buttons() == Qt::NoButton) showShape(shapeAt(pos));
+      if (event->buttons() == Qt::NoButton) {
+        showShape(shapeAt(pos));
+        showLabelTip(event);
+      }
       break;
   }
   last_ = pos;
@@ -205,6 +210,21 @@ Qt::CursorShape TimelineMouse::shapeAt(const QPoint& pos) const {
                : Qt::ArrowCursor;
   return timeline_->thresholdDrag()->lineAt(pos, kLineGrabPixels) ? Qt::SizeVerCursor
                                                                   : Qt::ArrowCursor;
+}
+
+void TimelineMouse::showLabelTip(QMouseEvent* event) {
+  // Over a lane's label shortened to fit the lane: the whole label.
+  const QPoint pos = event->position().toPoint();
+  for (QCPAxisRect* rect : timeline_->plot()->axisRects()) {
+    if (pos.x() >= rect->left() || !rect->outerRect().contains(pos)) continue;
+    QCPAxis* axis = rect->axis(QCPAxis::atLeft);
+    const QString full = LaneTextFit::fullLabel(axis);
+    if (full != axis->label()) {
+      QToolTip::showText(event->globalPosition().toPoint(), full, timeline_->plot());
+      return;
+    }
+  }
+  if (QToolTip::isVisible()) QToolTip::hideText();
 }
 
 void TimelineMouse::showShape(Qt::CursorShape shape) {

@@ -57,6 +57,7 @@ private:
   // The pointer's shape for what lies under pos.
   Qt::CursorShape shapeAt(const QPoint& pos) const;
   void showShape(Qt::CursorShape shape);
+  void showLabelTip(QMouseEvent* event);
 
   TimelineWidget* timeline_;
   KeyPoseReviewBinding* binding_ = nullptr;
