@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <future>
+#include <stdexcept>
 
 #include "analysis/keypose_rules.h"
 #include "analysis/motion_rhythm.h"
@@ -29,8 +30,20 @@ ProgressCallback sub_progress(const ProgressCallback& progress, double from, dou
 
 }  // namespace
 
-void AnalysisPipeline::set_inputs(const AnalysisInputs& inputs) {
-  if (inputs.audio != inputs_.audio) audio_stale_ = true;
+void AnalysisPipeline::set_inputs(const AnalysisInputs& given) {
+  AnalysisInputs inputs = given;
+  if (given.same_audio_as_before) {
+    if (!audio_given_ || given.audio)
+      throw std::invalid_argument(
+          "AnalysisPipeline: same_audio_as_before needs music before and no new audio");
+    inputs.audio = inputs_.audio;  // still held, or null once released
+  } else {
+    // A released buffer given again is new to the pipeline: it cannot tell the two apart.
+    if (inputs.audio != inputs_.audio || (audio_given_ && !inputs_.audio)) audio_stale_ = true;
+    audio_given_ = bool(inputs.audio);
+    audio_duration_s_ = inputs.audio ? inputs.audio->duration_s() : 0.0;
+  }
+  inputs.same_audio_as_before = false;
   if (inputs.motion != inputs_.motion || inputs.body != inputs_.body) motion_stale_ = true;
   if (inputs.offset_s != inputs_.offset_s || inputs.tempo_bpm != inputs_.tempo_bpm ||
       inputs.first_beat_s != inputs_.first_beat_s)
@@ -51,12 +64,19 @@ const AudioAnalysis* AnalysisPipeline::audio_analysis() const { return audio_ ? 
 const SpeedCurves* AnalysisPipeline::speeds() const { return motion_ ? &motion_->speeds : nullptr; }
 const ProcessedMotion* AnalysisPipeline::processed_motion() const { return motion_ ? &*motion_ : nullptr; }
 
+void AnalysisPipeline::release_audio() {
+  if (!audio_stale_) inputs_.audio.reset();
+}
+
 void AnalysisPipeline::release_spectrogram_power() {
   if (audio_) std::vector<float>().swap(audio_->spectrogram.power);  // gives the memory back
 }
 
 // run_audio and run_motion may run at the same time: each writes only its own members.
 bool AnalysisPipeline::run_audio(const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+  if (audio_given_ && !inputs_.audio)
+    throw std::logic_error("AnalysisPipeline: the audio stage must run again, but its samples "
+                           "were released: give the audio again");
   audio_.reset();
   if (inputs_.audio) {
     BeatTrackerParams bp;
@@ -97,7 +117,7 @@ void AnalysisPipeline::run_beats() {
   if (inputs_.tempo_bpm) {
     double start = 0.0, end = 0.0;
     if (s && s->frame_count > 0) start = s->time(0), end = s->time(s->frame_count - 1);
-    else if (inputs_.audio) end = inputs_.audio->duration_s() - inputs_.offset_s;
+    else if (audio_given_) end = audio_duration_s_ - inputs_.offset_s;
     std::optional<StillnessCurve> still;
     if (s) still = stillness_curve(*s, scale_);
     beats_ = beats_from_tempo(*inputs_.tempo_bpm, inputs_.first_beat_s, start, end,

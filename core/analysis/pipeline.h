@@ -28,6 +28,10 @@ struct AnalysisInputs {
   std::optional<double> tempo_bpm;            // typed-in tempo when there is no music
   std::optional<double> first_beat_s;         // with tempo_bpm, motion clock
   // A typed-in tempo wins over the music's; without either, the rhythm comes from the motion.
+  // With a null `audio`: the music given before is unchanged, though its decoded samples are no
+  // longer at hand (see AnalysisPipeline::release_audio). Its stage outputs stay valid; only an
+  // audio parameter change needs the samples again, and run() then throws std::logic_error.
+  bool same_audio_as_before = false;
 };
 
 // The pure entry point: everything from scratch.
@@ -59,6 +63,11 @@ public:
   const AnalysisResult& result() const { return result_; }
   const StageRunCounts& stage_runs() const { return runs_; }
 
+  // Lets go of the decoded audio once the audio stage has used it (106 MB for 10 minutes of
+  // 44.1 kHz): no later stage reads the samples. Later inputs say `same_audio_as_before` to keep
+  // the audio stage's outputs without them. Does nothing while the audio stage still has to run.
+  void release_audio();
+
   // Frees the spectrogram's power values (29 MB for a 10-minute piece) once the caller has drawn
   // what it wanted from them: no later stage reads them. The spectrogram keeps its shape; the
   // onsets and beats stay; the next run of the audio stage computes them all again.
@@ -79,6 +88,8 @@ private:
   AnalysisResult result_;
   StageRunCounts runs_;
   bool audio_stale_ = true, motion_stale_ = true, beats_stale_ = true, rules_stale_ = true;
+  bool audio_given_ = false;        // the inputs have music (its samples may be released)
+  double audio_duration_s_ = 0.0;   // of that music, kept when the samples are released
 };
 
 }  // namespace kp

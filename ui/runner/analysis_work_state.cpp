@@ -21,10 +21,11 @@ std::shared_ptr<const AudioAnalysis> shape_only(const AudioAnalysis& full) {
 }
 }  // namespace
 
-AnalysisWorkState::StageKey AnalysisWorkState::key_for(const void* input,
+AnalysisWorkState::StageKey AnalysisWorkState::key_for(const void* input, const QString& file,
                                                        const Parameters& parameters, Stage stage) {
   StageKey key;
   key.input = input;
+  key.file = file;
   for (const ParameterSpec& spec : parameter_specs())
     if (spec.stage == stage) key.values[spec.key] = parameters.get(spec.key);
   key.values["variant"] = parameters.variant() == "paper" ? 1.0 : 0.0;
@@ -39,7 +40,21 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   };
   report(0.0);
   AnalysisInputs inputs;
-  inputs.audio = files_.audio(job.audio_path);
+  const QString audio_file = InputFiles::audioIdentity(job.audio_path);
+  const StageKey audio_key = key_for(nullptr, audio_file, job.parameters, Stage::Audio);
+  const bool audio_changed = !(audio_key == audio_key_) || (!audio_file.isEmpty() && !audio_);
+  if (audio_changed) {  // drop the old display data before the new one is computed
+    audio_.reset();
+    pyramid_.reset();
+    onset_plot_.reset();
+    audio_key_ = {};
+    // The music is decoded only when its stage must run (the pipeline lets go of the samples
+    // once analysed); otherwise the pipeline keeps what it made from it.
+    inputs.audio = files_.audio(job.audio_path);
+    audio_duration_s_ = inputs.audio ? inputs.audio->duration_s() : 0.0;
+  } else {
+    inputs.same_audio_as_before = !audio_file.isEmpty();
+  }
   if (stopped(cancel)) return nullptr;
   inputs.motion = files_.motion(job.motion_path, job.motion_options);
   if (stopped(cancel)) return nullptr;
@@ -49,16 +64,8 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   inputs.first_beat_s = job.first_beat_s;
   report(0.05);
 
-  const StageKey audio_key = key_for(inputs.audio.get(), job.parameters, Stage::Audio);
-  const StageKey motion_key = key_for(inputs.motion.get(), job.parameters, Stage::Motion);
-  const bool audio_changed = !(audio_key == audio_key_) || (inputs.audio && !audio_);
+  const StageKey motion_key = key_for(inputs.motion.get(), {}, job.parameters, Stage::Motion);
   const bool motion_changed = !(motion_key == motion_key_) || (inputs.motion && !speeds_);
-  if (audio_changed) {  // drop the old display data before the new one is computed
-    audio_.reset();
-    pyramid_.reset();
-    onset_plot_.reset();
-    audio_key_ = {};
-  }
   if (motion_changed) {
     speeds_.reset();
     speed_plot_.reset();
@@ -70,6 +77,8 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   const double pipeline_share = audio_changed ? 0.85 : 0.95;
   const AnalysisResult& result =
       pipeline_.run([&](double f) { report(0.05 + pipeline_share * f); }, cancel);
+  pipeline_.release_audio();  // once analysed (not when cancelled before): 106 MB for 10 minutes
+  inputs.audio.reset();
   if (stopped(cancel)) return nullptr;
 
   auto snapshot = std::make_shared<AnalysisSnapshot>();
@@ -78,7 +87,7 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   snapshot->motion = inputs.motion;
   snapshot->motion_info = files_.motionInfo();
 
-  if (inputs.audio) {
+  if (!audio_file.isEmpty()) {
     if (audio_changed) {
       // The power values are released once the pyramid is built from them (the views draw only
       // the pyramid); they come back whenever the audio stage runs again, as a changed audio key
@@ -114,7 +123,7 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   }
 
   double duration = 0.0;
-  if (inputs.audio) duration = std::max(duration, inputs.audio->duration_s() - job.offset_s);
+  if (!audio_file.isEmpty()) duration = std::max(duration, audio_duration_s_ - job.offset_s);
   if (inputs.motion) duration = std::max(duration, inputs.motion->start_time_s + inputs.motion->duration_s());
   snapshot->duration_s = duration;
   report(1.0);

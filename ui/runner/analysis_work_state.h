@@ -27,14 +27,17 @@ private:
   // What a stage's output depends on; the output is reused while it stays the same.
   struct StageKey {
     const void* input = nullptr;
+    QString file;  // the music: its path and modification time (InputFiles::audioIdentity)
     std::map<std::string, double> values;
     bool operator==(const StageKey&) const = default;
   };
-  static StageKey key_for(const void* input, const Parameters& parameters, Stage stage);
+  static StageKey key_for(const void* input, const QString& file, const Parameters& parameters,
+                          Stage stage);
 
   InputFiles files_;
   AnalysisPipeline pipeline_;
   StageKey audio_key_, motion_key_;
+  double audio_duration_s_ = 0.0;  // of the music last decoded
   std::shared_ptr<const AudioAnalysis> audio_;
   std::shared_ptr<const SpectrogramPyramid> pyramid_;
   std::shared_ptr<const SpeedCurves> speeds_;

@@ -10,18 +10,14 @@ InputFiles::Stamp InputFiles::stamp_of(const QString& path) {
   return {path, QFileInfo(path).lastModified()};
 }
 
-std::shared_ptr<const AudioBuffer> InputFiles::audio(const QString& path) {
-  if (path.isEmpty()) {
-    audio_stamp_ = {};
-    audio_.reset();
-    return nullptr;
-  }
-  const Stamp s = stamp_of(path);
-  if (audio_ && s == audio_stamp_) return audio_;
-  audio_.reset();  // release the old buffer before decoding a new one
-  audio_ = std::make_shared<const AudioBuffer>(load_audio(path.toStdString()));
-  audio_stamp_ = s;
-  return audio_;
+std::shared_ptr<const AudioBuffer> InputFiles::audio(const QString& path) const {
+  if (path.isEmpty()) return nullptr;
+  return std::make_shared<const AudioBuffer>(load_audio(path.toStdString()));
+}
+
+QString InputFiles::audioIdentity(const QString& path) {
+  if (path.isEmpty()) return {};
+  return path + QLatin1Char('\n') + QFileInfo(path).lastModified().toString(Qt::ISODateWithMs);
 }
 
 namespace {

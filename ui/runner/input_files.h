@@ -1,7 +1,9 @@
 #pragma once
-// The performance's files as the worker thread loads them: each file is read once and kept while
-// its path and modification time stay the same, so re-analysing (new thresholds, a new offset)
-// never reads the disk again. Worker thread only.
+// The performance's files as the worker thread loads them. The motion is read once and kept while
+// its path and modification time stay the same (the views draw it). The decoded music is not
+// kept here (106 MB for 10 minutes): the analysis lets go of it once analysed and only an audio
+// parameter change reads the file again; audioIdentity() tells whether it is still the same
+// file. Worker thread only.
 #include <memory>
 
 #include <QDateTime>
@@ -16,7 +18,9 @@ namespace kp::ui {
 class InputFiles {
 public:
   // Null for an empty path. Throws FileError when the file cannot be read.
-  std::shared_ptr<const AudioBuffer> audio(const QString& path);
+  std::shared_ptr<const AudioBuffer> audio(const QString& path) const;
+  // The file's path and modification time; empty for an empty path.
+  static QString audioIdentity(const QString& path);
   std::shared_ptr<const MotionClip> motion(const QString& path, const MotionLoadOptions& options);
   // What the loader found in the motion file last loaded (up axis, units, rate: stated or guessed).
   std::shared_ptr<const MotionFileInfo> motionInfo() const { return motion_info_; }
@@ -29,8 +33,6 @@ private:
   };
   static Stamp stamp_of(const QString& path);
 
-  Stamp audio_stamp_;
-  std::shared_ptr<const AudioBuffer> audio_;
   Stamp motion_stamp_;
   MotionLoadOptions motion_options_;
   std::shared_ptr<const MotionClip> motion_;

@@ -1,5 +1,5 @@
-// Releasing the spectrogram's power values after a run frees them, changes nothing the later
-// stages compute, and a new run of the audio stage brings them back.
+// Releasing the spectrogram's power values or the decoded audio after a run frees them, changes
+// nothing the later stages compute, and a new run of the audio stage needs or brings them back.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -64,6 +64,59 @@ TEST(AnalysisPipelineRelease, SpectrogramPowerGoesAndComesBackWithTheAudioStage)
   p.run();
   EXPECT_EQ(p.stage_runs().audio, 2);
   EXPECT_EQ(p.audio_analysis()->spectrogram.power, shape.power);
+}
+
+TEST(AnalysisPipelineRelease, ReleasedAudioKeepsItsStageOutputsUntilAnAudioParameterChanges) {
+  AnalysisPipeline p;
+  AnalysisInputs in;
+  in.audio = clicks(20.0);
+  const std::weak_ptr<const AudioBuffer> samples = in.audio;
+  p.set_inputs(in);
+  p.run();
+  const BeatTrack beats = p.result().beats;
+  ASSERT_GT(beats.times_s.size(), 30u);
+
+  p.release_audio();
+  in.audio.reset();
+  EXPECT_TRUE(samples.expired());  // nobody holds the decoded samples any more
+
+  // The same music, not at hand: moving the clocks re-runs beats and rules only.
+  AnalysisInputs same;
+  same.same_audio_as_before = true;
+  same.offset_s = 0.2;
+  p.set_inputs(same);
+  p.run();
+  EXPECT_EQ(p.stage_runs(), (StageRunCounts{1, 1, 2, 2}));
+  ASSERT_EQ(p.result().beats.times_s.size(), beats.times_s.size());
+  EXPECT_NEAR(p.result().beats.times_s.front(), beats.times_s.front() - 0.2, 1e-12);
+
+  // A typed tempo without motion spans the music, whose length was kept.
+  same.tempo_bpm = 100.0;
+  same.first_beat_s = 0.0;
+  p.set_inputs(same);
+  p.run();
+  ASSERT_GT(p.result().beats.times_s.size(), 2u);
+  EXPECT_NEAR(p.result().beats.times_s.back(), 20.0 - 0.2, 0.6 + 1e-9);  // within one beat
+
+  // An audio parameter needs the samples: without them, one clear error and nothing half done.
+  Parameters params;
+  params.set("beats.min_bpm", 70.0);
+  p.set_parameters(params);
+  EXPECT_THROW(p.run(), std::logic_error);
+  // Given again, the audio stage runs.
+  same.same_audio_as_before = false;
+  same.tempo_bpm.reset();
+  same.audio = clicks(20.0);
+  p.set_inputs(same);
+  p.run();
+  EXPECT_EQ(p.stage_runs().audio, 2);
+  EXPECT_EQ(p.result().beats.times_s.size(), beats.times_s.size());
+
+  // Saying "the same music" without any before is a caller's mistake.
+  AnalysisPipeline fresh;
+  AnalysisInputs nothing_before;
+  nothing_before.same_audio_as_before = true;
+  EXPECT_THROW(fresh.set_inputs(nothing_before), std::invalid_argument);
 }
 
 }  // namespace
