@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <QFileInfo>
+
 namespace kp::ui {
 
 namespace {
@@ -40,7 +42,12 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   };
   report(0.0);
   AnalysisInputs inputs;
-  const QString audio_file = InputFiles::audioIdentity(job.audio_path);
+  QString audio_file = InputFiles::audioIdentity(job.audio_path);
+  // A music file gone since it was analysed is still the music analysed: its results stay, so a
+  // threshold change keeps working (only an audio parameter change then says the file is gone).
+  if (!job.audio_path.isEmpty() && !QFileInfo::exists(job.audio_path) &&
+      InputFiles::sameFile(audio_key_.file, job.audio_path))
+    audio_file = audio_key_.file;
   const StageKey audio_key = key_for(nullptr, audio_file, job.parameters, Stage::Audio);
   const bool audio_changed = !(audio_key == audio_key_) || (!audio_file.isEmpty() && !audio_);
   if (audio_changed) {  // drop the old display data before the new one is computed

@@ -20,6 +20,10 @@ QString InputFiles::audioIdentity(const QString& path) {
   return path + QLatin1Char('\n') + QFileInfo(path).lastModified().toString(Qt::ISODateWithMs);
 }
 
+bool InputFiles::sameFile(const QString& identity, const QString& path) {
+  return !path.isEmpty() && identity.startsWith(path + QLatin1Char('\n'));
+}
+
 namespace {
 bool same_options(const MotionLoadOptions& a, const MotionLoadOptions& b) {
   return a.up_axis == b.up_axis && a.units_to_metres == b.units_to_metres &&

@@ -21,6 +21,8 @@ public:
   std::shared_ptr<const AudioBuffer> audio(const QString& path) const;
   // The file's path and modification time; empty for an empty path.
   static QString audioIdentity(const QString& path);
+  // Whether an audioIdentity() was made for `path`.
+  static bool sameFile(const QString& identity, const QString& path);
   std::shared_ptr<const MotionClip> motion(const QString& path, const MotionLoadOptions& options);
   // What the loader found in the motion file last loaded (up axis, units, rate: stated or guessed).
   std::shared_ptr<const MotionFileInfo> motionInfo() const { return motion_info_; }
