@@ -5,12 +5,6 @@
 
 #include <exception>
 
-#ifdef __linux__
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
-
 #include "runner/analysis_work_state.h"
 
 namespace kp::ui {
@@ -75,11 +69,6 @@ void AnalysisRunner::deliver(std::shared_ptr<const AnalysisSnapshot> snapshot) {
 }
 
 void AnalysisRunner::run() {
-#ifdef __linux__
-  // QThread::LowPriority means nothing to Linux's normal scheduler; a nice value does, per thread.
-  // On a busy machine the UI thread then gets the core first and the window keeps responding.
-  setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 10);
-#endif
   for (;;) {
     AnalysisJob job;
     int generation = 0;
