@@ -314,6 +314,37 @@
     </message>
 </context>
 <context>
+    <name>kp::ui::KeyPoseNoteEditor</name>
+    <message>
+        <source>No key pose at the cursor</source>
+        <translation>カーソルの位置にキーポーズはありません</translation>
+    </message>
+    <message>
+        <source>Key pose at %1 s, %2</source>
+        <translation>%1 秒のキーポーズ(%2)</translation>
+    </message>
+    <message>
+        <source>&amp;Note:</source>
+        <translation>メモ(&amp;N):</translation>
+    </message>
+    <message>
+        <source>A note on this key pose</source>
+        <translation>このキーポーズについてのメモ</translation>
+    </message>
+    <message>
+        <source>Key pose note</source>
+        <translation>キーポーズのメモ</translation>
+    </message>
+    <message>
+        <source>A note on the key pose at the cursor; saved in the session and exported. Enter keeps it, Escape forgets the typing.</source>
+        <translation>カーソルの位置のキーポーズについてのメモ。セッションに保存され、書き出しにも含まれます。Enter で確定、Escape で入力を取り消します。</translation>
+    </message>
+    <message>
+        <source>Selected key pose</source>
+        <translation>選択中のキーポーズ</translation>
+    </message>
+</context>
+<context>
     <name>kp::ui::KeyPoseThumbnail</name>
     <message>
         <source>%1 s</source>
@@ -799,6 +830,10 @@
         <source>The export failed: %1</source>
         <translation>書き出しに失敗しました: %1</translation>
     </message>
+    <message>
+        <source>Key poses</source>
+        <translation>キーポーズ</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MessageBanner</name>
@@ -930,6 +965,10 @@
         <source>Beats</source>
         <translation>拍</translation>
     </message>
+    <message>
+        <source>Edited beats</source>
+        <translation>修正した拍</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::ParameterPanel</name>
@@ -999,11 +1038,83 @@
     </message>
     <message>
         <source>%1 (yours)</source>
+        <extracomment>A preset the user saved, by the name they gave it.</extracomment>
         <translation>%1(自分用)</translation>
     </message>
     <message>
         <source>Preset name:</source>
         <translation>プリセット名:</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>既定</translation>
+    </message>
+    <message>
+        <source>Paper&apos;s rules</source>
+        <translation>論文の規則</translation>
+    </message>
+    <message>
+        <source>Slow dance</source>
+        <translation>ゆっくりした踊り</translation>
+    </message>
+    <message>
+        <source>Fast dance</source>
+        <translation>速い踊り</translation>
+    </message>
+    <message>
+        <source>BPM</source>
+        <comment>unit: beats per minute</comment>
+        <translation>BPM</translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <comment>unit: hertz</comment>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <comment>unit: seconds</comment>
+        <translation>秒</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <comment>unit: metres</comment>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>m/s</source>
+        <comment>unit: metres per second</comment>
+        <translation>m/s</translation>
+    </message>
+    <message>
+        <source>%</source>
+        <comment>unit: percent</comment>
+        <translation>%</translation>
+    </message>
+    <message>
+        <source>limbs</source>
+        <comment>unit of a count of limbs</comment>
+        <translation>本</translation>
+    </message>
+    <message>
+        <source>× beat period</source>
+        <comment>unit: times the beat period</comment>
+        <translation>× 拍周期</translation>
+    </message>
+    <message>
+        <source>× reference</source>
+        <comment>unit: times the part&apos;s reference speed</comment>
+        <translation>× 基準</translation>
+    </message>
+    <message>
+        <source>%1 (modified)</source>
+        <extracomment>The preset chooser once a threshold was changed away from the preset chosen.</extracomment>
+        <translation>%1(変更あり)</translation>
+    </message>
+    <message>
+        <source>Custom</source>
+        <extracomment>Thresholds that are no preset (e.g. a session&apos;s own).</extracomment>
+        <translation>独自の設定</translation>
     </message>
 </context>
 <context>
@@ -1167,6 +1278,10 @@
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
+    <message>
+        <source>Edited beats</source>
+        <translation>修正した拍</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::SpeedLane</name>
@@ -1260,6 +1375,17 @@
     <message>
         <source>Reference: detection %1%, %2 false, F1 %3</source>
         <translation>基準: 検出率 %1%、過検出 %2、F1 %3</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::ThresholdDrag</name>
+    <message>
+        <source>%1: %2 m/s (%3 %4, held at its lower limit)</source>
+        <translation>%1: %2 m/s(%3 %4、下限で固定)</translation>
+    </message>
+    <message>
+        <source>%1: %2 m/s (%3 %4)</source>
+        <translation>%1: %2 m/s(%3 %4)</translation>
     </message>
 </context>
 <context>
@@ -1535,6 +1661,22 @@
     <message>
         <source>Nudge the offset between music and motion by +10 ms</source>
         <translation>音楽とモーションのずれを +10 ミリ秒動かす</translation>
+    </message>
+    <message>
+        <source>Add beat</source>
+        <translation>拍を追加</translation>
+    </message>
+    <message>
+        <source>Add a beat line at the cursor</source>
+        <translation>カーソルの位置に拍の線を追加します</translation>
+    </message>
+    <message>
+        <source>Delete beat</source>
+        <translation>拍を削除</translation>
+    </message>
+    <message>
+        <source>Remove the beat line nearest the cursor (within a quarter of a beat)</source>
+        <translation>カーソルに最も近い拍の線を削除します(4分の1拍以内)</translation>
     </message>
 </context>
 </TS>
