@@ -834,6 +834,10 @@
         <source>Key poses</source>
         <translation>キーポーズ</translation>
     </message>
+    <message>
+        <source>3D view</source>
+        <translation>3D 表示</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MessageBanner</name>
@@ -954,10 +958,6 @@
 <context>
     <name>kp::ui::OnsetLane</name>
     <message>
-        <source>Onsets D(t)</source>
-        <translation>発音 D(t)</translation>
-    </message>
-    <message>
         <source>Onset function</source>
         <translation>発音時刻関数</translation>
     </message>
@@ -968,6 +968,10 @@
     <message>
         <source>Edited beats</source>
         <translation>修正した拍</translation>
+    </message>
+    <message>
+        <source>Onsets</source>
+        <translation>発音</translation>
     </message>
 </context>
 <context>
@@ -1308,10 +1312,6 @@
     <message>
         <source>Candidates</source>
         <translation>候補</translation>
-    </message>
-    <message>
-        <source>CoM m/s</source>
-        <translation>重心 m/s</translation>
     </message>
 </context>
 <context>

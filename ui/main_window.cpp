@@ -13,7 +13,6 @@
 #include <QMimeData>
 #include <QPushButton>
 #include <QSignalBlocker>
-#include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -120,19 +119,19 @@ MainWindow::MainWindow(QWidget* parent)
   offset_ = new OffsetControl(this);
   statusBar()->addPermanentWidget(status_);
 
-  auto* splitter = new QSplitter(Qt::Vertical, this);
-  splitter->addWidget(skeleton_);
-  splitter->addWidget(timeline_);
-  splitter->setStretchFactor(0, 2);
-  splitter->setStretchFactor(1, 3);
-  splitter->setSizes({250, 650});
   auto* central = new QWidget(this);
   auto* layout = new QVBoxLayout(central);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
   layout->addWidget(banner_);
-  layout->addWidget(splitter, 1);
+  layout->addWidget(timeline_, 1);
   setCentralWidget(central);
+  // The dancer and the key pose gallery side by side above the timeline: the lanes keep the
+  // window's full width and most of its height, and the figure is not squeezed into a strip.
+  skeleton_dock_ = new QDockWidget(this);
+  skeleton_dock_->setObjectName(QStringLiteral("skeleton"));
+  skeleton_dock_->setWidget(skeleton_);
+  addDockWidget(Qt::TopDockWidgetArea, skeleton_dock_);
 
   parameters_ = new ParameterPanel(this);
   parameters_dock_ = new QDockWidget(this);
@@ -150,8 +149,10 @@ MainWindow::MainWindow(QWidget* parent)
   key_poses_dock_ = new QDockWidget(this);
   key_poses_dock_->setObjectName(QStringLiteral("key_poses"));
   key_poses_dock_->setWidget(key_poses_);
-  addDockWidget(Qt::BottomDockWidgetArea, key_poses_dock_);
-  resizeDocks({key_poses_dock_}, {230}, Qt::Vertical);  // two rows of small thumbnails fit
+  addDockWidget(Qt::TopDockWidgetArea, key_poses_dock_);
+  splitDockWidget(skeleton_dock_, key_poses_dock_, Qt::Horizontal);
+  resizeDocks({skeleton_dock_, key_poses_dock_}, {420, 980}, Qt::Horizontal);
+  resizeDocks({skeleton_dock_}, {290}, Qt::Vertical);  // two rows of thumbnails fit beside it
   connect(this, &MainWindow::analysisFinished, key_poses_,
           [this] { key_poses_->setClip(snapshot_ ? snapshot_->motion : nullptr); });
   recovery_ = new SessionRecovery(performance_, review_, this);
@@ -228,6 +229,7 @@ void MainWindow::buildMenus() {
   m.view->addSeparator();
   m.view->addAction(parameters_dock_->toggleViewAction());
   m.view->addAction(key_poses_dock_->toggleViewAction());
+  m.view->addAction(skeleton_dock_->toggleViewAction());
   key_poses_dock_->toggleViewAction()->setShortcut(Qt::CTRL | Qt::Key_G);
   parameters_dock_->toggleViewAction()->setShortcut(Qt::CTRL | Qt::Key_T);
   m.view->addSeparator();
@@ -300,6 +302,7 @@ void MainWindow::retranslate() {
   m.tools->setWindowTitle(tr("Transport"));
   parameters_dock_->setWindowTitle(tr("Thresholds"));
   key_poses_dock_->setWindowTitle(tr("Key poses"));
+  skeleton_dock_->setWindowTitle(tr("3D view"));
 }
 
 void MainWindow::openFromCommandLine(const QString& session, const QString& music,

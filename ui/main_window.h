@@ -111,6 +111,7 @@ private:
   SessionRecovery* recovery_;
   ParameterPanel* parameters_;
   QDockWidget* parameters_dock_;
+  QDockWidget* skeleton_dock_;
   KeyPosePanel* key_poses_;
   QDockWidget* key_poses_dock_;
   std::shared_ptr<const AnalysisSnapshot> snapshot_;

@@ -76,8 +76,8 @@ SpeedLane::SpeedLane(QCustomPlot* plot, QCPAxisRect* rect, Part part)
 }
 
 void SpeedLane::retranslate() {
-  // Short: the lanes are low. The unit is in the tooltip and on the CoM lane, the first to read.
-  rect()->axis(QCPAxis::atLeft)->setLabel(part_ == Part::Com ? tr("CoM m/s") : label(part_));
+  // Short: the lanes are low. The unit (m/s) is in the tooltips and the threshold drag's label.
+  rect()->axis(QCPAxis::atLeft)->setLabel(label(part_));
   speed_->setName(label(part_));
   candidates_->setName(tr("Candidates"));
 }
