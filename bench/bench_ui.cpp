@@ -4,8 +4,8 @@
 // missing; default /tmp/kp_bench_ui_600). Reports:
 //  - open to full first paint: window created, files opened, analysis finished, timeline painted
 //    (target <= 2 s);
-//  - the longest stall of the UI thread while the analysis runs (a 2 ms timer's largest gap;
-//    target <= 50 ms);
+//  - the longest stall of the UI thread while the analysis runs and the window then shows it
+//    (a 2 ms timer's largest gap; target <= 50 ms);
 //  - redraw rates for zoom, pan and playback with the piece loaded (target >= 30 fps);
 //  - the process's peak resident memory (target <= 500 MB).
 // Beside each wall-clock figure, the process's CPU time (all threads): on a machine shared with
@@ -94,33 +94,54 @@ int main(int argc, char** argv) {
   // The UI thread's responsiveness while the analysis runs: a 2 ms timer's largest gap.
   QElapsedTimer since_tick;
   since_tick.start();
-  qint64 worst_gap_ns = 0;
+  qint64 worst_gap_ns = 0, worst_gap_end_ns = 0, analysed_ns = 0;
   bool analysing = true;
   QTimer probe;
   probe.setInterval(2);
   QObject::connect(&probe, &QTimer::timeout, [&] {
-    if (analysing) worst_gap_ns = std::max(worst_gap_ns, since_tick.nsecsElapsed());
+    if (analysing && since_tick.nsecsElapsed() > worst_gap_ns) {
+      worst_gap_ns = since_tick.nsecsElapsed();
+      worst_gap_end_ns = open_clock.nsecsElapsed();
+    }
     since_tick.restart();
   });
   probe.start();
 
   bool finished = false;
   QString failure;
-  QObject::connect(&window, &MainWindow::analysisFinished, [&] { finished = true; });
+  QObject::connect(&window, &MainWindow::analysisFinished, [&] {
+    finished = true;
+    analysed_ns = open_clock.nsecsElapsed();
+  });
   QObject::connect(&window, &MainWindow::analysisFailed, [&](const QString& m) { failure = m; });
+  // The first paint as the window does it by itself: its first timeline replot once the
+  // snapshot has arrived.
+  qint64 painted_ns = 0;
+  double painted_cpu_s = 0.0;
+  QObject::connect(window.timeline()->plot(), &QCustomPlot::afterReplot, [&] {
+    if (!finished || painted_ns) return;
+    painted_ns = open_clock.nsecsElapsed();
+    painted_cpu_s = cpu_s() - open_cpu0;
+  });
   window.openFromCommandLine({}, music, motion);
   while (!finished && failure.isEmpty()) app.processEvents(QEventLoop::WaitForMoreEvents);
-  analysing = false;
   if (!failure.isEmpty()) {
     std::fprintf(stderr, "analysis failed: %s\n", qPrintable(failure));
     return 1;
   }
-  TimelineWidget* timeline = window.timeline();
-  app.processEvents();
-  timeline->replotNow();
-  window.repaint();
-  const double open_s = open_clock.nsecsElapsed() / 1e9, open_cpu_s = cpu_s() - open_cpu0;
+  // The stall probe keeps watching while the window shows the analysis (the replots, the 3D
+  // frame and the paints that follow the snapshot), and a little longer.
+  QElapsedTimer settle;
+  settle.start();
+  while ((!painted_ns || settle.elapsed() < 300) && settle.elapsed() < 10000)
+    app.processEvents(QEventLoop::WaitForMoreEvents);
+  analysing = false;
   probe.stop();
+  if (!painted_ns) {
+    std::fprintf(stderr, "the timeline never replotted after the analysis\n");
+    return 1;
+  }
+  const double open_s = painted_ns / 1e9, open_cpu_s = painted_cpu_s;
 
   struct Rates {
     Rate zoom, pan, pan_all, play;
@@ -168,7 +189,9 @@ int main(int argc, char** argv) {
   const long rss_kb = status_kb("VmRSS:"), peak_kb = status_kb("VmHWM:");
   std::printf("performance: %s (%.1f s)\n", qPrintable(dir), duration);
   std::printf("open to full first paint:    %.2f s   (CPU %.2f s; target <= 2 s)\n", open_s, open_cpu_s);
-  std::printf("longest UI stall, analysing: %.1f ms  (target <= 50 ms)\n", worst_gap_ns / 1e6);
+  std::printf("longest UI stall, analysing: %.1f ms  (target <= 50 ms; it ended %.2f s after "
+              "the start, the snapshot arrived at %.2f s)\n",
+              worst_gap_ns / 1e6, worst_gap_end_ns / 1e9, analysed_ns / 1e9);
   std::printf("redraw, frames/s (CPU ms/frame); target >= 30   in the window    timeline alone\n");
   auto row = [](const char* what, Rate w, Rate a) {
     std::printf("  %-32s %6.0f (%5.1f)   %6.0f (%5.1f)\n", what, w.fps, w.cpu_ms_per_frame, a.fps,

@@ -94,6 +94,7 @@ bool SkeletonGlWidget::initializeGl() {
                   .arg(got.minorVersion());
   else
     problem = renderer_.initialize(gl, float(devicePixelRatioF()));
+  if (problem.isEmpty()) warmUp();
   context_->doneCurrent();
   if (!problem.isEmpty()) {
     fail(problem);
@@ -102,6 +103,31 @@ bool SkeletonGlWidget::initializeGl() {
   ready_ = true;
   grid_stale_ = true;
   return true;
+}
+
+void SkeletonGlWidget::warmUp() {
+  // A software renderer (llvmpipe) compiles each shader's machine code at its first draw, about
+  // 15 ms: one frame with every kind of stroke, drawn now into a small framebuffer of the same
+  // format, keeps that out of the first frame the window shows.
+  QOpenGLFramebufferObjectFormat format;
+  format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+  format.setSamples(samples_);
+  QOpenGLFramebufferObject target(QSize(32, 32), format);
+  target.bind();
+  FrameGeometry frame;
+  const Rgba c = skeleton_colours::kBackground;
+  for (int i = 0; i < 6; ++i)
+    frame.vertices.push_back({0.1f * float(i), 0.0f, 1.0f, c.r, c.g, c.b, 1.0f, 8.0f,
+                              float(i == 5 ? int(PointShape::GlyphL) : 0), 0.0f, 0.0f, 0.0f});
+  frame.bones = {0, 2};
+  frame.trails = {2, 2};
+  frame.markers = {4, 1};
+  frame.labels = {5, 1};
+  renderer_.setFloorGrid(scene_->floorGrid());
+  const OrbitCamera camera;
+  renderer_.draw(frame, camera.projection(1.0f) * camera.view(), target.size());
+  context_->functions()->glFinish();
+  target.release();
 }
 
 void SkeletonGlWidget::renderFrame() {

@@ -64,6 +64,8 @@ protected:
 private:
   // The context's offscreen surface and the renderer; false when OpenGL fails.
   bool initializeGl();
+  // Draws one throw-away frame so that the first real one does not pay for compiling shaders.
+  void warmUp();
   void renderFrame();
   void fail(const QString& reason);
   static QString noOpenGL();
