@@ -123,6 +123,12 @@ int main(int argc, char** argv) {
       timeline->replotNow();
     }));
   }
+  // The moves above sent their first and newest values: let those re-runs finish unmeasured.
+  {
+    QEventLoop settle;
+    QTimer::singleShot(1000, &settle, &QEventLoop::quit);
+    settle.exec();
+  }
   // Each step below changes the value (one ratio step or more), then waits for its result.
   for (int i = 0; i < 12; ++i) {
     const int dy = (i % 2 == 0) ? -6 : -3;

@@ -5,6 +5,7 @@
 // labels all pass through tr() and follow a language change; and the thresholds in use are saved
 // in the session and restored, panel included, when it is opened.
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QGroupBox>
@@ -83,8 +84,8 @@ private slots:
     QCOMPARE(chooser->currentText(), QStringLiteral("Default (modified)"));
     QVERIFY(panel.parameters() != Parameters());
     panel.resize(420, 900);
-    panel.grab().save(QStringLiteral("tuning_presets_modified.png"));  // to look at
-    QVERIFY(edited.wait(1000));
+    panel.grab().save(QDir::temp().filePath(QStringLiteral("tuning_presets_modified.png")));  // to look at
+    QCOMPARE(edited.size(), 1);  // sent at once
 
     // Choosing the preset again restores it and the "(modified)" entry goes.
     choose(chooser, QStringLiteral("Default"));
@@ -113,6 +114,24 @@ private slots:
     QCOMPARE(chooser->currentText(), QStringLiteral("Slow dance"));
     panel.setParameters(Parameters::preset("paper"));
     QCOMPARE(chooser->currentText(), QStringLiteral("Paper's rules"));
+  }
+
+  void editsAreSentAtOnceThenAtMostOncePerInterval() {
+    ParameterPanel panel(nullptr, settingsFile());
+    QSignalSpy edited(&panel, &ParameterPanel::parametersEdited);
+    QDoubleSpinBox* spin = spin_of(panel, kKey);
+    QVERIFY(spin);
+    const double start = spin->value();
+    spin->setValue(start + spin->singleStep());
+    QCOMPARE(edited.size(), 1);  // a single change goes at once, without waiting
+    for (int i = 2; i <= 20; ++i) spin->setValue(start + i * spin->singleStep());  // a drag's burst
+    QCOMPARE(edited.size(), 1);  // nothing queued up
+    const double newest = spin->value();
+    QVERIFY(newest != start + spin->singleStep());
+    QTRY_COMPARE(edited.size(), 2);  // one more send when the interval ends, with the newest value
+    QCOMPARE(edited.last().first().value<Parameters>().get(kKey), newest);
+    QTest::qWait(3 * ParameterPanel::kThrottleMs);
+    QCOMPARE(edited.size(), 2);  // and nothing after the burst
   }
 
   void userPresetsSurviveARestart() {

@@ -66,7 +66,7 @@ private slots:
     const std::array<double, 2> settings = {limbs->minimum(), limbs->maximum()};
     for (int i = 0; i < 2; ++i) {
       limbs->setValue(settings[i]);
-      QVERIFY(edited.wait(2000));  // the throttled edit
+      QTRY_VERIFY(!edited.isEmpty());  // the throttled edit: at once, or when the interval ends
       edited.clear();
       const kp::Parameters p = panel.parameters();
       QCOMPARE(p.get("rule.min_limbs"), settings[i]);

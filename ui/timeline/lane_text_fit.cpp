@@ -19,12 +19,15 @@ constexpr double kLinesPerTick = 1.8;
 // out into the lane above and touch its lowest label.
 class LaneTicker : public QCPAxisTicker {
 public:
-  double top_clearance = 0.0;  // value units
+  // A fraction of the visible range, not value units: a new range (each re-run rescales the
+  // speed lanes) then needs no second layout pass and replot.
+  double top_clearance = 0.0;
 
 protected:
   QVector<double> createTickVector(double step, const QCPRange& range) override {
     QVector<double> ticks = QCPAxisTicker::createTickVector(step, range);
-    ticks.removeIf([&](double t) { return t > range.upper - top_clearance; });
+    const double clearance = top_clearance * range.size();
+    ticks.removeIf([&](double t) { return t > range.upper - clearance; });
     return ticks;
   }
 };
@@ -91,8 +94,11 @@ bool LaneTextFit::fit() {
     }
     const int line = QFontMetrics(axis->tickLabelFont()).height();
     const int count = std::max(2, int(height / (kLinesPerTick * line)));
-    const double clearance = 0.5 * line / height * axis->range().size();
-    if (lane_ticker->tickCount() != count || lane_ticker->top_clearance != clearance) {
+    const double clearance = 0.5 * line / height;
+    // A pixel more or less of lane height (the layout rounds differently from pass to pass) is no
+    // reason for another replot.
+    const bool clearance_moved = std::abs(lane_ticker->top_clearance - clearance) > 0.1 * clearance;
+    if (lane_ticker->tickCount() != count || clearance_moved) {
       lane_ticker->setTickCount(count);
       lane_ticker->top_clearance = clearance;
       changed = true;

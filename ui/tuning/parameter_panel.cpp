@@ -80,7 +80,12 @@ ParameterPanel::ParameterPanel(QWidget* parent, QString settings_file)
   setAccessibleName(tr("Thresholds"));
   throttle_.setSingleShot(true);
   throttle_.setInterval(kThrottleMs);
-  connect(&throttle_, &QTimer::timeout, this, [this] { emit parametersEdited(parameters_); });
+  connect(&throttle_, &QTimer::timeout, this, [this] {
+    if (!edit_pending_) return;  // the quiet end of a burst
+    edit_pending_ = false;
+    emit parametersEdited(parameters_);
+    throttle_.start();
+  });
 
   auto* outer = new QVBoxLayout(this);
   auto* preset_row = new QHBoxLayout;
@@ -266,6 +271,7 @@ bool ParameterPanel::applyUserPreset(const QString& name) {
   showValues();
   showPresetState();
   throttle_.stop();
+  edit_pending_ = false;
   emit parametersEdited(parameters_);
   return true;
 }
@@ -312,7 +318,14 @@ void ParameterPanel::edited(const std::string& key, double value) {
   parameters_.set(key, value);
   showValues();  // the other control of the row follows
   showPresetState();
-  if (!throttle_.isActive()) throttle_.start();
+  // Leading edge at once (a single change is shown without waiting), then at most one send per
+  // kThrottleMs with the newest values: a drag's stream of edits never queues up.
+  if (throttle_.isActive()) {
+    edit_pending_ = true;
+    return;
+  }
+  emit parametersEdited(parameters_);
+  throttle_.start();
 }
 
 void ParameterPanel::editValue(const QString& key, double value) {
@@ -332,6 +345,7 @@ void ParameterPanel::applyPreset(const QString& name) {
   showValues();
   showPresetState();
   throttle_.stop();
+  edit_pending_ = false;
   emit parametersEdited(parameters_);
 }
 

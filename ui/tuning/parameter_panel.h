@@ -2,8 +2,8 @@
 // The threshold panel (issue 9): every parameter of parameter_specs(), grouped as the table
 // groups them (beats, motion, hands, feet, CoM, rule), each with a slider and a spin box (or a
 // check box for on/off switches), its unit, and a tooltip saying what it does; a preset chooser.
-// Edits are throttled: the newest parameter set is sent at most once per kThrottleMs, never a
-// queue of stale ones (and the runner supersedes whatever is still running). Below the
+// Edits are throttled: the first at once, then the newest parameter set at most once per
+// kThrottleMs, never a queue of stale ones (and the runner supersedes whatever is still running). Below the
 // thresholds, both methods' results for them (TuningResultsView); beside the built-in presets,
 // the user's own, saved by name (UserPresets). The chooser always tells the truth about the
 // thresholds in use: the preset they equal, or "<preset> (modified)" once edited away from the
@@ -100,7 +100,8 @@ private:
   std::vector<std::pair<QString, Parameters>> known_presets_;  // combo data -> its values
   TuningResultsView* results_ = nullptr;
   UserPresets user_presets_;
-  QTimer throttle_;
+  QTimer throttle_;            // running: sent less than kThrottleMs ago
+  bool edit_pending_ = false;  // an edit arrived since, to send when throttle_ ends
   bool showing_ = false;  // true while showValues() sets the controls
 };
 
