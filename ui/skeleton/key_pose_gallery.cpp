@@ -17,7 +17,7 @@ namespace kp::ui {
 namespace {
 constexpr int kSpacing = 4;
 // Thumbnail heights (px) between which they follow the strip's height, and their shape.
-constexpr int kMinHeight = 90, kMaxHeight = 150;
+constexpr int kMinHeight = 90, kMaxHeight = 200;  // one row (no reference) grows
 constexpr double kAspect = 104.0 / 150.0;
 }  // namespace
 
