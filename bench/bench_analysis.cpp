@@ -49,7 +49,8 @@ struct Inputs {
 // Synthesises, writes the files and reads them back, so the analysis sees what a user's files give.
 Inputs load_case(const kp::synth::SynthSettings& settings, const fs::path& dir) {
   Inputs c{{}, kp::synth::synthesize_performance(settings)};
-  const auto files = kp::synth::write_performance(c.truth, dir.string(), kp::synth::MotionFormat::C3d);
+  const auto files =
+      kp::synth::write_performance(c.truth, dir.string(), kp::synth::MotionFormat::C3d);
   c.inputs.audio = std::make_shared<kp::AudioBuffer>(kp::load_audio(files.music));
   c.inputs.motion = std::make_shared<kp::MotionClip>(kp::load_motion(files.c3d));
   c.inputs.offset_s = settings.offset_s;
@@ -122,7 +123,8 @@ struct BeatMatch {
     for (std::size_t i = 0; i < truth_beats.size(); ++i) {
       const double b = truth_beats[i];
       if (b < reference.front() - 1e-6 || b > reference.back() + 1e-6) continue;
-      const double period = i + 1 < truth_beats.size() ? truth_beats[i + 1] - b : b - truth_beats[i - 1];
+      const double period =
+          i + 1 < truth_beats.size() ? truth_beats[i + 1] - b : b - truth_beats[i - 1];
       const auto it = std::lower_bound(estimated.begin(), estimated.end(), b);
       double e = 1e9;
       if (it != estimated.end()) e = std::min(e, std::fabs(*it - b));
@@ -133,7 +135,8 @@ struct BeatMatch {
   }
   double median_error_ms() {
     if (errors_s.empty()) return 0.0;
-    std::nth_element(errors_s.begin(), errors_s.begin() + std::ptrdiff_t(errors_s.size() / 2), errors_s.end());
+    std::nth_element(errors_s.begin(), errors_s.begin() + std::ptrdiff_t(errors_s.size() / 2),
+                     errors_s.end());
     return 1e3 * errors_s[errors_s.size() / 2];
   }
 };
@@ -142,7 +145,8 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
               bool verbose, bool no_music_only) {
   const auto set = kp::synth::measurement_set(count, first_seed, duration);
   // One folder per process: two sweeps running at once must not delete each other's files.
-  const fs::path root = fs::temp_directory_path() / ("kp_bench_analysis_" + std::to_string(getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("kp_bench_analysis_" + std::to_string(getpid()));
   Tally total_default, total_paper, total_baseline, total_no_music;
   int levels[4] = {0, 0, 0, 0};
   BeatMatch beat_match;
@@ -151,7 +155,8 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
   for (const auto& settings : set) {
     const Inputs c = load_case(settings, root / std::to_string(settings.seed));
     std::vector<double> reference;
-    for (const auto& k : c.truth.dance.key_poses) reference.push_back(c.truth.motion_time(k.time_s));
+    for (const auto& k : c.truth.dance.key_poses)
+      reference.push_back(c.truth.motion_time(k.time_s));
     std::vector<kp::synth::TruthDecoy> decoys = c.truth.dance.decoys;
     for (auto& d : decoys) d.time_s = c.truth.motion_time(d.time_s);
     const double tol = kp::default_keypose_tolerance(median_interval(c.truth.beats_s));
@@ -162,7 +167,8 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     const auto nm = times(no_music.keyposes_by_method[0]);
     const auto snm = kp::score_keyposes(nm, reference, tol);
     total_no_music.add(snm, decoy_detections(nm, snm, decoys, tol));
-    const TempoLevel level = tempo_level(median_interval(no_music.beats.times_s), median_interval(c.truth.beats_s));
+    const TempoLevel level =
+        tempo_level(median_interval(no_music.beats.times_s), median_interval(c.truth.beats_s));
     ++levels[int(level)];
     beat_match.add(c.truth.beats_s, reference, no_music.beats.times_s);
     const char* level_name[] = {"right", "DOUBLE", "HALF", "OTHER"};
@@ -178,16 +184,18 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
         for (double r : reference)
           if (std::fabs(r - nm[i]) < std::fabs(pose)) pose = r - nm[i];
         char line[256];
-        std::snprintf(line, sizeof line, "    no music false %.3f:%s (nearest true beat %+.3f s, key pose %+.3f s)\n",
+        std::snprintf(line, sizeof line,
+                      "    no music false %.3f:%s (nearest true beat %+.3f s, key pose %+.3f s)\n",
                       nm[i], parts.c_str(), beat, pose);
         nm_detail += line;
       }
     }
     if (no_music_only) {
-      std::printf("seed %llu  %5.1f%s BPM %3.0f fps: no music F1 %.3f (from motion %.1f BPM%s, %s)\n",
-                  (unsigned long long)settings.seed, settings.bpm, settings.accelerate_to_bpm ? "->" : "  ",
-                  settings.fps, snm.f1, no_music.beats.bpm, no_music.tempo_doubled ? " doubled" : "",
-                  level_name[int(level)]);
+      std::printf(
+          "seed %llu  %5.1f%s BPM %3.0f fps: no music F1 %.3f (from motion %.1f BPM%s, %s)\n",
+          (unsigned long long)settings.seed, settings.bpm, settings.accelerate_to_bpm ? "->" : "  ",
+          settings.fps, snm.f1, no_music.beats.bpm, no_music.tempo_doubled ? " doubled" : "",
+          level_name[int(level)]);
       std::fputs(nm_detail.c_str(), stdout);
       continue;
     }
@@ -197,19 +205,20 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     const kp::AnalysisResult paper = kp::analyze(c.inputs, paper_params);
     const auto d = times(robust.keyposes_by_method[0]), p = times(paper.keyposes_by_method[0]),
                b = times(robust.keyposes_by_method[1]);
-    const auto sd = kp::score_keyposes(d, reference, tol), sp = kp::score_keyposes(p, reference, tol),
+    const auto sd = kp::score_keyposes(d, reference, tol),
+               sp = kp::score_keyposes(p, reference, tol),
                sb = kp::score_keyposes(b, reference, tol);
     total_default.add(sd, decoy_detections(d, sd, decoys, tol));
     total_paper.add(sp, decoy_detections(p, sp, decoys, tol));
     total_baseline.add(sb, decoy_detections(b, sb, decoys, tol));
-    std::printf("seed %llu  %5.1f%s BPM %3.0f fps  noise %.1f mm  gaps %d  decoys %zu: "
-                "F1 default %.3f  paper %.3f  baseline %.3f  no music %.3f (beats %.1f BPM%s, "
-                "from motion %.1f BPM%s, %s)\n",
-                (unsigned long long)settings.seed, settings.bpm,
-                settings.accelerate_to_bpm ? "->" : "  ", settings.fps, settings.noise_mm,
-                settings.gaps, decoys.size(), sd.f1, sp.f1, sb.f1, snm.f1, robust.beats.bpm,
-                robust.tempo_doubled ? " doubled" : "", no_music.beats.bpm,
-                no_music.tempo_doubled ? " doubled" : "", level_name[int(level)]);
+    std::printf(
+        "seed %llu  %5.1f%s BPM %3.0f fps  noise %.1f mm  gaps %d  decoys %zu: "
+        "F1 default %.3f  paper %.3f  baseline %.3f  no music %.3f (beats %.1f BPM%s, "
+        "from motion %.1f BPM%s, %s)\n",
+        (unsigned long long)settings.seed, settings.bpm, settings.accelerate_to_bpm ? "->" : "  ",
+        settings.fps, settings.noise_mm, settings.gaps, decoys.size(), sd.f1, sp.f1, sb.f1, snm.f1,
+        robust.beats.bpm, robust.tempo_doubled ? " doubled" : "", no_music.beats.bpm,
+        no_music.tempo_doubled ? " doubled" : "", level_name[int(level)]);
     std::fputs(nm_detail.c_str(), stdout);
     if (verbose) {
       for (std::size_t i = 0; i < d.size(); ++i) {
@@ -218,7 +227,8 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
         for (const auto& part : robust.keyposes_by_method[0][i].parts) parts += " " + part;
         std::printf("    false %.3f:%s\n", d[i], parts.c_str());
         for (const auto& seg : c.truth.dance.segments)
-          if (c.truth.motion_time(seg.start_s) <= d[i] + 0.01 && c.truth.motion_time(seg.end_s) >= d[i] - 0.01)
+          if (c.truth.motion_time(seg.start_s) <= d[i] + 0.01 &&
+              c.truth.motion_time(seg.end_s) >= d[i] - 0.01)
             std::printf("      in %s %.3f..%.3f\n", kp::synth::segment_kind_key(seg.kind),
                         c.truth.motion_time(seg.start_s), c.truth.motion_time(seg.end_s));
       }
@@ -236,12 +246,15 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     print_tally("motion only (baseline [8])", total_baseline);
   }
   print_tally("no music (rhythm of motion)", total_no_music);
-  std::printf("  tempo read from the motion (median beat interval within 4 %% of the truth's): right %d, "
-              "double %d, half %d, other %d of %d\n", levels[0], levels[1], levels[2], levels[3], count);
-  std::printf("  beats from the motion: %.1f%% of the true beats from the first key pose to the last "
-              "within a tenth of a period (%d/%d), median error %.1f ms\n",
-              beat_match.truth ? 100.0 * beat_match.matched / beat_match.truth : 0.0, beat_match.matched,
-              beat_match.truth, beat_match.median_error_ms());
+  std::printf(
+      "  tempo read from the motion (median beat interval within 4 %% of the truth's): right %d, "
+      "double %d, half %d, other %d of %d\n",
+      levels[0], levels[1], levels[2], levels[3], count);
+  std::printf(
+      "  beats from the motion: %.1f%% of the true beats from the first key pose to the last "
+      "within a tenth of a period (%d/%d), median error %.1f ms\n",
+      beat_match.truth ? 100.0 * beat_match.matched / beat_match.truth : 0.0, beat_match.matched,
+      beat_match.truth, beat_match.median_error_ms());
   fs::remove_all(root);
 }
 
@@ -273,8 +286,9 @@ void speed() {
     pipeline.run();
     whole = std::min(whole, seconds_since(t0));
   }
-  std::printf("  whole analysis from the files (load + audio + motion + rules), best of 3: %.3f s\n",
-              whole);
+  std::printf(
+      "  whole analysis from the files (load + audio + motion + rules), best of 3: %.3f s\n",
+      whole);
   {  // where the time goes (one run each)
     auto t0 = Clock::now();
     const auto audio = kp::load_audio(files.music);
@@ -289,8 +303,10 @@ void speed() {
     const auto body = kp::BodyModel::detect(clip);
     kp::process_motion(clip, body);
     const double t_motion = seconds_since(t0);
-    std::printf("  parts: load WAV %.3f s, load C3D %.3f s, audio analysis %.3f s, motion processing "
-                "%.3f s\n", t_load_audio, t_load_motion, t_audio, t_motion);
+    std::printf(
+        "  parts: load WAV %.3f s, load C3D %.3f s, audio analysis %.3f s, motion processing "
+        "%.3f s\n",
+        t_load_audio, t_load_motion, t_audio, t_motion);
   }
   std::printf("  %zu beats, %zu key poses\n", pipeline.result().beats.times_s.size(),
               pipeline.result().keyposes.size());
@@ -305,9 +321,10 @@ void speed() {
     rules = std::min(rules, seconds_since(t0));
   }
   const auto runs = pipeline.stage_runs();
-  std::printf("  rule stage re-run (threshold change), best of 20: %.2f ms  "
-              "(stage runs: audio %d, motion %d, beats %d, rules %d)\n",
-              rules * 1e3, runs.audio, runs.motion, runs.beats, runs.rules);
+  std::printf(
+      "  rule stage re-run (threshold change), best of 20: %.2f ms  "
+      "(stage runs: audio %d, motion %d, beats %d, rules %d)\n",
+      rules * 1e3, runs.audio, runs.motion, runs.beats, runs.rules);
   fs::remove_all(dir);
 }
 
@@ -342,7 +359,9 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--no-music-only")) {
       no_music_only = true;
     } else {
-      std::fprintf(stderr, "usage: bench_analysis [--accuracy [COUNT [DURATION_S]]] [--speed] [--verbose]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_analysis [--accuracy [COUNT [DURATION_S]]] [--speed] [--verbose]\n");
       return 2;
     }
   }

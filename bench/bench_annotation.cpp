@@ -44,7 +44,8 @@ void time(const char* what, const std::function<void()>& run) {
 
 void bench(const char* name, int key_poses, int beats) {
   std::printf("%s: %d key poses, %d beats\n", name, key_poses, beats);
-  kp::AnnotationDocument reviewed = kp::document_from_analysis(detection(key_poses, beats, 0.0), "2026");
+  kp::AnnotationDocument reviewed =
+      kp::document_from_analysis(detection(key_poses, beats, 0.0), "2026");
   for (int i = 0; i < key_poses; i += 2)
     reviewed.set_key_pose_status(reviewed.key_poses()[i].id, kp::KeyPoseStatus::Accepted);
   const kp::AnalysisResult rerun = detection(key_poses, beats, 0.05);
@@ -54,7 +55,8 @@ void bench(const char* name, int key_poses, int beats) {
   });
   kp::Session session;
   session.annotations = reviewed;
-  const std::string path = (std::filesystem::temp_directory_path() / "kp_bench_session.json").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "kp_bench_session.json").string();
   time("session text (autosave)", [&] { (void)kp::session_to_text(session, path); });
   time("write_session (atomic, fsync)", [&] { kp::write_session(path, session); });
   time("read_session", [&] { (void)kp::read_session(path); });

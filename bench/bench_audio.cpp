@@ -39,8 +39,8 @@ struct Case {
   bool constant_tempo;
 };
 
-kp::testing::PieceSpec spec(double rate, double bpm0, double bpm1, bool drums, double offbeat, double intro,
-                            std::uint32_t seed) {
+kp::testing::PieceSpec spec(double rate, double bpm0, double bpm1, bool drums, double offbeat,
+                            double intro, std::uint32_t seed) {
   return kp::testing::piece_spec(rate, bpm0, bpm1, drums, offbeat, intro, seed, 40.0);
 }
 
@@ -70,7 +70,8 @@ std::vector<Case> cases() {
 double cpu_seconds(int who) {
   rusage u{};
   getrusage(who, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 double load_average() {
@@ -116,8 +117,8 @@ kp::AudioAnalysis analyze_file(const std::string& path, kp::BeatTrackerParams::M
 }
 
 bool run_quality(const fs::path& dir) {
-  std::printf("%-34s %7s %7s %7s %9s %9s %7s %7s\n", "piece", "F", "F_paper", "F_aubio", "bpm_err%", "paper_err%",
-              "F_full", "err_ms");
+  std::printf("%-34s %7s %7s %7s %9s %9s %7s %7s\n", "piece", "F", "F_paper", "F_aubio", "bpm_err%",
+              "paper_err%", "F_full", "err_ms");
   double sum = 0.0, sum_paper = 0.0, sum_aubio = 0.0;
   bool ok = true;
   int n = 0;
@@ -139,13 +140,14 @@ bool run_quality(const fs::path& dir) {
       if (!(std::abs(bpm_err) <= 1.0)) ok = false;
     }
     if (f < f_aubio) ok = false;
-    std::printf("%-34s %7.4f %7.4f %7.4f %9.3f %9.3f %7.4f %7.2f\n", c.name, f, f_paper, f_aubio, bpm_err, paper_err,
-                f_full, mean_timing_error_ms(piece.beats, ours.beats.times_s));
+    std::printf("%-34s %7.4f %7.4f %7.4f %9.3f %9.3f %7.4f %7.2f\n", c.name, f, f_paper, f_aubio,
+                bpm_err, paper_err, f_full, mean_timing_error_ms(piece.beats, ours.beats.times_s));
     sum += f, sum_paper += f_paper, sum_aubio += f_aubio, ++n;
   }
   std::printf("%-34s %7.4f %7.4f %7.4f\n", "mean", sum / n, sum_paper / n, sum_aubio / n);
   if (sum / n < 0.95) ok = false;
-  std::printf("quality targets (mean F >= 0.95, F >= aubio per file, tempo within 1%%): %s\n", ok ? "MET" : "NOT MET");
+  std::printf("quality targets (mean F >= 0.95, F >= aubio per file, tempo within 1%%): %s\n",
+              ok ? "MET" : "NOT MET");
   return ok;
 }
 
@@ -157,8 +159,8 @@ bool run_set(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_directory() && fs::exists(e.path() / "truth.json")) folders.push_back(e.path());
   std::sort(folders.begin(), folders.end());
-  std::printf("%-10s %6s %6s %6s %7s %7s %8s %7s\n", "piece", "bpm", "accel", "drums", "F", "F_paper", "F_aubio",
-              "err_ms");
+  std::printf("%-10s %6s %6s %6s %7s %7s %8s %7s\n", "piece", "bpm", "accel", "drums", "F",
+              "F_paper", "F_aubio", "err_ms");
   double sum = 0.0, sum_paper = 0.0, sum_aubio = 0.0;
   int n = 0, below_aubio = 0;
   for (const fs::path& folder : folders) {
@@ -172,15 +174,16 @@ bool run_set(const fs::path& dir) {
     const double f_paper = kp::evaluate_beats(beats, paper.beats.times_s).f_measure;
     const double f_aubio = kp::evaluate_beats(beats, aubio_beats(wav, nullptr)).f_measure;
     const auto& g = truth.at("generator");
-    std::printf("%-10s %6.1f %6s %6s %7.4f %7.4f %8.4f %7.2f\n", folder.filename().c_str(), g.at("bpm").get<double>(),
-                g.at("accelerate_to_bpm").is_null() ? "-" : "yes", g.at("drums").get<bool>() ? "yes" : "no", f, f_paper,
-                f_aubio, mean_timing_error_ms(beats, ours.beats.times_s));
+    std::printf("%-10s %6.1f %6s %6s %7.4f %7.4f %8.4f %7.2f\n", folder.filename().c_str(),
+                g.at("bpm").get<double>(), g.at("accelerate_to_bpm").is_null() ? "-" : "yes",
+                g.at("drums").get<bool>() ? "yes" : "no", f, f_paper, f_aubio,
+                mean_timing_error_ms(beats, ours.beats.times_s));
     sum += f, sum_paper += f_paper, sum_aubio += f_aubio, ++n;
     if (f < f_aubio) ++below_aubio;
   }
   if (n == 0) return false;
-  std::printf("mean F %.4f (paper %.4f, aubio %.4f) over %d pieces; below aubio on %d\n", sum / n, sum_paper / n,
-              sum_aubio / n, n, below_aubio);
+  std::printf("mean F %.4f (paper %.4f, aubio %.4f) over %d pieces; below aubio on %d\n", sum / n,
+              sum_paper / n, sum_aubio / n, n, below_aubio);
   return sum / n >= 0.95 && below_aubio == 0;
 }
 
@@ -225,15 +228,19 @@ bool run_speed(const fs::path& dir) {
   const double cpu = (cpu_seconds(RUSAGE_SELF) - cpu0) / 5.0;
   double aubio_s = 0.0, aubio_cpu = 0.0;
   const auto aubio = aubio_beats(path, &aubio_s, &aubio_cpu);
-  std::printf("10-minute 44.1 kHz stereo WAV (load average %.1f on %u cores):\n"
-              "  ours: %.3f s wall (best of 5), %.3f s CPU (mean); %zu beats, %.2f BPM; spectrogram %d x %d = %.1f MB\n"
-              "  aubio beat: %.3f s wall, %.3f s CPU; %zu beats\n  ratio: %.1fx wall, %.1fx CPU\n",
-              load, std::thread::hardware_concurrency(), best, cpu, a.beats.times_s.size(), a.beats.bpm,
-              a.spectrogram.frames, a.spectrogram.bins, double(a.spectrogram.power.size()) * 4.0 / 1e6, aubio_s,
-              aubio_cpu, aubio.size(), aubio_s / best, aubio_cpu / cpu);
+  std::printf(
+      "10-minute 44.1 kHz stereo WAV (load average %.1f on %u cores):\n"
+      "  ours: %.3f s wall (best of 5), %.3f s CPU (mean); %zu beats, %.2f BPM; spectrogram %d x "
+      "%d = %.1f MB\n"
+      "  aubio beat: %.3f s wall, %.3f s CPU; %zu beats\n  ratio: %.1fx wall, %.1fx CPU\n",
+      load, std::thread::hardware_concurrency(), best, cpu, a.beats.times_s.size(), a.beats.bpm,
+      a.spectrogram.frames, a.spectrogram.bins, double(a.spectrogram.power.size()) * 4.0 / 1e6,
+      aubio_s, aubio_cpu, aubio.size(), aubio_s / best, aubio_cpu / cpu);
   const bool ok = best <= 0.3 && best < aubio_s / 3.0;
-  std::printf("speed targets (<= 0.3 s, < 1/3 of aubio): %s; peak memory: /usr/bin/time -v bench_audio --analyze %s\n",
-              ok ? "MET" : "NOT MET", path.c_str());
+  std::printf(
+      "speed targets (<= 0.3 s, < 1/3 of aubio): %s; peak memory: /usr/bin/time -v bench_audio "
+      "--analyze %s\n",
+      ok ? "MET" : "NOT MET", path.c_str());
   return ok;
 }
 
@@ -243,8 +250,10 @@ int main(int argc, char** argv) {
   bool quality = false, speed = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--quality") quality = true;
-    else if (arg == "--speed") speed = true;
+    if (arg == "--quality")
+      quality = true;
+    else if (arg == "--speed")
+      speed = true;
     else if (arg == "--set" && i + 1 < argc) {
       return run_set(argv[++i]) ? 0 : 1;
     } else if (arg == "--analyze" && i + 1 < argc) {
@@ -252,7 +261,8 @@ int main(int argc, char** argv) {
       std::printf("analysed in %.3f s\n", s);
       return 0;
     } else {
-      std::fprintf(stderr, "usage: bench_audio [--quality] [--speed] [--set DIR] [--analyze FILE.wav]\n");
+      std::fprintf(stderr,
+                   "usage: bench_audio [--quality] [--speed] [--set DIR] [--analyze FILE.wav]\n");
       return 2;
     }
   }

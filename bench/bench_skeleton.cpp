@@ -104,7 +104,8 @@ PlayResult play(QApplication& app, const BenchScene& scene, double seconds, int 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
   const double seconds = argc > 1 ? std::atof(argv[1]) : 5.0;
-  const int width = argc > 3 ? std::atoi(argv[2]) : 960, height = argc > 3 ? std::atoi(argv[3]) : 640;
+  const int width = argc > 3 ? std::atoi(argv[2]) : 960,
+            height = argc > 3 ? std::atoi(argv[3]) : 640;
   int failures = 0;
   for (auto make : {&dance_c3d, &synthetic_dancer}) {
     try {

@@ -14,11 +14,11 @@
 #include <filesystem>
 #include <vector>
 
+#include <qcustomplot.h>
 #include <QApplication>
 #include <QEventLoop>
 #include <QMouseEvent>
 #include <QTimer>
-#include <qcustomplot.h>
 
 #include "main_window.h"
 #include "review/key_pose_model.h"
@@ -143,8 +143,8 @@ int main(int argc, char** argv) {
 
   // 3: a beat in the onset lane, dragged back and forth.
   const auto& beats = window.review()->document().beats();
-  const auto beat = std::find_if(beats.begin(), beats.end(),
-                                 [](const kp::Beat& b) { return b.time_s > 315.0; });
+  const auto beat =
+      std::find_if(beats.begin(), beats.end(), [](const kp::Beat& b) { return b.time_s > 315.0; });
   const int bx = timeline->xAt(beat->time_s);
   const int by = timeline->beatLaneRects()[1]->rect().center().y();
   std::vector<Step> beat_steps;

@@ -10,12 +10,12 @@
 //  - the process's peak resident memory (target <= 500 MB).
 // Beside each wall-clock figure, the process's CPU time (all threads): on a machine shared with
 // other work, CPU time is what an idle machine's wall time would be.
+#include <qcustomplot.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
 #include <QTimer>
-#include <qcustomplot.h>
 
 #include <cstdio>
 #include <ctime>
@@ -47,7 +47,7 @@ double cpu_s() {
 }
 
 struct Rate {
-  double fps = 0.0;           // wall clock
+  double fps = 0.0;  // wall clock
   double cpu_ms_per_frame = 0.0;
 };
 
@@ -59,7 +59,7 @@ Rate redraw_rate(QApplication& app, TimelineWidget* timeline, int frames, Step s
   const double cpu0 = cpu_s();
   for (int i = 0; i < frames; ++i) {
     step(i);
-    app.processEvents();     // queued replots run here
+    app.processEvents();          // queued replots run here
     timeline->plot()->repaint();  // and reach the screen before the next frame
   }
   return {frames / (clock.nsecsElapsed() / 1e9), (cpu_s() - cpu0) * 1e3 / frames};
@@ -69,13 +69,15 @@ Rate redraw_rate(QApplication& app, TimelineWidget* timeline, int frames, Step s
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName(QStringLiteral("KeyposeBench"));
-  const QString dir = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QStringLiteral("/tmp/kp_bench_ui_600");
+  const QString dir =
+      argc > 1 ? QString::fromLocal8Bit(argv[1]) : QStringLiteral("/tmp/kp_bench_ui_600");
   const QString music = dir + "/music.wav", motion = dir + "/motion.c3d";
   if (!QFile::exists(music) || !QFile::exists(motion)) {
     // In another process, so that the synthesizer's memory is not counted as the window's.
     std::printf("writing a 600 s performance to %s ...\n", qPrintable(dir));
     const QString keypose = QCoreApplication::applicationDirPath() + "/keypose";
-    const int rc = QProcess::execute(keypose, {"synth", "--out", dir, "--seed", "11", "--duration", "600"});
+    const int rc =
+        QProcess::execute(keypose, {"synth", "--out", dir, "--seed", "11", "--duration", "600"});
     if (rc != 0) {
       std::fprintf(stderr, "%s synth failed (%d)\n", qPrintable(keypose), rc);
       return 1;
@@ -158,9 +160,8 @@ int main(int argc, char** argv) {
     view->setRange(0, 60);
     r.pan = redraw_rate(app, timeline, frames, [&](int) { view->pan(2.0); });
     view->zoomToFit();
-    r.pan_all = redraw_rate(app, timeline, frames, [&](int i) {
-      view->setRange(i * 2.0, duration - 120 + i * 2.0);
-    });
+    r.pan_all = redraw_rate(app, timeline, frames,
+                            [&](int i) { view->setRange(i * 2.0, duration - 120 + i * 2.0); });
     view->setRange(100, 130);
     r.play = redraw_rate(app, timeline, frames * 2, [&](int i) {
       cursor->setTime(100.0 + i / 60.0);
@@ -188,10 +189,12 @@ int main(int argc, char** argv) {
 
   const long rss_kb = status_kb("VmRSS:"), peak_kb = status_kb("VmHWM:");
   std::printf("performance: %s (%.1f s)\n", qPrintable(dir), duration);
-  std::printf("open to full first paint:    %.2f s   (CPU %.2f s; target <= 2 s)\n", open_s, open_cpu_s);
-  std::printf("longest UI stall, analysing: %.1f ms  (target <= 50 ms; it ended %.2f s after "
-              "the start, the snapshot arrived at %.2f s)\n",
-              worst_gap_ns / 1e6, worst_gap_end_ns / 1e9, analysed_ns / 1e9);
+  std::printf("open to full first paint:    %.2f s   (CPU %.2f s; target <= 2 s)\n", open_s,
+              open_cpu_s);
+  std::printf(
+      "longest UI stall, analysing: %.1f ms  (target <= 50 ms; it ended %.2f s after "
+      "the start, the snapshot arrived at %.2f s)\n",
+      worst_gap_ns / 1e6, worst_gap_end_ns / 1e9, analysed_ns / 1e9);
   std::printf("redraw, frames/s (CPU ms/frame); target >= 30   in the window    timeline alone\n");
   auto row = [](const char* what, Rate w, Rate a) {
     std::printf("  %-32s %6.0f (%5.1f)   %6.0f (%5.1f)\n", what, w.fps, w.cpu_ms_per_frame, a.fps,

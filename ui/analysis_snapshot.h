@@ -18,13 +18,13 @@ struct AnalysisSnapshot {
   // values, which would double the memory of a long piece: the views draw `spectrogram` instead.
   std::shared_ptr<const AudioAnalysis> audio;
   std::shared_ptr<const SpectrogramPyramid> spectrogram;  // null without music
-  std::shared_ptr<const MotionClip> motion;      // the clip as loaded; null without motion
+  std::shared_ptr<const MotionClip> motion;               // the clip as loaded; null without motion
   std::shared_ptr<const MotionFileInfo> motion_info;  // what the motion file stated; null without
-  std::shared_ptr<const SpeedCurves> speeds;     // null without motion
+  std::shared_ptr<const SpeedCurves> speeds;          // null without motion
   // The long curves ready for the timeline's graphs (built in the worker; see plot_curves.h).
   std::shared_ptr<const SpeedPlotData> speed_plot;  // null without motion
   std::shared_ptr<const OnsetPlotData> onset_plot;  // null without music
-  std::shared_ptr<const AnalysisResult> result;  // always set once any analysis finished
+  std::shared_ptr<const AnalysisResult> result;     // always set once any analysis finished
   double duration_s = 0.0;  // motion clock: the longer of the music and the motion
   int generation = 0;       // which request produced it (AnalysisRunner counts them)
 };

@@ -7,9 +7,9 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QLocale>
 #include <QMimeData>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -29,10 +29,10 @@
 #include "time_cursor.h"
 #include "timeline/beat_edit_binding.h"
 #include "timeline/keypose_review_binding.h"
-#include "tuning/parameter_panel.h"
 #include "timeline/timeline_mouse.h"
 #include "timeline/timeline_viewport.h"
 #include "timeline/timeline_widget.h"
+#include "tuning/parameter_panel.h"
 #include "workspace/file_kinds.h"
 #include "workspace/key_pose_panel.h"
 #include "workspace/message_banner.h"
@@ -47,7 +47,8 @@
 namespace kp::ui {
 namespace {
 
-// The File > Export entries, in menu order (lupdate reads the texts here; retranslate() tr()s them).
+// The File > Export entries, in menu order (lupdate reads the texts here; retranslate() tr()s
+// them).
 struct ExportLabel {
   ReviewExport format;
   const char* text;
@@ -59,15 +60,22 @@ constexpr ExportLabel kExportLabels[] = {
     {ReviewExport::Json, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Key poses as &JSON..."),
      QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the whole review and the parameters as JSON")},
     {ReviewExport::Audacity, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "&Audacity labels..."),
-     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the active key poses as an Audacity label track")},
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow",
+                       "Write the active key poses as an Audacity label track")},
     {ReviewExport::Elan, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "&ELAN .eaf..."),
-     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the key poses and beats as ELAN tiers linked to the music")},
-    {ReviewExport::C3dEvents, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "C3D with key pose e&vents..."),
-     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the motion capture as C3D with one event per key pose")},
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow",
+                       "Write the key poses and beats as ELAN tiers linked to the music")},
+    {ReviewExport::C3dEvents,
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "C3D with key pose e&vents..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow",
+                       "Write the motion capture as C3D with one event per key pose")},
     {ReviewExport::Clips, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "C&lips per primitive..."),
-     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write one motion file per motion primitive into a folder")},
-    {ReviewExport::KeyPoseSheet, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Key pose &sheet (PDF)..."),
-     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write a printable PDF sheet of the key poses with stick figures")},
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow",
+                       "Write one motion file per motion primitive into a folder")},
+    {ReviewExport::KeyPoseSheet,
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Key pose &sheet (PDF)..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow",
+                       "Write a printable PDF sheet of the key poses with stick figures")},
     {ReviewExport::TimelinePng, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Timeline as &PNG..."),
      QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Save a picture of the timeline as it is shown")},
     {ReviewExport::TimelinePdf, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Timeline as P&DF..."),
@@ -102,9 +110,13 @@ struct MainWindow::Menus {
 };
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), cursor_(new TimeCursor(this)), viewport_(new TimelineViewport(this)),
-      performance_(new OpenPerformance(this)), runner_(new AnalysisRunner(this)),
-      transport_(new Transport(cursor_, this)), review_(new KeyPoseModel(this)),
+    : QMainWindow(parent),
+      cursor_(new TimeCursor(this)),
+      viewport_(new TimelineViewport(this)),
+      performance_(new OpenPerformance(this)),
+      runner_(new AnalysisRunner(this)),
+      transport_(new Transport(cursor_, this)),
+      review_(new KeyPoseModel(this)),
       menus_(std::make_unique<Menus>()) {
   setAcceptDrops(true);
   timeline_ = new TimelineWidget(cursor_, viewport_, this);
@@ -139,13 +151,15 @@ MainWindow::MainWindow(QWidget* parent)
   parameters_dock_->setWidget(parameters_);
   addDockWidget(Qt::RightDockWidgetArea, parameters_dock_);
   parameters_dock_->hide();  // View > Thresholds: for researchers, out of a master's way
-  connect(parameters_, &ParameterPanel::parametersEdited, performance_, &OpenPerformance::setParameters);
+  connect(parameters_, &ParameterPanel::parametersEdited, performance_,
+          &OpenPerformance::setParameters);
   // A threshold line dragged on the timeline is an edit in the panel (its controls follow; its
   // throttle paces the re-runs).
   connect(timeline_, &TimelineWidget::thresholdDragged, parameters_, &ParameterPanel::editValue);
 
   actions_ = new WorkspaceActions(cursor_, transport_, review_, timeline_, this);
-  key_poses_ = new KeyPosePanel(review_, cursor_, [this] { return actions_->keyPoseAtCursor(); }, this);
+  key_poses_ = new KeyPosePanel(
+      review_, cursor_, [this] { return actions_->keyPoseAtCursor(); }, this);
   key_poses_dock_ = new QDockWidget(this);
   key_poses_dock_->setObjectName(QStringLiteral("key_poses"));
   key_poses_dock_->setWidget(key_poses_);
@@ -175,9 +189,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(performance_, &OpenPerformance::offsetChanged, offset_, &OffsetControl::setOffset);
   connect(offset_, &OffsetControl::offsetEdited, performance_, &OpenPerformance::setOffset);
   connect(actions_, &WorkspaceActions::offsetNudged, offset_, &OffsetControl::nudge);
-  connect(review_, &KeyPoseModel::reviewedCountChanged, status_, [this](int reviewed, int total) {
-    status_->setKeyPoseCounts(total, reviewed);
-  });
+  connect(review_, &KeyPoseModel::reviewedCountChanged, status_,
+          [this](int reviewed, int total) { status_->setKeyPoseCounts(total, reviewed); });
   // The beats the master works with: detected ones merged with those added, moved or deleted.
   connect(review_, &KeyPoseModel::beatsChanged, status_,
           [this] { status_->setBeatCount(int(review_->document().beats().size())); });
@@ -185,9 +198,8 @@ MainWindow::MainWindow(QWidget* parent)
                       &KeyPoseModel::documentReset})
     connect(review_, signal, this, &MainWindow::showReferenceScore);
   connect(review_, &KeyPoseModel::keyPoseChanged, this, &MainWindow::showReferenceScore);
-  connect(transport_->clock(), &PlaybackClock::silentChanged, this, [this](bool, const QString& why) {
-    statusBar()->showMessage(why, 8000);
-  });
+  connect(transport_->clock(), &PlaybackClock::silentChanged, this,
+          [this](bool, const QString& why) { statusBar()->showMessage(why, 8000); });
   retranslate();
   add_shortcuts_to_tooltips(this);
   resize(1400, 900);
@@ -214,9 +226,8 @@ void MainWindow::buildMenus() {
   m.import_reference = m.file->addAction(QString(), this, &MainWindow::importReferenceDialog);
   m.export_menu = m.file->addMenu(QString());
   for (const ExportLabel& label : kExportLabels)
-    m.exports.push_back(m.export_menu->addAction(QString(), this, [this, format = label.format] {
-      exportDialog(format);
-    }));
+    m.exports.push_back(m.export_menu->addAction(
+        QString(), this, [this, format = label.format] { exportDialog(format); }));
   m.file->addSeparator();
   m.preferences = m.file->addAction(QString(), this, &MainWindow::preferencesRequested);
   m.preferences->setShortcut(QKeySequence::Preferences);
@@ -248,9 +259,8 @@ void MainWindow::buildMenus() {
   m.cancel->setShortcut(Qt::Key_Escape);
   m.motion_only = m.analysis->addAction(QString());
   m.motion_only->setCheckable(true);
-  connect(m.motion_only, &QAction::toggled, performance_, [this](bool on) {
-    performance_->setMethod(on ? Method::Motion : Method::Music);
-  });
+  connect(m.motion_only, &QAction::toggled, performance_,
+          [this](bool on) { performance_->setMethod(on ? Method::Motion : Method::Music); });
 
   m.help = menuBar()->addMenu(QString());
   m.keys = m.help->addAction(QString(), this, &MainWindow::showKeyReference);
@@ -280,8 +290,9 @@ void MainWindow::retranslate() {
   m.save->setText(tr("&Save session"));
   m.save_as->setText(tr("Save session &as..."));
   m.import_reference->setText(tr("&Import reference..."));
-  m.import_reference->setToolTip(tr("Load a reference annotation (JSON, CSV, Audacity labels or "
-                                    "ELAN .eaf) to score the key poses against"));
+  m.import_reference->setToolTip(
+      tr("Load a reference annotation (JSON, CSV, Audacity labels or "
+         "ELAN .eaf) to score the key poses against"));
   m.export_menu->setTitle(tr("&Export"));
   for (std::size_t i = 0; i < m.exports.size(); ++i) {
     m.exports[i]->setText(tr(kExportLabels[i].text));
@@ -317,9 +328,15 @@ void MainWindow::openFromCommandLine(const QString& session, const QString& musi
 
 void MainWindow::openFile(const QString& path) {
   switch (file_kind(path)) {
-    case FileKind::Music: performance_->setMusic(path); break;
-    case FileKind::Motion: performance_->setMotion(path); break;
-    case FileKind::Session: openSession(path); return;
+    case FileKind::Music:
+      performance_->setMusic(path);
+      break;
+    case FileKind::Motion:
+      performance_->setMotion(path);
+      break;
+    case FileKind::Session:
+      openSession(path);
+      return;
     case FileKind::Unknown:
       showError(tr("%1: not a music, motion or session file this program reads.").arg(path));
       return;
@@ -340,8 +357,8 @@ void MainWindow::openMotionDialog() {
 }
 
 void MainWindow::openSessionDialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open session"), {},
-                                                    tr("Sessions (*.json)"));
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Open session"), {}, tr("Sessions (*.json)"));
   if (!path.isEmpty()) openSession(path);
 }
 
@@ -360,8 +377,9 @@ void MainWindow::openSession(const QString& path) {
 bool MainWindow::save() {
   if (performance_->sessionPath().isEmpty()) return saveAs();
   try {
-    const nlohmann::json view = {{"timeline", {{"start_s", viewport_->start()}, {"end_s", viewport_->end()}}},
-                                 {"log_frequency", timeline_->logFrequency()}};
+    const nlohmann::json view = {
+        {"timeline", {{"start_s", viewport_->start()}, {"end_s", viewport_->end()}}},
+        {"log_frequency", timeline_->logFrequency()}};
     performance_->save(performance_->sessionPath(), review_->document(), view);
     review_->undoStack()->setClean();
     recovery_->sessionSaved(performance_->sessionPath());
@@ -374,8 +392,8 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save session"), {},
-                                                    tr("Sessions (*.json)"));
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save session"), {}, tr("Sessions (*.json)"));
   if (path.isEmpty()) return false;
   try {
     performance_->save(path, review_->document(), nlohmann::json());
@@ -391,7 +409,8 @@ void MainWindow::offerRecovery() {
   const QList<RecoveryFile> found = recovery_->pending();
   if (found.isEmpty() || property("noDialogs").toBool()) return;
   const RecoveryFile& newest = found.front();
-  const QString of = newest.sessionPath.isEmpty() ? tr("a session never saved") : newest.sessionPath;
+  const QString of =
+      newest.sessionPath.isEmpty() ? tr("a session never saved") : newest.sessionPath;
   QMessageBox box(QMessageBox::Question, tr("Recover unsaved work"),
                   tr("Keypose Studio did not close cleanly. Edits of %1 autosaved at %2 can be "
                      "recovered.")
@@ -444,7 +463,8 @@ bool MainWindow::importReference(const QString& path) {
 void MainWindow::showReferenceScore() {
   const AnnotationDocument& document = review_->document();
   // The tuning panel scores both methods against the same reference.
-  parameters_->setReference(document.reference ? document.reference->times_s : std::vector<double>{});
+  parameters_->setReference(document.reference ? document.reference->times_s
+                                               : std::vector<double>{});
   if (document.reference)
     status_->setReferenceScore(score_against_reference(document));
   else
@@ -537,7 +557,9 @@ void MainWindow::askMotionImport(const AnalysisSnapshot& snapshot) {
   dialog->open();  // window-modal but asynchronous: the analysis already shown stays usable
 }
 
-void MainWindow::showError(const QString& text) { banner_->show(MessageBanner::Kind::Error, text); }
+void MainWindow::showError(const QString& text) {
+  banner_->show(MessageBanner::Kind::Error, text);
+}
 
 void MainWindow::showKeyReference() {
   KeyReferenceDialog dialog(this, this);

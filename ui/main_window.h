@@ -68,7 +68,8 @@ public:
 signals:
   void analysisFinished();  // a snapshot was shown (also after a failure: analysisFailed)
   void analysisFailed(const QString& message);
-  void preferencesRequested();  // File > Preferences: the launcher, which owns the Language, opens it
+  void
+  preferencesRequested();  // File > Preferences: the launcher, which owns the Language, opens it
 
 protected:
   void dragEnterEvent(QDragEnterEvent* event) override;

@@ -25,11 +25,14 @@ int run_studio(QApplication& app) {
   parser.addHelpOption();
   parser.addVersionOption();
   const QCommandLineOption audio({"a", "audio"}, QStringLiteral("Music file to open."), "FILE");
-  const QCommandLineOption motion({"m", "motion"}, QStringLiteral("Motion capture file to open."), "FILE");
+  const QCommandLineOption motion({"m", "motion"}, QStringLiteral("Motion capture file to open."),
+                                  "FILE");
   const QCommandLineOption lang("lang", QStringLiteral("Interface language: ja or en."), "LANG");
-  const QCommandLineOption screenshot("screenshot", QStringLiteral("Save a PNG of the window once analysed, then exit."), "PNG");
+  const QCommandLineOption screenshot(
+      "screenshot", QStringLiteral("Save a PNG of the window once analysed, then exit."), "PNG");
   parser.addOptions({audio, motion, lang, screenshot});
-  parser.addPositionalArgument("session", QStringLiteral("Session file to open."), "[SESSION.json]");
+  parser.addPositionalArgument("session", QStringLiteral("Session file to open."),
+                               "[SESSION.json]");
   parser.process(app);
 
   // What File > Preferences chose last time, unless --lang says otherwise for this run.

@@ -108,7 +108,8 @@ int analyze_command(const std::vector<std::string>& args) {
     }
     if (motion.valid()) {
       auto clip = motion.get();
-      if (clip->frame_count < 2) throw FileError(r.sources.motion_path, "", "has fewer than two frames");
+      if (clip->frame_count < 2)
+        throw FileError(r.sources.motion_path, "", "has fewer than two frames");
       try {
         r.inputs.body = std::make_shared<BodyModel>(BodyModel::detect(*clip));
       } catch (const BodyModelError& e) {
@@ -117,11 +118,14 @@ int analyze_command(const std::vector<std::string>& args) {
       duration = std::max(duration, clip->duration_s());
       r.inputs.motion = std::move(clip);
     }
-    const ProgressCallback progress = duration > kProgressAfterSeconds ? stderr_progress() : ProgressCallback{};
+    const ProgressCallback progress =
+        duration > kProgressAfterSeconds ? stderr_progress() : ProgressCallback{};
     const AnalysisResult result = analyze(r.inputs, r.parameters, progress);
     const std::string text = analysis_to_json(result, r.sources).dump(2) + "\n";
-    if (r.out.empty()) std::cout << text << std::flush;
-    else write_text_atomically(r.out, text);
+    if (r.out.empty())
+      std::cout << text << std::flush;
+    else
+      write_text_atomically(r.out, text);
   } catch (const FileError& e) {
     std::cerr << kName << ": " << e.what() << "\n";
     return kExitBadInput;

@@ -40,7 +40,8 @@ std::optional<std::string> CommandOptions::text(const std::string& name) const {
   return it->second;
 }
 
-std::optional<double> CommandOptions::number(const std::string& name, double min, double max) const {
+std::optional<double> CommandOptions::number(const std::string& name, double min,
+                                             double max) const {
   const auto t = text(name);
   if (!t) return std::nullopt;
   double v = 0.0;
@@ -49,7 +50,8 @@ std::optional<double> CommandOptions::number(const std::string& name, double min
   if (t->empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v))
     throw UsageError(name + " needs a number, not '" + *t + "'");
   if (v < min || v > max)
-    throw UsageError(name + " " + *t + " is outside [" + shortest(min) + ", " + shortest(max) + "]");
+    throw UsageError(name + " " + *t + " is outside [" + shortest(min) + ", " + shortest(max) +
+                     "]");
   return v;
 }
 

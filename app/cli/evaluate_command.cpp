@@ -29,9 +29,14 @@ std::string row(const char* label, const KeyPoseScore& s) {
 }
 
 nlohmann::json score_json(const KeyPoseScore& s) {
-  return {{"detected", s.detected_count}, {"hits", s.hits}, {"reference", s.reference_count},
-          {"false_detections", s.false_detections}, {"misses", s.misses},
-          {"detection_rate", s.detection_rate}, {"precision", s.precision}, {"f1", s.f1}};
+  return {{"detected", s.detected_count},
+          {"hits", s.hits},
+          {"reference", s.reference_count},
+          {"false_detections", s.false_detections},
+          {"misses", s.misses},
+          {"detection_rate", s.detection_rate},
+          {"precision", s.precision},
+          {"f1", s.f1}};
 }
 
 }  // namespace
@@ -92,17 +97,23 @@ int evaluate_command(const std::vector<std::string>& args) {
   std::cout << "Key poses of " << analysis_path << " against " << reference_path << " ("
             << reference.times_s.size() << " in the reference)\n";
   char line[160];
-  if (tolerance) std::snprintf(line, sizeof line, "tolerance: +-%.3f s\n\n", tol);
-  else std::snprintf(line, sizeof line, "tolerance: +-%.3f s (a quarter of the beat period %.3f s)\n\n",
-                     tol, *period);
+  if (tolerance)
+    std::snprintf(line, sizeof line, "tolerance: +-%.3f s\n\n", tol);
+  else
+    std::snprintf(line, sizeof line,
+                  "tolerance: +-%.3f s (a quarter of the beat period %.3f s)\n\n", tol, *period);
   std::cout << line;
   std::snprintf(line, sizeof line, "%-28s %8s  %-18s %6s  %5s\n", "method", "detected",
                 "rate (hits/truth)", "false", "F1");
   std::cout << line;
-  if (baseline) std::cout << row("motion only (baseline [8])", *baseline);
-  else std::cout << "motion only (baseline [8])   (not in the analysis)\n";
-  if (proposed) std::cout << row("music-aware (proposed)", *proposed);
-  else std::cout << "music-aware (proposed)       (no beats in the analysis)\n";
+  if (baseline)
+    std::cout << row("motion only (baseline [8])", *baseline);
+  else
+    std::cout << "motion only (baseline [8])   (not in the analysis)\n";
+  if (proposed)
+    std::cout << row("music-aware (proposed)", *proposed);
+  else
+    std::cout << "music-aware (proposed)       (no beats in the analysis)\n";
   return kExitOk;
 }
 

@@ -50,7 +50,9 @@ std::optional<std::string> parse(const std::vector<std::string>& args, ExportArg
 // stick figures), read once.
 std::optional<MotionClip> motion_of(const Session& s, bool required) {
   if (s.motion_path.empty()) {
-    if (required) throw FileError(s.motion_path, "", "this export needs the motion capture, and the session has none");
+    if (required)
+      throw FileError(s.motion_path, "",
+                      "this export needs the motion capture, and the session has none");
     return std::nullopt;
   }
   try {
@@ -92,7 +94,8 @@ void run_export(const ExportArguments& a) {
   } else {  // pdf
     SheetOptions options;
     options.language = a.lang;
-    options.title = std::filesystem::path(a.session.empty() ? a.analysis : a.session).stem().string();
+    options.title =
+        std::filesystem::path(a.session.empty() ? a.analysis : a.session).stem().string();
     options.clip = clip ? &*clip : nullptr;
     write_key_pose_sheet(a.out, d, source, options);
   }

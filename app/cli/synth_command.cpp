@@ -65,7 +65,8 @@ long long parse_integer(const std::string& option, const std::string& text) {
   long long v = 0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || ptr != end) throw BadArguments(option + " needs a whole number, not '" + text + "'");
+  if (ec != std::errc() || ptr != end)
+    throw BadArguments(option + " needs a whole number, not '" + text + "'");
   return v;
 }
 
@@ -75,13 +76,15 @@ SynthRequest parse_request(const std::vector<std::string>& args) {
   using Setter = std::function<void(const std::string&, const std::string&)>;
   const std::map<std::string, Setter> with_value = {
       {"--out", [&](auto&, auto& v) { r.out = v; }},
-      {"--seed", [&](auto& o, auto& v) {
+      {"--seed",
+       [&](auto& o, auto& v) {
          const long long seed = parse_integer(o, v);
          if (seed < 0) throw BadArguments("--seed must not be negative");
          s.seed = uint64_t(seed);
          r.seed_given = true;
        }},
-      {"--duration", [&](auto& o, auto& v) {
+      {"--duration",
+       [&](auto& o, auto& v) {
          s.duration_s = parse_number(o, v);
          r.duration_given = true;
        }},
@@ -91,49 +94,65 @@ SynthRequest parse_request(const std::vector<std::string>& args) {
       {"--fps", [&](auto& o, auto& v) { s.fps = parse_number(o, v); }},
       {"--sample-rate", [&](auto& o, auto& v) { s.sample_rate = parse_number(o, v); }},
       {"--intro", [&](auto& o, auto& v) { s.intro_s = parse_number(o, v); }},
-      {"--intro-kind", [&](auto&, auto& v) {
-         if (v != "drone" && v != "silence") throw BadArguments("--intro-kind is drone or silence, not '" + v + "'");
+      {"--intro-kind",
+       [&](auto&, auto& v) {
+         if (v != "drone" && v != "silence")
+           throw BadArguments("--intro-kind is drone or silence, not '" + v + "'");
          s.intro = v == "drone" ? synth::IntroKind::Drone : synth::IntroKind::Silence;
        }},
       {"--offbeat-level", [&](auto& o, auto& v) { s.offbeat_level = parse_number(o, v); }},
       {"--noise", [&](auto& o, auto& v) { s.noise_mm = parse_number(o, v); }},
-      {"--gaps", [&](auto& o, auto& v) { s.gaps = int(std::clamp(parse_integer(o, v), -1ll, 1000000ll)); }},
-      {"--gap-length", [&](auto& o, auto& v) {
+      {"--gaps",
+       [&](auto& o, auto& v) { s.gaps = int(std::clamp(parse_integer(o, v), -1ll, 1000000ll)); }},
+      {"--gap-length",
+       [&](auto& o, auto& v) {
          const auto colon = v.find(':');
-         if (colon == std::string::npos) throw BadArguments("--gap-length needs MIN:MAX seconds, not '" + v + "'");
+         if (colon == std::string::npos)
+           throw BadArguments("--gap-length needs MIN:MAX seconds, not '" + v + "'");
          s.gap_min_s = parse_number(o, v.substr(0, colon));
          s.gap_max_s = parse_number(o, v.substr(colon + 1));
        }},
       {"--jitter", [&](auto& o, auto& v) { s.dance.jitter_s = parse_number(o, v); }},
       {"--sloppy", [&](auto& o, auto& v) { s.dance.sloppy_probability = parse_number(o, v); }},
-      {"--decoys", [&](auto& o, auto& v) { s.dance.decoys = int(std::clamp(parse_integer(o, v), -2ll, 1000000ll)); }},
+      {"--decoys",
+       [&](auto& o, auto& v) {
+         s.dance.decoys = int(std::clamp(parse_integer(o, v), -2ll, 1000000ll));
+       }},
       {"--hold", [&](auto& o, auto& v) { s.dance.hold_max_s = parse_number(o, v); }},
-      {"--phrase", [&](auto& o, auto& v) {
+      {"--phrase",
+       [&](auto& o, auto& v) {
          const auto colon = v.find(':');
-         if (colon == std::string::npos) throw BadArguments("--phrase needs MIN:MAX beats, not '" + v + "'");
-         s.dance.phrase_min_beats = int(std::clamp(parse_integer(o, v.substr(0, colon)), -1ll, 1000ll));
-         s.dance.phrase_max_beats = int(std::clamp(parse_integer(o, v.substr(colon + 1)), -1ll, 1000ll));
+         if (colon == std::string::npos)
+           throw BadArguments("--phrase needs MIN:MAX beats, not '" + v + "'");
+         s.dance.phrase_min_beats =
+             int(std::clamp(parse_integer(o, v.substr(0, colon)), -1ll, 1000ll));
+         s.dance.phrase_max_beats =
+             int(std::clamp(parse_integer(o, v.substr(colon + 1)), -1ll, 1000ll));
        }},
       {"--pauses", [&](auto& o, auto& v) { s.dance.pause_probability = parse_number(o, v); }},
       {"--offset", [&](auto& o, auto& v) { s.offset_s = parse_number(o, v); }},
       {"--drift", [&](auto& o, auto& v) { s.drift_ppm = parse_number(o, v); }},
-      {"--format", [&](auto&, auto& v) {
-         if (v == "c3d") r.format = synth::MotionFormat::C3d;
-         else if (v == "bvh") r.format = synth::MotionFormat::Bvh;
-         else if (v == "both") r.format = synth::MotionFormat::Both;
-         else throw BadArguments("--format is c3d, bvh or both, not '" + v + "'");
+      {"--format",
+       [&](auto&, auto& v) {
+         if (v == "c3d")
+           r.format = synth::MotionFormat::C3d;
+         else if (v == "bvh")
+           r.format = synth::MotionFormat::Bvh;
+         else if (v == "both")
+           r.format = synth::MotionFormat::Both;
+         else
+           throw BadArguments("--format is c3d, bvh or both, not '" + v + "'");
        }},
-      {"--set", [&](auto& o, auto& v) {
+      {"--set",
+       [&](auto& o, auto& v) {
          const long long n = parse_integer(o, v);
          if (n < 1 || n > 1000) throw BadArguments("--set needs a count between 1 and 1000");
          r.set_count = int(n);
        }},
   };
   const std::map<std::string, std::function<void()>> flags = {
-      {"--no-drums", [&] { s.drums = false; }},
-      {"--no-offbeats", [&] { s.offbeat_notes = false; }},
-      {"--stereo", [&] { s.stereo = true; }},
-      {"--demo", [&] { r.demo = true; }},
+      {"--no-drums", [&] { s.drums = false; }}, {"--no-offbeats", [&] { s.offbeat_notes = false; }},
+      {"--stereo", [&] { s.stereo = true; }},   {"--demo", [&] { r.demo = true; }},
       {"--quiet", [&] { r.quiet = true; }},
   };
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -164,7 +183,8 @@ void write_demo_session(const synth::Performance& p, const synth::WrittenFiles& 
   reference.format = "json";
   for (const synth::TruthKeyPose& k : p.dance.key_poses) {
     reference.times_s.push_back(p.motion_time(k.time_s));
-    reference.labels.push_back(k.sloppy_part.empty() ? "key pose" : "key pose (sloppy " + k.sloppy_part + ")");
+    reference.labels.push_back(k.sloppy_part.empty() ? "key pose"
+                                                     : "key pose (sloppy " + k.sloppy_part + ")");
   }
   session.annotations.reference = reference;
   session.annotations.frame_rate = p.settings.fps;
@@ -177,12 +197,13 @@ std::string summary(const synth::Performance& p, const synth::WrittenFiles& file
   out << std::fixed << std::setprecision(1);
   out << "wrote " << files.directory << ": music.wav (" << p.music.duration_s() << " s, "
       << p.music.sample_rate << " Hz" << (p.music_stereo.empty() ? "" : ", stereo") << ")";
-  if (!files.c3d.empty()) out << ", motion.c3d (" << p.markers.frame_count << " frames at "
-                              << p.settings.fps << " fps, 39 markers)";
+  if (!files.c3d.empty())
+    out << ", motion.c3d (" << p.markers.frame_count << " frames at " << p.settings.fps
+        << " fps, 39 markers)";
   if (!files.bvh.empty()) out << ", motion.bvh (21 joints)";
-  const double bpm = p.beats_s.size() > 1
-                         ? 60.0 * double(p.beats_s.size() - 1) / (p.beats_s.back() - p.beats_s.front())
-                         : 0.0;
+  const double bpm = p.beats_s.size() > 1 ? 60.0 * double(p.beats_s.size() - 1) /
+                                                (p.beats_s.back() - p.beats_s.front())
+                                          : 0.0;
   out << ", truth.json: " << p.beats_s.size() << " beats (mean " << bpm << " BPM), "
       << p.dance.key_poses.size() << " key poses, " << p.dance.decoys.size() << " decoys, "
       << p.gaps.size() << " gaps\n";
@@ -191,8 +212,9 @@ std::string summary(const synth::Performance& p, const synth::WrittenFiles& file
 
 int write_set(const SynthRequest& r) {
   const uint64_t first = r.seed_given ? r.settings.seed : synth::kMeasurementFirstSeed;
-  const auto set = r.duration_given ? synth::measurement_set(r.set_count, first, r.settings.duration_s)
-                                     : synth::measurement_set(r.set_count, first);
+  const auto set = r.duration_given
+                       ? synth::measurement_set(r.set_count, first, r.settings.duration_s)
+                       : synth::measurement_set(r.set_count, first);
   nlohmann::json index = nlohmann::json::array();
   for (std::size_t i = 0; i < set.size(); ++i) {
     std::ostringstream name;
@@ -201,8 +223,10 @@ int write_set(const SynthRequest& r) {
     const synth::WrittenFiles files =
         synth::write_performance(p, (fs::path(r.out) / name.str()).string(), r.format);
     if (!r.quiet) std::cout << summary(p, files);
-    index.push_back({{"folder", name.str()}, {"settings", synth::settings_to_json(set[i])},
-                     {"key_poses", p.dance.key_poses.size()}, {"decoys", p.dance.decoys.size()}});
+    index.push_back({{"folder", name.str()},
+                     {"settings", synth::settings_to_json(set[i])},
+                     {"key_poses", p.dance.key_poses.size()},
+                     {"decoys", p.dance.decoys.size()}});
   }
   write_text_atomically((fs::path(r.out) / "index.json").string(), index.dump(2) + "\n");
   return kExitOk;

@@ -44,11 +44,13 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
                  {"offset_s", r.offset_s},
                  {"method", r.method == Method::Music ? "music" : "motion"}};
   if (r.beats.period_s > 0)
-    j["tempo"] = {{"period_s", r.beats.period_s}, {"bpm", 60.0 / r.beats.period_s},
+    j["tempo"] = {{"period_s", r.beats.period_s},
+                  {"bpm", 60.0 / r.beats.period_s},
                   {"doubled_from_motion", r.tempo_doubled}};
   else
     j["tempo"] = nullptr;
-  j["beat_source"] = r.beat_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.beat_source);
+  j["beat_source"] =
+      r.beat_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.beat_source);
   j["beats"] = r.beats.times_s;
   nlohmann::json candidates = nlohmann::json::object();
   for (int g = 0; g < kCandidateGroupCount; ++g) {

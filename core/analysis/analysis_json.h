@@ -24,11 +24,11 @@ nlohmann::json analysis_to_json(const AnalysisResult& result, const AnalysisSour
 
 // What `keypose evaluate` needs from an analysis file.
 struct AnalysisSummary {
-  std::string method;                          // "music" or "motion"
-  std::optional<double> beat_period_s;         // tempo.period_s when there were beats
-  std::vector<double> keyposes;                // the chosen method's key pose times
-  std::optional<std::vector<double>> music;    // methods.music when present
-  std::optional<std::vector<double>> motion;   // methods.motion when present
+  std::string method;                         // "music" or "motion"
+  std::optional<double> beat_period_s;        // tempo.period_s when there were beats
+  std::vector<double> keyposes;               // the chosen method's key pose times
+  std::optional<std::vector<double>> music;   // methods.music when present
+  std::optional<std::vector<double>> motion;  // methods.motion when present
 };
 
 // A whole JSON file; FileError naming the file (and the byte) when it cannot be read or parsed.

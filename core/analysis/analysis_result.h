@@ -32,9 +32,9 @@ struct Candidate {
 
 struct KeyPoseDetection {
   double time_s = 0.0;
-  int frame = 0;                    // nearest motion frame
-  std::vector<std::string> parts;   // candidate group keys that supported it
-  double beat_time_s = 0.0;         // the beat it was snapped to (== time_s for Music)
+  int frame = 0;                   // nearest motion frame
+  std::vector<std::string> parts;  // candidate group keys that supported it
+  double beat_time_s = 0.0;        // the beat it was snapped to (== time_s for Music)
   bool operator==(const KeyPoseDetection&) const = default;
 };
 
@@ -51,10 +51,10 @@ struct PartThresholds {
 
 struct AnalysisResult {
   Method method = Method::Music;
-  double offset_s = 0.0;        // audio time = motion time + offset
-  std::string beat_source;      // "music", "motion" (rhythm from the motion), "tempo" (typed in)
-  BeatTrack beats;              // motion clock
-  bool tempo_doubled = false;   // the half-tempo guard doubled the tracker's beats
+  double offset_s = 0.0;       // audio time = motion time + offset
+  std::string beat_source;     // "music", "motion" (rhythm from the motion), "tempo" (typed in)
+  BeatTrack beats;             // motion clock
+  bool tempo_doubled = false;  // the half-tempo guard doubled the tracker's beats
   std::array<std::vector<Candidate>, kCandidateGroupCount> candidates;
   std::vector<KeyPoseDetection> keyposes;
   // Both methods' key poses, for side-by-side evaluation: [0] music-aware (empty without beats),
@@ -62,7 +62,7 @@ struct AnalysisResult {
   std::array<std::vector<KeyPoseDetection>, 2> keyposes_by_method;
   std::vector<Segment> segments;
   std::array<PartThresholds, kPartCount> thresholds;
-  nlohmann::json parameters;    // the Parameters that produced this (provenance)
+  nlohmann::json parameters;  // the Parameters that produced this (provenance)
   std::string program_version;
 };
 

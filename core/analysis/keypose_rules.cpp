@@ -60,7 +60,8 @@ std::vector<double> beat_half_windows(const BeatTrack& beats, const Parameters& 
                      beats.local_period_s.size() == beats.times_s.size();
   std::vector<double> w(beats.times_s.size());
   for (std::size_t i = 0; i < w.size(); ++i)
-    w[i] = ratio * (local && beats.local_period_s[i] > 0 ? beats.local_period_s[i] : beats.period_s);
+    w[i] =
+        ratio * (local && beats.local_period_s[i] > 0 ? beats.local_period_s[i] : beats.period_s);
   return w;
 }
 
@@ -125,8 +126,8 @@ void run_rules(const SpeedCurves& speeds, const SpeedScale& scale, const BeatTra
   for (auto& list : result.candidates) list.clear();
 
   const bool robust = variant == RuleVariant::Default;
-  const RuleVariant hands = robust && p.get("rule.hand_spans") > 0.5 ? RuleVariant::Default
-                                                                     : RuleVariant::Paper;
+  const RuleVariant hands =
+      robust && p.get("rule.hand_spans") > 0.5 ? RuleVariant::Default : RuleVariant::Paper;
   const bool body_spans = robust && p.get("rule.body_spans") > 0.5;
   std::vector<Candidate> lh, rh, com, lh_still, rh_still;
   find_stops(speeds, Part::LeftHand, th[int(Part::LeftHand)], hands, lh);

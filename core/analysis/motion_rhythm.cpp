@@ -60,7 +60,8 @@ BeatTrack beats_from_motion(const SpeedCurves& speeds, const SpeedScale& scale, 
   // stillness peaks nearby (the paper's Fig. 3) put fewer of them within the rule's window on the
   // development seeds (90 % instead of 96 % of the true beats), as a stop's peak is broad and the
   // parts' stops stray from the beat by their own timing errors.
-  track.confidence = beat_confidence(pulse, std::max(1, int(std::lround(0.05 * median(period)))), frames);
+  track.confidence =
+      beat_confidence(pulse, std::max(1, int(std::lround(0.05 * median(period)))), frames);
   for (double f : frames) {
     track.times_s.push_back(c.first_time_s + f / c.rate);
     const std::size_t i = std::size_t(std::clamp(std::lround(f), 0L, long(period.size()) - 1));

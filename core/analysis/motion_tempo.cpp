@@ -42,7 +42,9 @@ std::vector<float> stop_pulse(const StillnessCurve& stillness, double half_windo
 }
 
 StopComb::StopComb(const std::vector<double>& periods, int lags, int min_lag)
-    : teeth_(periods.size()), weight_sum_(periods.size(), 0.0), lags_(lags),
+    : teeth_(periods.size()),
+      weight_sum_(periods.size(), 0.0),
+      lags_(lags),
       min_lag_(std::max(1, min_lag)) {
   for (std::size_t j = 0; j < periods.size(); ++j) {
     const double p = periods[j];
@@ -67,7 +69,8 @@ void StopComb::operator()(const double* r, int lags, double* obs) const {
     return;
   }
   std::vector<double> sorted = q;
-  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2),
+                   sorted.end());
   const double base = sorted[sorted.size() / 2];
   double mean = 0.0;
   for (double& x : q) x = std::max(0.0, x - base), mean += x;
@@ -76,7 +79,8 @@ void StopComb::operator()(const double* r, int lags, double* obs) const {
     double s = 0.0;
     for (const Tooth& t : teeth_[j])
       if (t.lag < hi) s += t.weight * q[std::size_t(t.lag - min_lag_)];
-    obs[j] = mean > 0.0 && weight_sum_[j] > 0.0 ? std::max(0.0, s / weight_sum_[j] / mean - 1.0) : 0.0;
+    obs[j] =
+        mean > 0.0 && weight_sum_[j] > 0.0 ? std::max(0.0, s / weight_sum_[j] / mean - 1.0) : 0.0;
   }
 }
 
@@ -128,7 +132,8 @@ std::vector<double> motion_local_period_frames(const std::vector<float>& pulse, 
     std::pair<double, double> best{-1.0, bpm};
     for (std::size_t j = 0; j < periods.size(); ++j) {
       const double b = 60.0 * rate / periods[j];
-      if (std::fabs(std::log(b / bpm)) < kMultipleTolerance && pooled[j] > best.first) best = {pooled[j], b};
+      if (std::fabs(std::log(b / bpm)) < kMultipleTolerance && pooled[j] > best.first)
+        best = {pooled[j], b};
     }
     return best;
   };
@@ -145,7 +150,8 @@ std::vector<double> motion_local_period_frames(const std::vector<float>& pulse, 
   double level_bpm = 0.0;
   for (double bpm : levels) {
     if (bpm < min_bpm || bpm > max_bpm) continue;
-    if (!(level_bpm > 0.0) || std::fabs(std::log(bpm / s.prior_bpm)) < std::fabs(std::log(level_bpm / s.prior_bpm)))
+    if (!(level_bpm > 0.0) ||
+        std::fabs(std::log(bpm / s.prior_bpm)) < std::fabs(std::log(level_bpm / s.prior_bpm)))
       level_bpm = bpm;
   }
   // No supported level inside the range: the first level of the chain inside it.
@@ -162,8 +168,9 @@ std::vector<double> motion_local_period_frames(const std::vector<float>& pulse, 
   if (!(narrow.max_bpm > narrow.min_bpm)) return {};
   const std::vector<double> narrow_periods = tempo_candidate_periods(narrow);
   const StopComb narrow_comb(narrow_periods, lags, int(std::lround(0.5 * narrow_periods.front())));
-  return local_period_frames(pulse, narrow,
-                             [&narrow_comb](const double* r, int n, double* obs) { narrow_comb(r, n, obs); });
+  return local_period_frames(pulse, narrow, [&narrow_comb](const double* r, int n, double* obs) {
+    narrow_comb(r, n, obs);
+  });
 }
 
 }  // namespace kp

@@ -22,8 +22,8 @@ std::vector<ParameterSpec> make_specs() {
   add("beats.min_bpm", "beats", "Slowest tempo", "BPM",
       "Slowest tempo the beat tracker considers, for music and for a rhythm read from the motion.",
       Stage::Audio, 30, 200, 1, 60, 60);
-  add("beats.max_bpm", "beats", "Fastest tempo", "BPM",
-      "Fastest tempo the beat tracker considers.", Stage::Audio, 60, 300, 1, 200, 200);
+  add("beats.max_bpm", "beats", "Fastest tempo", "BPM", "Fastest tempo the beat tracker considers.",
+      Stage::Audio, 60, 300, 1, 200, 200);
   // Motion stage: filtering, gaps, and how speeds are scaled to the performance.
   add("motion.lowpass_hz", "motion", "Low-pass cut-off", "Hz",
       "Zero-phase Butterworth cut-off applied to every point before speeds are taken.",
@@ -41,7 +41,8 @@ std::vector<ParameterSpec> make_specs() {
       "period of it.",
       Stage::Rules, 0.02, 0.5, 0.01, 0.1, 0.1);
   add("rule.min_limbs", "rule", "Limbs needed", "count",
-      "How many of {left hand, right hand, feet} must stop at a beat (with the CoM) for a key pose.",
+      "How many of {left hand, right hand, feet} must stop at a beat (with the CoM) for a key "
+      "pose.",
       Stage::Rules, 1, 3, 1, 2, 2);
   add("rule.arrival_window", "rule", "Arrival window", "×t_rhythm",
       "Default variant: a limb must have come to rest within this many beat periods before the "
@@ -77,8 +78,8 @@ std::vector<ParameterSpec> make_specs() {
       "fraction between them.",
       Stage::Rules, 0.05, 1.0, 0.01, 0.4, 0.4);
   add("hands.stop_floor", "hands", "Hand noise floor", "m/s",
-      "The hand stop speed is never below this, so marker noise alone is not motion.",
-      Stage::Rules, 0.0, 0.5, 0.005, 0.04, 0.04);
+      "The hand stop speed is never below this, so marker noise alone is not motion.", Stage::Rules,
+      0.0, 0.5, 0.005, 0.04, 0.04);
   add("com.stop_ratio", "com", "CoM stop speed", "×reference",
       "The centre of mass is stopped while slower than this fraction of its reference speed.",
       Stage::Rules, 0.01, 0.8, 0.01, 0.2, 0.2);
@@ -97,8 +98,8 @@ std::vector<ParameterSpec> make_specs() {
       "The foot moving speed is never below this, so a planted foot's jitter is not a step.",
       Stage::Rules, 0.0, 0.5, 0.005, 0.05, 0.05);
   add("feet.min_distance", "feet", "Shortest step", "m",
-      "A foot movement counts only if the foot travels farther than this.", Stage::Rules, 0.0,
-      0.5, 0.005, 0.05, 0.05);
+      "A foot movement counts only if the foot travels farther than this.", Stage::Rules, 0.0, 0.5,
+      0.005, 0.05, 0.05);
   return s;
 }
 
@@ -119,7 +120,9 @@ Parameters::Parameters() {
   for (const auto& spec : parameter_specs()) values_[spec.key] = spec.default_value;
 }
 
-std::vector<std::string> Parameters::preset_names() { return {"default", "paper", "slow", "fast"}; }
+std::vector<std::string> Parameters::preset_names() {
+  return {"default", "paper", "slow", "fast"};
+}
 
 Parameters Parameters::preset(const std::string& name) {
   Parameters p;

@@ -31,7 +31,7 @@ const ParameterSpec* find_parameter_spec(const std::string& key);
 // A complete parameter set: one value per spec key, plus the rule variant.
 class Parameters {
 public:
-  Parameters();  // the defaults
+  Parameters();                                       // the defaults
   static Parameters preset(const std::string& name);  // "default", "paper", "slow", "fast"
   static std::vector<std::string> preset_names();
 

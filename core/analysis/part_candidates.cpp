@@ -10,7 +10,9 @@ namespace {
 // A still part stays still until its speed exceeds the stop speed by this factor (noise margin).
 constexpr double kStillHysteresis = 1.25;
 
-bool valid_at(const SpeedCurve& c, int i) { return c.valid.empty() || c.valid[i] != 0; }
+bool valid_at(const SpeedCurve& c, int i) {
+  return c.valid.empty() || c.valid[i] != 0;
+}
 
 int curve_length(const SpeedCurves& speeds, Part part) {
   return std::min<int>(speeds.frame_count, int(speeds[part].speed.size()));
@@ -41,7 +43,8 @@ SpeedScale speed_scale(const SpeedCurves& speeds, double percentile) {
     for (int i = 0; i < n; ++i)
       if (valid_at(c, i) && std::isfinite(c.speed[i])) scratch.push_back(c.speed[i]);
     if (scratch.empty()) continue;
-    const auto k = std::size_t(std::clamp(percentile / 100.0, 0.0, 1.0) * double(scratch.size() - 1));
+    const auto k =
+        std::size_t(std::clamp(percentile / 100.0, 0.0, 1.0) * double(scratch.size() - 1));
     std::nth_element(scratch.begin(), scratch.begin() + std::ptrdiff_t(k), scratch.end());
     scale.reference[int(part)] = scratch[k];
   }
@@ -144,9 +147,10 @@ void find_foot_events(const SpeedCurves& speeds, Part foot, double moving, doubl
     while (i < n && valid_at(c, i) && c.speed[i] > level) distance += c.speed[i] * dt, ++i;
     if (distance <= min_distance) continue;
     const double t0 = begin > 0 && valid_at(c, begin - 1)
-                          ? crossing_time(speeds, c, begin - 1, level) : speeds.time(begin);
-    const double t1 = i < n && valid_at(c, i) ? crossing_time(speeds, c, i - 1, level)
-                                              : speeds.time(i - 1);
+                          ? crossing_time(speeds, c, begin - 1, level)
+                          : speeds.time(begin);
+    const double t1 =
+        i < n && valid_at(c, i) ? crossing_time(speeds, c, i - 1, level) : speeds.time(i - 1);
     out.push_back({t0, 0.0, Candidate::Kind::Start, t0, t0});
     out.push_back({t1, 0.0, Candidate::Kind::Stop, t1, t1});
     if (still) std::fill(still->begin() + begin, still->begin() + i, uint8_t(0));

@@ -12,7 +12,9 @@
 namespace kp {
 namespace {
 
-bool cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(); }
+bool cancelled(const std::atomic<bool>* cancel) {
+  return cancel && cancel->load();
+}
 
 // The earliest stage a parameter change invalidates (the variant also picks the beat tracker).
 int earliest_changed_stage(const Parameters& a, const Parameters& b) {
@@ -60,9 +62,15 @@ void AnalysisPipeline::set_parameters(const Parameters& parameters) {
   parameters_ = parameters;
 }
 
-const AudioAnalysis* AnalysisPipeline::audio_analysis() const { return audio_ ? &*audio_ : nullptr; }
-const SpeedCurves* AnalysisPipeline::speeds() const { return motion_ ? &motion_->speeds : nullptr; }
-const ProcessedMotion* AnalysisPipeline::processed_motion() const { return motion_ ? &*motion_ : nullptr; }
+const AudioAnalysis* AnalysisPipeline::audio_analysis() const {
+  return audio_ ? &*audio_ : nullptr;
+}
+const SpeedCurves* AnalysisPipeline::speeds() const {
+  return motion_ ? &motion_->speeds : nullptr;
+}
+const ProcessedMotion* AnalysisPipeline::processed_motion() const {
+  return motion_ ? &*motion_ : nullptr;
+}
 
 void AnalysisPipeline::release_audio() {
   if (!audio_stale_) inputs_.audio.reset();
@@ -73,10 +81,12 @@ void AnalysisPipeline::release_spectrogram_power() {
 }
 
 // run_audio and run_motion may run at the same time: each writes only its own members.
-bool AnalysisPipeline::run_audio(const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+bool AnalysisPipeline::run_audio(const ProgressCallback& progress,
+                                 const std::atomic<bool>* cancel) {
   if (audio_given_ && !inputs_.audio)
-    throw std::logic_error("AnalysisPipeline: the audio stage must run again, but its samples "
-                           "were released: give the audio again");
+    throw std::logic_error(
+        "AnalysisPipeline: the audio stage must run again, but its samples "
+        "were released: give the audio again");
   audio_.reset();
   if (inputs_.audio) {
     BeatTrackerParams bp;
@@ -116,8 +126,10 @@ void AnalysisPipeline::run_beats() {
   const SpeedCurves* s = speeds();
   if (inputs_.tempo_bpm) {
     double start = 0.0, end = 0.0;
-    if (s && s->frame_count > 0) start = s->time(0), end = s->time(s->frame_count - 1);
-    else if (audio_given_) end = audio_duration_s_ - inputs_.offset_s;
+    if (s && s->frame_count > 0)
+      start = s->time(0), end = s->time(s->frame_count - 1);
+    else if (audio_given_)
+      end = audio_duration_s_ - inputs_.offset_s;
     std::optional<StillnessCurve> still;
     if (s) still = stillness_curve(*s, scale_);
     beats_ = beats_from_tempo(*inputs_.tempo_bpm, inputs_.first_beat_s, start, end,

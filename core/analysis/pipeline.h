@@ -20,13 +20,13 @@
 namespace kp {
 
 struct AnalysisInputs {
-  std::shared_ptr<const AudioBuffer> audio;   // may be null (motion-only)
-  std::shared_ptr<const MotionClip> motion;   // may be null (beats only)
-  std::shared_ptr<const BodyModel> body;      // null: BodyModel::detect(*motion)
-  double offset_s = 0.0;                      // audio time = motion time + offset
+  std::shared_ptr<const AudioBuffer> audio;  // may be null (motion-only)
+  std::shared_ptr<const MotionClip> motion;  // may be null (beats only)
+  std::shared_ptr<const BodyModel> body;     // null: BodyModel::detect(*motion)
+  double offset_s = 0.0;                     // audio time = motion time + offset
   Method method = Method::Music;
-  std::optional<double> tempo_bpm;            // typed-in tempo when there is no music
-  std::optional<double> first_beat_s;         // with tempo_bpm, motion clock
+  std::optional<double> tempo_bpm;     // typed-in tempo when there is no music
+  std::optional<double> first_beat_s;  // with tempo_bpm, motion clock
   // A typed-in tempo wins over the music's; without either, the rhythm comes from the motion.
   // With a null `audio`: the music given before is unchanged, though its decoded samples are no
   // longer at hand (see AnalysisPipeline::release_audio). Its stage outputs stay valid; only an
@@ -88,8 +88,8 @@ private:
   AnalysisResult result_;
   StageRunCounts runs_;
   bool audio_stale_ = true, motion_stale_ = true, beats_stale_ = true, rules_stale_ = true;
-  bool audio_given_ = false;        // the inputs have music (its samples may be released)
-  double audio_duration_s_ = 0.0;   // of that music, kept when the samples are released
+  bool audio_given_ = false;       // the inputs have music (its samples may be released)
+  double audio_duration_s_ = 0.0;  // of that music, kept when the samples are released
 };
 
 }  // namespace kp

@@ -14,7 +14,8 @@ constexpr double kMidpointShare = 0.25;
 constexpr std::size_t kMinMidpointKeyPoses = 3;
 
 // A grid at the doubled tempo: every period (and local period) halved.
-BeatTrack halved_periods(std::vector<double> times, const std::vector<double>& local, double period) {
+BeatTrack halved_periods(std::vector<double> times, const std::vector<double>& local,
+                         double period) {
   BeatTrack t;
   t.times_s = std::move(times);
   t.period_s = 0.5 * period;
@@ -35,8 +36,8 @@ std::size_t keypose_count(const SpeedCurves& speeds, const SpeedScale& scale, co
 
 }  // namespace
 
-BeatTrack guard_half_tempo(const SpeedCurves& speeds, const SpeedScale& scale, const BeatTrack& beats,
-                           const Parameters& parameters, bool* doubled) {
+BeatTrack guard_half_tempo(const SpeedCurves& speeds, const SpeedScale& scale,
+                           const BeatTrack& beats, const Parameters& parameters, bool* doubled) {
   if (doubled) *doubled = false;
   const std::size_t n = beats.times_s.size();
   if (n < 4 || !(beats.period_s > 0)) return beats;

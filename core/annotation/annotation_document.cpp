@@ -96,7 +96,9 @@ bool replace_item(std::vector<T>& items, const T& item) {
 
 }  // namespace
 
-std::string_view key_pose_status_key(KeyPoseStatus status) { return kStatusKeys[int(status)]; }
+std::string_view key_pose_status_key(KeyPoseStatus status) {
+  return kStatusKeys[int(status)];
+}
 
 std::optional<KeyPoseStatus> key_pose_status_from_key(std::string_view key) {
   for (int i = 0; i < kKeyPoseStatusCount; ++i)
@@ -106,9 +108,13 @@ std::optional<KeyPoseStatus> key_pose_status_from_key(std::string_view key) {
 
 // ---- key poses ----
 
-const KeyPose* AnnotationDocument::key_pose(int id) const { return find_by_id(key_poses_, id); }
+const KeyPose* AnnotationDocument::key_pose(int id) const {
+  return find_by_id(key_poses_, id);
+}
 
-int AnnotationDocument::key_pose_index(int id) const { return index_of(key_poses_, id); }
+int AnnotationDocument::key_pose_index(int id) const {
+  return index_of(key_poses_, id);
+}
 
 int AnnotationDocument::insert_key_pose(KeyPose key_pose) {
   return insert_with_id(key_poses_, std::move(key_pose), next_key_pose_id_, "key pose");
@@ -162,21 +168,29 @@ std::vector<double> AnnotationDocument::active_key_pose_times() const {
 
 // ---- beats ----
 
-const Beat* AnnotationDocument::beat(int id) const { return find_by_id(beats_, id); }
+const Beat* AnnotationDocument::beat(int id) const {
+  return find_by_id(beats_, id);
+}
 
-int AnnotationDocument::beat_index(int id) const { return index_of(beats_, id); }
+int AnnotationDocument::beat_index(int id) const {
+  return index_of(beats_, id);
+}
 
 int AnnotationDocument::insert_beat(Beat beat) {
   return insert_with_id(beats_, std::move(beat), next_beat_id_, "beat");
 }
 
-std::optional<Beat> AnnotationDocument::remove_beat(int id) { return remove_by_id(beats_, id); }
+std::optional<Beat> AnnotationDocument::remove_beat(int id) {
+  return remove_by_id(beats_, id);
+}
 
 bool AnnotationDocument::set_beat_time(int id, double time_s) {
   return set_time(beats_, id, time_s);
 }
 
-bool AnnotationDocument::replace_beat(const Beat& beat) { return replace_item(beats_, beat); }
+bool AnnotationDocument::replace_beat(const Beat& beat) {
+  return replace_item(beats_, beat);
+}
 
 std::vector<double> AnnotationDocument::beat_times() const {
   std::vector<double> times;
@@ -187,7 +201,9 @@ std::vector<double> AnnotationDocument::beat_times() const {
 
 // ---- notes ----
 
-const TimelineNote* AnnotationDocument::note(int id) const { return find_by_id(notes_, id); }
+const TimelineNote* AnnotationDocument::note(int id) const {
+  return find_by_id(notes_, id);
+}
 
 int AnnotationDocument::insert_note(TimelineNote note) {
   return insert_with_id(notes_, std::move(note), next_note_id_, "note");
@@ -222,7 +238,8 @@ std::vector<Primitive> motion_primitives(const AnnotationDocument& document) {
   for (const KeyPose& k : document.key_poses()) {
     if (!k.active()) continue;
     if (previous && k.time_s > previous->time_s)
-      primitives.push_back({int(primitives.size()), previous->time_s, k.time_s, previous->id, k.id});
+      primitives.push_back(
+          {int(primitives.size()), previous->time_s, k.time_s, previous->id, k.id});
     previous = &k;
   }
   return primitives;

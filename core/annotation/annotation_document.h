@@ -25,11 +25,11 @@ std::string_view key_pose_status_key(KeyPoseStatus status);  // "detected", "acc
 std::optional<KeyPoseStatus> key_pose_status_from_key(std::string_view key);
 
 struct KeyPose {
-  int id = 0;                     // stable for the document's lifetime; 0 = "assign one"
-  double time_s = 0.0;            // current time (motion clock)
+  int id = 0;           // stable for the document's lifetime; 0 = "assign one"
+  double time_s = 0.0;  // current time (motion clock)
   KeyPoseStatus status = KeyPoseStatus::Detected;
   std::string note;
-  std::vector<std::string> parts;        // candidate group keys that supported the detection
+  std::vector<std::string> parts;         // candidate group keys that supported the detection
   std::optional<double> detected_time_s;  // where the detection put it; none for added ones
 
   bool reviewed() const { return status != KeyPoseStatus::Detected; }
@@ -39,7 +39,7 @@ struct KeyPose {
 };
 
 struct Beat {
-  int id = 0;                             // stable; 0 = "assign one"
+  int id = 0;  // stable; 0 = "assign one"
   double time_s = 0.0;
   bool edited = false;                    // moved or added by hand
   std::optional<double> detected_time_s;  // none for a beat added by hand
@@ -57,9 +57,9 @@ struct TimelineNote {
 struct Provenance {
   nlohmann::json parameters = nlohmann::json::object();  // kp::Parameters::to_json()
   std::string program_version;
-  std::string date;           // ISO 8601 UTC, e.g. "2026-12-14T18:06:07Z"
-  std::string method;         // "music" or "motion"
-  std::string beat_source;    // "music", "motion", "tempo" (AnalysisResult::beat_source)
+  std::string date;         // ISO 8601 UTC, e.g. "2026-12-14T18:06:07Z"
+  std::string method;       // "music" or "motion"
+  std::string beat_source;  // "music", "motion", "tempo" (AnalysisResult::beat_source)
   bool operator==(const Provenance&) const = default;
 };
 
@@ -129,9 +129,9 @@ public:
   // ---- everything else ----
   Provenance provenance;
   std::optional<ReferenceAnnotation> reference;
-  double frame_rate = 0.0;        // motion frames per second (0 when unknown): frame numbers
-  double motion_start_s = 0.0;    // time of motion frame 0
-  double duration_s = 0.0;        // length of the motion (or music) for timeline strips
+  double frame_rate = 0.0;      // motion frames per second (0 when unknown): frame numbers
+  double motion_start_s = 0.0;  // time of motion frame 0
+  double duration_s = 0.0;      // length of the motion (or music) for timeline strips
 
   // Nearest motion frame of a time (frame_rate must be > 0; else -1).
   int frame_of(double time_s) const;

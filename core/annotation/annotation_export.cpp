@@ -37,15 +37,17 @@ std::string one_line(std::string text) {
 }
 
 // Times to the microsecond, so that 0.512 + 6 * 0.704 prints as 4.736, not 4.736000000000001.
-double microseconds(double t) { return std::round(t * 1e6) / 1e6; }
+double microseconds(double t) {
+  return std::round(t * 1e6) / 1e6;
+}
 
 }  // namespace
 
 std::string format_decimal(double value, int decimals) {
   if (!std::isfinite(value)) return "nan";
   char buffer[64];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed,
-                               decimals);
+  const auto r =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   std::string out(buffer, r.ptr);
   if (out.find_first_not_of("-0.") == std::string::npos && out[0] == '-') out.erase(0, 1);  // -0
   return out;
@@ -78,22 +80,25 @@ std::string key_poses_json(const AnnotationDocument& d, const ExportSource& sour
   ordered keyposes = ordered::array();
   for (const KeyPose& k : d.key_poses()) {
     const int frame = d.frame_of(k.time_s);
-    keyposes.push_back({{"id", k.id},
-                        {"time_s", microseconds(k.time_s)},
-                        {"frame", frame >= 0 ? ordered(frame) : ordered(nullptr)},
-                        {"status", std::string(key_pose_status_key(k.status))},
-                        {"detected_time_s",
-                         k.detected_time_s ? ordered(microseconds(*k.detected_time_s)) : ordered(nullptr)},
-                        {"parts", k.parts},
-                        {"note", k.note}});
+    keyposes.push_back(
+        {{"id", k.id},
+         {"time_s", microseconds(k.time_s)},
+         {"frame", frame >= 0 ? ordered(frame) : ordered(nullptr)},
+         {"status", std::string(key_pose_status_key(k.status))},
+         {"detected_time_s",
+          k.detected_time_s ? ordered(microseconds(*k.detected_time_s)) : ordered(nullptr)},
+         {"parts", k.parts},
+         {"note", k.note}});
   }
   ordered beats = ordered::array();
-  for (const Beat& b : d.beats()) beats.push_back({{"time_s", microseconds(b.time_s)}, {"edited", b.edited}});
+  for (const Beat& b : d.beats())
+    beats.push_back({{"time_s", microseconds(b.time_s)}, {"edited", b.edited}});
   ordered segments = ordered::array();
   for (const Primitive& p : motion_primitives(d))
     segments.push_back({{"start_s", microseconds(p.start_s)}, {"end_s", microseconds(p.end_s)}});
   ordered notes = ordered::array();
-  for (const TimelineNote& n : d.notes()) notes.push_back({{"time_s", microseconds(n.time_s)}, {"text", n.text}});
+  for (const TimelineNote& n : d.notes())
+    notes.push_back({{"time_s", microseconds(n.time_s)}, {"text", n.text}});
   ordered j;
   j["schema"] = "keypose.keyposes/1";
   j["program_version"] = kProgramVersion;

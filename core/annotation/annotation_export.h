@@ -16,7 +16,7 @@ namespace kp {
 struct ExportSource {
   std::string music_path;  // absolute or "" (ELAN links it as its media)
   std::string motion_path;
-  double offset_s = 0.0;   // audio time = motion time + offset
+  double offset_s = 0.0;  // audio time = motion time + offset
 };
 
 std::string key_poses_csv(const AnnotationDocument& document);

@@ -8,7 +8,9 @@ using nlohmann::json;
 
 namespace {
 
-json optional_time(const std::optional<double>& t) { return t ? json(*t) : json(nullptr); }
+json optional_time(const std::optional<double>& t) {
+  return t ? json(*t) : json(nullptr);
+}
 
 std::optional<double> read_optional_time(const json& j, const std::string& key,
                                          const std::string& path) {
@@ -41,8 +43,10 @@ void insert_at(const std::string& path, F&& insert) {
 }  // namespace
 
 json provenance_to_json(const Provenance& p) {
-  return {{"parameters", p.parameters}, {"program_version", p.program_version},
-          {"date", p.date},             {"method", p.method},
+  return {{"parameters", p.parameters},
+          {"program_version", p.program_version},
+          {"date", p.date},
+          {"method", p.method},
           {"beat_source", p.beat_source}};
 }
 

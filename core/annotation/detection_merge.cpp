@@ -10,7 +10,9 @@
 namespace kp {
 namespace {
 
-const char* method_key(Method m) { return m == Method::Music ? "music" : "motion"; }
+const char* method_key(Method m) {
+  return m == Method::Music ? "music" : "motion";
+}
 
 Provenance provenance_of(const AnalysisResult& result, const std::string& date) {
   Provenance p;
@@ -64,8 +66,8 @@ AnnotationDocument document_from_analysis(const AnalysisResult& result, const st
   return d;
 }
 
-MergeReport merge_detection(AnnotationDocument& d, const AnalysisResult& result,
-                            MergePolicy policy, double match_window_s, const std::string& date) {
+MergeReport merge_detection(AnnotationDocument& d, const AnalysisResult& result, MergePolicy policy,
+                            double match_window_s, const std::string& date) {
   const double period = result.beats.period_s;
   const double window = match_window_s > 0 ? match_window_s : period > 0 ? period / 2 : 0.1;
   // Two beats closer than a quarter period are the same beat line.

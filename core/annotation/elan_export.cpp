@@ -15,7 +15,8 @@ constexpr long long kPointLengthMs = 40;  // a key pose is a point; ELAN needs a
 
 std::string mime_type_of(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   if (ext == ".wav") return "audio/x-wav";
   if (ext == ".mp3") return "audio/mpeg";
   if (ext == ".mp4") return "video/mp4";
@@ -101,8 +102,8 @@ std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source) {
   slot = 0;
   int id = 0;
   for (int t = 0; t < 2; ++t) {
-    out += std::string("  <TIER LINGUISTIC_TYPE_REF=\"default-lt\" TIER_ID=\"") + tier_names[t] +
-           "\"";
+    out +=
+        std::string("  <TIER LINGUISTIC_TYPE_REF=\"default-lt\" TIER_ID=\"") + tier_names[t] + "\"";
     if (tiers[t].empty()) {
       out += "/>\n";
       continue;
@@ -118,8 +119,9 @@ std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source) {
     }
     out += "  </TIER>\n";
   }
-  out += "  <LINGUISTIC_TYPE GRAPHIC_REFERENCES=\"false\" LINGUISTIC_TYPE_ID=\"default-lt\" "
-         "TIME_ALIGNABLE=\"true\"/>\n";
+  out +=
+      "  <LINGUISTIC_TYPE GRAPHIC_REFERENCES=\"false\" LINGUISTIC_TYPE_ID=\"default-lt\" "
+      "TIME_ALIGNABLE=\"true\"/>\n";
   out += "</ANNOTATION_DOCUMENT>\n";
   return out;
 }

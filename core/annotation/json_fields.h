@@ -89,7 +89,8 @@ inline const nlohmann::json& optional_array(const nlohmann::json& j, const std::
   return *v;
 }
 
-// "key_poses[3].time_s: missing" read from `file` -> FileError(file, "key_poses[3].time_s", "missing").
+// "key_poses[3].time_s: missing" read from `file` -> FileError(file, "key_poses[3].time_s",
+// "missing").
 inline FileError file_error(const std::string& file, const std::invalid_argument& e) {
   const std::string what = e.what();
   const std::size_t colon = what.find(": ");

@@ -32,24 +32,41 @@ struct Labels {
   std::array<const char*, kKeyPoseStatusCount> statuses;
 };
 
-const Labels kEnglish = {"Key poses", "Music", "Motion", "(none)", "Detected by",
-                         "Beat period", "Reviewed", "Reference",
+const Labels kEnglish = {"Key poses",
+                         "Music",
+                         "Motion",
+                         "(none)",
+                         "Detected by",
+                         "Beat period",
+                         "Reviewed",
+                         "Reference",
                          "detection rate %1, false detections %2, F1 %3",
                          {"#", "Pose", "Time (s)", "Frame", "Status", "Parts", "Note"},
                          {"detected", "accepted", "moved", "rejected", "added"}};
-const Labels kJapanese = {"キーポーズ一覧", "音楽", "モーション", "(なし)", "検出",
-                          "拍の周期", "確認済み", "正解データ",
+const Labels kJapanese = {"キーポーズ一覧",
+                          "音楽",
+                          "モーション",
+                          "(なし)",
+                          "検出",
+                          "拍の周期",
+                          "確認済み",
+                          "正解データ",
                           "検出率 %1、過検出 %2、F1 %3",
                           {"番号", "姿勢", "時刻 (秒)", "フレーム", "状態", "部位", "メモ"},
                           {"未確認", "承認", "移動", "却下", "追加"}};
 
 PdfColor status_color(KeyPoseStatus s) {
   switch (s) {
-    case KeyPoseStatus::Accepted: return {0.10, 0.60, 0.20};
-    case KeyPoseStatus::Moved: return {0.10, 0.35, 0.85};
-    case KeyPoseStatus::Rejected: return {0.85, 0.15, 0.15};
-    case KeyPoseStatus::Added: return {0.95, 0.55, 0.05};
-    default: return {0.45, 0.45, 0.45};
+    case KeyPoseStatus::Accepted:
+      return {0.10, 0.60, 0.20};
+    case KeyPoseStatus::Moved:
+      return {0.10, 0.35, 0.85};
+    case KeyPoseStatus::Rejected:
+      return {0.85, 0.15, 0.15};
+    case KeyPoseStatus::Added:
+      return {0.95, 0.55, 0.05};
+    default:
+      return {0.45, 0.45, 0.45};
   }
 }
 
@@ -59,10 +76,18 @@ void marker(PdfWriter& pdf, KeyPoseStatus s, double x, double y, double r) {
   pdf.set_fill(status_color(s));
   pdf.set_line_width(1.2);
   switch (s) {
-    case KeyPoseStatus::Detected: pdf.circle(x, y, r, false, true); break;
-    case KeyPoseStatus::Accepted: pdf.circle(x, y, r, true, false); break;
-    case KeyPoseStatus::Moved: pdf.polygon({{x, y - r}, {x + r, y}, {x, y + r}, {x - r, y}}, true, false); break;
-    case KeyPoseStatus::Added: pdf.polygon({{x, y - r}, {x + r, y + r}, {x - r, y + r}}, true, false); break;
+    case KeyPoseStatus::Detected:
+      pdf.circle(x, y, r, false, true);
+      break;
+    case KeyPoseStatus::Accepted:
+      pdf.circle(x, y, r, true, false);
+      break;
+    case KeyPoseStatus::Moved:
+      pdf.polygon({{x, y - r}, {x + r, y}, {x, y + r}, {x - r, y}}, true, false);
+      break;
+    case KeyPoseStatus::Added:
+      pdf.polygon({{x, y - r}, {x + r, y + r}, {x - r, y + r}}, true, false);
+      break;
     case KeyPoseStatus::Rejected:
       pdf.line(x - r, y - r, x + r, y + r);
       pdf.line(x - r, y + r, x + r, y - r);
@@ -114,8 +139,8 @@ private:
     try {
       const BodyModel body = BodyModel::detect(*options_.clip);
       for (const KeyPose& k : d_.key_poses()) {
-        const int frame = int(std::lround((k.time_s - options_.clip->start_time_s) *
-                                          options_.clip->frame_rate));
+        const int frame =
+            int(std::lround((k.time_s - options_.clip->start_time_s) * options_.clip->frame_rate));
         figures_.push_back(stick_figure_at(*options_.clip, body, frame));
         if (figures_.back())
           extent_ = std::max({extent_, figures_.back()->max_u - figures_.back()->min_u,
@@ -135,8 +160,10 @@ private:
       pdf_.text(kMargin, y_, 8.5, PdfWriter::fit(line, 8.5, pdf_.page_width() - 2 * kMargin));
       y_ += 11;
     };
-    info(std::string(l_.music) + ": " + (source_.music_path.empty() ? l_.none : source_.music_path));
-    info(std::string(l_.motion) + ": " + (source_.motion_path.empty() ? l_.none : source_.motion_path) +
+    info(std::string(l_.music) + ": " +
+         (source_.music_path.empty() ? l_.none : source_.music_path));
+    info(std::string(l_.motion) + ": " +
+         (source_.motion_path.empty() ? l_.none : source_.motion_path) +
          (d_.frame_rate > 0 ? "  (" + format_decimal(d_.frame_rate, 1) + " fps)" : ""));
     info(std::string(l_.detected_by) + ": " + d_.provenance.method + ", Keypose Studio " +
          d_.provenance.program_version + ", " + d_.provenance.date + "   " + l_.beat_period + ": " +
@@ -154,11 +181,11 @@ private:
       const KeyPoseScore score = score_against_reference(d_);
       info(std::string(l_.reference) + ": " +
            std::filesystem::path(d_.reference->source_path).filename().string() + "  " +
-           replace_args(l_.score, {format_decimal(100 * score.detection_rate, 0) + "% (" +
-                                       std::to_string(score.hits) + "/" +
-                                       std::to_string(score.reference_count) + ")",
-                                   std::to_string(score.false_detections),
-                                   format_decimal(score.f1, 2)}));
+           replace_args(
+               l_.score,
+               {format_decimal(100 * score.detection_rate, 0) + "% (" + std::to_string(score.hits) +
+                    "/" + std::to_string(score.reference_count) + ")",
+                std::to_string(score.false_detections), format_decimal(score.f1, 2)}));
     }
     // Legend: every status with its shape.
     double x = kMargin;
@@ -198,7 +225,8 @@ private:
         if (s % 5 == 0) pdf_.text(x_of(s) - 3, axis + 11, 7, std::to_string(s));
       }
       for (const KeyPose& k : d_.key_poses())
-        if (k.time_s >= t0 && k.time_s <= t0 + per) marker(pdf_, k.status, x_of(k.time_s), axis - 8, 3.5);
+        if (k.time_s >= t0 && k.time_s <= t0 + per)
+          marker(pdf_, k.status, x_of(k.time_s), axis - 8, 3.5);
       y_ += 40;
     }
     y_ += 6;

@@ -12,8 +12,8 @@
 namespace kp {
 
 struct SheetOptions {
-  std::string title;              // e.g. the session's name; "" = "Key poses"
-  std::string language = "en";    // "en" or "ja"
+  std::string title;                 // e.g. the session's name; "" = "Key poses"
+  std::string language = "en";       // "en" or "ja"
   const MotionClip* clip = nullptr;  // for the stick figures; null = no figures
   double seconds_per_strip = 15.0;
 };

@@ -22,7 +22,8 @@ int frame_in(const MotionClip& clip, double time_s) {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
 
@@ -32,10 +33,12 @@ void write_c3d_with_key_poses(const std::string& path, const MotionClip& clip,
                               const AnnotationDocument& document) {
   MotionClip out = clip;
   for (const KeyPose& k : document.key_poses())
-    if (k.active()) out.events.push_back({kKeyPoseEventLabel, "General", k.time_s - clip.start_time_s});
+    if (k.active())
+      out.events.push_back({kKeyPoseEventLabel, "General", k.time_s - clip.start_time_s});
   if (out.events.size() > 255)
-    throw FileError(path, "EVENT", "C3D holds at most 255 events; this clip would need " +
-                                       std::to_string(out.events.size()));
+    throw FileError(
+        path, "EVENT",
+        "C3D holds at most 255 events; this clip would need " + std::to_string(out.events.size()));
   write_c3d(path, out);
 }
 

@@ -14,12 +14,12 @@ namespace {
 
 // Helvetica advance widths for ASCII 32..126 in 1/1000 em (Adobe's Helvetica AFM, WinAnsi).
 constexpr std::array<int, 95> kHelvetica = {
-    278, 278, 355, 556, 556, 889, 667, 191, 333, 333, 389, 584, 278, 333, 278, 278,  // ' '../
-    556, 556, 556, 556, 556, 556, 556, 556, 556, 556, 278, 278, 584, 584, 584, 556,  // 0..?
+    278,  278, 355, 556, 556, 889, 667, 191, 333, 333, 389, 584, 278, 333, 278, 278,  // ' '../
+    556,  556, 556, 556, 556, 556, 556, 556, 556, 556, 278, 278, 584, 584, 584, 556,  // 0..?
     1015, 667, 667, 722, 722, 667, 611, 778, 722, 278, 500, 667, 556, 833, 722, 778,  // @..O
-    667, 778, 722, 667, 611, 722, 667, 944, 667, 667, 611, 278, 278, 278, 469, 556,   // P.._
-    333, 556, 556, 500, 556, 556, 278, 556, 556, 222, 222, 500, 222, 833, 556, 556,   // `..o
-    556, 556, 333, 500, 278, 556, 500, 722, 500, 500, 500, 334, 260, 334, 584};       // p..~
+    667,  778, 722, 667, 611, 722, 667, 944, 667, 667, 611, 278, 278, 278, 469, 556,  // P.._
+    333,  556, 556, 500, 556, 556, 278, 556, 556, 222, 222, 500, 222, 833, 556, 556,  // `..o
+    556,  556, 333, 500, 278, 556, 500, 722, 500, 500, 500, 334, 260, 334, 584};      // p..~
 constexpr double kBoldFactor = 1.06;  // Helvetica-Bold is about this much wider on average
 
 // Decodes UTF-8; malformed bytes become U+FFFD, so no input can stop the writer.
@@ -46,7 +46,9 @@ std::vector<uint32_t> code_points(std::string_view s) {
   return out;
 }
 
-bool latin(uint32_t cp) { return (cp >= 0x20 && cp < 0x7F) || (cp >= 0xA0 && cp <= 0xFF); }
+bool latin(uint32_t cp) {
+  return (cp >= 0x20 && cp < 0x7F) || (cp >= 0xA0 && cp <= 0xFF);
+}
 
 double glyph_width(uint32_t cp, bool bold) {
   if (cp >= 0x20 && cp < 0x7F) return kHelvetica[cp - 0x20] * (bold ? kBoldFactor : 1.0);
@@ -54,7 +56,9 @@ double glyph_width(uint32_t cp, bool bold) {
   return 1000;  // CID font: DW 1000, right for kana and kanji
 }
 
-std::string number(double v) { return format_decimal(v, 2); }
+std::string number(double v) {
+  return format_decimal(v, 2);
+}
 
 std::string latin_string(const std::vector<uint32_t>& run) {
   std::string out = "(";
@@ -77,7 +81,8 @@ std::string ucs2_hex(const std::vector<uint32_t>& run) {
   std::string out = "<";
   char hex[16];
   for (uint32_t cp : run) {
-    std::snprintf(hex, sizeof hex, "%04X", unsigned(cp > 0xFFFF ? 0xFF1F : cp));  // a full-width "?"
+    std::snprintf(hex, sizeof hex, "%04X",
+                  unsigned(cp > 0xFFFF ? 0xFF1F : cp));  // a full-width "?"
     out += hex;
   }
   return out + ">";
@@ -106,7 +111,9 @@ PdfWriter::Page& PdfWriter::page() {
   return pages_.back();
 }
 
-void PdfWriter::new_page(double width, double height) { pages_.push_back({width, height, {}}); }
+void PdfWriter::new_page(double width, double height) {
+  pages_.push_back({width, height, {}});
+}
 
 void PdfWriter::set_stroke(PdfColor c) {
   page().content += number(c.r) + " " + number(c.g) + " " + number(c.b) + " RG\n";
@@ -114,11 +121,13 @@ void PdfWriter::set_stroke(PdfColor c) {
 void PdfWriter::set_fill(PdfColor c) {
   page().content += number(c.r) + " " + number(c.g) + " " + number(c.b) + " rg\n";
 }
-void PdfWriter::set_line_width(double w) { page().content += number(w) + " w\n"; }
+void PdfWriter::set_line_width(double w) {
+  page().content += number(w) + " w\n";
+}
 
 void PdfWriter::line(double x1, double y1, double x2, double y2) {
-  page().content += number(x1) + " " + number(flip(y1)) + " m " + number(x2) + " " +
-                    number(flip(y2)) + " l S\n";
+  page().content +=
+      number(x1) + " " + number(flip(y1)) + " m " + number(x2) + " " + number(flip(y2)) + " l S\n";
 }
 
 static const char* paint_operator(bool fill, bool stroke) {
@@ -217,13 +226,16 @@ std::string PdfWriter::bytes() const {
          kProgramVersion + ") >>");
   object("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica /Encoding /WinAnsiEncoding >>");
   object("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica-Bold /Encoding /WinAnsiEncoding >>");
-  object("<< /Type /Font /Subtype /Type0 /BaseFont /HeiseiKakuGo-W5 /Encoding /UniJIS-UCS2-H "
-         "/DescendantFonts [7 0 R] >>");
-  object("<< /Type /Font /Subtype /CIDFontType0 /BaseFont /HeiseiKakuGo-W5 /CIDSystemInfo "
-         "<< /Registry (Adobe) /Ordering (Japan1) /Supplement 2 >> /FontDescriptor 8 0 R "
-         "/DW 1000 >>");
-  object("<< /Type /FontDescriptor /FontName /HeiseiKakuGo-W5 /Flags 4 /FontBBox [-92 -250 1010 "
-         "922] /ItalicAngle 0 /Ascent 752 /Descent -221 /CapHeight 737 /StemV 114 >>");
+  object(
+      "<< /Type /Font /Subtype /Type0 /BaseFont /HeiseiKakuGo-W5 /Encoding /UniJIS-UCS2-H "
+      "/DescendantFonts [7 0 R] >>");
+  object(
+      "<< /Type /Font /Subtype /CIDFontType0 /BaseFont /HeiseiKakuGo-W5 /CIDSystemInfo "
+      "<< /Registry (Adobe) /Ordering (Japan1) /Supplement 2 >> /FontDescriptor 8 0 R "
+      "/DW 1000 >>");
+  object(
+      "<< /Type /FontDescriptor /FontName /HeiseiKakuGo-W5 /Flags 4 /FontBBox [-92 -250 1010 "
+      "922] /ItalicAngle 0 /Ascent 752 /Descent -221 /CapHeight 737 /StemV 114 >>");
   for (int i = 0; i < pages; ++i) {
     const Page blank;
     const Page& p = i < int(pages_.size()) ? pages_[i] : blank;
@@ -245,6 +257,8 @@ std::string PdfWriter::bytes() const {
   return out;
 }
 
-void PdfWriter::write(const std::string& path) const { write_text_atomically(path, bytes()); }
+void PdfWriter::write(const std::string& path) const {
+  write_text_atomically(path, bytes());
+}
 
 }  // namespace kp

@@ -42,7 +42,7 @@ public:
   // The longest prefix of utf8 (whole characters) that fits max_width, with "..." when cut.
   static std::string fit(std::string_view utf8, double size, double max_width, bool bold = false);
 
-  std::string bytes() const;                // the whole file
+  std::string bytes() const;                  // the whole file
   void write(const std::string& path) const;  // atomically; FileError on failure
 
 private:

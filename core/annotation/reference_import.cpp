@@ -18,7 +18,8 @@ std::string lower_extension(const std::string& path) {
   const std::size_t dot = path.find_last_of('.'), slash = path.find_last_of('/');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
   std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
 
@@ -127,7 +128,7 @@ ReferenceAnnotation import_reference(const std::string& path) {
 
 KeyPoseScore score_against_reference(const AnnotationDocument& d, double tolerance_s) {
   if (!d.reference) return {};
-  const double tolerance = tolerance_s > 0         ? tolerance_s
+  const double tolerance = tolerance_s > 0       ? tolerance_s
                            : d.beat_period_s > 0 ? default_keypose_tolerance(d.beat_period_s)
                                                  : 0.1;
   return score_keyposes(d.active_key_pose_times(), d.reference->times_s, tolerance);

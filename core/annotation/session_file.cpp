@@ -19,7 +19,9 @@ std::string directory_of(const std::string& file) {
   return fs::absolute(fs::path(file)).parent_path().string();
 }
 
-json optional_number_json(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json optional_number_json(const std::optional<double>& v) {
+  return v ? json(*v) : json(nullptr);
+}
 
 // "keypose.session/1" -> 1; -1 when the text is not a session schema at all.
 int schema_version(const std::string& schema) {
@@ -51,7 +53,8 @@ void check_schema(const json& j, const std::string& file) {
                     "an older session format (\"" + schema + "\") that this version cannot read");
 }
 
-std::optional<double> optional_time(const json& j, const std::string& key, const std::string& path) {
+std::optional<double> optional_time(const json& j, const std::string& key,
+                                    const std::string& path) {
   const json* v = jf::find(j, key);
   if (!v) return std::nullopt;
   return jf::number(*v, jf::join(path, key));
@@ -120,7 +123,8 @@ Session session_from_text(const std::string& text, const std::string& session_pa
       }
     }
     if (const json* a = jf::find(j, "annotations")) s.annotations = annotation_from_json(*a);
-    if (const json* p = jf::find(j, "provenance")) s.annotations.provenance = provenance_from_json(*p);
+    if (const json* p = jf::find(j, "provenance"))
+      s.annotations.provenance = provenance_from_json(*p);
     if (const json* v = jf::find(j, "view")) s.view = *v;
     if (const json* r = jf::find(j, "recovery_of")) {
       if (!r->is_string()) jf::fail("recovery_of", "expected a string");

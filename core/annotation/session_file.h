@@ -18,15 +18,15 @@ inline constexpr const char* kSessionSchema = "keypose.session/1";
 inline constexpr int kSessionSchemaVersion = 1;
 
 struct Session {
-  std::string music_path;   // absolute in memory ("" = none); relative to the file on disk
+  std::string music_path;  // absolute in memory ("" = none); relative to the file on disk
   std::string motion_path;
-  double offset_s = 0.0;    // audio time = motion time + offset
+  double offset_s = 0.0;            // audio time = motion time + offset
   std::string method = "music";     // "music" or "motion"
   std::optional<double> tempo_bpm;  // typed-in tempo (no music)
   std::optional<double> first_beat_s;
   Parameters parameters;
-  AnnotationDocument annotations;   // its provenance is written as the file's "provenance"
-  nlohmann::json view;              // view settings (null = none); the UI owns its content
+  AnnotationDocument annotations;  // its provenance is written as the file's "provenance"
+  nlohmann::json view;             // view settings (null = none); the UI owns its content
   // Set only in a recovery file: the session it recovers ("" = never saved).
   std::optional<std::string> recovery_of;
 };

@@ -13,7 +13,9 @@ StickFigure::Side side_of(Landmark l) {
   return StickFigure::Side::Centre;
 }
 
-bool finite(const Eigen::Vector3f& p) { return p.allFinite(); }
+bool finite(const Eigen::Vector3f& p) {
+  return p.allFinite();
+}
 
 }  // namespace
 

@@ -8,7 +8,9 @@
 namespace kp {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
 bool is_name_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
          c == ':' || c == '-' || c == '.' || static_cast<unsigned char>(c) >= 0x80;
@@ -91,10 +93,14 @@ private:
   void skip_misc() {
     for (;;) {
       skip_spaces();
-      if (starts("<?")) skip_past("?>", "processing instruction");
-      else if (starts("<!--")) skip_past("-->", "comment");
-      else if (starts("<!DOCTYPE")) skip_doctype();
-      else return;
+      if (starts("<?"))
+        skip_past("?>", "processing instruction");
+      else if (starts("<!--"))
+        skip_past("-->", "comment");
+      else if (starts("<!DOCTYPE"))
+        skip_doctype();
+      else
+        return;
     }
   }
   std::string name() {
@@ -117,11 +123,16 @@ private:
       const std::size_t semi = s_.find(';', pos_);
       if (semi == std::string_view::npos || semi - pos_ > 12) fail("unterminated entity");
       const std::string_view entity = s_.substr(pos_ + 1, semi - pos_ - 1);
-      if (entity == "amp") out += '&';
-      else if (entity == "lt") out += '<';
-      else if (entity == "gt") out += '>';
-      else if (entity == "quot") out += '"';
-      else if (entity == "apos") out += '\'';
+      if (entity == "amp")
+        out += '&';
+      else if (entity == "lt")
+        out += '<';
+      else if (entity == "gt")
+        out += '>';
+      else if (entity == "quot")
+        out += '"';
+      else if (entity == "apos")
+        out += '\'';
       else if (entity.size() > 1 && entity[0] == '#') {
         const bool hex = entity[1] == 'x' || entity[1] == 'X';
         uint32_t cp = 0;
@@ -129,9 +140,12 @@ private:
         if (digits.empty()) fail("empty character reference");
         for (char d : digits) {
           int v = -1;
-          if (d >= '0' && d <= '9') v = d - '0';
-          else if (hex && d >= 'a' && d <= 'f') v = d - 'a' + 10;
-          else if (hex && d >= 'A' && d <= 'F') v = d - 'A' + 10;
+          if (d >= '0' && d <= '9')
+            v = d - '0';
+          else if (hex && d >= 'a' && d <= 'f')
+            v = d - 'a' + 10;
+          else if (hex && d >= 'A' && d <= 'F')
+            v = d - 'A' + 10;
           if (v < 0) fail("bad character reference");
           cp = cp * (hex ? 16 : 10) + uint32_t(v);
           if (cp > 0x10FFFF) fail("character reference out of range");
@@ -232,12 +246,23 @@ std::string xml_escape(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;

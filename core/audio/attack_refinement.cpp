@@ -5,7 +5,8 @@
 
 namespace kp {
 
-void refine_to_attacks(const AudioBuffer& audio, double before_s, double after_s, std::vector<double>& times_s) {
+void refine_to_attacks(const AudioBuffer& audio, double before_s, double after_s,
+                       std::vector<double>& times_s) {
   const double rate = audio.sample_rate;
   const long count = long(audio.samples.size());
   if (!(rate > 0.0) || count < 4) return;

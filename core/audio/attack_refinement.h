@@ -12,6 +12,7 @@ namespace kp {
 // For each time t (s), searches [t - before_s, t + after_s] for the sample n maximising
 // E_after(n) / E_before(n), the energy of the differentiated signal in the 4 ms after and
 // before n. Moves t there when that rise is at least a factor of 4 (6 dB); otherwise leaves it.
-void refine_to_attacks(const AudioBuffer& audio, double before_s, double after_s, std::vector<double>& times_s);
+void refine_to_attacks(const AudioBuffer& audio, double before_s, double after_s,
+                       std::vector<double>& times_s);
 
 }  // namespace kp

@@ -13,14 +13,19 @@ namespace kp {
 namespace {
 
 void check(const BeatTrackerParams& p) {
-  if (p.window < 16 || p.window > (1 << 20)) throw std::invalid_argument("beat tracker: window must be 16..1048576 samples");
-  if (p.hop < 1 || p.hop > p.window) throw std::invalid_argument("beat tracker: hop must be 1..window samples");
+  if (p.window < 16 || p.window > (1 << 20))
+    throw std::invalid_argument("beat tracker: window must be 16..1048576 samples");
+  if (p.hop < 1 || p.hop > p.window)
+    throw std::invalid_argument("beat tracker: hop must be 1..window samples");
   if (!(p.min_bpm > 0.0) || !(p.max_bpm > p.min_bpm) || p.max_bpm > 2000.0)
-    throw std::invalid_argument("beat tracker: tempo range must satisfy 0 < min_bpm < max_bpm <= 2000");
+    throw std::invalid_argument(
+        "beat tracker: tempo range must satisfy 0 < min_bpm < max_bpm <= 2000");
   if (!(p.tightness >= 0.0)) throw std::invalid_argument("beat tracker: tightness must be >= 0");
 }
 
-bool cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(); }
+bool cancelled(const std::atomic<bool>* cancel) {
+  return cancel && cancel->load();
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -30,8 +35,8 @@ double median(std::vector<double> v) {
 
 BeatTrack paper_track(const OnsetFunction& d, const BeatTrackerParams& p) {
   BeatTrack track;
-  const double period =
-      autocorrelation_period(d.values, 60.0 * d.frame_rate / p.max_bpm, 60.0 * d.frame_rate / p.min_bpm);
+  const double period = autocorrelation_period(d.values, 60.0 * d.frame_rate / p.max_bpm,
+                                               60.0 * d.frame_rate / p.min_bpm);
   if (!(period > 0.0)) return track;
   const std::vector<double> frames = paper_beat_frames(d.values, period);
   track.period_s = period / d.frame_rate;
@@ -52,27 +57,31 @@ std::vector<float> bass_rise(const std::vector<float>& low_power, double frame_r
   const long k = std::max(1L, std::lround(0.012 * frame_rate));
   std::vector<double> prefix(std::size_t(T) + 1, 0.0);
   for (long t = 0; t < T; ++t)
-    prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + std::sqrt(std::max(0.0f, low_power[std::size_t(t)]));
+    prefix[std::size_t(t) + 1] =
+        prefix[std::size_t(t)] + std::sqrt(std::max(0.0f, low_power[std::size_t(t)]));
   auto level = [&](long t) {
     const long a = std::clamp(t - k, 0L, T), b = std::clamp(t + k + 1, 0L, T);
     return b > a ? (prefix[std::size_t(b)] - prefix[std::size_t(a)]) / double(b - a) : 0.0;
   };
   std::vector<float> rise(low_power.size());
-  for (long t = 0; t < T; ++t) rise[std::size_t(t)] = float(std::max(0.0, level(t + k) - level(t - k)));
+  for (long t = 0; t < T; ++t)
+    rise[std::size_t(t)] = float(std::max(0.0, level(t + k) - level(t - k)));
   return rise;
 }
 
-std::vector<float> novelty_curve(const OnsetFunction& d, const std::vector<float>& low_power, double bass_gain) {
+std::vector<float> novelty_curve(const OnsetFunction& d, const std::vector<float>& low_power,
+                                 double bass_gain) {
   std::vector<float> c(d.values.size());
-  const std::vector<float> bass = bass_gain > 0.0 ? bass_rise(low_power, d.frame_rate) : std::vector<float>(c.size(), 0.0f);
+  const std::vector<float> bass =
+      bass_gain > 0.0 ? bass_rise(low_power, d.frame_rate) : std::vector<float>(c.size(), 0.0f);
   for (std::size_t t = 0; t < c.size(); ++t)
     c[t] = std::sqrt(std::max(0.0f, d.values[t])) + float(bass_gain) * bass[t];
   // Compressed (the square root above), minus its local mean over ±0.25 s, rectified, unit RMS.
   return detrended_novelty(c, std::lround(0.25 * d.frame_rate));
 }
 
-BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const std::vector<float>& low,
-                        const BeatTrackerParams& p) {
+BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
+                        const std::vector<float>& low, const BeatTrackerParams& p) {
   BeatTrack track;
   // The tempo comes from the onsets alone; the bass only decides which of the pulses at that
   // tempo are the beats (a bass line's own rhythm would otherwise pull the tempo).
@@ -90,7 +99,8 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const 
   const int radius = std::max(1, int(std::lround(0.03 * d.frame_rate)));
   AlternationRule rule;
   rule.frame_rate = d.frame_rate;
-  if (double_period_where_alternating(d.values, frames, radius, rule, 60.0 * d.frame_rate / p.min_bpm, period))
+  if (double_period_where_alternating(d.values, frames, radius, rule,
+                                      60.0 * d.frame_rate / p.min_bpm, period))
     frames = dp_beat_frames(novelty, period, p.tightness);
   // The tracker works on whole frames; the beat is where D peaks, to a fraction of a frame.
   const int snap = std::max(1, int(std::lround(0.012 * d.frame_rate)));
@@ -101,7 +111,8 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const 
     if (!keep[k]) continue;
     track.times_s.push_back(d.first_time_s + frames[k] / d.frame_rate);
     track.confidence.push_back(confidence[k]);
-    const std::size_t f = std::size_t(std::clamp(std::lround(frames[k]), 0L, long(period.size()) - 1));
+    const std::size_t f =
+        std::size_t(std::clamp(std::lround(frames[k]), 0L, long(period.size()) - 1));
     track.local_period_s.push_back(period[f] / d.frame_rate);
   }
   if (track.times_s.empty()) return track;
@@ -111,7 +122,8 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const 
   const double hop_s = double(p.hop) / audio.sample_rate;
   refine_to_attacks(audio, std::max(1.5 * hop_s, 0.04), 1.5 * hop_s, track.times_s);
   std::vector<double> intervals;
-  for (std::size_t k = 1; k < track.times_s.size(); ++k) intervals.push_back(track.times_s[k] - track.times_s[k - 1]);
+  for (std::size_t k = 1; k < track.times_s.size(); ++k)
+    intervals.push_back(track.times_s[k] - track.times_s[k - 1]);
   // The beats follow a changing tempo more closely than the tempogram, whose 8-s windows
   // average it: where a beat's intervals agree with the tempogram (within 25 %: no break
   // between them), its local period is their mean.
@@ -121,7 +133,8 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d, const 
     double sum = 0.0;
     int n = 0;
     for (std::size_t i : {k, k + 1})
-      if (i >= 1 && i - 1 < intervals.size() && std::abs(intervals[i - 1] - guide) < 0.25 * guide) sum += intervals[i - 1], ++n;
+      if (i >= 1 && i - 1 < intervals.size() && std::abs(intervals[i - 1] - guide) < 0.25 * guide)
+        sum += intervals[i - 1], ++n;
     if (n > 0) track.local_period_s[k] = sum / n;
   }
   track.period_s = intervals.size() >= 2 ? median(intervals) : median(track.local_period_s);
@@ -147,8 +160,9 @@ AudioAnalysis analyze_audio(const AudioBuffer& audio, const BeatTrackerParams& p
   result.spectrogram = std::move(spectra.spectrogram);
   result.onset = std::move(spectra.onset);
   if (!result.onset.values.empty())
-    result.beats = params.mode == BeatTrackerParams::Mode::Paper ? paper_track(result.onset, params)
-                                                                  : default_track(audio, result.onset, spectra.low_power, params);
+    result.beats = params.mode == BeatTrackerParams::Mode::Paper
+                       ? paper_track(result.onset, params)
+                       : default_track(audio, result.onset, spectra.low_power, params);
   if (cancelled(cancel)) return {};
   if (progress) progress(1.0);
   return result;

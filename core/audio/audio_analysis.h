@@ -36,10 +36,10 @@ struct OnsetFunction {
 };
 
 struct BeatTrack {
-  double period_s = 0.0;            // the (median) beat period t_rhythm
-  double bpm = 0.0;                 // 60 / period_s
-  std::vector<double> times_s;      // beat times, ascending
-  std::vector<double> confidence;   // one per beat, in [0, 1]
+  double period_s = 0.0;           // the (median) beat period t_rhythm
+  double bpm = 0.0;                // 60 / period_s
+  std::vector<double> times_s;     // beat times, ascending
+  std::vector<double> confidence;  // one per beat, in [0, 1]
   // Local beat period at each beat (equals period_s for constant tempo).
   std::vector<double> local_period_s;
 };
@@ -59,7 +59,8 @@ struct BeatTrackerParams {
   double spectrogram_max_hz = 3000.0;
   int threads = 2;           // STFT worker threads
   double tightness = 100.0;  // Default mode: how strongly beat intervals follow the local period
-  double bass_gain = 6.0;    // Default mode: weight of the bass band's rise (< 250 Hz) in beat placement
+  double bass_gain =
+      6.0;  // Default mode: weight of the bass band's rise (< 250 Hz) in beat placement
 };
 
 struct AudioAnalysis {

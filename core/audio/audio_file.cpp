@@ -30,7 +30,8 @@ AudioBuffer load_audio(const std::string& path) {
   SndfileHandle file(sf_open(path.c_str(), SFM_READ, &info));
   if (!file) throw FileError(path, "", std::string("cannot read audio: ") + sf_strerror(nullptr));
   if (info.samplerate < kMinRate || info.samplerate > kMaxRate)
-    throw FileError(path, "header", "unsupported sample rate " + std::to_string(info.samplerate) + " Hz");
+    throw FileError(path, "header",
+                    "unsupported sample rate " + std::to_string(info.samplerate) + " Hz");
   if (info.channels < 1 || info.channels > kMaxChannels)
     throw FileError(path, "header", "unsupported channel count " + std::to_string(info.channels));
 
@@ -48,7 +49,8 @@ AudioBuffer load_audio(const std::string& path) {
   std::vector<float> block(std::size_t(kBlockFrames) * std::size_t(channels));
   std::vector<float> tail(static_cast<std::size_t>(kBlockFrames));
   std::vector<float>& out = audio.samples;
-  if (info.frames > 0 && info.frames <= kMaxTrustedFrames) resize_with_huge_pages(out, std::size_t(info.frames));
+  if (info.frames > 0 && info.frames <= kMaxTrustedFrames)
+    resize_with_huge_pages(out, std::size_t(info.frames));
   std::size_t used = 0;
   const float scale = 1.0f / float(channels);
   for (;;) {
@@ -56,10 +58,12 @@ AudioBuffer load_audio(const std::string& path) {
     // anything past a wrong count, go through `tail`.
     const bool in_place = used + std::size_t(kBlockFrames) <= out.size();
     float* dest = in_place ? out.data() + used : tail.data();
-    const sf_count_t got = sf_readf_float(file.get(), channels == 1 ? dest : block.data(), kBlockFrames);
+    const sf_count_t got =
+        sf_readf_float(file.get(), channels == 1 ? dest : block.data(), kBlockFrames);
     if (got <= 0) break;
     if (channels == 2) {
-      for (sf_count_t i = 0; i < got; ++i) dest[i] = (block[2 * std::size_t(i)] + block[2 * std::size_t(i) + 1]) * 0.5f;
+      for (sf_count_t i = 0; i < got; ++i)
+        dest[i] = (block[2 * std::size_t(i)] + block[2 * std::size_t(i) + 1]) * 0.5f;
     } else if (channels > 2) {
       for (sf_count_t i = 0; i < got; ++i) {
         const float* frame = block.data() + std::size_t(i) * channels;
@@ -95,7 +99,8 @@ void write_wav(const std::string& path, const AudioBuffer& audio) {
     info.channels = 1;
     info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
     SndfileHandle file(sf_open(tmp.c_str(), SFM_WRITE, &info));
-    if (!file) throw FileError(path, "", std::string("cannot write audio: ") + sf_strerror(nullptr));
+    if (!file)
+      throw FileError(path, "", std::string("cannot write audio: ") + sf_strerror(nullptr));
     // Clip rather than wrap when the mix exceeds full scale.
     sf_command(file.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
     const sf_count_t n = sf_count_t(audio.samples.size());

@@ -12,7 +12,8 @@ std::vector<float> detrended_novelty(const std::vector<float>& c, long half_wind
   const long T = long(c.size());
   const long half = std::max(1L, half_window);
   std::vector<double> prefix(std::size_t(T) + 1, 0.0);
-  for (long t = 0; t < T; ++t) prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + c[std::size_t(t)];
+  for (long t = 0; t < T; ++t)
+    prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + c[std::size_t(t)];
   std::vector<float> n(c.size());
   double sum2 = 0.0;
   for (long t = 0; t < T; ++t) {
@@ -53,8 +54,8 @@ std::vector<double> paper_beat_frames(const std::vector<float>& d, double period
   return beats;
 }
 
-std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std::vector<double>& period,
-                                   double tightness) {
+std::vector<double> dp_beat_frames(const std::vector<float>& novelty,
+                                   const std::vector<double>& period, double tightness) {
   const long T = long(novelty.size());
   if (T == 0 || period.size() != novelty.size()) return {};
   std::vector<float> score(static_cast<std::size_t>(T));
@@ -63,7 +64,8 @@ std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std:
   double longest = 0.0;
   for (double p : period) longest = std::max(longest, p);
   std::vector<float> log_interval(std::size_t(std::lround(2.0 * longest)) + 2, 0.0f);
-  for (std::size_t k = 1; k < log_interval.size(); ++k) log_interval[k] = float(std::log(double(k)));
+  for (std::size_t k = 1; k < log_interval.size(); ++k)
+    log_interval[k] = float(std::log(double(k)));
   for (long t = 0; t < T; ++t) {
     const double tau = period[std::size_t(t)];
     // Intervals from tau / 1.5 to 1.5 tau: beyond, the penalty (16 at tightness 100) exceeds
@@ -93,8 +95,9 @@ std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std:
   return beats;
 }
 
-bool double_period_where_alternating(const std::vector<float>& d, const std::vector<double>& beats, int radius,
-                                     const AlternationRule& rule, double max_period, std::vector<double>& period) {
+bool double_period_where_alternating(const std::vector<float>& d, const std::vector<double>& beats,
+                                     int radius, const AlternationRule& rule, double max_period,
+                                     std::vector<double>& period) {
   const std::size_t n = beats.size();
   if (n < 8 || period.empty()) return false;
   std::vector<double> strength(n, 0.0);
@@ -111,7 +114,9 @@ bool double_period_where_alternating(const std::vector<float>& d, const std::vec
     double sum[2] = {0.0, 0.0};
     for (std::size_t i = a; i < a + 8; ++i) sum[i % 2] += strength[i];
     const double strong = std::max(sum[0], sum[1]), weak = std::min(sum[0], sum[1]);
-    const double bpm = 60.0 * rule.frame_rate / period[std::size_t(std::clamp(std::lround(beats[k]), 0L, long(period.size()) - 1))];
+    const double bpm =
+        60.0 * rule.frame_rate /
+        period[std::size_t(std::clamp(std::lround(beats[k]), 0L, long(period.size()) - 1))];
     const double ratio = bpm > rule.fast_bpm ? rule.fast_ratio : rule.ratio;
     alternating[k] = strong > 0.0 && weak < ratio * strong;
   }
@@ -141,7 +146,8 @@ bool double_period_where_alternating(const std::vector<float>& d, const std::vec
     for (long t = start; t < end; ++t) votes += flag[std::size_t(t)];
     if (2 * votes > end - start)
       for (long t = start; t < end; ++t)
-        if (2.0 * period[std::size_t(t)] <= max_period) period[std::size_t(t)] *= 2.0, changed = true;
+        if (2.0 * period[std::size_t(t)] <= max_period)
+          period[std::size_t(t)] *= 2.0, changed = true;
     start = end;
   }
   return changed;
@@ -159,7 +165,8 @@ void snap_to_peaks(const std::vector<float>& d, int radius, std::vector<double>&
   }
 }
 
-std::vector<double> beat_confidence(const std::vector<float>& d, int radius, const std::vector<double>& beats) {
+std::vector<double> beat_confidence(const std::vector<float>& d, int radius,
+                                    const std::vector<double>& beats) {
   const long T = long(d.size());
   std::vector<double> peak(beats.size(), 0.0);
   for (std::size_t k = 0; k < beats.size(); ++k) {
@@ -169,13 +176,15 @@ std::vector<double> beat_confidence(const std::vector<float>& d, int radius, con
   }
   std::vector<double> sorted = peak;
   if (sorted.empty()) return peak;
-  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2),
+                   sorted.end());
   const double median = sorted[sorted.size() / 2];
   for (double& p : peak) p = median > 0.0 ? std::clamp(p / median, 0.0, 1.0) : 0.0;
   return peak;
 }
 
-std::vector<bool> supported_beats(const std::vector<double>& confidence, double threshold, int min_run) {
+std::vector<bool> supported_beats(const std::vector<double>& confidence, double threshold,
+                                  int min_run) {
   const std::size_t n = confidence.size();
   std::vector<bool> keep(n, true);
   std::size_t k = 0;

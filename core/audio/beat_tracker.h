@@ -20,8 +20,8 @@ std::vector<double> paper_beat_frames(const std::vector<float>& d, double period
 // local period)^2 per interval (dynamic programming, after Ellis 2007, "Beat tracking by
 // dynamic programming", J. New Music Research 36(1)). `period` gives the local period (frames)
 // at every frame. Returns integer frames.
-std::vector<double> dp_beat_frames(const std::vector<float>& novelty, const std::vector<double>& period,
-                                   double tightness);
+std::vector<double> dp_beat_frames(const std::vector<float>& novelty,
+                                   const std::vector<double>& period, double tightness);
 
 // When is a pulse train of alternating strength really beats and off-beats? The weaker half's
 // mean onset strength d, over 8 pulses, against the stronger's: below `ratio` the weak pulses
@@ -41,8 +41,9 @@ struct AlternationRule {
 // are off-beats and the period there doubles (when 2 * period <= max_period), decided by
 // majority over each stretch of the tempo path without an octave jump. Returns true if any
 // period changed.
-bool double_period_where_alternating(const std::vector<float>& d, const std::vector<double>& beats, int radius,
-                                     const AlternationRule& rule, double max_period, std::vector<double>& period);
+bool double_period_where_alternating(const std::vector<float>& d, const std::vector<double>& beats,
+                                     int radius, const AlternationRule& rule, double max_period,
+                                     std::vector<double>& period);
 
 // Moves each beat to the largest value of d within +-radius frames, then to a fraction of a
 // frame by parabolic interpolation.
@@ -50,10 +51,12 @@ void snap_to_peaks(const std::vector<float>& d, int radius, std::vector<double>&
 
 // Confidence of each beat: the largest d within +-radius frames of it, relative to the median
 // of that value over all beats, clamped to [0, 1].
-std::vector<double> beat_confidence(const std::vector<float>& d, int radius, const std::vector<double>& beats);
+std::vector<double> beat_confidence(const std::vector<float>& d, int radius,
+                                    const std::vector<double>& beats);
 
 // Which beats have music under them: false for the leading and trailing beats, and for inner
 // runs of at least `min_run` consecutive beats, whose confidence is below `threshold`.
-std::vector<bool> supported_beats(const std::vector<double>& confidence, double threshold, int min_run);
+std::vector<bool> supported_beats(const std::vector<double>& confidence, double threshold,
+                                  int min_run);
 
 }  // namespace kp

@@ -29,13 +29,15 @@ float onset_sum(const float* prev, const float* cur, const float* next, int bins
   if (bins <= 0) return 0.0f;
   if (bins == 1) return onset_component(prev[0], cur[0], next[0]);
   // The edge bins have one neighbour (eq. 2).
-  float sum = onset_component(std::max(prev[0], prev[1]), cur[0], next[0]) +
-              onset_component(std::max(prev[bins - 1], prev[bins - 2]), cur[bins - 1], next[bins - 1]);
+  float sum =
+      onset_component(std::max(prev[0], prev[1]), cur[0], next[0]) +
+      onset_component(std::max(prev[bins - 1], prev[bins - 2]), cur[bins - 1], next[bins - 1]);
   int f = 1;
 #if defined(__SSE2__)
   __m128 acc = _mm_setzero_ps();
   for (; f + 4 <= bins - 1; f += 4) {
-    const __m128 p = _mm_max_ps(_mm_loadu_ps(prev + f), _mm_max_ps(_mm_loadu_ps(prev + f - 1), _mm_loadu_ps(prev + f + 1)));
+    const __m128 p = _mm_max_ps(_mm_loadu_ps(prev + f),
+                                _mm_max_ps(_mm_loadu_ps(prev + f - 1), _mm_loadu_ps(prev + f + 1)));
     const __m128 a = _mm_loadu_ps(cur + f), b = _mm_loadu_ps(next + f);
     const __m128 rise = _mm_sub_ps(_mm_max_ps(a, b), p);
     acc = _mm_add_ps(acc, _mm_and_ps(_mm_cmpge_ps(_mm_min_ps(a, b), p), rise));
@@ -59,7 +61,9 @@ float onset_sum(const float* prev, const float* cur, const float* next, int bins
 // The correction is 3/8 of a hop, between the two, so that neither is off by more than ~100
 // samples (4.5 ms at 22.05 kHz); the default tracker then places each beat on the waveform's
 // attack (attack_refinement.h).
-double onset_latency_samples(int hop) { return 0.375 * hop; }
+double onset_latency_samples(int hop) {
+  return 0.375 * hop;
+}
 
 OnsetFunction onset_function(const Spectrogram& spectrogram, int hop, double sample_rate) {
   OnsetFunction d;
@@ -72,7 +76,8 @@ OnsetFunction onset_function(const Spectrogram& spectrogram, int hop, double sam
   for (int t = 0; t < frames; ++t) {
     const float* prev = t > 0 ? &spectrogram.power[std::size_t(t - 1) * bins] : silence.data();
     const float* cur = &spectrogram.power[std::size_t(t) * bins];
-    const float* next = t + 1 < frames ? &spectrogram.power[std::size_t(t + 1) * bins] : silence.data();
+    const float* next =
+        t + 1 < frames ? &spectrogram.power[std::size_t(t + 1) * bins] : silence.data();
     d.values[std::size_t(t)] = onset_sum(prev, cur, next, bins);
   }
   return d;

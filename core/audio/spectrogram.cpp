@@ -45,7 +45,8 @@ public:
     auto out = fftw_array<fftwf_complex>(std::size_t(n / 2 + 1));
     std::lock_guard lock(planner_mutex());
     plan_ = fftwf_plan_dft_r2c_1d(n, in.get(), out.get(), FFTW_ESTIMATE);
-    if (!plan_) throw std::runtime_error("FFTW could not plan a transform of length " + std::to_string(n));
+    if (!plan_)
+      throw std::runtime_error("FFTW could not plan a transform of length " + std::to_string(n));
   }
   ~RealFftPlan() {
     std::lock_guard lock(planner_mutex());
@@ -122,7 +123,8 @@ void frame_power(const FrameJob& job, long i, float* in, fftwf_complex* spec, fl
   job.plan->execute(in, spec);
   const float* c = &spec[0][0];
   const float scale = job.scale;
-  for (int f = 0; f < job.bins; ++f) row[f] = (c[2 * f] * c[2 * f] + c[2 * f + 1] * c[2 * f + 1]) * scale;
+  for (int f = 0; f < job.bins; ++f)
+    row[f] = (c[2 * f] * c[2 * f] + c[2 * f + 1] * c[2 * f + 1]) * scale;
 }
 
 float finite_check(const float* v, std::size_t n) {
@@ -153,7 +155,8 @@ void run_frames(const FrameJob& job, long first, long last) {
     frame_power(job, t + 1, in.get(), spec.get(), next);
     job.out->onset.values[std::size_t(t)] = onset_sum(prev, cur, next, job.bins);
     const float low = lane_sum(cur, job.low_bins);
-    job.out->frame_power[std::size_t(t)] = low + lane_sum(cur + job.low_bins, job.bins - job.low_bins);
+    job.out->frame_power[std::size_t(t)] =
+        low + lane_sum(cur + job.low_bins, job.bins - job.low_bins);
     job.out->low_power[std::size_t(t)] = low;
     std::copy(cur, cur + job.stored_bins, sg.power.begin() + std::ptrdiff_t(t) * job.stored_bins);
     std::swap(prev, cur);
@@ -207,8 +210,9 @@ StftResult compute_stft_onsets(const AudioBuffer& audio, const StftSettings& set
       if (!std::isfinite(v)) v = 0.0f;
     samples = cleaned.data();
   }
-  const FrameJob job{samples, long(audio.samples.size()), &plan, &window, settings.hop, bins, stored, low_bins, float(4.0 / (sum_w * sum_w)),
-                     &result, cancel};
+  const FrameJob job{
+      samples,  long(audio.samples.size()),   &plan,   &window, settings.hop, bins, stored,
+      low_bins, float(4.0 / (sum_w * sum_w)), &result, cancel};
 
   const int threads = std::clamp(settings.threads, 1, 8);
   const long per = (frames + threads - 1) / threads;

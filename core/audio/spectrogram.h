@@ -11,18 +11,18 @@
 namespace kp {
 
 struct StftSettings {
-  int window = 1024;             // samples; the Gaussian's sigma is window / 8
-  int hop = 256;                 // samples
-  double stored_max_hz = 3000.0; // bins above this are analysed but not kept (<= 0: keep all)
-  int threads = 2;               // worker threads for the frames (the machine has two cores)
-  double low_band_hz = 250.0;    // upper edge of the bass band of low_onset
+  int window = 1024;              // samples; the Gaussian's sigma is window / 8
+  int hop = 256;                  // samples
+  double stored_max_hz = 3000.0;  // bins above this are analysed but not kept (<= 0: keep all)
+  int threads = 2;                // worker threads for the frames (the machine has two cores)
+  double low_band_hz = 250.0;     // upper edge of the bass band of low_onset
 };
 
 struct StftResult {
-  Spectrogram spectrogram;        // power, bins up to stored_max_hz
-  OnsetFunction onset;            // D(t) over ALL bins, latency-corrected times
-  std::vector<float> low_power;   // power of each frame below low_band_hz (bass, kick)
-  std::vector<float> frame_power; // total power of each frame (for silence detection)
+  Spectrogram spectrogram;         // power, bins up to stored_max_hz
+  OnsetFunction onset;             // D(t) over ALL bins, latency-corrected times
+  std::vector<float> low_power;    // power of each frame below low_band_hz (bass, kick)
+  std::vector<float> frame_power;  // total power of each frame (for silence detection)
 };
 
 // Frame i is centred at sample i * hop (time i * hop / rate); samples outside the signal are

@@ -59,19 +59,23 @@ std::vector<double> tempo_candidate_periods(const LocalTempoSettings& s) {
   if (!(s.frame_rate > 0.0) || !(s.min_bpm > 0.0) || !(s.max_bpm > s.min_bpm)) return {};
   const double min_period = 60.0 * s.frame_rate / s.max_bpm;
   const double max_period = 60.0 * s.frame_rate / s.min_bpm;
-  const int candidates = int(std::floor(std::log(max_period / min_period) / std::log(kCandidateRatio))) + 1;
+  const int candidates =
+      int(std::floor(std::log(max_period / min_period) / std::log(kCandidateRatio))) + 1;
   std::vector<double> period(static_cast<std::size_t>(candidates));
-  for (int j = 0; j < candidates; ++j) period[std::size_t(j)] = min_period * std::pow(kCandidateRatio, j);
+  for (int j = 0; j < candidates; ++j)
+    period[std::size_t(j)] = min_period * std::pow(kCandidateRatio, j);
   return period;
 }
 
-std::vector<double> local_period_frames(const std::vector<float>& novelty, const LocalTempoSettings& s,
+std::vector<double> local_period_frames(const std::vector<float>& novelty,
+                                        const LocalTempoSettings& s,
                                         const PeriodObservation& observe) {
   const long T = long(novelty.size());
   if (T < 4 || !(s.frame_rate > 0.0) || !(s.min_bpm > 0.0) || !(s.max_bpm > s.min_bpm)) return {};
   const double max_period = 60.0 * s.frame_rate / s.min_bpm;
-  const int lags = s.lag_span_s > 0.0 ? int(std::ceil(s.lag_span_s * s.frame_rate)) + 2
-                                      : int(std::ceil(2.0 * max_period)) + 2;  // R(tau) and R(2 tau)
+  const int lags = s.lag_span_s > 0.0
+                       ? int(std::ceil(s.lag_span_s * s.frame_rate)) + 2
+                       : int(std::ceil(2.0 * max_period)) + 2;  // R(tau) and R(2 tau)
   const int step = std::max(1, int(std::lround(s.step_s * s.frame_rate)));
   const int blocks = int((T + step - 1) / step);
   const int half_window = std::max(1, int(std::lround(0.5 * s.window_s / s.step_s)));
@@ -95,7 +99,8 @@ std::vector<double> local_period_frames(const std::vector<float>& novelty, const
   for (int j = 0; j < candidates; ++j) {
     const double bpm = 60.0 * s.frame_rate / period[std::size_t(j)];
     const double octaves = std::log2(bpm / s.prior_bpm);
-    prior[std::size_t(j)] = std::exp(-0.5 * octaves * octaves / (s.prior_octaves * s.prior_octaves));
+    prior[std::size_t(j)] =
+        std::exp(-0.5 * octaves * octaves / (s.prior_octaves * s.prior_octaves));
   }
 
   // Observation per block and candidate: the windowed autocorrelation at tau plus half of it

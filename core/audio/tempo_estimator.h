@@ -15,11 +15,12 @@ struct LocalTempoSettings {
   double frame_rate = 0.0;  // frames of D per second
   double min_bpm = 60.0;
   double max_bpm = 200.0;
-  double window_s = 8.0;    // span of each local autocorrelation
-  double step_s = 0.5;      // distance between local estimates
-  double prior_bpm = 110.0; // centre of the log-normal tempo prior (resolves octave ties)
+  double window_s = 8.0;       // span of each local autocorrelation
+  double step_s = 0.5;         // distance between local estimates
+  double prior_bpm = 110.0;    // centre of the log-normal tempo prior (resolves octave ties)
   double prior_octaves = 0.9;  // its standard deviation, in octaves
-  double lag_span_s = 0.0;  // each window's autocorrelation up to this lag (<= 0: 2 x slowest period)
+  double lag_span_s =
+      0.0;  // each window's autocorrelation up to this lag (<= 0: 2 x slowest period)
   // What the tempo path pays for each 1 % step of tempo between consecutive windows.
   double change_cost = 0.04;
 };
@@ -37,7 +38,8 @@ using PeriodObservation = std::function<void(const double* r, int lags, double* 
 // autocorrelations and a Viterbi path through it that favours slow tempo changes. Empty when
 // the novelty holds no periodicity. `observe` scores the candidates of each window (empty: the
 // music's score, R(tau) + R(2 tau) / 2).
-std::vector<double> local_period_frames(const std::vector<float>& novelty, const LocalTempoSettings& s,
+std::vector<double> local_period_frames(const std::vector<float>& novelty,
+                                        const LocalTempoSettings& s,
                                         const PeriodObservation& observe = {});
 
 }  // namespace kp

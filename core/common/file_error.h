@@ -9,8 +9,10 @@ namespace kp {
 class FileError : public std::runtime_error {
 public:
   FileError(std::string file, std::string position, std::string reason)
-      : std::runtime_error(compose(file, position, reason)), file_(std::move(file)),
-        position_(std::move(position)), reason_(std::move(reason)) {}
+      : std::runtime_error(compose(file, position, reason)),
+        file_(std::move(file)),
+        position_(std::move(position)),
+        reason_(std::move(reason)) {}
 
   const std::string& file() const { return file_; }
   const std::string& position() const { return position_; }

@@ -10,7 +10,9 @@ namespace {
 
 // Python's v[i] for i in [-n, n): mir_eval indexes with i - 1 at i = 0 in edge cases, which
 // wraps to the last element; reproducing that keeps the scores identical.
-double at(const std::vector<double>& v, long i) { return v[std::size_t(i < 0 ? i + long(v.size()) : i)]; }
+double at(const std::vector<double>& v, long i) {
+  return v[std::size_t(i < 0 ? i + long(v.size()) : i)];
+}
 
 // Whether each estimated beat is correct against one reference variation (mir_eval's loop).
 std::vector<int> beat_successes(const std::vector<double>& ref, const std::vector<double>& est,
@@ -30,8 +32,9 @@ std::vector<int> beat_successes(const std::vector<double>& ref, const std::vecto
     if (used[std::size_t(nearest)] != 0) continue;
     double phase = 0.0, period = 0.0;
     if (m == 0 || nearest == 0) {
-      const double ref_interval = nearest + 1 < n_ref ? ref[std::size_t(nearest + 1)] - ref[std::size_t(nearest)]
-                                                      : ref[std::size_t(nearest)] - at(ref, nearest - 1);
+      const double ref_interval = nearest + 1 < n_ref
+                                      ? ref[std::size_t(nearest + 1)] - ref[std::size_t(nearest)]
+                                      : ref[std::size_t(nearest)] - at(ref, nearest - 1);
       if (ref_interval == 0.0)
         phase = min_difference == 0.0 ? 1.0 : inf;
       else
@@ -58,8 +61,9 @@ std::vector<int> beat_successes(const std::vector<double>& ref, const std::vecto
 
 }  // namespace
 
-BeatContinuity beat_continuity(const std::vector<double>& reference, const std::vector<double>& estimate,
-                               double phase_threshold, double period_threshold) {
+BeatContinuity beat_continuity(const std::vector<double>& reference,
+                               const std::vector<double>& estimate, double phase_threshold,
+                               double period_threshold) {
   beat_metrics_detail::validate(reference);
   beat_metrics_detail::validate(estimate);
   BeatContinuity result;

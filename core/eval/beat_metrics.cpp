@@ -13,7 +13,8 @@ void validate(const std::vector<double>& beats) {
   for (std::size_t i = 0; i < beats.size(); ++i) {
     if (!std::isfinite(beats[i]) || beats[i] < 0.0)
       throw std::invalid_argument("beat times must be finite and non-negative");
-    if (i > 0 && beats[i] < beats[i - 1]) throw std::invalid_argument("beat times must be ascending");
+    if (i > 0 && beats[i] < beats[i - 1])
+      throw std::invalid_argument("beat times must be ascending");
   }
 }
 
@@ -44,7 +45,8 @@ std::vector<double> trim_beats(const std::vector<double>& beats, double min_time
   return out;
 }
 
-double beat_f_measure(const std::vector<double>& reference, const std::vector<double>& estimate, double window_s) {
+double beat_f_measure(const std::vector<double>& reference, const std::vector<double>& estimate,
+                      double window_s) {
   validate(reference);
   validate(estimate);
   if (reference.empty() || estimate.empty()) return 0.0;
@@ -65,8 +67,8 @@ double beat_f_measure(const std::vector<double>& reference, const std::vector<do
   return 2.0 * precision * recall / (precision + recall);
 }
 
-std::pair<double, double> beat_cemgil(const std::vector<double>& reference, const std::vector<double>& estimate,
-                                      double sigma_s) {
+std::pair<double, double> beat_cemgil(const std::vector<double>& reference,
+                                      const std::vector<double>& estimate, double sigma_s) {
   validate(reference);
   validate(estimate);
   if (reference.empty() || estimate.empty()) return {0.0, 0.0};
@@ -83,8 +85,8 @@ std::pair<double, double> beat_cemgil(const std::vector<double>& reference, cons
   return {accuracy[0], *std::max_element(accuracy.begin(), accuracy.end())};
 }
 
-double beat_goto(const std::vector<double>& reference, const std::vector<double>& estimate, double threshold,
-                 double mu, double sigma) {
+double beat_goto(const std::vector<double>& reference, const std::vector<double>& estimate,
+                 double threshold, double mu, double sigma) {
   validate(reference);
   validate(estimate);
   if (reference.empty() || estimate.empty()) return 0.0;
@@ -113,9 +115,11 @@ double beat_goto(const std::vector<double>& reference, const std::vector<double>
   } else {
     std::size_t longest = 0, start = 0;
     for (std::size_t i = 0; i + 1 < incorrect.size(); ++i)
-      if (incorrect[i + 1] - incorrect[i] > longest) longest = incorrect[i + 1] - incorrect[i], start = i;
+      if (incorrect[i + 1] - incorrect[i] > longest)
+        longest = incorrect[i + 1] - incorrect[i], start = i;
     if (double(longest) - 1.0 > 0.25 * (double(n) - 2.0)) {
-      for (std::size_t k = incorrect[start]; k <= incorrect[start + 1]; ++k) track.push_back(error[k]);
+      for (std::size_t k = incorrect[start]; k <= incorrect[start + 1]; ++k)
+        track.push_back(error[k]);
       have_track = true;
     }
   }
@@ -130,7 +134,8 @@ double beat_goto(const std::vector<double>& reference, const std::vector<double>
   return (mean_abs < mu && std_dev < sigma) ? 1.0 : 0.0;
 }
 
-double beat_p_score(const std::vector<double>& reference, const std::vector<double>& estimate, double threshold) {
+double beat_p_score(const std::vector<double>& reference, const std::vector<double>& estimate,
+                    double threshold) {
   validate(reference);
   validate(estimate);
   if (reference.size() <= 1 || estimate.size() <= 1) return 0.0;
@@ -207,7 +212,8 @@ double error_entropy(const std::vector<double>& ref, const std::vector<double>& 
 
 }  // namespace
 
-double beat_information_gain(const std::vector<double>& reference, const std::vector<double>& estimate, int bins) {
+double beat_information_gain(const std::vector<double>& reference,
+                             const std::vector<double>& estimate, int bins) {
   validate(reference);
   validate(estimate);
   if (bins < 1) throw std::invalid_argument("information gain needs at least one bin");
@@ -220,7 +226,8 @@ double beat_information_gain(const std::vector<double>& reference, const std::ve
 
 BeatScores evaluate_beats(const std::vector<double>& reference, const std::vector<double>& estimate,
                           double min_time_s) {
-  const std::vector<double> ref = trim_beats(reference, min_time_s), est = trim_beats(estimate, min_time_s);
+  const std::vector<double> ref = trim_beats(reference, min_time_s),
+                            est = trim_beats(estimate, min_time_s);
   BeatScores s;
   s.f_measure = beat_f_measure(ref, est);
   std::tie(s.cemgil, s.cemgil_best) = beat_cemgil(ref, est);

@@ -19,8 +19,8 @@ double beat_f_measure(const std::vector<double>& reference, const std::vector<do
 // Cemgil's accuracy: Gaussian error (sigma) of the nearest estimate to each reference, over
 // the mean count. First: against the references; second: the best over the metric variations
 // (references, off-beat, double, half odd, half even).
-std::pair<double, double> beat_cemgil(const std::vector<double>& reference, const std::vector<double>& estimate,
-                                      double sigma_s = 0.04);
+std::pair<double, double> beat_cemgil(const std::vector<double>& reference,
+                                      const std::vector<double>& estimate, double sigma_s = 0.04);
 
 // Goto's binary score (1 when a long enough continuously correct stretch exists).
 double beat_goto(const std::vector<double>& reference, const std::vector<double>& estimate,
@@ -37,12 +37,13 @@ struct BeatContinuity {
   double amlc = 0.0;  // any metric level (the variations above), continuous
   double amlt = 0.0;  // any metric level, total
 };
-BeatContinuity beat_continuity(const std::vector<double>& reference, const std::vector<double>& estimate,
-                               double phase_threshold = 0.175, double period_threshold = 0.175);
+BeatContinuity beat_continuity(const std::vector<double>& reference,
+                               const std::vector<double>& estimate, double phase_threshold = 0.175,
+                               double period_threshold = 0.175);
 
 // Information gain of the beat error histogram (bins) over a uniform one, in [0, 1].
-double beat_information_gain(const std::vector<double>& reference, const std::vector<double>& estimate,
-                             int bins = 41);
+double beat_information_gain(const std::vector<double>& reference,
+                             const std::vector<double>& estimate, int bins = 41);
 
 struct BeatScores {
   double f_measure = 0.0;

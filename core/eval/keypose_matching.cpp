@@ -5,8 +5,8 @@
 
 namespace kp {
 
-KeyPoseScore score_keyposes(const std::vector<double>& detected, const std::vector<double>& reference,
-                            double tolerance_s) {
+KeyPoseScore score_keyposes(const std::vector<double>& detected,
+                            const std::vector<double>& reference, double tolerance_s) {
   KeyPoseScore s;
   s.reference_count = int(reference.size());
   s.detected_count = int(detected.size());

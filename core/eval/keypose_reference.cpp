@@ -53,7 +53,8 @@ std::vector<std::string_view> split(std::string_view line, char sep) {
   std::vector<std::string_view> out;
   std::size_t start = 0;
   for (std::size_t i = 0; i <= line.size(); ++i)
-    if (i == line.size() || line[i] == sep) out.push_back(line.substr(start, i - start)), start = i + 1;
+    if (i == line.size() || line[i] == sep)
+      out.push_back(line.substr(start, i - start)), start = i + 1;
   return out;
 }
 
@@ -72,7 +73,8 @@ KeyPoseReference read_json(const std::string& path, const std::string& text) {
   KeyPoseReference ref;
   ref.format = "json";
   const nlohmann::json* list = nullptr;
-  if (j.is_array()) list = &j;
+  if (j.is_array())
+    list = &j;
   else if (j.is_object()) {
     for (const char* key : {"keyposes", "key_poses"})
       if (j.contains(key)) list = &j[key];
@@ -88,7 +90,8 @@ KeyPoseReference read_json(const std::string& path, const std::string& text) {
     const auto& k = (*list)[i];
     const std::string where = "keyposes[" + std::to_string(i) + "]";
     const nlohmann::json* t = nullptr;
-    if (k.is_number()) t = &k;
+    if (k.is_number())
+      t = &k;
     else if (k.is_object()) {
       if (k.contains("status") && k["status"] == "rejected") continue;
       for (const char* key : {"time_s", "time"})
@@ -104,9 +107,11 @@ KeyPoseReference read_json(const std::string& path, const std::string& text) {
 KeyPoseReference read_table(const std::string& path, const std::string& text) {
   KeyPoseReference ref;
   ref.format = "csv";
-  const char sep = text.find('\t') != std::string::npos && text.find(',') == std::string::npos
-                       ? '\t' : (text.find(';') != std::string::npos &&
-                                 text.find(',') == std::string::npos ? ';' : ',');
+  const char sep =
+      text.find('\t') != std::string::npos && text.find(',') == std::string::npos
+          ? '\t'
+          : (text.find(';') != std::string::npos && text.find(',') == std::string::npos ? ';'
+                                                                                        : ',');
   std::istringstream in(text);
   std::string line;
   int column = -1, line_no = 0;
@@ -118,11 +123,14 @@ KeyPoseReference read_table(const std::string& path, const std::string& text) {
     if (column < 0) {
       for (std::size_t c = 0; c < cells.size() && column < 0; ++c) {
         std::string name(cells[c]);
-        name.erase(std::remove_if(name.begin(), name.end(),
-                                  [](char ch) { return std::isspace(static_cast<unsigned char>(ch)) || ch == '"'; }),
-                   name.end());
+        name.erase(
+            std::remove_if(
+                name.begin(), name.end(),
+                [](char ch) { return std::isspace(static_cast<unsigned char>(ch)) || ch == '"'; }),
+            name.end());
         for (char& ch : name) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-        if (name == "time" || name == "time_s" || name == "seconds" || name == "t" || name == "time(s)")
+        if (name == "time" || name == "time_s" || name == "seconds" || name == "t" ||
+            name == "time(s)")
           column = int(c);
       }
       if (column >= 0) continue;  // that was the header
@@ -169,9 +177,10 @@ KeyPoseReference read_audacity(const std::string& path, const std::string& text)
 KeyPoseReference read_keypose_reference(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".json" && ext != ".csv" && ext != ".tsv" && ext != ".txt" && ext != ".labels")
-    throw FileError(path, "", "unknown reference format (expected .json, .csv, .tsv, .txt or .labels)");
+    throw FileError(path, "",
+                    "unknown reference format (expected .json, .csv, .tsv, .txt or .labels)");
   const std::string text = read_all(path);
-  KeyPoseReference ref = ext == ".json"                  ? read_json(path, text)
+  KeyPoseReference ref = ext == ".json"                     ? read_json(path, text)
                          : (ext == ".csv" || ext == ".tsv") ? read_table(path, text)
                                                             : read_audacity(path, text);
   std::sort(ref.times_s.begin(), ref.times_s.end());

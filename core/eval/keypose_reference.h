@@ -8,9 +8,9 @@
 namespace kp {
 
 struct KeyPoseReference {
-  std::string format;                  // "json", "csv", "audacity"
-  std::vector<double> times_s;         // ascending
-  std::optional<double> beat_period_s; // when the file states one (JSON "tempo")
+  std::string format;                   // "json", "csv", "audacity"
+  std::vector<double> times_s;          // ascending
+  std::optional<double> beat_period_s;  // when the file states one (JSON "tempo")
 };
 
 // By extension: .json; .csv and .tsv (a column named time/time_s/seconds, else the first numeric

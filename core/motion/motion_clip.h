@@ -18,8 +18,8 @@ struct MotionEvent {
 
 struct MotionClip {
   std::string source_path;
-  double frame_rate = 0.0;   // frames per second
-  double start_time_s = 0.0; // time of frame 0 (usually 0)
+  double frame_rate = 0.0;    // frames per second
+  double start_time_s = 0.0;  // time of frame 0 (usually 0)
   int frame_count = 0;
   std::vector<std::string> point_names;  // markers or joints
   // Hierarchy for skeletons (BVH, ASF/AMC): parent point index, -1 for a root. Empty for marker

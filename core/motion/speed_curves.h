@@ -10,8 +10,8 @@ namespace kp {
 
 enum class Part : int { LeftHand = 0, RightHand, LeftFoot, RightFoot, Com };
 inline constexpr int kPartCount = 5;
-inline constexpr std::array<Part, kPartCount> kAllParts = {Part::LeftHand, Part::RightHand,
-                                                          Part::LeftFoot, Part::RightFoot, Part::Com};
+inline constexpr std::array<Part, kPartCount> kAllParts = {
+    Part::LeftHand, Part::RightHand, Part::LeftFoot, Part::RightFoot, Part::Com};
 
 inline constexpr std::string_view part_key(Part p) {
   constexpr std::array<std::string_view, kPartCount> keys = {"left_hand", "right_hand", "left_foot",

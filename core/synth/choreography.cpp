@@ -21,11 +21,11 @@ constexpr std::array<const char*, 4> kGroupKeys = {"left_hand", "right_hand", "f
 struct Stance {
   Vector2d centre = Vector2d::Zero();  // between the ankles, world
   double heading = 0.0;
-  double width = 0.22;    // between the ankles (m)
-  double stagger = 0.0;   // left ankle ahead of the right by this (m)
-  double toe_out = 0.15;  // rad
+  double width = 0.22;                // between the ankles (m)
+  double stagger = 0.0;               // left ankle ahead of the right by this (m)
+  double toe_out = 0.15;              // rad
   Vector2d shift = Vector2d::Zero();  // pelvis relative to the centre, body frame
-  double height = 0.90;   // Hips joint above the floor
+  double height = 0.90;               // Hips joint above the floor
 };
 
 Vector2d turned(double heading, const Vector2d& v) {
@@ -50,13 +50,13 @@ Vector3d pelvis_of(const Stance& st) {
 // the right hand): overhead, high and level to the side, in front of the chest, high in front,
 // low in front, at the hip, across the body.
 constexpr std::array<std::array<double, 3>, 8> kArmPoses = {{{0.12, 0.10, 0.45},
-                                                            {0.42, 0.05, 0.28},
-                                                            {0.50, 0.10, 0.00},
-                                                            {-0.10, 0.40, -0.05},
-                                                            {0.08, 0.36, 0.30},
-                                                            {0.00, 0.32, -0.33},
-                                                            {0.10, 0.04, -0.46},
-                                                            {-0.28, 0.30, -0.10}}};
+                                                             {0.42, 0.05, 0.28},
+                                                             {0.50, 0.10, 0.00},
+                                                             {-0.10, 0.40, -0.05},
+                                                             {0.08, 0.36, 0.30},
+                                                             {0.00, 0.32, -0.33},
+                                                             {0.10, 0.04, -0.46},
+                                                             {-0.28, 0.30, -0.10}}};
 // Walking arms: one reaches forward, the other back (the paper's walking case).
 constexpr std::array<double, 3> kArmForward = {0.05, 0.36, -0.24};
 constexpr std::array<double, 3> kArmBack = {0.08, -0.12, -0.46};
@@ -77,7 +77,8 @@ Vector3d arm_pose(const std::array<double, 3>& p, int side, double spread, const
   return limited_wrist(rig, side, rel);
 }
 
-Vector3d random_wrist(int side, const Vector3d& avoid, const SkeletonRig& rig, RandomSource& random) {
+Vector3d random_wrist(int side, const Vector3d& avoid, const SkeletonRig& rig,
+                      RandomSource& random) {
   Vector3d w;
   for (int attempt = 0; attempt < 40; ++attempt) {
     w = arm_pose(kArmPoses[std::size_t(random.integer(0, int(kArmPoses.size()) - 1))], side, 0.06,
@@ -105,8 +106,8 @@ struct Anchor {  // a stop of one part: centred at time t, held for `hold`, at `
 
 // Appends a wrist stroke, shrinking its swing (and its via velocity) until the whole path stays
 // within the arm's reach: a clamped target would bend the path and put kinks in the speed.
-void add_wrist_stroke(Trajectory& trajectory, double t0, double t1, const Vector3d& to, Vector3d arc,
-                      Vector3d velocity, const Vector3d& shoulder, double reach) {
+void add_wrist_stroke(Trajectory& trajectory, double t0, double t1, const Vector3d& to,
+                      Vector3d arc, Vector3d velocity, const Vector3d& shoulder, double reach) {
   for (int attempt = 0; attempt < 8; ++attempt) {
     const Stroke trial{t0, t1, trajectory.end(), to, arc, trajectory.end_velocity(), velocity};
     bool inside = true;
@@ -116,13 +117,16 @@ void add_wrist_stroke(Trajectory& trajectory, double t0, double t1, const Vector
     arc *= 0.5;
     velocity *= 0.7;
   }
-  if (velocity.isZero()) trajectory.move_to(t0, t1, to, arc);
-  else trajectory.pass_through(t0, t1, to, velocity, arc);
+  if (velocity.isZero())
+    trajectory.move_to(t0, t1, to, arc);
+  else
+    trajectory.pass_through(t0, t1, to, velocity, arc);
 }
 
 // The speed a sloppy hand keeps through its via point, reduced until both the stroke into it
 // and the stroke out of it (to the next stop) stay within reach.
-Vector3d fitted_via_velocity(const Stroke& in, const Stroke& out, const Vector3d& shoulder, double reach) {
+Vector3d fitted_via_velocity(const Stroke& in, const Stroke& out, const Vector3d& shoulder,
+                             double reach) {
   Stroke a = in, b = out;
   for (int attempt = 0; attempt < 10; ++attempt) {
     bool inside = true;
@@ -149,10 +153,14 @@ struct KeySpec {
 
 const char* segment_kind_key(SegmentKind kind) {
   switch (kind) {
-    case SegmentKind::Pickup: return "pickup";
-    case SegmentKind::Arms: return "arms";
-    case SegmentKind::Step: return "step";
-    case SegmentKind::Walk: return "walk";
+    case SegmentKind::Pickup:
+      return "pickup";
+    case SegmentKind::Arms:
+      return "arms";
+    case SegmentKind::Step:
+      return "step";
+    case SegmentKind::Walk:
+      return "walk";
   }
   return "arms";
 }
@@ -204,7 +212,8 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
   const int shortest = settings.phrase_min_beats, longest = settings.phrase_max_beats;
   for (int rest = total - 4 * walks; rest > 0;) {
     int len = rest <= longest ? rest : random.integer(shortest, longest);
-    if (rest - len > 0 && rest - len < shortest) len = rest - shortest >= shortest ? rest - shortest : rest;
+    if (rest - len > 0 && rest - len < shortest)
+      len = rest - shortest >= shortest ? rest - shortest : rest;
     plan.push_back({len == 1 || random.chance(0.45) ? SegmentKind::Arms : SegmentKind::Step, len});
     rest -= len;
   }
@@ -247,7 +256,8 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
       next.centre += move;
     }
     keys[i + 1].stance = next;
-    for (int s = 0; s < 2; ++s) keys[i + 1].wrist[s] = random_wrist(s, keys[i].wrist[s], rig, random);
+    for (int s = 0; s < 2; ++s)
+      keys[i + 1].wrist[s] = random_wrist(s, keys[i].wrist[s], rig, random);
   }
   for (std::size_t i = 0; i < keys.size(); ++i) {
     KeySpec& k = keys[i];
@@ -262,7 +272,9 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
 
   // ---- trajectories ----
   const double pickup_start = std::max(0.0, beats[k0] - 1.5 * period(k0));
-  const auto stop_time = [&](const KeySpec& k, int group) { return beats[k.beat] + k.jitter[group]; };
+  const auto stop_time = [&](const KeySpec& k, int group) {
+    return beats[k.beat] + k.jitter[group];
+  };
   // Pelvis and heading: a stop at every key pose.
   c.segments.push_back({SegmentKind::Pickup, -1, k0, pickup_start, beats[k0]});
   for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -274,8 +286,8 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
     c.pelvis.move_to(t0, t1, pelvis_of(k.stance), dip);
     c.heading.move_to(t0, t1, Vector3d(k.stance.heading, 0, 0));
     if (i > 0)
-      c.segments.push_back({plan[i - 1].first, keys[i - 1].beat, k.beat, beats[keys[i - 1].beat],
-                            beats[k.beat]});
+      c.segments.push_back(
+          {plan[i - 1].first, keys[i - 1].beat, k.beat, beats[keys[i - 1].beat], beats[k.beat]});
   }
   // Hands: stops at key poses (unless sloppy) and at decoys; off-beat pauses in between.
   std::array<std::vector<Anchor>, 2> anchors;
@@ -287,7 +299,8 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
       }
       // The sloppy hand sweeps through its pose at the beat, on its way to the next one.
       Vector3d along = keys[i + 1].wrist[s] - keys[i - 1].wrist[s];
-      if (along.norm() < 0.1) along = random_arc(keys[i].wrist[s], keys[i].wrist[s] + Vector3d(0, 0, 1), 1.0, random);
+      if (along.norm() < 0.1)
+        along = random_arc(keys[i].wrist[s], keys[i].wrist[s] + Vector3d(0, 0, 1), 1.0, random);
       if (along.norm() < 1e-6) along = Vector3d(0, 1, 0);
       // Never straight outwards from the shoulder: the arm could not follow.
       const Vector3d radial = (keys[i].wrist[s] - rig.shoulder_in_body(Side(s))).normalized();
@@ -302,14 +315,16 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
       const int forward = random.integer(0, 1);
       const double hold = random.uniform(0.0, settings.hold_max_s);
       for (int s = 0; s < 2; ++s)
-        anchors[s].push_back({beats[beat] + random.normal(settings.jitter_s, 2.5), hold,
-                              arm_pose(s == forward ? kArmForward : kArmBack, s, 0.04, rig, random)});
+        anchors[s].push_back(
+            {beats[beat] + random.normal(settings.jitter_s, 2.5), hold,
+             arm_pose(s == forward ? kArmForward : kArmBack, s, 0.04, rig, random)});
       c.decoys.push_back({beats[beat], beat, {"left_hand", "right_hand", "feet"}});
     }
   }
   const auto walk_at = [&](double t) {
     for (const DanceSegment& seg : c.segments)
-      if (seg.kind == SegmentKind::Walk && t >= seg.start_s - 0.2 && t <= seg.end_s + 0.2) return true;
+      if (seg.kind == SegmentKind::Walk && t >= seg.start_s - 0.2 && t <= seg.end_s + 0.2)
+        return true;
     return false;
   };
   for (int s = 0; s < 2; ++s) {
@@ -337,7 +352,8 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
         for (const Vector3d& d : {d0, Vector3d(-d0), d1, Vector3d(-d1)}) {
           const Vector3d v = fitted_via_velocity(
               {t0, t1, from, a.where, Vector3d::Zero(), c.wrist[s].end_velocity(), d * speed},
-              {a.t, next.t - next.hold / 2, a.where, next.where, Vector3d::Zero(), d * speed, Vector3d::Zero()},
+              {a.t, next.t - next.hold / 2, a.where, next.where, Vector3d::Zero(), d * speed,
+               Vector3d::Zero()},
               shoulder, rig.arm_reach());
           if (v.norm() > best.norm() + 1e-9) best = v;
         }
@@ -355,7 +371,8 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
       if (pause) {
         const double tp = half_beats[std::size_t(random.integer(0, int(half_beats.size()) - 1))];
         Vector3d mid = from + (a.where - from) * random.uniform(0.35, 0.65);
-        mid += Vector3d(random.uniform(-0.08, 0.08), random.uniform(-0.08, 0.08), random.uniform(-0.08, 0.08));
+        mid += Vector3d(random.uniform(-0.08, 0.08), random.uniform(-0.08, 0.08),
+                        random.uniform(-0.08, 0.08));
         stroke(t0, tp, mid, random_arc(from, mid, 0.06, random), Vector3d::Zero());
         stroke(tp, t1, a.where, random_arc(mid, a.where, 0.06, random), Vector3d::Zero());
       } else {
@@ -385,7 +402,9 @@ Choreography plan_choreography(const std::vector<double>& beats, double duration
       continue;
     }
     const double land = plan[i].second >= 2 ? beats[a.beat + plan[i].second / 2] : 0.5 * (t0 + t1);
-    const bool both = (ankle_of(a.stance, 1 - first, ankle_h) - ankle_of(b.stance, 1 - first, ankle_h)).norm() > 0.02;
+    const bool both =
+        (ankle_of(a.stance, 1 - first, ankle_h) - ankle_of(b.stance, 1 - first, ankle_h)).norm() >
+        0.02;
     if (both) {
       step(first, t0, land);
       step(1 - first, land + random.uniform(0.05, 0.12), t1);

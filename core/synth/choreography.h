@@ -15,7 +15,7 @@
 namespace kp::synth {
 
 struct DanceSettings {
-  double jitter_s = 0.012;          // s.d. of each part's stop time about its beat (truncated 2.5 s.d.)
+  double jitter_s = 0.012;  // s.d. of each part's stop time about its beat (truncated 2.5 s.d.)
   double sloppy_probability = 0.1;  // chance that one arm keeps moving through a key pose
   int decoys = -1;                  // walking moments that look like key poses; -1 = one per 15 s
   double hold_max_s = 0.12;         // each key pose is held still for U(0, hold_max) about its beat
@@ -51,8 +51,8 @@ struct DanceSegment {
 };
 
 struct Choreography {
-  Trajectory pelvis;    // world
-  Trajectory heading;   // x = heading in radians
+  Trajectory pelvis;                       // world
+  Trajectory heading;                      // x = heading in radians
   std::array<Trajectory, 2> wrist;         // body frame, relative to the Hips joint
   std::array<Trajectory, 2> ankle;         // world
   std::array<Trajectory, 2> foot_heading;  // x = radians

@@ -9,7 +9,8 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-std::size_t clip_length(const std::vector<float>& out, std::size_t start, double seconds, double rate) {
+std::size_t clip_length(const std::vector<float>& out, std::size_t start, double seconds,
+                        double rate) {
   if (start >= out.size()) return 0;
   return std::min(out.size() - start, std::size_t(std::max(0.0, seconds * rate)));
 }
@@ -109,9 +110,11 @@ void add_drone(std::vector<float>& out, double sample_rate, std::size_t start, s
     const double k = double(i - start);
     // Raised-cosine swell in and out: no step anywhere, so no onset.
     const double in = k < fade ? 0.5 - 0.5 * std::cos(std::numbers::pi * k / fade) : 1.0;
-    const double out_gain = span - k < fade ? 0.5 - 0.5 * std::cos(std::numbers::pi * (span - k) / fade) : 1.0;
+    const double out_gain =
+        span - k < fade ? 0.5 - 0.5 * std::cos(std::numbers::pi * (span - k) / fade) : 1.0;
     const double t = double(i) / sample_rate;
-    const double v = std::sin(kTwoPi * frequency_hz * t) + 0.6 * std::sin(kTwoPi * 1.5 * frequency_hz * t) +
+    const double v = std::sin(kTwoPi * frequency_hz * t) +
+                     0.6 * std::sin(kTwoPi * 1.5 * frequency_hz * t) +
                      0.35 * std::sin(kTwoPi * 2.0 * frequency_hz * t);
     out[i] += float(amplitude * in * out_gain * v / 1.95);
   }

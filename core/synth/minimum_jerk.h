@@ -36,10 +36,18 @@ inline double arc_rate(double s) {
 
 // Quintic Hermite basis for a unit start velocity (h1) and a unit end velocity (h4), both with
 // zero acceleration at the ends; and their derivatives.
-inline double start_velocity_shape(double s) { return s * (1.0 + s * s * (-6.0 + s * (8.0 - 3.0 * s))); }
-inline double start_velocity_rate(double s) { return 1.0 + s * s * (-18.0 + s * (32.0 - 15.0 * s)); }
-inline double end_velocity_shape(double s) { return s * s * s * (-4.0 + s * (7.0 - 3.0 * s)); }
-inline double end_velocity_rate(double s) { return s * s * (-12.0 + s * (28.0 - 15.0 * s)); }
+inline double start_velocity_shape(double s) {
+  return s * (1.0 + s * s * (-6.0 + s * (8.0 - 3.0 * s)));
+}
+inline double start_velocity_rate(double s) {
+  return 1.0 + s * s * (-18.0 + s * (32.0 - 15.0 * s));
+}
+inline double end_velocity_shape(double s) {
+  return s * s * s * (-4.0 + s * (7.0 - 3.0 * s));
+}
+inline double end_velocity_rate(double s) {
+  return s * s * (-12.0 + s * (28.0 - 15.0 * s));
+}
 
 struct Stroke {
   double t0 = 0.0, t1 = 0.0;
@@ -75,7 +83,8 @@ public:
   }
   // Like move_to, but arriving at `to` with `velocity` (a via point): the next stroke must start
   // at t1 and carries that velocity on.
-  void pass_through(double t0, double t1, const Eigen::Vector3d& to, const Eigen::Vector3d& velocity,
+  void pass_through(double t0, double t1, const Eigen::Vector3d& to,
+                    const Eigen::Vector3d& velocity,
                     const Eigen::Vector3d& arc = Eigen::Vector3d::Zero()) {
     strokes_.push_back({t0, t1, end(), to, arc, end_velocity(), velocity});
   }

@@ -46,7 +46,8 @@ AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s
   const int bar = std::max(1, settings.beats_per_bar);
   for (std::size_t i = 0; i < beats.size(); ++i) {
     const double t = beats[i];
-    const double period = i + 1 < beats.size() ? beats[i + 1] - t : (i > 0 ? t - beats[i - 1] : 0.5);
+    const double period =
+        i + 1 < beats.size() ? beats[i + 1] - t : (i > 0 ? t - beats[i - 1] : 0.5);
     const int in_bar = int(i % std::size_t(bar));
     // A melody that wanders by small steps over the scale.
     degree = std::clamp(degree + random.integer(-2, 2), 0, int(kScaleSemitones.size()) - 1);
@@ -54,15 +55,18 @@ AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s
     add_pluck(out, rate, sample_of(t), scale_note(degree), 0.5 * accent, 1.2, random);
     s.note_onsets_s.push_back(t);
     if (settings.drums) {
-      if (in_bar % 2 == 0) add_kick(drums, rate, sample_of(t), 0.7 * accent);
-      else add_snare(drums, rate, sample_of(t), 0.45, random);
+      if (in_bar % 2 == 0)
+        add_kick(drums, rate, sample_of(t), 0.7 * accent);
+      else
+        add_snare(drums, rate, sample_of(t), 0.45, random);
       add_hat(drums, rate, sample_of(t), 0.15, random);
       add_hat(drums, rate, sample_of(t + period / 2), 0.12, random);
     }
     if (settings.offbeat_notes && i + 1 < beats.size()) {
       const double off = t + period / 2;
       const int d = std::clamp(degree + random.integer(-3, 3), 0, int(kScaleSemitones.size()) - 1);
-      add_pluck(out, rate, sample_of(off), scale_note(d), 0.5 * settings.offbeat_level, 0.8, random);
+      add_pluck(out, rate, sample_of(off), scale_note(d), 0.5 * settings.offbeat_level, 0.8,
+                random);
       s.note_onsets_s.push_back(off);
       s.offbeat_onsets_s.push_back(off);
     }
@@ -70,7 +74,8 @@ AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s
   constexpr float kNear = 1.0f, kFar = 0.75f;
   float peak = 0.0f;
   for (std::size_t i = 0; i < length; ++i)
-    peak = std::max({peak, std::abs(kNear * out[i] + kFar * drums[i]), std::abs(kFar * out[i] + kNear * drums[i])});
+    peak = std::max({peak, std::abs(kNear * out[i] + kFar * drums[i]),
+                     std::abs(kFar * out[i] + kNear * drums[i])});
   const float gain = peak > 0.0f ? 0.9f / peak : 1.0f;
   if (stereo) stereo->resize(2 * length);
   audio.samples.resize(length);

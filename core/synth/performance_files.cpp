@@ -13,19 +13,23 @@
 
 namespace kp::synth {
 
-WrittenFiles write_performance(const Performance& p, const std::string& directory, MotionFormat format) {
+WrittenFiles write_performance(const Performance& p, const std::string& directory,
+                               MotionFormat format) {
   namespace fs = std::filesystem;
   std::error_code error;
   fs::create_directories(directory, error);
   if (error || !fs::is_directory(directory))
-    throw FileError(directory, "", "cannot create the output folder: " +
-                                       (error ? error.message() : std::string("not a folder")));
+    throw FileError(directory, "",
+                    "cannot create the output folder: " +
+                        (error ? error.message() : std::string("not a folder")));
   WrittenFiles files;
   files.directory = directory;
   const auto in_dir = [&](const char* name) { return (fs::path(directory) / name).string(); };
   files.music = in_dir("music.wav");
-  if (p.music_stereo.empty()) write_wav(files.music, p.music);
-  else write_stereo_wav(files.music, p.music_stereo, p.music.sample_rate);
+  if (p.music_stereo.empty())
+    write_wav(files.music, p.music);
+  else
+    write_stereo_wav(files.music, p.music_stereo, p.music.sample_rate);
   if (format != MotionFormat::Bvh) {
     files.c3d = in_dir("motion.c3d");
     write_c3d(files.c3d, p.markers);

@@ -36,21 +36,26 @@ void validate(const SynthSettings& s) {
           "sample rate must lie between 8000 and 192000 Hz");
   // Bounded memory: about 1.2 kB a motion frame and 20 bytes an audio sample while generating.
   require(s.duration_s * s.fps <= 360000.0, "duration x frame rate must stay within 360000 frames");
-  require(s.duration_s * s.sample_rate <= 60e6, "duration x sample rate must stay within 60 million samples");
+  require(s.duration_s * s.sample_rate <= 60e6,
+          "duration x sample rate must stay within 60 million samples");
   require(s.intro_s >= 0.0 && s.intro_s < s.duration_s - 1.0,
           "the intro must be at least 0 s and end a second before the performance does");
-  require(s.offbeat_level >= 0.0 && s.offbeat_level <= 2.0, "off-beat level must lie between 0 and 2");
+  require(s.offbeat_level >= 0.0 && s.offbeat_level <= 2.0,
+          "off-beat level must lie between 0 and 2");
   require(s.noise_mm >= 0.0 && s.noise_mm <= 50.0, "marker noise must lie between 0 and 50 mm");
   require(s.gaps >= 0 && s.gaps <= 100000, "gap count must lie between 0 and 100000");
   require(s.gap_min_s > 0.0 && s.gap_max_s >= s.gap_min_s && s.gap_max_s <= s.duration_s / 2,
           "gap lengths need 0 < min <= max <= half the duration");
   require(std::abs(s.offset_s) <= 60.0, "clock offset must lie within +-60 s");
   require(std::abs(s.drift_ppm) <= 10000.0, "clock drift must lie within +-10000 ppm");
-  require(s.dance.jitter_s >= 0.0 && s.dance.jitter_s <= 0.2, "timing jitter must lie between 0 and 0.2 s");
+  require(s.dance.jitter_s >= 0.0 && s.dance.jitter_s <= 0.2,
+          "timing jitter must lie between 0 and 0.2 s");
   require(s.dance.sloppy_probability >= 0.0 && s.dance.sloppy_probability <= 1.0,
           "sloppy-stop probability must lie between 0 and 1");
-  require(s.dance.decoys >= -1 && s.dance.decoys <= 10000, "decoy count must be -1 (auto) or 0..10000");
-  require(s.dance.hold_max_s >= 0.0 && s.dance.hold_max_s <= 1.0, "hold must lie between 0 and 1 s");
+  require(s.dance.decoys >= -1 && s.dance.decoys <= 10000,
+          "decoy count must be -1 (auto) or 0..10000");
+  require(s.dance.hold_max_s >= 0.0 && s.dance.hold_max_s <= 1.0,
+          "hold must lie between 0 and 1 s");
   require(s.dance.pause_probability >= 0.0 && s.dance.pause_probability <= 1.0,
           "pause probability must lie between 0 and 1");
   require(s.dance.phrase_min_beats >= 1 && s.dance.phrase_max_beats >= s.dance.phrase_min_beats &&
@@ -61,7 +66,8 @@ void validate(const SynthSettings& s) {
 
 TempoMap tempo_map_of(const SynthSettings& s) {
   if (!s.tempo_map.empty()) return TempoMap::parse(s.tempo_map);
-  if (s.accelerate_to_bpm) return TempoMap::ramp(s.bpm, *s.accelerate_to_bpm, s.intro_s, s.duration_s);
+  if (s.accelerate_to_bpm)
+    return TempoMap::ramp(s.bpm, *s.accelerate_to_bpm, s.intro_s, s.duration_s);
   return TempoMap::constant(s.bpm);
 }
 
@@ -87,7 +93,8 @@ Performance synthesize_performance(const SynthSettings& settings) {
 
   const SkeletonRig rig;
   RandomSource dance_random = RandomSource::stream(settings.seed, kDanceStream);
-  p.dance = plan_choreography(p.beats_audio_s, settings.duration_s, settings.dance, rig, dance_random);
+  p.dance =
+      plan_choreography(p.beats_audio_s, settings.duration_s, settings.dance, rig, dance_random);
 
   const int frames = int(std::lround(settings.duration_s * settings.fps));
   const auto& marker_names = SkeletonRig::marker_names();
@@ -129,7 +136,8 @@ Performance synthesize_performance(const SynthSettings& settings) {
     const double start = gap_random.uniform(0.0, std::max(0.0, settings.duration_s - length));
     gap.marker = marker_names[std::size_t(marker)];
     gap.first_frame = std::min(frames - 1, int(std::lround(start * settings.fps)));
-    gap.frame_count = std::clamp(int(std::lround(length * settings.fps)), 1, frames - gap.first_frame);
+    gap.frame_count =
+        std::clamp(int(std::lround(length * settings.fps)), 1, frames - gap.first_frame);
     gap.start_s = gap.first_frame / settings.fps;
     gap.end_s = (gap.first_frame + gap.frame_count) / settings.fps;
     for (int f = gap.first_frame; f < gap.first_frame + gap.frame_count; ++f)
@@ -138,8 +146,10 @@ Performance synthesize_performance(const SynthSettings& settings) {
             std::numeric_limits<float>::quiet_NaN();
     p.gaps.push_back(gap);
   }
-  for (const TruthKeyPose& k : p.dance.key_poses) p.key_pose_com_speed.push_back(com_speed(p.dance, rig, k.time_s));
-  for (const TruthDecoy& d : p.dance.decoys) p.decoy_com_speed.push_back(com_speed(p.dance, rig, d.time_s));
+  for (const TruthKeyPose& k : p.dance.key_poses)
+    p.key_pose_com_speed.push_back(com_speed(p.dance, rig, k.time_s));
+  for (const TruthDecoy& d : p.dance.decoys)
+    p.decoy_com_speed.push_back(com_speed(p.dance, rig, d.time_s));
   return p;
 }
 

@@ -24,17 +24,17 @@ struct SynthSettings {
   std::string tempo_map;                    // "TIME:BPM,..." (overrides bpm and accelerate)
   double fps = 120.0;
   double sample_rate = 44100.0;
-  double intro_s = 2.0;                     // time before the first beat
+  double intro_s = 2.0;  // time before the first beat
   IntroKind intro = IntroKind::Drone;
   bool drums = true;
   bool offbeat_notes = true;
   double offbeat_level = 0.6;
-  bool stereo = false;                      // music.wav in two channels (strings left, drums right)
-  double noise_mm = 0.0;                    // s.d. of white noise on every marker coordinate
-  int gaps = 0;                             // missing-marker stretches (NaN) in the C3D
+  bool stereo = false;    // music.wav in two channels (strings left, drums right)
+  double noise_mm = 0.0;  // s.d. of white noise on every marker coordinate
+  int gaps = 0;           // missing-marker stretches (NaN) in the C3D
   double gap_min_s = 0.03, gap_max_s = 0.15;
-  double offset_s = 0.0;                    // audio time = offset + motion time * (1 + drift)
-  double drift_ppm = 0.0;                   // the capture clock running fast (+) or slow (-)
+  double offset_s = 0.0;   // audio time = offset + motion time * (1 + drift)
+  double drift_ppm = 0.0;  // the capture clock running fast (+) or slow (-)
   DanceSettings dance;
 };
 

@@ -12,7 +12,9 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-constexpr int J(RigJoint j) { return int(j); }
+constexpr int J(RigJoint j) {
+  return int(j);
+}
 
 Matrix3d heading_rotation(double heading) {
   return Eigen::AngleAxisd(heading, Vector3d::UnitZ()).toRotationMatrix();
@@ -28,10 +30,9 @@ Matrix3d frame_of(const Vector3d& a, const Vector3d& b) {
 
 // Rest frames (bone axis, flexion axis) of the limbs in the T-pose: arms along +-x, legs down.
 const Matrix3d& rest_frame(int limb) {  // 0 left arm, 1 right arm, 2 leg
-  static const std::array<Matrix3d, 3> frames = {
-      frame_of(Vector3d::UnitX(), -Vector3d::UnitZ()),
-      frame_of(-Vector3d::UnitX(), Vector3d::UnitZ()),
-      frame_of(-Vector3d::UnitZ(), Vector3d::UnitX())};
+  static const std::array<Matrix3d, 3> frames = {frame_of(Vector3d::UnitX(), -Vector3d::UnitZ()),
+                                                 frame_of(-Vector3d::UnitX(), Vector3d::UnitZ()),
+                                                 frame_of(-Vector3d::UnitZ(), Vector3d::UnitX())};
   return frames[limb];
 }
 
@@ -90,9 +91,10 @@ double unwrap_degrees(double value, double previous) {
 
 const std::array<const char*, kRigJointCount>& SkeletonRig::joint_names() {
   static const std::array<const char*, kRigJointCount> names = {
-      "Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg", "RightLeg",
-      "RightFoot", "RightToeBase", "Spine", "Spine1", "Neck", "Head", "LeftShoulder", "LeftArm",
-      "LeftForeArm", "LeftHand", "RightShoulder", "RightArm", "RightForeArm", "RightHand"};
+      "Hips",     "LeftUpLeg",    "LeftLeg",      "LeftFoot",    "LeftToeBase", "RightUpLeg",
+      "RightLeg", "RightFoot",    "RightToeBase", "Spine",       "Spine1",      "Neck",
+      "Head",     "LeftShoulder", "LeftArm",      "LeftForeArm", "LeftHand",    "RightShoulder",
+      "RightArm", "RightForeArm", "RightHand"};
   return names;
 }
 
@@ -119,11 +121,15 @@ SkeletonRig::SkeletonRig() {
     set(RigJoint(J(RigJoint::LeftUpLeg) + k), RigJoint::Hips, {0.09 * s, 0.0, -0.07});
     set(RigJoint(J(RigJoint::LeftLeg) + k), RigJoint(J(RigJoint::LeftUpLeg) + k), {0, 0, -thigh_});
     set(RigJoint(J(RigJoint::LeftFoot) + k), RigJoint(J(RigJoint::LeftLeg) + k), {0, 0, -shank_});
-    set(RigJoint(J(RigJoint::LeftToeBase) + k), RigJoint(J(RigJoint::LeftFoot) + k), {0, 0.13, -0.06});
+    set(RigJoint(J(RigJoint::LeftToeBase) + k), RigJoint(J(RigJoint::LeftFoot) + k),
+        {0, 0.13, -0.06});
     set(RigJoint(J(RigJoint::LeftShoulder) + k), RigJoint::Spine1, {0.03 * s, 0.0, 0.17});
-    set(RigJoint(J(RigJoint::LeftArm) + k), RigJoint(J(RigJoint::LeftShoulder) + k), {0.15 * s, 0, 0});
-    set(RigJoint(J(RigJoint::LeftForeArm) + k), RigJoint(J(RigJoint::LeftArm) + k), {upper_arm_ * s, 0, 0});
-    set(RigJoint(J(RigJoint::LeftHand) + k), RigJoint(J(RigJoint::LeftForeArm) + k), {forearm_ * s, 0, 0});
+    set(RigJoint(J(RigJoint::LeftArm) + k), RigJoint(J(RigJoint::LeftShoulder) + k),
+        {0.15 * s, 0, 0});
+    set(RigJoint(J(RigJoint::LeftForeArm) + k), RigJoint(J(RigJoint::LeftArm) + k),
+        {upper_arm_ * s, 0, 0});
+    set(RigJoint(J(RigJoint::LeftHand) + k), RigJoint(J(RigJoint::LeftForeArm) + k),
+        {forearm_ * s, 0, 0});
   }
   set(RigJoint::Spine, RigJoint::Hips, {0, 0, 0.10});
   set(RigJoint::Spine1, RigJoint::Spine, {0, 0, 0.16});
@@ -149,11 +155,11 @@ RigFrame SkeletonRig::solve(const RigPose& pose) const {
   RigFrame f;
   const Matrix3d torso = heading_rotation(pose.heading);
   f.position[J(RigJoint::Hips)] = pose.pelvis;
-  for (RigJoint j : {RigJoint::Hips, RigJoint::Spine, RigJoint::Spine1, RigJoint::Neck, RigJoint::Head,
-                     RigJoint::LeftShoulder, RigJoint::RightShoulder, RigJoint::LeftArm,
-                     RigJoint::RightArm, RigJoint::LeftUpLeg, RigJoint::RightUpLeg}) {
-    if (j != RigJoint::Hips)
-      f.position[J(j)] = f.position[parent_[J(j)]] + torso * offset_[J(j)];
+  for (RigJoint j :
+       {RigJoint::Hips, RigJoint::Spine, RigJoint::Spine1, RigJoint::Neck, RigJoint::Head,
+        RigJoint::LeftShoulder, RigJoint::RightShoulder, RigJoint::LeftArm, RigJoint::RightArm,
+        RigJoint::LeftUpLeg, RigJoint::RightUpLeg}) {
+    if (j != RigJoint::Hips) f.position[J(j)] = f.position[parent_[J(j)]] + torso * offset_[J(j)];
     f.rotation[J(j)] = torso;
   }
   for (int side = 0; side < 2; ++side) {
@@ -162,9 +168,9 @@ RigFrame SkeletonRig::solve(const RigPose& pose) const {
     // Arm: the elbow points outwards, back and down.
     const Vector3d shoulder = f.position[J(RigJoint::LeftArm) + k];
     const Vector3d wrist = pose.pelvis + torso * pose.wrist[side];
-    const LimbSolution arm = solve_limb(shoulder, wrist, upper_arm_, forearm_,
-                                        torso * Vector3d(0.5 * s, -0.4, -0.75),
-                                        torso * Vector3d(0.0, -1.0, 0.0));
+    const LimbSolution arm =
+        solve_limb(shoulder, wrist, upper_arm_, forearm_, torso * Vector3d(0.5 * s, -0.4, -0.75),
+                   torso * Vector3d(0.0, -1.0, 0.0));
     f.unreachable_targets += arm.clamped;
     f.position[J(RigJoint::LeftForeArm) + k] = arm.middle;
     f.position[J(RigJoint::LeftHand) + k] = arm.end;
@@ -176,9 +182,9 @@ RigFrame SkeletonRig::solve(const RigPose& pose) const {
     // Leg: the knee points where the foot points (slightly outwards).
     const Matrix3d foot = heading_rotation(pose.foot_heading[side]);
     const Vector3d hip = f.position[J(RigJoint::LeftUpLeg) + k];
-    const LimbSolution leg = solve_limb(hip, pose.ankle[side], thigh_, shank_,
-                                        foot * Vector3d(0.15 * s, 1.0, 0.0),
-                                        torso * Vector3d(0.0, 1.0, 0.0));
+    const LimbSolution leg =
+        solve_limb(hip, pose.ankle[side], thigh_, shank_, foot * Vector3d(0.15 * s, 1.0, 0.0),
+                   torso * Vector3d(0.0, 1.0, 0.0));
     f.unreachable_targets += leg.clamped;
     f.position[J(RigJoint::LeftLeg) + k] = leg.middle;
     f.position[J(RigJoint::LeftFoot) + k] = leg.end;
@@ -186,7 +192,8 @@ RigFrame SkeletonRig::solve(const RigPose& pose) const {
     f.rotation[J(RigJoint::LeftLeg) + k] = leg.lower * rest_frame(2).transpose();
     f.rotation[J(RigJoint::LeftFoot) + k] = foot;
     f.rotation[J(RigJoint::LeftToeBase) + k] = foot;
-    f.position[J(RigJoint::LeftToeBase) + k] = leg.end + foot * offset_[J(RigJoint::LeftToeBase) + k];
+    f.position[J(RigJoint::LeftToeBase) + k] =
+        leg.end + foot * offset_[J(RigJoint::LeftToeBase) + k];
     f.leg_frames[side * 2] = leg.upper;
     f.leg_frames[side * 2 + 1] = leg.lower;
   }
@@ -205,14 +212,14 @@ void SkeletonRig::place_markers(const RigFrame& f, const RigPose& pose, float* x
   const auto body = [&](RigJoint j, double x, double y, double z) {
     put(f.at(j) + torso * Vector3d(x, y, z));
   };
-  body(RigJoint::Head, 0.07, 0.09, 0.08);    // LFHD
-  body(RigJoint::Head, -0.07, 0.09, 0.08);   // RFHD
-  body(RigJoint::Head, 0.07, -0.08, 0.10);   // LBHD
-  body(RigJoint::Head, -0.07, -0.08, 0.10);  // RBHD
-  body(RigJoint::Neck, 0.0, -0.07, 0.0);     // C7
-  body(RigJoint::Spine1, 0.0, -0.11, 0.0);   // T10
-  body(RigJoint::Neck, 0.0, 0.07, -0.05);    // CLAV
-  body(RigJoint::Spine1, 0.0, 0.12, 0.05);   // STRN
+  body(RigJoint::Head, 0.07, 0.09, 0.08);      // LFHD
+  body(RigJoint::Head, -0.07, 0.09, 0.08);     // RFHD
+  body(RigJoint::Head, 0.07, -0.08, 0.10);     // LBHD
+  body(RigJoint::Head, -0.07, -0.08, 0.10);    // RBHD
+  body(RigJoint::Neck, 0.0, -0.07, 0.0);       // C7
+  body(RigJoint::Spine1, 0.0, -0.11, 0.0);     // T10
+  body(RigJoint::Neck, 0.0, 0.07, -0.05);      // CLAV
+  body(RigJoint::Spine1, 0.0, 0.12, 0.05);     // STRN
   body(RigJoint::Spine1, -0.09, -0.11, 0.10);  // RBAK
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? 1.0 : -1.0;
@@ -223,13 +230,13 @@ void SkeletonRig::place_markers(const RigFrame& f, const RigPose& pose, float* x
     const Matrix3d& up = f.arm_frames[side * 2];
     const Matrix3d& lo = f.arm_frames[side * 2 + 1];
     // The lateral side of the arm lies along -s times the flexion axis (see solve_limb's pole).
-    put(sh + torso * Vector3d(0, 0, 0.05));                 // SHO
-    put(0.5 * (sh + el) - s * 0.05 * up.col(1));            // UPA
-    put(el - s * 0.04 * up.col(1));                         // ELB
-    put(0.5 * (el + wr) - s * 0.04 * lo.col(1));            // FRM
-    put(wr + 0.03 * lo.col(2));                             // WRA
-    put(wr - 0.03 * lo.col(2));                             // WRB
-    put(wr + 0.07 * lo.col(0));                             // FIN
+    put(sh + torso * Vector3d(0, 0, 0.05));       // SHO
+    put(0.5 * (sh + el) - s * 0.05 * up.col(1));  // UPA
+    put(el - s * 0.04 * up.col(1));               // ELB
+    put(0.5 * (el + wr) - s * 0.04 * lo.col(1));  // FRM
+    put(wr + 0.03 * lo.col(2));                   // WRA
+    put(wr - 0.03 * lo.col(2));                   // WRB
+    put(wr + 0.07 * lo.col(0));                   // FIN
   }
   body(RigJoint::Hips, 0.12, 0.10, 0.02);    // LASI
   body(RigJoint::Hips, -0.12, 0.10, 0.02);   // RASI
@@ -244,12 +251,12 @@ void SkeletonRig::place_markers(const RigFrame& f, const RigPose& pose, float* x
     const Matrix3d foot = heading_rotation(pose.foot_heading[side]);
     const Matrix3d& th = f.leg_frames[side * 2];
     const Matrix3d& sk = f.leg_frames[side * 2 + 1];
-    put(0.5 * (hip + knee) + s * 0.07 * th.col(1));   // THI
-    put(knee + s * 0.05 * th.col(1));                 // KNE
-    put(0.5 * (knee + ankle) + s * 0.05 * sk.col(1)); // TIB
-    put(ankle + foot * Vector3d(0.035 * s, 0, 0));    // ANK
-    put(ankle + foot * Vector3d(0, -0.06, -0.04));    // HEE
-    put(ankle + foot * Vector3d(0, 0.14, -0.05));     // TOE
+    put(0.5 * (hip + knee) + s * 0.07 * th.col(1));    // THI
+    put(knee + s * 0.05 * th.col(1));                  // KNE
+    put(0.5 * (knee + ankle) + s * 0.05 * sk.col(1));  // TIB
+    put(ankle + foot * Vector3d(0.035 * s, 0, 0));     // ANK
+    put(ankle + foot * Vector3d(0, -0.06, -0.04));     // HEE
+    put(ankle + foot * Vector3d(0, 0.14, -0.05));      // TOE
   }
 }
 
@@ -262,7 +269,8 @@ Vector3d SkeletonRig::centre_of_mass(const RigFrame& f) const {
     sum += m * (prox + along * (dist - prox));
     mass += m;
   };
-  const Vector3d head_top = f.at(RigJoint::Head) + f.rotation[J(RigJoint::Head)] * Vector3d(0, 0, 0.18);
+  const Vector3d head_top =
+      f.at(RigJoint::Head) + f.rotation[J(RigJoint::Head)] * Vector3d(0, 0, 0.18);
   seg(f.at(RigJoint::Neck), head_top, 0.0668, 0.5);
   seg(f.at(RigJoint::Hips), f.at(RigJoint::Neck), 0.4257, 0.5);
   for (int side = 0; side < 2; ++side) {
@@ -317,8 +325,9 @@ void SkeletonRig::append_bvh_frame(const RigFrame& f, BvhDocument& doc) const {
   v[1] = root.y();
   v[2] = root.z();
   for (int j = 0; j < kRigJointCount; ++j) {
-    const Matrix3d local = parent_[j] < 0 ? f.rotation[j]
-                                          : Matrix3d(f.rotation[parent_[j]].transpose() * f.rotation[j]);
+    const Matrix3d local = parent_[j] < 0
+                               ? f.rotation[j]
+                               : Matrix3d(f.rotation[parent_[j]].transpose() * f.rotation[j]);
     const Vector3d angles = zxy_degrees(c * local * c.transpose());
     for (int a = 0; a < 3; ++a) {
       const int ch = 3 + j * 3 + a;

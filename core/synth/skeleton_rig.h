@@ -16,11 +16,26 @@ namespace kp::synth {
 
 enum class RigJoint : int {
   Hips = 0,
-  LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase,
-  RightUpLeg, RightLeg, RightFoot, RightToeBase,
-  Spine, Spine1, Neck, Head,
-  LeftShoulder, LeftArm, LeftForeArm, LeftHand,
-  RightShoulder, RightArm, RightForeArm, RightHand,
+  LeftUpLeg,
+  LeftLeg,
+  LeftFoot,
+  LeftToeBase,
+  RightUpLeg,
+  RightLeg,
+  RightFoot,
+  RightToeBase,
+  Spine,
+  Spine1,
+  Neck,
+  Head,
+  LeftShoulder,
+  LeftArm,
+  LeftForeArm,
+  LeftHand,
+  RightShoulder,
+  RightArm,
+  RightForeArm,
+  RightHand,
 };
 inline constexpr int kRigJointCount = 21;
 inline constexpr int kPlugInGaitMarkerCount = 39;
@@ -64,7 +79,7 @@ public:
   double arm_reach() const { return upper_arm_ + forearm_; }
   double leg_reach() const { return thigh_ + shank_; }
   double ankle_height() const { return ankle_height_; }  // ankle joint above the floor, flat foot
-  double standing_hip_height() const;  // Hips joint height with straight legs
+  double standing_hip_height() const;                    // Hips joint height with straight legs
 
   RigFrame solve(const RigPose& pose) const;
 

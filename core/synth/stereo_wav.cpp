@@ -9,14 +9,16 @@
 
 namespace kp::synth {
 
-void write_stereo_wav(const std::string& path, const std::vector<float>& interleaved, double sample_rate) {
+void write_stereo_wav(const std::string& path, const std::vector<float>& interleaved,
+                      double sample_rate) {
   write_file_atomically(path, [&](const std::string& tmp) {
     SF_INFO info{};
     info.samplerate = int(std::lround(sample_rate));
     info.channels = 2;
     info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
     SNDFILE* file = sf_open(tmp.c_str(), SFM_WRITE, &info);
-    if (!file) throw FileError(path, "", std::string("cannot write audio: ") + sf_strerror(nullptr));
+    if (!file)
+      throw FileError(path, "", std::string("cannot write audio: ") + sf_strerror(nullptr));
     const sf_count_t frames = sf_count_t(interleaved.size() / 2);
     const bool ok = sf_writef_float(file, interleaved.data(), frames) == frames;
     const std::string reason = ok ? "" : sf_strerror(file);

@@ -6,6 +6,7 @@
 namespace kp::synth {
 
 // `interleaved` holds left, right, left, right... Written atomically; throws FileError.
-void write_stereo_wav(const std::string& path, const std::vector<float>& interleaved, double sample_rate);
+void write_stereo_wav(const std::string& path, const std::vector<float>& interleaved,
+                      double sample_rate);
 
 }  // namespace kp::synth

@@ -14,17 +14,21 @@ constexpr double kMaxBpm = 1000.0;
 }  // namespace
 
 TempoMap::TempoMap(std::vector<TempoNode> nodes) : nodes_(std::move(nodes)) {
-  if (nodes_.empty()) throw std::invalid_argument("a tempo map needs at least one (time, BPM) node");
+  if (nodes_.empty())
+    throw std::invalid_argument("a tempo map needs at least one (time, BPM) node");
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const TempoNode& n = nodes_[i];
     if (!std::isfinite(n.time_s) || !std::isfinite(n.bpm) || n.bpm <= kMinBpm || n.bpm >= kMaxBpm)
-      throw std::invalid_argument("tempo map node " + std::to_string(i) + ": BPM must lie in (1, 1000)");
+      throw std::invalid_argument("tempo map node " + std::to_string(i) +
+                                  ": BPM must lie in (1, 1000)");
     if (i > 0 && n.time_s <= nodes_[i - 1].time_s)
       throw std::invalid_argument("tempo map node " + std::to_string(i) + ": times must increase");
   }
 }
 
-TempoMap TempoMap::constant(double bpm) { return TempoMap({{0.0, bpm}}); }
+TempoMap TempoMap::constant(double bpm) {
+  return TempoMap({{0.0, bpm}});
+}
 
 TempoMap TempoMap::ramp(double from_bpm, double to_bpm, double start_s, double end_s) {
   if (!(end_s > start_s)) return constant(from_bpm);
@@ -104,7 +108,8 @@ double TempoMap::time_after_beats(double from_s, double beats) const {
 std::vector<double> TempoMap::beat_times(double first_beat_s, double last_s) const {
   // Each beat from the first one directly, so that rounding never accumulates over a piece.
   std::vector<double> beats;
-  for (double t = first_beat_s; t <= last_s + 1e-9; t = time_after_beats(first_beat_s, double(beats.size())))
+  for (double t = first_beat_s; t <= last_s + 1e-9;
+       t = time_after_beats(first_beat_s, double(beats.size())))
     beats.push_back(t);
   return beats;
 }

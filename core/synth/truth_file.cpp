@@ -14,9 +14,12 @@ using nlohmann::json;
 
 constexpr std::size_t kMaxTruthBytes = 256u << 20;
 
-int frame_of(double t, double fps) { return int(std::lround(t * fps)); }
+int frame_of(double t, double fps) {
+  return int(std::lround(t * fps));
+}
 
-const json& field(const json& j, const char* key, const std::string& file, const std::string& where) {
+const json& field(const json& j, const char* key, const std::string& file,
+                  const std::string& where) {
   if (!j.is_object() || !j.contains(key))
     throw FileError(file, where, std::string("missing field \"") + key + "\"");
   return j.at(key);
@@ -49,7 +52,8 @@ const json& array(const json& j, const char* key, const std::string& file) {
 template <class Parse>
 void for_each_record(const json& j, const char* key, const std::string& file, Parse parse) {
   const json& records = array(j, key, file);
-  for (std::size_t i = 0; i < records.size(); ++i) parse(records[i], std::string(key) + "[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < records.size(); ++i)
+    parse(records[i], std::string(key) + "[" + std::to_string(i) + "]");
 }
 
 }  // namespace
@@ -95,7 +99,8 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
                  {"drift_ppm", p.settings.drift_ppm},
                  {"meaning", "audio time = offset_s + motion time * (1 + drift_ppm / 1e6)"}};
   json tempo = json::array();
-  for (const TempoNode& n : p.tempo.nodes()) tempo.push_back({{"time_s_audio", n.time_s}, {"bpm", n.bpm}});
+  for (const TempoNode& n : p.tempo.nodes())
+    tempo.push_back({{"time_s_audio", n.time_s}, {"bpm", n.bpm}});
   double mean_period = 0.0;
   if (p.beats_s.size() > 1)
     mean_period = (p.beats_s.back() - p.beats_s.front()) / double(p.beats_s.size() - 1);
@@ -110,7 +115,8 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
   for (std::size_t i = 0; i < p.dance.key_poses.size(); ++i) {
     const TruthKeyPose& k = p.dance.key_poses[i];
     json part_times = json::object();
-    for (std::size_t q = 0; q < k.parts.size(); ++q) part_times[k.parts[q]] = p.motion_time(k.part_times_s[q]);
+    for (std::size_t q = 0; q < k.parts.size(); ++q)
+      part_times[k.parts[q]] = p.motion_time(k.part_times_s[q]);
     const double t = p.motion_time(k.time_s);
     keys.push_back({{"time_s", t},
                     {"frame", frame_of(t, fps)},
@@ -135,13 +141,17 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
   j["decoys"] = decoys;
   json segments = json::array();
   for (const DanceSegment& s : p.dance.segments)
-    segments.push_back({{"kind", segment_kind_key(s.kind)}, {"start_s", p.motion_time(s.start_s)},
+    segments.push_back({{"kind", segment_kind_key(s.kind)},
+                        {"start_s", p.motion_time(s.start_s)},
                         {"end_s", p.motion_time(s.end_s)}});
   j["segments"] = segments;
   json gaps = json::array();
   for (const TruthGap& g : p.gaps)
-    gaps.push_back({{"marker", g.marker}, {"first_frame", g.first_frame}, {"frame_count", g.frame_count},
-                    {"start_s", g.start_s}, {"end_s", g.end_s}});
+    gaps.push_back({{"marker", g.marker},
+                    {"first_frame", g.first_frame},
+                    {"frame_count", g.frame_count},
+                    {"start_s", g.start_s},
+                    {"end_s", g.end_s}});
   j["gaps"] = gaps;
   j["motion"] = {{"fps", fps},
                  {"frame_count", p.markers.frame_count},
@@ -172,7 +182,8 @@ SynthTruth read_synth_truth(const std::string& path) {
     throw FileError(path, "byte " + std::to_string(e.byte), "not valid JSON");
   }
   if (!j.is_object() || !j.contains("schema") || j["schema"] != kTruthSchema)
-    throw FileError(path, "schema", std::string("not a synthetic truth file (expected \"") + kTruthSchema + "\")");
+    throw FileError(path, "schema",
+                    std::string("not a synthetic truth file (expected \"") + kTruthSchema + "\")");
   SynthTruth t;
   try {
     const json& clocks = field(j, "clocks", path, "top level");
@@ -182,7 +193,8 @@ SynthTruth read_synth_truth(const std::string& path) {
     t.frame_rate = number(motion, "fps", path, "motion");
     t.duration_s = number(motion, "duration_s", path, "motion");
     for (const json& n : array(field(j, "tempo", path, "top level"), "map", path))
-      t.tempo.push_back({number(n, "time_s_audio", path, "tempo.map"), number(n, "bpm", path, "tempo.map")});
+      t.tempo.push_back(
+          {number(n, "time_s_audio", path, "tempo.map"), number(n, "bpm", path, "tempo.map")});
     for (const json& b : array(j, "beats", path)) {
       if (!b.is_number()) throw FileError(path, "beats", "not a number");
       t.beats_s.push_back(b.get<double>());
@@ -193,22 +205,24 @@ SynthTruth read_synth_truth(const std::string& path) {
       k.beat_index = int(number(r, "beat_index", path, where));
       k.parts = strings(field(r, "parts", path, where), path, where + ".parts");
       const json& times = field(r, "part_times_s", path, where);
-      for (const std::string& part : k.parts) k.part_times_s.push_back(number(times, part.c_str(), path, where));
+      for (const std::string& part : k.parts)
+        k.part_times_s.push_back(number(times, part.c_str(), path, where));
       const json& sloppy = field(r, "sloppy", path, where);
       if (sloppy.is_string()) k.sloppy_part = sloppy.get<std::string>();
       k.hold_s = number(r, "hold_s", path, where);
       t.key_poses.push_back(std::move(k));
     });
     for_each_record(j, "decoys", path, [&](const json& r, const std::string& where) {
-      t.decoys.push_back({number(r, "time_s", path, where), int(number(r, "beat_index", path, where)),
-                          strings(field(r, "still_parts", path, where), path, where + ".still_parts")});
+      t.decoys.push_back(
+          {number(r, "time_s", path, where), int(number(r, "beat_index", path, where)),
+           strings(field(r, "still_parts", path, where), path, where + ".still_parts")});
     });
     for_each_record(j, "gaps", path, [&](const json& r, const std::string& where) {
       const json& marker = field(r, "marker", path, where);
       if (!marker.is_string()) throw FileError(path, where + ".marker", "not a name");
       t.gaps.push_back({marker.get<std::string>(), int(number(r, "first_frame", path, where)),
-                        int(number(r, "frame_count", path, where)), number(r, "start_s", path, where),
-                        number(r, "end_s", path, where)});
+                        int(number(r, "frame_count", path, where)),
+                        number(r, "start_s", path, where), number(r, "end_s", path, where)});
     });
     t.generator = field(j, "generator", path, "top level");
   } catch (const json::exception& e) {

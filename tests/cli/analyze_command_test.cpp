@@ -62,7 +62,7 @@ TEST_F(AnalyzeCommand, MotionOnlyGivesTheContractJson) {
   for (const auto& k : j["keyposes"]) {
     const double t = k["time_s"];
     EXPECT_EQ(k["frame"].get<int>(), int(std::lround(t * 120.0)));  // CMU AMC: 120 fps
-    EXPECT_GE(k["parts"].size(), 3u);                              // two limbs and the CoM
+    EXPECT_GE(k["parts"].size(), 3u);                               // two limbs and the CoM
     // Music-aware key poses sit on beats.
     bool on_beat = false;
     for (const auto& b : j["beats"]) on_beat |= std::fabs(b.get<double>() - t) < 1e-9;
@@ -92,8 +92,9 @@ TEST_F(AnalyzeCommand, OutWritesTheFileAndNothingToStdout) {
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
   EXPECT_EQ(files, 1);  // no temporary left beside it
-  expect_failure({"analyze", "--motion", kMacarena, "--out", (dir_ / "no/such/dir/a.json").string()},
-                 1, "a.json");
+  expect_failure(
+      {"analyze", "--motion", kMacarena, "--out", (dir_ / "no/such/dir/a.json").string()}, 1,
+      "a.json");
 }
 
 TEST_F(AnalyzeCommand, ParamsFileAndTypedTempo) {
@@ -118,8 +119,10 @@ TEST_F(AnalyzeCommand, ParamsFileAndTypedTempo) {
 // read from the motion alone and finds the same tempo.
 TEST_F(AnalyzeCommand, TypedTempoOnAGeneratedDance) {
   const fs::path perf = dir_ / "perf";
-  ASSERT_EQ(run({"synth", "--out", perf.string(), "--seed", "731", "--duration", "24", "--bpm", "110",
-                 "--format", "c3d", "--quiet"}).exit_code, 0);
+  ASSERT_EQ(run({"synth", "--out", perf.string(), "--seed", "731", "--duration", "24", "--bpm",
+                 "110", "--format", "c3d", "--quiet"})
+                .exit_code,
+            0);
   const auto truth = nlohmann::json::parse(std::ifstream(perf / "truth.json"));
   std::vector<double> beats, keyposes;
   for (const auto& b : truth["beats"]) beats.push_back(b.get<double>());
@@ -130,8 +133,8 @@ TEST_F(AnalyzeCommand, TypedTempoOnAGeneratedDance) {
   const std::string motion = (perf / "motion.c3d").string();
   // Share of the true beats from the first key pose on with an analysed beat within period / 10,
   // and of the true key poses with a detected one within a quarter period.
-  auto near_share = [](const std::vector<double>& truth_times, const nlohmann::json& found, double tol,
-                       double from) {
+  auto near_share = [](const std::vector<double>& truth_times, const nlohmann::json& found,
+                       double tol, double from) {
     int n = 0, hit = 0;
     for (double t : truth_times) {
       if (t < from) continue;
@@ -223,15 +226,19 @@ TEST_F(AnalyzeCommand, UnreadableInputExitsOneNamingTheFile) {
   const std::string amc = (dir_ / "143_35.amc").string();
   fs::copy_file(kMacarena, amc);
   expect_failure({"analyze", "--motion", amc}, 1, "143");
-  const auto r = run({"analyze", "--motion", amc, "--skeleton", kData + "/asf_amc/cmu_dance/143.asf"});
+  const auto r =
+      run({"analyze", "--motion", amc, "--skeleton", kData + "/asf_amc/cmu_dance/143.asf"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 TEST_F(AnalyzeCommand, DeliberatelyMalformedRealC3dNeverCrashes) {
-  const auto r = run({"analyze", "--motion", kData + "/c3d/c3d_org_sample13_phoenix_dance/Dance.c3d"});
+  const auto r =
+      run({"analyze", "--motion", kData + "/c3d/c3d_org_sample13_phoenix_dance/Dance.c3d"});
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.exit_code;
-  if (r.exit_code == 1) EXPECT_EQ(r.err_lines().size(), 1u) << r.err;
-  else EXPECT_EQ(nlohmann::json::parse(r.out)["schema"], "keypose.analysis/1");
+  if (r.exit_code == 1)
+    EXPECT_EQ(r.err_lines().size(), 1u) << r.err;
+  else
+    EXPECT_EQ(nlohmann::json::parse(r.out)["schema"], "keypose.analysis/1");
 }
 
 }  // namespace

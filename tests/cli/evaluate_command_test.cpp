@@ -69,11 +69,12 @@ TEST_F(EvaluateCommand, ToleranceDecidesAndEveryFormatReads) {
     labels << k[i] + 0.05 << "\t" << k[i] + 0.05 << "\tkeypose\n";
   }
   for (const std::string& path : {write("r.csv", csv.str()), write("r.txt", labels.str())}) {
-    auto r = run({"evaluate", "--analysis", analysis_, "--reference", path, "--json",
-                  "--tolerance", "0.06"});
+    auto r = run({"evaluate", "--analysis", analysis_, "--reference", path, "--json", "--tolerance",
+                  "0.06"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(r.out)["music"]["hits"], int(k.size())) << path;
-    r = run({"evaluate", "--analysis", analysis_, "--reference", path, "--json", "--tolerance", "0.04"});
+    r = run({"evaluate", "--analysis", analysis_, "--reference", path, "--json", "--tolerance",
+             "0.04"});
     EXPECT_EQ(nlohmann::json::parse(r.out)["music"]["hits"], 0) << path;
   }
 }
@@ -88,11 +89,14 @@ TEST_F(EvaluateCommand, ErrorsAreOneLineWithTheRightStatus) {
   };
   expect({"evaluate", "--reference", ref}, 2, "--analysis");
   expect({"evaluate", "--analysis", analysis_}, 2, "--reference");
-  expect({"evaluate", "--analysis", analysis_, "--reference", ref, "--tolerance", "-1"}, 2, "--tolerance");
+  expect({"evaluate", "--analysis", analysis_, "--reference", ref, "--tolerance", "-1"}, 2,
+         "--tolerance");
   expect({"evaluate", "--analysis", ref, "--reference", ref}, 1, "keypose.analysis/1");
   expect({"evaluate", "--analysis", analysis_, "--reference", write("r.xml", "<x/>")}, 1, "r.xml");
-  expect({"evaluate", "--analysis", analysis_, "--reference", write("bad.csv", "time\nx\n")}, 1, "line 2");
-  expect({"evaluate", "--analysis", (dir_ / "none.json").string(), "--reference", ref}, 1, "none.json");
+  expect({"evaluate", "--analysis", analysis_, "--reference", write("bad.csv", "time\nx\n")}, 1,
+         "line 2");
+  expect({"evaluate", "--analysis", (dir_ / "none.json").string(), "--reference", ref}, 1,
+         "none.json");
 }
 
 }  // namespace

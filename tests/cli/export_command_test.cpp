@@ -14,8 +14,8 @@ namespace kp {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kBvh =
-    std::string(KP_SHARED_DATA_DIR) + "/bvh/bandai_namco_dataset1/dataset-1_dance-short_normal_001.bvh";
+const std::string kBvh = std::string(KP_SHARED_DATA_DIR) +
+                         "/bvh/bandai_namco_dataset1/dataset-1_dance-short_normal_001.bvh";
 
 class ExportCommand : public test::CommandTest {
 protected:
@@ -89,7 +89,8 @@ TEST_F(ExportCommand, FromAnAnalysisFile) {
       {"tempo", {{"period_s", 0.6}, {"bpm", 100.0}}},
       {"beats", {0.3, 0.9, 1.5}},
       {"keyposes", {{{"time_s", 0.9}, {"frame", 27}, {"parts", {"left_hand", "com"}}}}},
-      {"parameters", nlohmann::json::object()}}.dump();
+      {"parameters",
+       nlohmann::json::object()}}.dump();
   const fs::path out = dir_ / "a.csv";
   const auto r = run({"--analysis", analysis.string(), "--format", "csv", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -101,7 +102,8 @@ TEST_F(ExportCommand, FromAnAnalysisFile) {
 TEST_F(ExportCommand, BadArgumentsAndBadInput) {
   const std::string out = (dir_ / "x.csv").string();
   expect_failure({"--session", session_path_, "--format", "csv"}, 2, "--out is required");
-  expect_failure({"--session", session_path_, "--format", "xls", "--out", out}, 2, "--format must be one of");
+  expect_failure({"--session", session_path_, "--format", "xls", "--out", out}, 2,
+                 "--format must be one of");
   expect_failure({"--format", "csv", "--out", out}, 2, "give one of --session and --analysis");
   expect_failure({"--session", session_path_, "--bogus", "1"}, 2, "unknown argument");
   expect_failure({"--session", (dir_ / "none.json").string(), "--format", "csv", "--out", out}, 1,

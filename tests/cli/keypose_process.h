@@ -29,8 +29,10 @@ struct ProcessResult {
 inline std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) {
-    if (c == '\'') q.append("'\\''");
-    else q.push_back(c);
+    if (c == '\'')
+      q.append("'\\''");
+    else
+      q.push_back(c);
   }
   q.push_back('\'');
   return q;
@@ -71,9 +73,12 @@ protected:
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
-  virtual ProcessResult run(const std::vector<std::string>& args) { return run_keypose(args, dir_ / "io"); }
+  virtual ProcessResult run(const std::vector<std::string>& args) {
+    return run_keypose(args, dir_ / "io");
+  }
   // A failure: the given status and exactly one line on stderr containing `needle`.
-  ProcessResult expect_failure(const std::vector<std::string>& args, int status, const std::string& needle) {
+  ProcessResult expect_failure(const std::vector<std::string>& args, int status,
+                               const std::string& needle) {
     const ProcessResult r = run(args);
     EXPECT_EQ(r.exit_code, status) << r.err;
     EXPECT_EQ(r.err_lines().size(), 1u) << r.err;

@@ -48,7 +48,8 @@ TEST_F(SynthCommand, WritesADemoSessionTheApplicationCanOpen) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   EXPECT_NE(r.out.find("key poses"), std::string::npos);
-  for (const char* name : {"music.wav", "motion.c3d", "motion.bvh", "truth.json", "demo-session.json"})
+  for (const char* name :
+       {"music.wav", "motion.c3d", "motion.bvh", "truth.json", "demo-session.json"})
     EXPECT_TRUE(fs::is_regular_file(out / name)) << name;
   const Session session = read_session((out / "demo-session.json").string());
   EXPECT_TRUE(fs::is_regular_file(session.music_path)) << session.music_path;
@@ -66,8 +67,9 @@ TEST_F(SynthCommand, WritesADemoSessionTheApplicationCanOpen) {
 }
 
 TEST_F(SynthCommand, SameSeedWritesIdenticalFiles) {
-  const std::vector<std::string> common = {"--seed", "12", "--duration", "6", "--noise", "1",
-                                           "--gaps", "3", "--accelerate", "120", "--format", "c3d"};
+  const std::vector<std::string> common = {"--seed",       "12",  "--duration", "6",
+                                           "--noise",      "1",   "--gaps",     "3",
+                                           "--accelerate", "120", "--format",   "c3d"};
   std::vector<std::string> a = {"synth", "--out", (dir_ / "a").string()};
   std::vector<std::string> b = {"synth", "--out", (dir_ / "b").string()};
   a.insert(a.end(), common.begin(), common.end());
@@ -80,8 +82,8 @@ TEST_F(SynthCommand, SameSeedWritesIdenticalFiles) {
 }
 
 TEST_F(SynthCommand, SetWritesNumberedPerformancesAndAnIndex) {
-  const auto r = run({"synth", "--out", (dir_ / "set").string(), "--set", "2", "--duration", "6",
-                      "--quiet"});
+  const auto r =
+      run({"synth", "--out", (dir_ / "set").string(), "--set", "2", "--duration", "6", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty());
   const auto index = nlohmann::json::parse(read_text(dir_ / "set" / "index.json"));
@@ -93,7 +95,8 @@ TEST_F(SynthCommand, SetWritesNumberedPerformancesAndAnIndex) {
     EXPECT_EQ(entry["settings"]["duration_s"], 6.0);
   }
   // Without --duration the set has the documented 45 s performances.
-  ASSERT_EQ(run({"synth", "--out", (dir_ / "default").string(), "--set", "1", "--quiet"}).exit_code, 0);
+  ASSERT_EQ(run({"synth", "--out", (dir_ / "default").string(), "--set", "1", "--quiet"}).exit_code,
+            0);
   const auto single = nlohmann::json::parse(read_text(dir_ / "default" / "index.json"));
   EXPECT_EQ(single[0]["settings"]["duration_s"], 45.0);
 }

@@ -12,14 +12,15 @@ struct SyntheticPerformance {
   kp::synth::Performance truth;
   QString music, motion;
 
-  explicit SyntheticPerformance(double duration_s = 20.0, double bpm = 100.0, std::uint64_t seed = 3) {
+  explicit SyntheticPerformance(double duration_s = 20.0, double bpm = 100.0,
+                                std::uint64_t seed = 3) {
     kp::synth::SynthSettings s;
     s.seed = seed;
     s.duration_s = duration_s;
     s.bpm = bpm;
     truth = kp::synth::synthesize_performance(s);
-    const auto files = kp::synth::write_performance(truth, dir.path().toStdString(),
-                                                    kp::synth::MotionFormat::C3d);
+    const auto files =
+        kp::synth::write_performance(truth, dir.path().toStdString(), kp::synth::MotionFormat::C3d);
     music = QString::fromStdString(files.music);
     motion = QString::fromStdString(files.c3d);
   }

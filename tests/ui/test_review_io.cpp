@@ -13,9 +13,9 @@
 #include "eval/keypose_matching.h"
 #include "main_window.h"
 #include "motion/motion_file.h"
-#include "timeline/timeline_widget.h"
 #include "review/key_pose_model.h"
 #include "synthetic_performance.h"
+#include "timeline/timeline_widget.h"
 #include "workspace/message_banner.h"
 #include "workspace/session_recovery.h"
 #include "workspace/status_summary.h"
@@ -23,7 +23,9 @@
 using namespace kp::ui;
 
 namespace {
-std::vector<double> active_times(const kp::AnnotationDocument& d) { return d.active_key_pose_times(); }
+std::vector<double> active_times(const kp::AnnotationDocument& d) {
+  return d.active_key_pose_times();
+}
 
 double tolerance_of(const kp::AnnotationDocument& d) {
   return d.beat_period_s > 0 ? kp::default_keypose_tolerance(d.beat_period_s) : 0.1;
@@ -43,7 +45,8 @@ private slots:
     perf_ = new SyntheticPerformance(20.0, 100.0);
     window_ = new MainWindow;
     window_->setProperty("noDialogs", true);
-    window_->recovery()->autosave()->setRecoveryDirectory(dir_.filePath(QStringLiteral("recovery")));
+    window_->recovery()->autosave()->setRecoveryDirectory(
+        dir_.filePath(QStringLiteral("recovery")));
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_));
     QSignalSpy finished(window_, &MainWindow::analysisFinished);
@@ -157,7 +160,8 @@ private slots:
   }
 
   void exportToAMissingFolderGoesToTheBanner() {
-    QVERIFY(!window_->exportReview(ReviewExport::Csv, dir_.filePath(QStringLiteral("no/such/x.csv"))));
+    QVERIFY(
+        !window_->exportReview(ReviewExport::Csv, dir_.filePath(QStringLiteral("no/such/x.csv"))));
     QCOMPARE(window_->banner()->kind(), MessageBanner::Kind::Error);
   }
 

@@ -64,7 +64,8 @@ private slots:
       const int column = int((click_t - t0) / span * 1000);
       std::uint8_t peak = 0;
       for (int c = std::max(0, column - 1); c <= std::min(999, column + 1); ++c)
-        for (std::size_t r = 0; r < rows.size(); ++r) peak = std::max(peak, out[c * rows.size() + r]);
+        for (std::size_t r = 0; r < rows.size(); ++r)
+          peak = std::max(peak, out[c * rows.size() + r]);
       QCOMPARE(int(peak), 255);  // the loudest cell is the ceiling
       // The rest is 60 dB down: 20 dB above the 80 dB floor, 255 * 20 / 80 = 63.75 -> 63.
       QCOMPARE(int(out[0]), 63);

@@ -84,8 +84,9 @@ private slots:
     QCOMPARE(chooser->currentText(), QStringLiteral("Default (modified)"));
     QVERIFY(panel.parameters() != Parameters());
     panel.resize(420, 900);
-    panel.grab().save(QDir::temp().filePath(QStringLiteral("tuning_presets_modified.png")));  // to look at
-    QCOMPARE(edited.size(), 1);  // sent at once
+    panel.grab().save(
+        QDir::temp().filePath(QStringLiteral("tuning_presets_modified.png")));  // to look at
+    QCOMPARE(edited.size(), 1);                                                 // sent at once
 
     // Choosing the preset again restores it and the "(modified)" entry goes.
     choose(chooser, QStringLiteral("Default"));

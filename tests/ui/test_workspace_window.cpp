@@ -2,13 +2,13 @@
 // and analysed in the background, the status bar shows the tempo the music was made with,
 // clicking the timeline seeks, the documented keys are actions that do what they say, a bad file
 // gives a message and not a crash, and playback without a sound device still moves the cursor.
+#include <qcustomplot.h>
 #include <QAction>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QtTest>
-#include <qcustomplot.h>
 
 #include "analysed_window.h"
 #include "main_window.h"
@@ -76,12 +76,20 @@ private slots:
   }
 
   void documentedKeysAreActions() {
-    const QList<QKeySequence> keys = {
-        Qt::Key_Space, Qt::Key_Left, Qt::Key_Right, Qt::ALT | Qt::Key_Left, Qt::ALT | Qt::Key_Right,
-        Qt::CTRL | Qt::Key_Left, Qt::CTRL | Qt::Key_Right, Qt::Key_PageUp, Qt::Key_PageDown,
-        Qt::Key_A, Qt::Key_R, Qt::Key_Return, Qt::Key_Delete};
-    for (const QKeySequence& k : keys)
-      QVERIFY2(action_with(window_, k), qPrintable(k.toString()));
+    const QList<QKeySequence> keys = {Qt::Key_Space,
+                                      Qt::Key_Left,
+                                      Qt::Key_Right,
+                                      Qt::ALT | Qt::Key_Left,
+                                      Qt::ALT | Qt::Key_Right,
+                                      Qt::CTRL | Qt::Key_Left,
+                                      Qt::CTRL | Qt::Key_Right,
+                                      Qt::Key_PageUp,
+                                      Qt::Key_PageDown,
+                                      Qt::Key_A,
+                                      Qt::Key_R,
+                                      Qt::Key_Return,
+                                      Qt::Key_Delete};
+    for (const QKeySequence& k : keys) QVERIFY2(action_with(window_, k), qPrintable(k.toString()));
   }
 
   void keysMoveTheCursorAndReview() {

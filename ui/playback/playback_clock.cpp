@@ -11,9 +11,11 @@ namespace kp::ui {
 namespace {
 // A player that reports "playing" but whose position has not moved for this long is stalled.
 constexpr qint64 kStallMs = 700;
-}
+}  // namespace
 
-PlaybackClock::PlaybackClock(QObject* parent) : QObject(parent) { since_anchor_.start(); }
+PlaybackClock::PlaybackClock(QObject* parent) : QObject(parent) {
+  since_anchor_.start();
+}
 
 PlaybackClock::~PlaybackClock() = default;
 

@@ -13,8 +13,12 @@ Transport::Transport(TimeCursor* cursor, QObject* parent)
   connect(cursor_, &TimeCursor::timeChanged, this, &Transport::cursorMoved);
 }
 
-bool Transport::playing() const { return clock_->playing(); }
-double Transport::rate() const { return clock_->rate(); }
+bool Transport::playing() const {
+  return clock_->playing();
+}
+double Transport::rate() const {
+  return clock_->rate();
+}
 
 void Transport::setMusic(const QString& audio_path) {
   pause();
@@ -42,7 +46,9 @@ void Transport::pause() {
   emit playingChanged(false);
 }
 
-void Transport::togglePlay() { playing() ? pause() : play(); }
+void Transport::togglePlay() {
+  playing() ? pause() : play();
+}
 
 void Transport::setRate(double rate) {
   if (rate == clock_->rate()) return;

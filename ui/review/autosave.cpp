@@ -42,7 +42,9 @@ void SessionAutosave::setSessionPath(const QString& path) {
   }
 }
 
-void SessionAutosave::setRecoveryDirectory(const QString& directory) { recovery_dir_ = directory; }
+void SessionAutosave::setRecoveryDirectory(const QString& directory) {
+  recovery_dir_ = directory;
+}
 
 QString SessionAutosave::recoveryPath() const {
   QString name = untitled_name_;
@@ -98,7 +100,8 @@ void SessionAutosave::discard() {
 }
 
 QList<RecoveryFile> findRecoveryFiles(const QString& directory, const QString& sessionPath) {
-  const QString wanted = sessionPath.isEmpty() ? QString() : QFileInfo(sessionPath).absoluteFilePath();
+  const QString wanted =
+      sessionPath.isEmpty() ? QString() : QFileInfo(sessionPath).absoluteFilePath();
   QList<RecoveryFile> found;
   const QDir dir(directory);
   const QFileInfoList files =
@@ -113,8 +116,7 @@ QList<RecoveryFile> findRecoveryFiles(const QString& directory, const QString& s
     const QString of = QString::fromStdString(session.recovery_of.value_or(std::string()));
     if (!wanted.isEmpty() && of != wanted) continue;
     const QFileInfo session_info(of);
-    if (!of.isEmpty() && session_info.exists() &&
-        session_info.lastModified() > info.lastModified())
+    if (!of.isEmpty() && session_info.exists() && session_info.lastModified() > info.lastModified())
       continue;  // the session was saved after this autosave: nothing to recover
     found.append({info.absoluteFilePath(), of, info.lastModified()});
   }
@@ -124,6 +126,8 @@ QList<RecoveryFile> findRecoveryFiles(const QString& directory, const QString& s
   return found;
 }
 
-Session loadRecovery(const QString& path) { return read_session(path.toStdString()); }
+Session loadRecovery(const QString& path) {
+  return read_session(path.toStdString());
+}
 
 }  // namespace kp::ui

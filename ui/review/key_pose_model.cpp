@@ -15,7 +15,8 @@ int sorted_row(const AnnotationDocument& d, const KeyPose& key_pose) {
   int row = 0;
   for (const KeyPose& other : d.key_poses()) {
     if (other.id == key_pose.id) continue;
-    if (other.time_s < key_pose.time_s || (other.time_s == key_pose.time_s && other.id < key_pose.id))
+    if (other.time_s < key_pose.time_s ||
+        (other.time_s == key_pose.time_s && other.id < key_pose.id))
       ++row;
   }
   return row;
@@ -81,7 +82,9 @@ QHash<int, QByteArray> KeyPoseModel::roleNames() const {
   return names;
 }
 
-int KeyPoseModel::rowOfId(int id) const { return document_.key_pose_index(id); }
+int KeyPoseModel::rowOfId(int id) const {
+  return document_.key_pose_index(id);
+}
 
 int KeyPoseModel::idAtRow(int row) const {
   return row >= 0 && row < keyPoseCount() ? document_.key_poses()[row].id : -1;
@@ -108,7 +111,8 @@ MergeReport KeyPoseModel::applyDetection(const AnalysisResult& result, MergePoli
 }
 
 void KeyPoseModel::setReference(std::optional<ReferenceAnnotation> reference) {
-  const QString text = reference ? tr("Load reference annotation") : tr("Remove reference annotation");
+  const QString text =
+      reference ? tr("Load reference annotation") : tr("Remove reference annotation");
   AnnotationDocument after = document_;
   after.reference = std::move(reference);
   undo_stack_.push(new DocumentSwapCommand(this, document_, std::move(after), text));
@@ -334,7 +338,9 @@ bool KeyPoseModel::deleteNote(int id) {
 
 // ---- primitive edits, called by the commands ----
 
-void KeyPoseModel::announceCounts() { emit reviewedCountChanged(reviewedCount(), keyPoseCount()); }
+void KeyPoseModel::announceCounts() {
+  emit reviewedCountChanged(reviewedCount(), keyPoseCount());
+}
 
 int KeyPoseModel::commandInsertKeyPose(const KeyPose& key_pose) {
   // A fresh id is larger than every id in use, so it sorts last among equal times.
@@ -392,7 +398,8 @@ void KeyPoseModel::commandRemoveBeat(int id) {
   const std::optional<Beat> removed = document_.remove_beat(id);
   if (!removed) return;
   // A detected beat the master deleted must not come back when detection re-runs.
-  if (removed->detected_time_s) document_.deleted_detected_beats().push_back(*removed->detected_time_s);
+  if (removed->detected_time_s)
+    document_.deleted_detected_beats().push_back(*removed->detected_time_s);
   emit beatsChanged();
 }
 

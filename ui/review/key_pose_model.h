@@ -65,8 +65,8 @@ public:
   // Accept/reject and return the id of the next one to review (-1 when none): the A and R keys.
   int acceptAndNext(int id);
   int rejectAndNext(int id);
-  bool moveKeyPose(int id, double time_s);      // a typed-in or nudged move
-  int addKeyPose(double time_s);                // returns the new id (status "added")
+  bool moveKeyPose(int id, double time_s);  // a typed-in or nudged move
+  int addKeyPose(double time_s);            // returns the new id (status "added")
   bool deleteKeyPose(int id);
   bool setKeyPoseNote(int id, const QString& note);
 
@@ -91,8 +91,8 @@ public:
   bool deleteNote(int id);
 
 signals:
-  void keyPoseChanged(int id);     // time, status or note of one key pose
-  void keyPosesChanged();          // inserted, removed or reordered (also after any reset)
+  void keyPoseChanged(int id);  // time, status or note of one key pose
+  void keyPosesChanged();       // inserted, removed or reordered (also after any reset)
   void beatsChanged();
   void notesChanged();
   void referenceChanged();

@@ -16,8 +16,8 @@ enum class SnapKind { None, Beat, Subdivision, KeyPose, Frame };
 struct SnapTarget {
   double time_s = 0.0;
   SnapKind kind = SnapKind::None;
-  int id = 0;            // the beat's or key pose's id (Beat, KeyPose); 0 otherwise
-  int subdivision = 0;   // Subdivision: which part of the beat (1..n-1 of n)
+  int id = 0;           // the beat's or key pose's id (Beat, KeyPose); 0 otherwise
+  int subdivision = 0;  // Subdivision: which part of the beat (1..n-1 of n)
   bool snapped() const { return kind != SnapKind::None; }
 };
 

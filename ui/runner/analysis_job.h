@@ -12,10 +12,10 @@
 namespace kp::ui {
 
 struct AnalysisJob {
-  QString audio_path;   // empty: no music
-  QString motion_path;  // empty: no motion
+  QString audio_path;                // empty: no music
+  QString motion_path;               // empty: no motion
   MotionLoadOptions motion_options;  // the import dialog's answers (up axis, units, rate)
-  double offset_s = 0.0;  // audio time = motion time + offset
+  double offset_s = 0.0;             // audio time = motion time + offset
   Method method = Method::Music;
   std::optional<double> tempo_bpm;
   std::optional<double> first_beat_s;

@@ -15,14 +15,18 @@ AnalysisRunner::AnalysisRunner(QObject* parent)
   // stale generations are dropped.
   connect(this, &AnalysisRunner::workerFinished, this, &AnalysisRunner::deliver,
           Qt::QueuedConnection);
-  connect(this, &AnalysisRunner::workerFailed, this,
-          [this](int generation, const QString& message) {
-            if (generation == latest_generation_) emit failed(message);
-          }, Qt::QueuedConnection);
-  connect(this, &AnalysisRunner::workerCancelled, this,
-          [this](int generation) {
-            if (generation == latest_generation_) emit cancelled();
-          }, Qt::QueuedConnection);
+  connect(
+      this, &AnalysisRunner::workerFailed, this,
+      [this](int generation, const QString& message) {
+        if (generation == latest_generation_) emit failed(message);
+      },
+      Qt::QueuedConnection);
+  connect(
+      this, &AnalysisRunner::workerCancelled, this,
+      [this](int generation) {
+        if (generation == latest_generation_) emit cancelled();
+      },
+      Qt::QueuedConnection);
 }
 
 AnalysisRunner::~AnalysisRunner() {

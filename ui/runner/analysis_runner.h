@@ -59,7 +59,7 @@ private:
   bool quit_ = false;                   // guarded by mutex_
   std::atomic<bool> abandon_{false};    // set to stop the running job early
   std::atomic<bool> busy_{false};
-  int latest_generation_ = 0;           // UI thread
+  int latest_generation_ = 0;                         // UI thread
   std::shared_ptr<const AnalysisSnapshot> snapshot_;  // UI thread
   std::unique_ptr<AnalysisWorkState> state_;          // worker thread only
 };

@@ -7,7 +7,9 @@
 namespace kp::ui {
 
 namespace {
-bool stopped(const std::atomic<bool>* cancel) { return cancel && cancel->load(); }
+bool stopped(const std::atomic<bool>* cancel) {
+  return cancel && cancel->load();
+}
 
 // The audio analysis without its power values (see AnalysisSnapshot::audio).
 std::shared_ptr<const AudioAnalysis> shape_only(const AudioAnalysis& full) {
@@ -131,7 +133,8 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
 
   double duration = 0.0;
   if (!audio_file.isEmpty()) duration = std::max(duration, audio_duration_s_ - job.offset_s);
-  if (inputs.motion) duration = std::max(duration, inputs.motion->start_time_s + inputs.motion->duration_s());
+  if (inputs.motion)
+    duration = std::max(duration, inputs.motion->start_time_s + inputs.motion->duration_s());
   snapshot->duration_s = duration;
   report(1.0);
   return snapshot;

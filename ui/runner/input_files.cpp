@@ -44,7 +44,8 @@ std::shared_ptr<const MotionClip> InputFiles::motion(const QString& path,
   motion_.reset();
   motion_info_.reset();
   auto info = std::make_shared<MotionFileInfo>();
-  motion_ = std::make_shared<const MotionClip>(load_motion(path.toStdString(), options, info.get()));
+  motion_ =
+      std::make_shared<const MotionClip>(load_motion(path.toStdString(), options, info.get()));
   motion_info_ = std::move(info);
   motion_stamp_ = s;
   motion_options_ = options;

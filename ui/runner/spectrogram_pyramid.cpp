@@ -14,7 +14,8 @@ bool cancelled(const std::atomic<bool>* cancel) {
 }
 }  // namespace
 
-SpectrogramPyramid SpectrogramPyramid::build(const Spectrogram& s, const std::atomic<bool>* cancel) {
+SpectrogramPyramid SpectrogramPyramid::build(const Spectrogram& s,
+                                             const std::atomic<bool>* cancel) {
   SpectrogramPyramid p;
   if (s.frames <= 0 || s.bins <= 0 || s.power.size() < std::size_t(s.frames) * s.bins) return p;
   p.bins_ = s.bins;
@@ -70,7 +71,7 @@ std::size_t SpectrogramPyramid::memory_bytes() const {
 }
 
 std::vector<SpectrogramPyramid::RowBins> SpectrogramPyramid::rows(int count, bool log_frequency,
-                                                                   double min_hz) const {
+                                                                  double min_hz) const {
   std::vector<RowBins> out;
   if (count <= 0 || bins_ <= 0) return out;
   out.resize(count);

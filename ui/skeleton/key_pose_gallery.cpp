@@ -73,7 +73,8 @@ void KeyPoseGallery::setTimeCursor(TimeCursor* cursor) {
   highlight(cursor->time());
 }
 
-KeyPoseThumbnail* KeyPoseGallery::makeThumbnail(double time_s, std::optional<KeyPoseStatus> status) {
+KeyPoseThumbnail* KeyPoseGallery::makeThumbnail(double time_s,
+                                                std::optional<KeyPoseStatus> status) {
   auto* thumb = new KeyPoseThumbnail(time_s, status, &figures_, strip_);
   thumb->setFixedSize(thumb_size_);
   connect(thumb, &QAbstractButton::clicked, this, [this, thumb] {

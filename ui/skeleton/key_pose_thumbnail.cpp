@@ -41,27 +41,39 @@ void KeyPoseThumbnail::setCurrent(bool current) {
   update();
 }
 
-QSize KeyPoseThumbnail::sizeHint() const { return {kWidth, kHeight}; }
+QSize KeyPoseThumbnail::sizeHint() const {
+  return {kWidth, kHeight};
+}
 
 QColor KeyPoseThumbnail::statusColour(std::optional<KeyPoseStatus> status) {
   if (!status) return QColor(150, 150, 150);
   switch (*status) {
-    case KeyPoseStatus::Detected: return QColor(235, 170, 40);   // amber: still to review
-    case KeyPoseStatus::Accepted: return QColor(50, 130, 240);   // blue
-    case KeyPoseStatus::Moved: return QColor(170, 90, 235);      // violet
-    case KeyPoseStatus::Rejected: return QColor(95, 95, 100);    // dark grey
-    case KeyPoseStatus::Added: return QColor(40, 200, 220);      // cyan
+    case KeyPoseStatus::Detected:
+      return QColor(235, 170, 40);  // amber: still to review
+    case KeyPoseStatus::Accepted:
+      return QColor(50, 130, 240);  // blue
+    case KeyPoseStatus::Moved:
+      return QColor(170, 90, 235);  // violet
+    case KeyPoseStatus::Rejected:
+      return QColor(95, 95, 100);  // dark grey
+    case KeyPoseStatus::Added:
+      return QColor(40, 200, 220);  // cyan
   }
   return {};
 }
 
 QString KeyPoseThumbnail::statusName(KeyPoseStatus status) {
   switch (status) {
-    case KeyPoseStatus::Detected: return tr("detected, not reviewed");
-    case KeyPoseStatus::Accepted: return tr("accepted");
-    case KeyPoseStatus::Moved: return tr("moved");
-    case KeyPoseStatus::Rejected: return tr("rejected");
-    case KeyPoseStatus::Added: return tr("added");
+    case KeyPoseStatus::Detected:
+      return tr("detected, not reviewed");
+    case KeyPoseStatus::Accepted:
+      return tr("accepted");
+    case KeyPoseStatus::Moved:
+      return tr("moved");
+    case KeyPoseStatus::Rejected:
+      return tr("rejected");
+    case KeyPoseStatus::Added:
+      return tr("added");
   }
   return {};
 }

@@ -42,11 +42,17 @@ void OrbitCamera::setPreset(CameraPreset preset, std::optional<Eigen::Vector3f> 
   float front = -0.5f * float(M_PI);  // eye on -Y
   if (facing && facing->head<2>().norm() > 1e-6f) front = std::atan2((*facing)(1), (*facing)(0));
   switch (preset) {
-    case CameraPreset::Front: setAngles(front, 0.1f); break;
+    case CameraPreset::Front:
+      setAngles(front, 0.1f);
+      break;
     // A quarter turn clockwise seen from above: from the dancer's left (from +X in world terms).
-    case CameraPreset::Side: setAngles(front + 0.5f * float(M_PI), 0.1f); break;
+    case CameraPreset::Side:
+      setAngles(front + 0.5f * float(M_PI), 0.1f);
+      break;
     // From above with the front at the bottom of the screen.
-    case CameraPreset::Top: setAngles(front, kMaxElevation); break;
+    case CameraPreset::Top:
+      setAngles(front, kMaxElevation);
+      break;
   }
 }
 
@@ -61,7 +67,9 @@ void OrbitCamera::pan(float dx_px, float dy_px, int viewport_height) {
   target_ += metres_per_pixel * (-dx_px * screenRight() + dy_px * screenUp());
 }
 
-void OrbitCamera::zoom(float steps) { setDistance(distance_ * std::pow(kZoomPerStep, steps)); }
+void OrbitCamera::zoom(float steps) {
+  setDistance(distance_ * std::pow(kZoomPerStep, steps));
+}
 
 void OrbitCamera::frame(const Bounds& bounds, float aspect) {
   if (bounds.empty()) return;
@@ -92,13 +100,17 @@ Eigen::Vector3f OrbitCamera::eye() const {
                                                std::sin(elevation_));
 }
 
-Eigen::Vector3f OrbitCamera::viewDirection() const { return (target_ - eye()).normalized(); }
+Eigen::Vector3f OrbitCamera::viewDirection() const {
+  return (target_ - eye()).normalized();
+}
 
 Eigen::Vector3f OrbitCamera::screenRight() const {
   return viewDirection().cross(kUp).normalized();
 }
 
-Eigen::Vector3f OrbitCamera::screenUp() const { return screenRight().cross(viewDirection()); }
+Eigen::Vector3f OrbitCamera::screenUp() const {
+  return screenRight().cross(viewDirection());
+}
 
 Eigen::Matrix4f OrbitCamera::view() const {
   const Eigen::Vector3f f = viewDirection(), s = screenRight(), u = screenUp(), e = eye();

@@ -28,7 +28,8 @@ Eigen::Vector3f mean_of(const std::vector<int>& points, const std::vector<Eigen:
   return sum / float(points.size());
 }
 
-Eigen::Vector3f landmark_at_frame(const MotionClip& clip, const std::vector<int>& points, int frame) {
+Eigen::Vector3f landmark_at_frame(const MotionClip& clip, const std::vector<int>& points,
+                                  int frame) {
   if (points.empty()) return kMissing;
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
   for (int p : points) sum += clip.position(frame, p);
@@ -57,7 +58,8 @@ void sample_pose(const MotionClip& clip, const SkeletonFigure& figure, double ti
                  std::vector<Eigen::Vector3f>& out) {
   out.resize(std::size_t(figure.figurePointCount()));
   const int n = std::min(clip.point_count(), figure.point_count);
-  if (clip.frame_count <= 0 || std::size_t(clip.frame_count) * clip.point_names.size() * 3 > clip.xyz.size()) {
+  if (clip.frame_count <= 0 ||
+      std::size_t(clip.frame_count) * clip.point_names.size() * 3 > clip.xyz.size()) {
     std::fill(out.begin(), out.end(), kMissing);
     return;
   }
@@ -65,7 +67,8 @@ void sample_pose(const MotionClip& clip, const SkeletonFigure& figure, double ti
   for (int p = 0; p < n; ++p)
     out[p] = blend(clip.position(fb.frame0, p), clip.position(fb.frame1, p), fb.alpha);
   for (int p = n; p < figure.point_count; ++p) out[p] = kMissing;
-  for (int l = 0; l < kLandmarkCount; ++l) out[figure.point_count + l] = mean_of(figure.landmarks[l], out);
+  for (int l = 0; l < kLandmarkCount; ++l)
+    out[figure.point_count + l] = mean_of(figure.landmarks[l], out);
 }
 
 Eigen::Vector3f sample_series(const std::vector<Eigen::Vector3f>& per_frame, const MotionClip& clip,
@@ -73,7 +76,8 @@ Eigen::Vector3f sample_series(const std::vector<Eigen::Vector3f>& per_frame, con
   if (per_frame.empty()) return kMissing;
   const FrameBlend fb = frame_blend(clip, time_s);
   const int last = int(per_frame.size()) - 1;
-  return blend(per_frame[std::min(fb.frame0, last)], per_frame[std::min(fb.frame1, last)], fb.alpha);
+  return blend(per_frame[std::min(fb.frame0, last)], per_frame[std::min(fb.frame1, last)],
+               fb.alpha);
 }
 
 void sample_trail(const MotionClip& clip, const SkeletonFigure& figure, Landmark landmark,
@@ -82,7 +86,8 @@ void sample_trail(const MotionClip& clip, const SkeletonFigure& figure, Landmark
   const std::vector<int>& points = figure.landmarks[int(landmark)];
   if (points.empty() || clip.frame_count <= 0 || clip.frame_rate <= 0) return;
   const double rate = clip.frame_rate;
-  const int first = std::max(0, int(std::ceil((time_s - half_window_s - clip.start_time_s) * rate)));
+  const int first =
+      std::max(0, int(std::ceil((time_s - half_window_s - clip.start_time_s) * rate)));
   const int last = std::min(clip.frame_count - 1,
                             int(std::floor((time_s + half_window_s - clip.start_time_s) * rate)));
   const FrameBlend now = frame_blend(clip, time_s);
@@ -109,7 +114,8 @@ std::optional<Eigen::Vector3f> pose_facing(const std::vector<Eigen::Vector3f>& p
                                                  {Landmark::LeftHip, Landmark::RightHip}};
   for (auto [left, right] : pairs) {
     if (std::size_t(figure.landmarkIndex(right)) >= pose.size()) return std::nullopt;
-    const Eigen::Vector3f across = pose[figure.landmarkIndex(left)] - pose[figure.landmarkIndex(right)];
+    const Eigen::Vector3f across =
+        pose[figure.landmarkIndex(left)] - pose[figure.landmarkIndex(right)];
     if (!across.allFinite()) continue;
     Eigen::Vector3f forward = across.cross(Eigen::Vector3f::UnitZ());
     forward.z() = 0.0f;

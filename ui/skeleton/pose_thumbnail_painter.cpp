@@ -62,7 +62,8 @@ void paint_pose(QPainter& painter, const QRectF& rect, const std::vector<Eigen::
     if (side == BodySide::Right)
       painter.drawRect(box);
     else
-      painter.drawEllipse(l == Landmark::Head ? box.adjusted(-mark / 3, -mark / 3, mark / 3, mark / 3) : box);
+      painter.drawEllipse(
+          l == Landmark::Head ? box.adjusted(-mark / 3, -mark / 3, mark / 3, mark / 3) : box);
   }
   painter.restore();
 }

@@ -8,7 +8,9 @@ namespace kp::ui {
 
 namespace {
 
-bool is_upper(char c) { return std::isupper(static_cast<unsigned char>(c)) != 0; }
+bool is_upper(char c) {
+  return std::isupper(static_cast<unsigned char>(c)) != 0;
+}
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -35,11 +37,13 @@ BodySide combine(BodySide a, BodySide b) {
 // Skeletons: a joint is on the left when it lies on the chain from a left hand/foot up to (not
 // including) the joint where that chain meets the right one's, or hangs below such a joint
 // (fingers, toes). Exact whatever the joint names are.
-void sides_from_hierarchy(const MotionClip& clip, const BodyModel& body, std::vector<BodySide>& side) {
+void sides_from_hierarchy(const MotionClip& clip, const BodyModel& body,
+                          std::vector<BodySide>& side) {
   const int n = clip.point_count();
   auto ancestors = [&](int j) {
     std::vector<int> chain;
-    for (int guard = 0; j >= 0 && j < n && guard <= n; ++guard, j = clip.parent[j]) chain.push_back(j);
+    for (int guard = 0; j >= 0 && j < n && guard <= n; ++guard, j = clip.parent[j])
+      chain.push_back(j);
     return chain;
   };
   const std::pair<Landmark, Landmark> pairs[] = {{Landmark::LeftHand, Landmark::RightHand},
@@ -48,8 +52,8 @@ void sides_from_hierarchy(const MotionClip& clip, const BodyModel& body, std::ve
   for (auto [left, right] : pairs) {
     if (!body.has(left) || !body.has(right)) continue;
     const std::vector<int> l = ancestors(body[left].front()), r = ancestors(body[right].front());
-    for (const auto& [chain, other, s] : {std::tuple{&l, &r, BodySide::Left},
-                                          std::tuple{&r, &l, BodySide::Right}}) {
+    for (const auto& [chain, other, s] :
+         {std::tuple{&l, &r, BodySide::Left}, std::tuple{&r, &l, BodySide::Right}}) {
       for (int j : *chain) {
         if (std::find(other->begin(), other->end(), j) != other->end()) break;
         side[j] = s;
@@ -64,7 +68,8 @@ void sides_from_hierarchy(const MotionClip& clip, const BodyModel& body, std::ve
     for (int j = 0; j < n; ++j) {
       const int p = clip.parent[j];
       // Only centre joints change, once each: ends even on a (malformed) cyclic hierarchy.
-      if (p < 0 || p >= n || marked[j] || side[p] == BodySide::Centre || side[j] != BodySide::Centre)
+      if (p < 0 || p >= n || marked[j] || side[p] == BodySide::Centre ||
+          side[j] != BodySide::Centre)
         continue;
       side[j] = side[p];
       changed = true;
@@ -104,7 +109,8 @@ BodySide side_from_name(std::string_view full) {
     if (const BodySide s = side_of(low[0]); s != BodySide::Centre) return s;
   }
   // "LFHD", "RShoulder": a capital L/R followed by another capital.
-  if (name.size() >= 2 && (name[0] == 'L' || name[0] == 'R') && is_upper(name[1])) return side_of(low[0]);
+  if (name.size() >= 2 && (name[0] == 'L' || name[0] == 'R') && is_upper(name[1]))
+    return side_of(low[0]);
   // "lhumerus", "rfoot" (CMU ASF)
   if (name.size() >= 2 && is_asf_limb(std::string_view(low).substr(1))) return side_of(low[0]);
   return BodySide::Centre;
@@ -112,13 +118,25 @@ BodySide side_from_name(std::string_view full) {
 
 BodySide landmark_side(Landmark l) {
   switch (l) {
-    case Landmark::LeftHand: case Landmark::LeftFoot: case Landmark::LeftShoulder:
-    case Landmark::LeftElbow: case Landmark::LeftWrist: case Landmark::LeftHip:
-    case Landmark::LeftKnee: case Landmark::LeftAnkle: case Landmark::LeftToe:
+    case Landmark::LeftHand:
+    case Landmark::LeftFoot:
+    case Landmark::LeftShoulder:
+    case Landmark::LeftElbow:
+    case Landmark::LeftWrist:
+    case Landmark::LeftHip:
+    case Landmark::LeftKnee:
+    case Landmark::LeftAnkle:
+    case Landmark::LeftToe:
       return BodySide::Left;
-    case Landmark::RightHand: case Landmark::RightFoot: case Landmark::RightShoulder:
-    case Landmark::RightElbow: case Landmark::RightWrist: case Landmark::RightHip:
-    case Landmark::RightKnee: case Landmark::RightAnkle: case Landmark::RightToe:
+    case Landmark::RightHand:
+    case Landmark::RightFoot:
+    case Landmark::RightShoulder:
+    case Landmark::RightElbow:
+    case Landmark::RightWrist:
+    case Landmark::RightHip:
+    case Landmark::RightKnee:
+    case Landmark::RightAnkle:
+    case Landmark::RightToe:
       return BodySide::Right;
     default:
       return BodySide::Centre;
@@ -137,8 +155,9 @@ SkeletonFigure SkeletonFigure::build(const MotionClip& clip, const BodyModel& bo
     f.side[n + l] = landmark_side(Landmark(l));
   }
 
-  f.from_hierarchy = int(clip.parent.size()) == n && n > 0 &&
-                     std::any_of(clip.parent.begin(), clip.parent.end(), [](int p) { return p >= 0; });
+  f.from_hierarchy =
+      int(clip.parent.size()) == n && n > 0 &&
+      std::any_of(clip.parent.begin(), clip.parent.end(), [](int p) { return p >= 0; });
   if (f.from_hierarchy) {
     sides_from_hierarchy(clip, body, f.side);
     // Names can still place joints the hand/foot chains do not reach (e.g. an eye).
@@ -147,7 +166,8 @@ SkeletonFigure SkeletonFigure::build(const MotionClip& clip, const BodyModel& bo
     for (int j = 0; j < n; ++j) f.hidden[j] = is_reference_joint(clip, j);
     for (int j = 0; j < n; ++j) {
       const int p = clip.parent[j];
-      if (p >= 0 && p < n && !f.hidden[p]) f.segments.push_back({p, j, combine(f.side[p], f.side[j])});
+      if (p >= 0 && p < n && !f.hidden[p])
+        f.segments.push_back({p, j, combine(f.side[p], f.side[j])});
     }
     return f;
   }
@@ -161,8 +181,8 @@ SkeletonFigure SkeletonFigure::build(const MotionClip& clip, const BodyModel& bo
           f.side[j] = landmark_side(Landmark(l));
   for (auto [a, b] : body.landmark_bones) {
     if (!f.hasLandmark(a) || !f.hasLandmark(b)) continue;
-    f.segments.push_back({f.landmarkIndex(a), f.landmarkIndex(b),
-                          combine(landmark_side(a), landmark_side(b))});
+    f.segments.push_back(
+        {f.landmarkIndex(a), f.landmarkIndex(b), combine(landmark_side(a), landmark_side(b))});
   }
   if (f.segments.empty())  // no landmark figure: fall back on the marker set's table
     for (auto [a, b] : body.bones)

@@ -27,9 +27,9 @@ struct SkeletonFigure {
   int point_count = 0;  // of the clip; landmark l is figure point point_count + int(l)
   std::array<std::vector<int>, kLandmarkCount> landmarks;  // clip points averaged per landmark
   std::vector<FigureSegment> segments;
-  std::vector<BodySide> side;  // per figure point (clip points then landmarks)
+  std::vector<BodySide> side;        // per figure point (clip points then landmarks)
   std::vector<std::uint8_t> hidden;  // per clip point: 1 = not drawn (a floor reference joint)
-  bool from_hierarchy = false;  // segments are the clip's parent links (BVH, ASF/AMC)
+  bool from_hierarchy = false;       // segments are the clip's parent links (BVH, ASF/AMC)
 
   int figurePointCount() const { return point_count + kLandmarkCount; }
   int landmarkIndex(Landmark l) const { return point_count + int(l); }

@@ -18,7 +18,10 @@ namespace kp::ui {
 SkeletonGlWidget::SkeletonGlWidget(SkeletonScene* scene, OrbitCamera* camera,
                                    std::unique_ptr<QOpenGLContext> context, int samples,
                                    QWidget* parent)
-    : QWidget(parent), scene_(scene), camera_(camera), context_(std::move(context)),
+    : QWidget(parent),
+      scene_(scene),
+      camera_(camera),
+      context_(std::move(context)),
       samples_(samples) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(160, 120);

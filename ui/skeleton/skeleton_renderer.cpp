@@ -120,7 +120,8 @@ QImage glyph_atlas() {
     path.addText(0, 0, font, QString::fromLatin1(letters[i]));
     const QRectF box = path.boundingRect();
     path.translate(64 * i + 32 - box.center().x(), 32 - box.center().y());
-    painter.strokePath(path, QPen(QColor(10, 10, 10), 8, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter.strokePath(path,
+                       QPen(QColor(10, 10, 10), 8, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     painter.fillPath(path, Qt::white);
   }
   return image;
@@ -149,7 +150,8 @@ QString SkeletonRenderer::initialize(QOpenGLFunctions_3_3_Core* gl, float device
   if (points_) lines_ = link(kLineVertex, kLineGeometry, kLineFragment, error);
   if (!points_ || !lines_) return error;
 
-  for (auto [vao, buffer] : {std::pair{&grid_vao_, &grid_buffer_}, std::pair{&frame_vao_, &frame_buffer_}}) {
+  for (auto [vao, buffer] :
+       {std::pair{&grid_vao_, &grid_buffer_}, std::pair{&frame_vao_, &frame_buffer_}}) {
     if (!vao->create() || !buffer->create()) return QStringLiteral("vertex arrays unavailable");
     setUpVertexArray(*vao, *buffer);
   }
@@ -212,12 +214,14 @@ void SkeletonRenderer::drawLines(VertexRange range, float width_px, const Eigen:
   if (range.count < 2) return;
   lines_->bind();
   lines_->setUniformValue("u_mvp", QMatrix4x4(mvp.data()).transposed());
-  lines_->setUniformValue("u_viewport", QVector2D(float(viewport.width()), float(viewport.height())));
+  lines_->setUniformValue("u_viewport",
+                          QVector2D(float(viewport.width()), float(viewport.height())));
   lines_->setUniformValue("u_width", width_px * dpr_);
   gl_->glDrawArrays(GL_LINES, range.first, range.count);
 }
 
-void SkeletonRenderer::draw(const FrameGeometry& frame, const Eigen::Matrix4f& mvp, QSize viewport) {
+void SkeletonRenderer::draw(const FrameGeometry& frame, const Eigen::Matrix4f& mvp,
+                            QSize viewport) {
   if (!gl_ || !points_) return;
   gl_->glViewport(0, 0, viewport.width(), viewport.height());
   gl_->glEnable(GL_DEPTH_TEST);
@@ -239,12 +243,14 @@ void SkeletonRenderer::draw(const FrameGeometry& frame, const Eigen::Matrix4f& m
 
   points_->bind();
   points_->setUniformValue("u_mvp", QMatrix4x4(mvp.data()).transposed());
-  points_->setUniformValue("u_viewport", QVector2D(float(viewport.width()), float(viewport.height())));
+  points_->setUniformValue("u_viewport",
+                           QVector2D(float(viewport.width()), float(viewport.height())));
   points_->setUniformValue("u_scale", dpr_);
   points_->setUniformValue("u_glyphs", 0);
   gl_->glActiveTexture(GL_TEXTURE0);
   gl_->glBindTexture(GL_TEXTURE_2D, glyph_texture_);
-  if (frame.markers.count > 0) gl_->glDrawArrays(GL_POINTS, frame.markers.first, frame.markers.count);
+  if (frame.markers.count > 0)
+    gl_->glDrawArrays(GL_POINTS, frame.markers.first, frame.markers.count);
   gl_->glDisable(GL_DEPTH_TEST);  // labels always readable, on top of everything
   if (frame.labels.count > 0) gl_->glDrawArrays(GL_POINTS, frame.labels.first, frame.labels.count);
   frame_vao_.release();

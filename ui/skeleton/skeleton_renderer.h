@@ -36,7 +36,8 @@ private:
   float dpr_ = 1.0f;
   std::unique_ptr<QOpenGLShaderProgram> points_, lines_;
   QOpenGLVertexArrayObject grid_vao_, frame_vao_;
-  QOpenGLBuffer grid_buffer_{QOpenGLBuffer::VertexBuffer}, frame_buffer_{QOpenGLBuffer::VertexBuffer};
+  QOpenGLBuffer grid_buffer_{QOpenGLBuffer::VertexBuffer},
+      frame_buffer_{QOpenGLBuffer::VertexBuffer};
   int grid_count_ = 0;
   int frame_capacity_ = 0;  // vertices the dynamic buffer holds
   unsigned glyph_texture_ = 0;

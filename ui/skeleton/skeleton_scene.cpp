@@ -16,8 +16,8 @@ constexpr float kLabelSize = 20.0f;
 constexpr float kComSize = 16.0f;
 constexpr float kLabelOffset = 14.0f;
 
-SceneVertex vertex(const Eigen::Vector3f& p, Rgba c, float size = 0, PointShape shape = PointShape::Disc,
-                   float ox = 0, float oy = 0) {
+SceneVertex vertex(const Eigen::Vector3f& p, Rgba c, float size = 0,
+                   PointShape shape = PointShape::Disc, float ox = 0, float oy = 0) {
   return {p.x(), p.y(), p.z(), c.r, c.g, c.b, c.a, size, float(int(shape)), ox, oy, 0.0f};
 }
 
@@ -35,7 +35,9 @@ void SkeletonScene::setClip(std::shared_ptr<const MotionClip> clip, const BodyMo
   pose_time_ = NAN;
 }
 
-void SkeletonScene::setCentreOfMass(std::vector<Eigen::Vector3f> com) { com_ = std::move(com); }
+void SkeletonScene::setCentreOfMass(std::vector<Eigen::Vector3f> com) {
+  com_ = std::move(com);
+}
 
 const std::vector<Eigen::Vector3f>& SkeletonScene::poseAt(double time_s) {
   if (!clip_) {
@@ -65,7 +67,8 @@ void SkeletonScene::build(double time_s, FrameGeometry& out) {
   const float size = figure_.from_hierarchy ? kJointSize : kMarkerSize;
   for (int p = 0; p < figure_.point_count; ++p)
     if (pose[p].allFinite() && !figure_.hidden[p])
-      v.push_back(vertex(pose[p], side_colour(figure_.side[p]), size, marker_shape(figure_.side[p])));
+      v.push_back(
+          vertex(pose[p], side_colour(figure_.side[p]), size, marker_shape(figure_.side[p])));
   if (!com_.empty()) {
     const Eigen::Vector3f com = sample_series(com_, *clip_, time_s);
     if (com.allFinite()) {
@@ -86,7 +89,8 @@ void SkeletonScene::build(double time_s, FrameGeometry& out) {
     const Eigen::Vector3f& p = pose[figure_.landmarkIndex(landmark)];
     if (!p.allFinite()) continue;
     const float ox = glyph == PointShape::GlyphL ? kLabelOffset : -kLabelOffset;
-    v.push_back(vertex(p, side_colour(landmark_side(landmark)), kLabelSize, glyph, ox, kLabelOffset));
+    v.push_back(
+        vertex(p, side_colour(landmark_side(landmark)), kLabelSize, glyph, ox, kLabelOffset));
   }
   out.labels.count = begin() - out.labels.first;
 
@@ -100,7 +104,8 @@ void SkeletonScene::build(double time_s, FrameGeometry& out) {
 
   // Trails fade with distance from the cursor; the future is fainter than the past.
   out.trails.first = begin();
-  for (Landmark l : {Landmark::LeftHand, Landmark::RightHand, Landmark::LeftFoot, Landmark::RightFoot}) {
+  for (Landmark l :
+       {Landmark::LeftHand, Landmark::RightHand, Landmark::LeftFoot, Landmark::RightFoot}) {
     sample_trail(*clip_, figure_, l, time_s, kTrailHalfWindow, trail_);
     Rgba c = side_colour(landmark_side(l));
     for (std::size_t i = 1; i < trail_.size(); ++i) {

@@ -24,8 +24,8 @@ enum class PointShape : int { Disc = 0, Square, Diamond, Ring, GlyphL, GlyphR };
 struct SceneVertex {
   float x, y, z;
   float r, g, b, a;
-  float size;              // point diameter in pixels
-  float shape;             // PointShape
+  float size;                // point diameter in pixels
+  float shape;               // PointShape
   float offset_x, offset_y;  // pixels, screen space (y up), e.g. a label beside its hand
   float pad;
 };
@@ -37,7 +37,7 @@ struct VertexRange {
 // One frame's vertices and where each kind starts in them.
 struct FrameGeometry {
   std::vector<SceneVertex> vertices;
-  VertexRange markers, labels;  // points
+  VertexRange markers, labels;          // points
   VertexRange bones, trails, com_drop;  // line segments (pairs of vertices)
 };
 

@@ -25,9 +25,12 @@ inline constexpr Rgba kCentreOfMass{0.98f, 0.76f, 0.10f, 1.0f};
 
 inline Rgba side_colour(BodySide side) {
   switch (side) {
-    case BodySide::Left: return skeleton_colours::kLeft;
-    case BodySide::Right: return skeleton_colours::kRight;
-    case BodySide::Centre: break;
+    case BodySide::Left:
+      return skeleton_colours::kLeft;
+    case BodySide::Right:
+      return skeleton_colours::kRight;
+    case BodySide::Centre:
+      break;
   }
   return skeleton_colours::kCentre;
 }

@@ -158,9 +158,15 @@ void SkeletonView::showPreset(CameraPreset preset) {
   frameAll();
 }
 
-void SkeletonView::showFront() { showPreset(CameraPreset::Front); }
-void SkeletonView::showSide() { showPreset(CameraPreset::Side); }
-void SkeletonView::showTop() { showPreset(CameraPreset::Top); }
+void SkeletonView::showFront() {
+  showPreset(CameraPreset::Front);
+}
+void SkeletonView::showSide() {
+  showPreset(CameraPreset::Side);
+}
+void SkeletonView::showTop() {
+  showPreset(CameraPreset::Top);
+}
 
 void SkeletonView::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
@@ -179,6 +185,8 @@ QImage SkeletonView::grabView() {
   return grab().toImage();
 }
 
-long long SkeletonView::framesDrawn() const { return gl_ ? gl_->framesDrawn() : 0; }
+long long SkeletonView::framesDrawn() const {
+  return gl_ ? gl_->framesDrawn() : 0;
+}
 
 }  // namespace kp::ui

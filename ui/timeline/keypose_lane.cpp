@@ -16,13 +16,16 @@ QCPScatterStyle style_of(KeyPoseStatus s) {
     case KeyPoseStatus::Detected:
       return {QCPScatterStyle::ssCircle, QPen(QColor(200, 130, 0), 2), QBrush(Qt::white), 11};
     case KeyPoseStatus::Accepted:
-      return {QCPScatterStyle::ssDisc, QPen(QColor(20, 70, 200), 1), QBrush(QColor(20, 70, 200)), 11};
+      return {QCPScatterStyle::ssDisc, QPen(QColor(20, 70, 200), 1), QBrush(QColor(20, 70, 200)),
+              11};
     case KeyPoseStatus::Rejected:
       return {QCPScatterStyle::ssCross, QPen(QColor(120, 120, 120), 2), QBrush(Qt::NoBrush), 10};
     case KeyPoseStatus::Moved:
-      return {QCPScatterStyle::ssDiamond, QPen(QColor(120, 40, 180), 2), QBrush(QColor(190, 150, 230)), 12};
+      return {QCPScatterStyle::ssDiamond, QPen(QColor(120, 40, 180), 2),
+              QBrush(QColor(190, 150, 230)), 12};
     case KeyPoseStatus::Added:
-      return {QCPScatterStyle::ssSquare, QPen(QColor(0, 130, 150), 2), QBrush(QColor(150, 220, 230)), 10};
+      return {QCPScatterStyle::ssSquare, QPen(QColor(0, 130, 150), 2),
+              QBrush(QColor(150, 220, 230)), 10};
   }
   return {};
 }
@@ -30,11 +33,16 @@ QCPScatterStyle style_of(KeyPoseStatus s) {
 
 QString KeyPoseLane::statusName(KeyPoseStatus s) {
   switch (s) {
-    case KeyPoseStatus::Detected: return tr("Detected");
-    case KeyPoseStatus::Accepted: return tr("Accepted");
-    case KeyPoseStatus::Rejected: return tr("Rejected");
-    case KeyPoseStatus::Moved: return tr("Moved");
-    case KeyPoseStatus::Added: return tr("Added");
+    case KeyPoseStatus::Detected:
+      return tr("Detected");
+    case KeyPoseStatus::Accepted:
+      return tr("Accepted");
+    case KeyPoseStatus::Rejected:
+      return tr("Rejected");
+    case KeyPoseStatus::Moved:
+      return tr("Moved");
+    case KeyPoseStatus::Added:
+      return tr("Added");
   }
   return {};
 }
@@ -80,7 +88,8 @@ void KeyPoseLane::setSnapshot(const AnalysisSnapshot& snapshot) {
   if (marks_from_review_) return;
   std::vector<KeyPoseMark> marks;
   if (snapshot.result)
-    for (const KeyPoseDetection& k : snapshot.result->keyposes) marks.push_back({0, k.time_s, KeyPoseStatus::Detected});
+    for (const KeyPoseDetection& k : snapshot.result->keyposes)
+      marks.push_back({0, k.time_s, KeyPoseStatus::Detected});
   setMarks(marks);
 }
 

@@ -21,7 +21,9 @@ OnsetLane::OnsetLane(QCustomPlot* plot, QCPAxisRect* rect)
 }
 
 void OnsetLane::retranslate() {
-  rect()->axis(QCPAxis::atLeft)->setLabel(tr("Onsets"));  // short: the lane is low (the curve is named in full)
+  rect()
+      ->axis(QCPAxis::atLeft)
+      ->setLabel(tr("Onsets"));  // short: the lane is low (the curve is named in full)
   onset_->setName(tr("Onset function"));
   beats_.setNames(tr("Beats"), tr("Edited beats"));
 }

@@ -11,11 +11,15 @@ namespace {
 // Which candidate group of the rule a speed curve feeds (both feet share one group).
 CandidateGroup group_of(Part part) {
   switch (part) {
-    case Part::LeftHand: return CandidateGroup::LeftHand;
-    case Part::RightHand: return CandidateGroup::RightHand;
+    case Part::LeftHand:
+      return CandidateGroup::LeftHand;
+    case Part::RightHand:
+      return CandidateGroup::RightHand;
     case Part::LeftFoot:
-    case Part::RightFoot: return CandidateGroup::Feet;
-    case Part::Com: break;
+    case Part::RightFoot:
+      return CandidateGroup::Feet;
+    case Part::Com:
+      break;
   }
   return CandidateGroup::Com;
 }
@@ -35,22 +39,32 @@ QCPItemStraightLine* horizontal_line(QCustomPlot* plot, QCPAxisRect* rect, const
 
 QColor SpeedLane::colour(Part part) {
   switch (part) {
-    case Part::LeftHand: return QColor(210, 30, 30);
-    case Part::RightHand: return QColor(20, 150, 40);
-    case Part::LeftFoot: return QColor(150, 20, 20);
-    case Part::RightFoot: return QColor(10, 100, 30);
-    case Part::Com: break;
+    case Part::LeftHand:
+      return QColor(210, 30, 30);
+    case Part::RightHand:
+      return QColor(20, 150, 40);
+    case Part::LeftFoot:
+      return QColor(150, 20, 20);
+    case Part::RightFoot:
+      return QColor(10, 100, 30);
+    case Part::Com:
+      break;
   }
   return QColor(30, 60, 170);
 }
 
 QString SpeedLane::label(Part part) {
   switch (part) {
-    case Part::LeftHand: return tr("L hand");
-    case Part::RightHand: return tr("R hand");
-    case Part::LeftFoot: return tr("L foot");
-    case Part::RightFoot: return tr("R foot");
-    case Part::Com: break;
+    case Part::LeftHand:
+      return tr("L hand");
+    case Part::RightHand:
+      return tr("R hand");
+    case Part::LeftFoot:
+      return tr("L foot");
+    case Part::RightFoot:
+      return tr("R foot");
+    case Part::Com:
+      break;
   }
   return tr("CoM");
 }
@@ -102,8 +116,8 @@ void SpeedLane::setSnapshot(const AnalysisSnapshot& snapshot) {
       // Mark the candidate on this part's own curve (the feet share their candidates).
       if (snapshot.speeds && snapshot.speeds->frame_rate > 0) {
         const SpeedCurve& curve = (*snapshot.speeds)[part_];
-        const int f = int(std::lround((c.time_s - snapshot.speeds->start_time_s) *
-                                      snapshot.speeds->frame_rate));
+        const int f = int(
+            std::lround((c.time_s - snapshot.speeds->start_time_s) * snapshot.speeds->frame_rate));
         if (f >= 0 && f < int(curve.speed.size()) && std::isfinite(curve.speed[std::size_t(f)]))
           v = curve.speed[std::size_t(f)];
       }

@@ -2,8 +2,8 @@
 // The speed of one body part (m/s) with its two thresholds (a stop must be slower than the lower
 // line; the movement between stops must exceed the upper one) and its candidates. Left parts are
 // red and right parts green (Vicon, Mokka), always with the letter L or R in the label as well.
-#include <QCoreApplication>
 #include <QColor>
+#include <QCoreApplication>
 
 #include "motion/speed_curves.h"
 #include "timeline/timeline_lane.h"

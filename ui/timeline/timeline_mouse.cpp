@@ -2,12 +2,12 @@
 
 #include <cmath>
 
+#include <qcustomplot.h>
 #include <QApplication>
 #include <QKeyEvent>
-#include <QToolTip>
 #include <QMouseEvent>
+#include <QToolTip>
 #include <QWheelEvent>
-#include <qcustomplot.h>
 
 #include "time_cursor.h"
 #include "timeline/beat_edit_binding.h"
@@ -140,21 +140,26 @@ void TimelineMouse::move(QMouseEvent* event) {
 
 void TimelineMouse::release(QMouseEvent* event) {
   switch (mode_) {
-    case Mode::DragKeyPose: binding_->endDrag(); break;
+    case Mode::DragKeyPose:
+      binding_->endDrag();
+      break;
     case Mode::DragBeat: {
       // The cursor goes to the beat: the skeleton shows the pose there, and Shift+B deletes it.
       const double placed = beat_binding_->endDrag();
       if (std::isfinite(placed)) timeline_->cursor()->setTime(placed);
       break;
     }
-    case Mode::DragThreshold: timeline_->thresholdDrag()->end(); break;
+    case Mode::DragThreshold:
+      timeline_->thresholdDrag()->end();
+      break;
     case Mode::Select: {
       const double t = timeline_->timeAt(event->position().toPoint().x());
       // A click without movement clears the selection.
       if (std::abs(t - select_from_) < 2 * secondsPerPixel()) timeline_->setSelection(std::nullopt);
       break;
     }
-    default: break;
+    default:
+      break;
   }
   finishDrag();
   showShape(shapeAt(event->position().toPoint()));
@@ -162,10 +167,17 @@ void TimelineMouse::release(QMouseEvent* event) {
 
 bool TimelineMouse::cancelDrag() {
   switch (mode_) {
-    case Mode::DragKeyPose: binding_->cancelDrag(); break;
-    case Mode::DragBeat: beat_binding_->cancelDrag(); break;
-    case Mode::DragThreshold: timeline_->thresholdDrag()->cancel(); break;
-    default: return false;
+    case Mode::DragKeyPose:
+      binding_->cancelDrag();
+      break;
+    case Mode::DragBeat:
+      beat_binding_->cancelDrag();
+      break;
+    case Mode::DragThreshold:
+      timeline_->thresholdDrag()->cancel();
+      break;
+    default:
+      return false;
   }
   finishDrag();
   return true;
@@ -179,8 +191,8 @@ void TimelineMouse::startDrag(Mode mode) {
 }
 
 void TimelineMouse::finishDrag() {
-  const bool was_drag = mode_ == Mode::DragKeyPose || mode_ == Mode::DragBeat ||
-                        mode_ == Mode::DragThreshold;
+  const bool was_drag =
+      mode_ == Mode::DragKeyPose || mode_ == Mode::DragBeat || mode_ == Mode::DragThreshold;
   mode_ = Mode::None;
   if (!was_drag) return;
   qApp->removeEventFilter(this);
@@ -201,9 +213,8 @@ Qt::CursorShape TimelineMouse::shapeAt(const QPoint& pos) const {
   const double t = timeline_->timeAt(pos.x());
   QCPAxisRect* rect = timeline_->laneRectAt(pos);
   if (rect && rect == timeline_->keyPoseLane()->rect())
-    return binding_ && binding_->keyPoseNear(t, kGrabPixels * secondsPerPixel())
-               ? Qt::SizeHorCursor
-               : Qt::ArrowCursor;
+    return binding_ && binding_->keyPoseNear(t, kGrabPixels * secondsPerPixel()) ? Qt::SizeHorCursor
+                                                                                 : Qt::ArrowCursor;
   if (inBeatLane(pos))
     return beat_binding_ && beat_binding_->beatNear(t, kLineGrabPixels * secondsPerPixel())
                ? Qt::SizeHorCursor
@@ -239,7 +250,8 @@ void TimelineMouse::showShape(Qt::CursorShape shape) {
 void TimelineMouse::wheel(QWheelEvent* event) {
   const QPoint delta = event->angleDelta();
   TimelineViewport* view = timeline_->viewport();
-  const bool pan = (event->modifiers() & Qt::ShiftModifier) || std::abs(delta.x()) > std::abs(delta.y());
+  const bool pan =
+      (event->modifiers() & Qt::ShiftModifier) || std::abs(delta.x()) > std::abs(delta.y());
   if (pan) {
     const int d = std::abs(delta.x()) > std::abs(delta.y()) ? delta.x() : delta.y();
     view->panByFraction(-d / 120.0 * 0.1);

@@ -33,8 +33,8 @@ public:
   void setReviewBinding(KeyPoseReviewBinding* binding) { binding_ = binding; }
   void setBeatBinding(BeatEditBinding* binding) { beat_binding_ = binding; }
 
-  static constexpr int kGrabPixels = 7;      // how near a key pose the pointer must be to grab it
-  static constexpr int kLineGrabPixels = 5;  // how near a beat or threshold line
+  static constexpr int kGrabPixels = 7;       // how near a key pose the pointer must be to grab it
+  static constexpr int kLineGrabPixels = 5;   // how near a beat or threshold line
   static constexpr int kDragStartPixels = 3;  // how far a press on a line moves to become a drag
 
   // Cancels the drag in progress (as Esc does); false when there was none.
@@ -45,7 +45,15 @@ protected:
 
 private:
   enum class Mode {
-    None, Seek, DragKeyPose, DragBeat, PendingThreshold, DragThreshold, Select, Pan };
+    None,
+    Seek,
+    DragKeyPose,
+    DragBeat,
+    PendingThreshold,
+    DragThreshold,
+    Select,
+    Pan
+  };
   void press(QMouseEvent* event);
   void move(QMouseEvent* event);
   void release(QMouseEvent* event);

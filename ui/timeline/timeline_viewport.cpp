@@ -35,12 +35,20 @@ void TimelineViewport::zoom(double factor, double anchor) {
   setRange(start, start + new_span);
 }
 
-void TimelineViewport::zoomIn() { zoom(1.5, start_ + span() / 2); }
-void TimelineViewport::zoomOut() { zoom(1 / 1.5, start_ + span() / 2); }
+void TimelineViewport::zoomIn() {
+  zoom(1.5, start_ + span() / 2);
+}
+void TimelineViewport::zoomOut() {
+  zoom(1 / 1.5, start_ + span() / 2);
+}
 
-void TimelineViewport::pan(double seconds) { setRange(start_ + seconds, end_ + seconds); }
+void TimelineViewport::pan(double seconds) {
+  setRange(start_ + seconds, end_ + seconds);
+}
 
-void TimelineViewport::panByFraction(double fraction) { pan(fraction * span()); }
+void TimelineViewport::panByFraction(double fraction) {
+  pan(fraction * span());
+}
 
 void TimelineViewport::zoomToFit() {
   if (duration_ > 0) setRange(0.0, duration_);

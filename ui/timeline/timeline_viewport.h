@@ -21,7 +21,7 @@ public slots:
   void setRange(double start, double end);
   // factor > 1 zooms in, keeping `anchor` (seconds) at the same place on screen.
   void zoom(double factor, double anchor);
-  void zoomIn();   // around the middle
+  void zoomIn();  // around the middle
   void zoomOut();
   void pan(double seconds);
   void panByFraction(double fraction);  // of the visible span

@@ -1,9 +1,9 @@
 #include "timeline/timeline_widget.h"
 
+#include <qcustomplot.h>
 #include <QEvent>
 #include <QScrollArea>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 #include "time_cursor.h"
 #include "timeline/keypose_lane.h"
@@ -21,7 +21,10 @@ const QString kCursorLayer = QStringLiteral("cursor");
 }
 
 TimelineWidget::TimelineWidget(TimeCursor* cursor, TimelineViewport* viewport, QWidget* parent)
-    : QWidget(parent), cursor_(cursor), viewport_(viewport), plot_(new QCustomPlot(this)),
+    : QWidget(parent),
+      cursor_(cursor),
+      viewport_(viewport),
+      plot_(new QCustomPlot(this)),
       text_fit_(plot_) {
   setAccessibleName(tr("Timeline"));
   plot_->setAccessibleName(tr("Timeline lanes"));
@@ -157,7 +160,9 @@ std::vector<QCPAxisRect*> TimelineWidget::beatLaneRects() const {
   return {spectrogram_lane_->rect(), onset_lane_->rect()};
 }
 
-bool TimelineWidget::logFrequency() const { return spectrogram_lane_->logFrequency(); }
+bool TimelineWidget::logFrequency() const {
+  return spectrogram_lane_->logFrequency();
+}
 
 void TimelineWidget::applyRange(double start, double end) {
   for (const auto& lane : lanes_) {
@@ -206,7 +211,9 @@ void TimelineWidget::zoomToSelection() {
                       std::max(selection_->first, selection_->second));
 }
 
-void TimelineWidget::replotNow() { plot_->replot(QCustomPlot::rpImmediateRefresh); }
+void TimelineWidget::replotNow() {
+  plot_->replot(QCustomPlot::rpImmediateRefresh);
+}
 
 void TimelineWidget::applyFont() {
   text_fit_.setFont(font());

@@ -38,7 +38,8 @@ double value_of(const ParameterSpec& s, int position) {
 }
 int decimals_of(double step) {
   int d = 0;
-  while (d < 4 && std::abs(step * std::pow(10.0, d) - std::round(step * std::pow(10.0, d))) > 1e-9) ++d;
+  while (d < 4 && std::abs(step * std::pow(10.0, d) - std::round(step * std::pow(10.0, d))) > 1e-9)
+    ++d;
   return d;
 }
 }  // namespace
@@ -280,7 +281,9 @@ void ParameterPanel::setReference(std::vector<double> times_s) {
   results_->setReference(std::move(times_s));
 }
 
-void ParameterPanel::showResult(const AnalysisResult& result) { results_->showResult(result); }
+void ParameterPanel::showResult(const AnalysisResult& result) {
+  results_->showResult(result);
+}
 
 QWidget* ParameterPanel::makeRow(const ParameterSpec& spec) {
   Row row;
@@ -304,9 +307,8 @@ QWidget* ParameterPanel::makeRow(const ParameterSpec& spec) {
   row.spin->setKeyboardTracking(false);
   layout->addWidget(row.slider, 1);
   layout->addWidget(row.spin);
-  connect(row.slider, &QSlider::valueChanged, this, [this, s = &spec](int position) {
-    edited(s->key, value_of(*s, position));
-  });
+  connect(row.slider, &QSlider::valueChanged, this,
+          [this, s = &spec](int position) { edited(s->key, value_of(*s, position)); });
   connect(row.spin, &QDoubleSpinBox::valueChanged, this,
           [this, key = spec.key](double v) { edited(key, v); });
   rows_[spec.key] = row;
@@ -329,7 +331,8 @@ void ParameterPanel::edited(const std::string& key, double value) {
 }
 
 void ParameterPanel::editValue(const QString& key, double value) {
-  if (find_parameter_spec(key.toStdString()) && std::isfinite(value)) edited(key.toStdString(), value);
+  if (find_parameter_spec(key.toStdString()) && std::isfinite(value))
+    edited(key.toStdString(), value);
 }
 
 void ParameterPanel::setParameters(const Parameters& parameters) {

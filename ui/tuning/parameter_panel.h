@@ -3,10 +3,10 @@
 // groups them (beats, motion, hands, feet, CoM, rule), each with a slider and a spin box (or a
 // check box for on/off switches), its unit, and a tooltip saying what it does; a preset chooser.
 // Edits are throttled: the first at once, then the newest parameter set at most once per
-// kThrottleMs, never a queue of stale ones (and the runner supersedes whatever is still running). Below the
-// thresholds, both methods' results for them (TuningResultsView); beside the built-in presets,
-// the user's own, saved by name (UserPresets). The chooser always tells the truth about the
-// thresholds in use: the preset they equal, or "<preset> (modified)" once edited away from the
+// kThrottleMs, never a queue of stale ones (and the runner supersedes whatever is still running).
+// Below the thresholds, both methods' results for them (TuningResultsView); beside the built-in
+// presets, the user's own, saved by name (UserPresets). The chooser always tells the truth about
+// the thresholds in use: the preset they equal, or "<preset> (modified)" once edited away from the
 // last one chosen ("Custom" when none was, e.g. a session's own thresholds); choosing a preset
 // again restores it.
 #include <map>
@@ -102,7 +102,7 @@ private:
   UserPresets user_presets_;
   QTimer throttle_;            // running: sent less than kThrottleMs ago
   bool edit_pending_ = false;  // an edit arrived since, to send when throttle_ ends
-  bool showing_ = false;  // true while showValues() sets the controls
+  bool showing_ = false;       // true while showValues() sets the controls
 };
 
 }  // namespace kp::ui

@@ -70,16 +70,17 @@ void TuningResultsView::showFigures() {
   for (int m = 0; m < 2; ++m) {
     const Figures& f = figures_[m];
     cells_[0][m]->setText(has_result_ ? QString::number(f.keyposes) : none);
-    cells_[1][m]->setText(f.score ? tr("%1 %").arg(100.0 * f.score->detection_rate, 0, 'f', 1) : none);
+    cells_[1][m]->setText(f.score ? tr("%1 %").arg(100.0 * f.score->detection_rate, 0, 'f', 1)
+                                  : none);
     cells_[2][m]->setText(f.score ? QString::number(f.score->false_detections) : none);
     cells_[3][m]->setText(f.score ? QString::number(f.score->f1, 'f', 3) : none);
   }
   if (reference_.empty())
     tolerance_label_->setText(tr("Load a reference to score the thresholds."));
   else
-    tolerance_label_->setText(tr("%n reference key pose(s), matched within %1 s.", nullptr,
-                                 int(reference_.size()))
-                                  .arg(tolerance_s_, 0, 'f', 3));
+    tolerance_label_->setText(
+        tr("%n reference key pose(s), matched within %1 s.", nullptr, int(reference_.size()))
+            .arg(tolerance_s_, 0, 'f', 3));
 }
 
 }  // namespace kp::ui

@@ -33,6 +33,8 @@ void MessageBanner::show(Kind kind, const QString& text) {
   QWidget::show();
 }
 
-QString MessageBanner::text() const { return isHidden() ? QString() : label_->text(); }
+QString MessageBanner::text() const {
+  return isHidden() ? QString() : label_->text();
+}
 
 }  // namespace kp::ui

@@ -20,8 +20,8 @@ struct Unit {
   double to_metres;
 };
 // CMU's ASF files use 1/0.45 inch (their documentation); the rest are the usual capture units.
-constexpr Unit kUnits[] = {{"mm", 0.001}, {"cm", 0.01}, {"m", 1.0}, {"in", 0.0254},
-                           {"in/0.45", 0.0254 / 0.45}};
+constexpr Unit kUnits[] = {
+    {"mm", 0.001}, {"cm", 0.01}, {"m", 1.0}, {"in", 0.0254}, {"in/0.45", 0.0254 / 0.45}};
 }  // namespace
 
 bool MotionImportDialog::needsAsking(const MotionFileInfo& info) {
@@ -30,8 +30,13 @@ bool MotionImportDialog::needsAsking(const MotionFileInfo& info) {
 
 MotionImportDialog::MotionImportDialog(std::shared_ptr<const MotionClip> clip,
                                        const MotionFileInfo& info, QWidget* parent)
-    : QDialog(parent), clip_(std::move(clip)), info_(info), up_axis_(new QComboBox(this)),
-      units_(new QComboBox(this)), rate_(new QDoubleSpinBox(this)), found_(new QLabel(this)),
+    : QDialog(parent),
+      clip_(std::move(clip)),
+      info_(info),
+      up_axis_(new QComboBox(this)),
+      units_(new QComboBox(this)),
+      rate_(new QDoubleSpinBox(this)),
+      found_(new QLabel(this)),
       preview_(new MotionPreview(this)) {
   setWindowTitle(tr("Import motion"));
   up_axis_->addItem(tr("Z is up"), QStringLiteral("z"));
@@ -54,9 +59,9 @@ MotionImportDialog::MotionImportDialog(std::shared_ptr<const MotionClip> clip,
   auto said = [](bool stated) { return stated ? tr("stated in the file") : tr("guessed"); };
   found_->setWordWrap(true);
   found_->setText(tr("Format %1. Up axis %2 (%3); units %4 (%5); %6 frames/s (%7).")
-                      .arg(QString::fromStdString(info.format), QString::fromStdString(info.up_axis),
-                           said(info.up_axis_stated), QString::fromStdString(info.units_label),
-                           said(info.units_stated))
+                      .arg(QString::fromStdString(info.format),
+                           QString::fromStdString(info.up_axis), said(info.up_axis_stated),
+                           QString::fromStdString(info.units_label), said(info.units_stated))
                       .arg(info.frame_rate, 0, 'f', 2)
                       .arg(said(info.frame_rate_stated)));
 

@@ -14,8 +14,11 @@ constexpr double kNudgeMs = 10.0;
 }
 
 OffsetControl::OffsetControl(QWidget* parent)
-    : QWidget(parent), label_(new QLabel(this)), spin_(new QDoubleSpinBox(this)),
-      earlier_(new QToolButton(this)), later_(new QToolButton(this)) {
+    : QWidget(parent),
+      label_(new QLabel(this)),
+      spin_(new QDoubleSpinBox(this)),
+      earlier_(new QToolButton(this)),
+      later_(new QToolButton(this)) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(label_);
@@ -27,7 +30,8 @@ OffsetControl::OffsetControl(QWidget* parent)
   spin_->setSingleStep(1.0);
   spin_->setKeyboardTracking(false);  // one re-analysis per finished edit, not per digit
   label_->setBuddy(spin_);
-  connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double ms) { emit offsetEdited(ms / 1000.0); });
+  connect(spin_, &QDoubleSpinBox::valueChanged, this,
+          [this](double ms) { emit offsetEdited(ms / 1000.0); });
   connect(earlier_, &QToolButton::clicked, this, [this] { nudge(-kNudgeMs / 1000.0); });
   connect(later_, &QToolButton::clicked, this, [this] { nudge(kNudgeMs / 1000.0); });
   retranslate();
@@ -44,14 +48,18 @@ void OffsetControl::retranslate() {
   later_->setAccessibleName(tr("Offset 10 ms more"));
 }
 
-double OffsetControl::offset() const { return spin_->value() / 1000.0; }
+double OffsetControl::offset() const {
+  return spin_->value() / 1000.0;
+}
 
 void OffsetControl::setOffset(double seconds) {
   const QSignalBlocker block(spin_);
   spin_->setValue(seconds * 1000.0);
 }
 
-void OffsetControl::nudge(double delta_s) { spin_->setValue(spin_->value() + delta_s * 1000.0); }
+void OffsetControl::nudge(double delta_s) {
+  spin_->setValue(spin_->value() + delta_s * 1000.0);
+}
 
 void OffsetControl::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslate();

@@ -44,13 +44,15 @@ void OpenPerformance::save(const QString& path, const AnnotationDocument& annota
 }
 
 void OpenPerformance::setMusic(const QString& path) {
-  session_.music_path = path.isEmpty() ? std::string() : QFileInfo(path).absoluteFilePath().toStdString();
+  session_.music_path =
+      path.isEmpty() ? std::string() : QFileInfo(path).absoluteFilePath().toStdString();
   emit musicChanged(musicPath());
   emit analysisNeeded();
 }
 
 void OpenPerformance::setMotion(const QString& path) {
-  session_.motion_path = path.isEmpty() ? std::string() : QFileInfo(path).absoluteFilePath().toStdString();
+  session_.motion_path =
+      path.isEmpty() ? std::string() : QFileInfo(path).absoluteFilePath().toStdString();
   motion_options_ = {};
   emit analysisNeeded();
 }

@@ -25,7 +25,8 @@ public:
   }
   QIODevice* device() { return &file_; }
   void commit() {
-    if (!file_.commit()) throw FileError(file_.fileName().toStdString(), "", file_.errorString().toStdString());
+    if (!file_.commit())
+      throw FileError(file_.fileName().toStdString(), "", file_.errorString().toStdString());
   }
 
 private:
@@ -58,22 +59,33 @@ void write_timeline_pdf(const QString& path, QWidget* timeline) {
 
 }  // namespace
 
-bool writes_folder(ReviewExport format) { return format == ReviewExport::Clips; }
+bool writes_folder(ReviewExport format) {
+  return format == ReviewExport::Clips;
+}
 bool needs_motion(ReviewExport format) {
   return format == ReviewExport::C3dEvents || format == ReviewExport::Clips;
 }
 
 QString file_suffix(ReviewExport format) {
   switch (format) {
-    case ReviewExport::Csv: return QStringLiteral("csv");
-    case ReviewExport::Json: return QStringLiteral("json");
-    case ReviewExport::Audacity: return QStringLiteral("txt");
-    case ReviewExport::Elan: return QStringLiteral("eaf");
-    case ReviewExport::C3dEvents: return QStringLiteral("c3d");
-    case ReviewExport::Clips: return {};
-    case ReviewExport::KeyPoseSheet: return QStringLiteral("pdf");
-    case ReviewExport::TimelinePng: return QStringLiteral("png");
-    case ReviewExport::TimelinePdf: return QStringLiteral("pdf");
+    case ReviewExport::Csv:
+      return QStringLiteral("csv");
+    case ReviewExport::Json:
+      return QStringLiteral("json");
+    case ReviewExport::Audacity:
+      return QStringLiteral("txt");
+    case ReviewExport::Elan:
+      return QStringLiteral("eaf");
+    case ReviewExport::C3dEvents:
+      return QStringLiteral("c3d");
+    case ReviewExport::Clips:
+      return {};
+    case ReviewExport::KeyPoseSheet:
+      return QStringLiteral("pdf");
+    case ReviewExport::TimelinePng:
+      return QStringLiteral("png");
+    case ReviewExport::TimelinePdf:
+      return QStringLiteral("pdf");
   }
   return {};
 }
@@ -84,12 +96,24 @@ void export_review(ReviewExport format, const QString& path, const ReviewExportI
   if (needs_motion(format) && !in.clip)
     throw FileError(out, "", "this export needs the motion capture, and none is loaded");
   switch (format) {
-    case ReviewExport::Csv: write_key_poses_csv(out, d); return;
-    case ReviewExport::Json: write_key_poses_json(out, d, in.source); return;
-    case ReviewExport::Audacity: write_audacity_labels(out, d); return;
-    case ReviewExport::Elan: write_elan_eaf(out, d, in.source); return;
-    case ReviewExport::C3dEvents: write_c3d_with_key_poses(out, *in.clip, d); return;
-    case ReviewExport::Clips: write_primitive_clips(out, in.source.motion_path, *in.clip, d); return;
+    case ReviewExport::Csv:
+      write_key_poses_csv(out, d);
+      return;
+    case ReviewExport::Json:
+      write_key_poses_json(out, d, in.source);
+      return;
+    case ReviewExport::Audacity:
+      write_audacity_labels(out, d);
+      return;
+    case ReviewExport::Elan:
+      write_elan_eaf(out, d, in.source);
+      return;
+    case ReviewExport::C3dEvents:
+      write_c3d_with_key_poses(out, *in.clip, d);
+      return;
+    case ReviewExport::Clips:
+      write_primitive_clips(out, in.source.motion_path, *in.clip, d);
+      return;
     case ReviewExport::KeyPoseSheet: {
       SheetOptions options;
       options.title = in.title;
@@ -98,8 +122,12 @@ void export_review(ReviewExport format, const QString& path, const ReviewExportI
       write_key_pose_sheet(out, d, in.source, options);
       return;
     }
-    case ReviewExport::TimelinePng: write_timeline_png(path, in.timeline); return;
-    case ReviewExport::TimelinePdf: write_timeline_pdf(path, in.timeline); return;
+    case ReviewExport::TimelinePng:
+      write_timeline_png(path, in.timeline);
+      return;
+    case ReviewExport::TimelinePdf:
+      write_timeline_pdf(path, in.timeline);
+      return;
   }
 }
 

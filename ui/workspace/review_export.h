@@ -18,7 +18,15 @@ struct MotionClip;
 namespace kp::ui {
 
 enum class ReviewExport {
-  Csv, Json, Audacity, Elan, C3dEvents, Clips, KeyPoseSheet, TimelinePng, TimelinePdf
+  Csv,
+  Json,
+  Audacity,
+  Elan,
+  C3dEvents,
+  Clips,
+  KeyPoseSheet,
+  TimelinePng,
+  TimelinePdf
 };
 
 struct ReviewExportInputs {
@@ -27,7 +35,7 @@ struct ReviewExportInputs {
   const MotionClip* clip = nullptr;  // needed by C3D events and clips; figures in the sheet
   QWidget* timeline = nullptr;       // for the pictures
   std::string title;                 // of the key pose sheet
-  std::string language = "en";      // of the key pose sheet ("en" or "ja")
+  std::string language = "en";       // of the key pose sheet ("en" or "ja")
 };
 
 // Clips writes a folder (path is a directory); every other format one file.

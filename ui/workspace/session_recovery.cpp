@@ -7,7 +7,8 @@
 
 namespace kp::ui {
 
-SessionRecovery::SessionRecovery(OpenPerformance* performance, KeyPoseModel* review, QObject* parent)
+SessionRecovery::SessionRecovery(OpenPerformance* performance, KeyPoseModel* review,
+                                 QObject* parent)
     : QObject(parent), review_(review) {
   autosave_ = new SessionAutosave(
       [performance, review] {
@@ -40,7 +41,8 @@ void SessionRecovery::recovered(const QString& recovery_path, const QString& ses
   unsaved_recovery_ = true;
   autosave_->noteEdit();
   // The loaded file is removed only once its content is safe in the new one.
-  if (autosave_->saveNow() && recovery_path != autosave_->recoveryPath()) QFile::remove(recovery_path);
+  if (autosave_->saveNow() && recovery_path != autosave_->recoveryPath())
+    QFile::remove(recovery_path);
 }
 
 void SessionRecovery::windowClosing() {

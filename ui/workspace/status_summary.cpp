@@ -9,8 +9,13 @@
 namespace kp::ui {
 
 StatusSummary::StatusSummary(QWidget* parent)
-    : QWidget(parent), tempo_(new QLabel(this)), beats_(new QLabel(this)),
-      key_poses_(new QLabel(this)), score_(new QLabel(this)), progress_(new QProgressBar(this)), cancel_(new QToolButton(this)) {
+    : QWidget(parent),
+      tempo_(new QLabel(this)),
+      beats_(new QLabel(this)),
+      key_poses_(new QLabel(this)),
+      score_(new QLabel(this)),
+      progress_(new QProgressBar(this)),
+      cancel_(new QToolButton(this)) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(14);
@@ -42,8 +47,9 @@ void StatusSummary::retranslate() {
   beats_->setText(beatText());
   key_poses_->setText(keyPoseText());
   score_->setAccessibleName(tr("Score against the reference"));
-  score_->setToolTip(tr("Detection rate, false detections and F1 of the key poses against the "
-                        "imported reference"));
+  score_->setToolTip(
+      tr("Detection rate, false detections and F1 of the key poses against the "
+         "imported reference"));
   score_->setText(scoreText());
 }
 
@@ -51,7 +57,9 @@ QString StatusSummary::tempoText() const {
   if (bpm_ <= 0) return tr("Tempo: —");
   return tr("Tempo: %1 BPM (beat %2 s)").arg(bpm_, 0, 'f', 1).arg(period_s_, 0, 'f', 3);
 }
-QString StatusSummary::beatText() const { return tr("%n beat(s)", "", beat_count_); }
+QString StatusSummary::beatText() const {
+  return tr("%n beat(s)", "", beat_count_);
+}
 QString StatusSummary::keyPoseText() const {
   return tr("%n key pose(s), %1 reviewed", "", key_pose_count_).arg(reviewed_);
 }

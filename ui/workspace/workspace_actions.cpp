@@ -32,26 +32,38 @@ int nearest_id(const Items& items, double time_s, double tolerance_s) {
 }
 }  // namespace
 
-WorkspaceActions::WorkspaceActions(TimeCursor* cursor, Transport* transport, KeyPoseModel* review_model,
-                                   TimelineWidget* timeline, QWidget* window)
-    : QObject(window), cursor_(cursor), transport_engine_(transport), review_model_(review_model),
-      timeline_(timeline), window_(window) {
-  play_ = make(transport_, tr("Play / pause"), Qt::Key_Space, tr("Play or pause the music and the dance"));
+WorkspaceActions::WorkspaceActions(TimeCursor* cursor, Transport* transport,
+                                   KeyPoseModel* review_model, TimelineWidget* timeline,
+                                   QWidget* window)
+    : QObject(window),
+      cursor_(cursor),
+      transport_engine_(transport),
+      review_model_(review_model),
+      timeline_(timeline),
+      window_(window) {
+  play_ = make(transport_, tr("Play / pause"), Qt::Key_Space,
+               tr("Play or pause the music and the dance"));
   play_->setCheckable(true);
   connect(play_, &QAction::triggered, transport_engine_, &Transport::togglePlay);
   connect(transport_engine_, &Transport::playingChanged, play_, &QAction::setChecked);
 
-  connect(make(transport_, tr("Back one frame"), Qt::Key_Left, tr("Move the cursor one motion frame back")),
+  connect(make(transport_, tr("Back one frame"), Qt::Key_Left,
+               tr("Move the cursor one motion frame back")),
           &QAction::triggered, this, [this] { stepFrames(-1); });
-  connect(make(transport_, tr("Forward one frame"), Qt::Key_Right, tr("Move the cursor one motion frame on")),
+  connect(make(transport_, tr("Forward one frame"), Qt::Key_Right,
+               tr("Move the cursor one motion frame on")),
           &QAction::triggered, this, [this] { stepFrames(1); });
-  connect(make(transport_, tr("Back ten frames"), Qt::ALT | Qt::Key_Left, tr("Move the cursor ten frames back")),
+  connect(make(transport_, tr("Back ten frames"), Qt::ALT | Qt::Key_Left,
+               tr("Move the cursor ten frames back")),
           &QAction::triggered, this, [this] { stepFrames(-10); });
-  connect(make(transport_, tr("Forward ten frames"), Qt::ALT | Qt::Key_Right, tr("Move the cursor ten frames on")),
+  connect(make(transport_, tr("Forward ten frames"), Qt::ALT | Qt::Key_Right,
+               tr("Move the cursor ten frames on")),
           &QAction::triggered, this, [this] { stepFrames(10); });
-  connect(make(transport_, tr("Previous key pose"), Qt::CTRL | Qt::Key_Left, tr("Go to the previous key pose")),
+  connect(make(transport_, tr("Previous key pose"), Qt::CTRL | Qt::Key_Left,
+               tr("Go to the previous key pose")),
           &QAction::triggered, this, [this] { goToKeyPose(-1); });
-  connect(make(transport_, tr("Next key pose"), Qt::CTRL | Qt::Key_Right, tr("Go to the next key pose")),
+  connect(make(transport_, tr("Next key pose"), Qt::CTRL | Qt::Key_Right,
+               tr("Go to the next key pose")),
           &QAction::triggered, this, [this] { goToKeyPose(1); });
   connect(make(transport_, tr("Previous beat"), Qt::Key_PageUp, tr("Go to the previous beat")),
           &QAction::triggered, this, [this] { goToBeat(-1); });
@@ -59,32 +71,40 @@ WorkspaceActions::WorkspaceActions(TimeCursor* cursor, Transport* transport, Key
           &QAction::triggered, this, [this] { goToBeat(1); });
 
   speeds_ = new QActionGroup(this);
-  const struct { double rate; const char* text; Qt::Key key; } rates[] = {
-      {1.0, QT_TR_NOOP("Normal speed"), Qt::Key_8},
-      {0.5, QT_TR_NOOP("Half speed"), Qt::Key_9},
-      {0.25, QT_TR_NOOP("Quarter speed"), Qt::Key_0}};
+  const struct {
+    double rate;
+    const char* text;
+    Qt::Key key;
+  } rates[] = {{1.0, QT_TR_NOOP("Normal speed"), Qt::Key_8},
+               {0.5, QT_TR_NOOP("Half speed"), Qt::Key_9},
+               {0.25, QT_TR_NOOP("Quarter speed"), Qt::Key_0}};
   for (const auto& r : rates) {
     QAction* a = make(transport_, tr(r.text), r.key, tr("Play at this speed"));
     a->setCheckable(true);
     a->setChecked(r.rate == 1.0);
     a->setActionGroup(speeds_);
     const double rate = r.rate;
-    connect(a, &QAction::triggered, transport_engine_, [this, rate] { transport_engine_->setRate(rate); });
+    connect(a, &QAction::triggered, transport_engine_,
+            [this, rate] { transport_engine_->setRate(rate); });
   }
 
-  connect(make(review_, tr("Accept and next"), Qt::Key_A, tr("Accept the key pose at the cursor and go to the next one to review")),
+  connect(make(review_, tr("Accept and next"), Qt::Key_A,
+               tr("Accept the key pose at the cursor and go to the next one to review")),
           &QAction::triggered, this, [this] { review(true); });
-  connect(make(review_, tr("Reject and next"), Qt::Key_R, tr("Reject the key pose at the cursor and go to the next one to review")),
+  connect(make(review_, tr("Reject and next"), Qt::Key_R,
+               tr("Reject the key pose at the cursor and go to the next one to review")),
           &QAction::triggered, this, [this] { review(false); });
-  QAction* add = make(review_, tr("Add key pose"), Qt::Key_Return, tr("Add a key pose at the cursor"));
+  QAction* add =
+      make(review_, tr("Add key pose"), Qt::Key_Return, tr("Add a key pose at the cursor"));
   add->setShortcuts({QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)});
   connect(add, &QAction::triggered, this, [this] {
     if (!keyPoseAtCursor()) review_model_->addKeyPose(cursor_->time());
   });
-  connect(make(review_, tr("Delete key pose"), Qt::Key_Delete, tr("Remove the key pose at the cursor")),
-          &QAction::triggered, this, [this] {
-            if (const int id = keyPoseAtCursor()) review_model_->deleteKeyPose(id);
-          });
+  connect(
+      make(review_, tr("Delete key pose"), Qt::Key_Delete, tr("Remove the key pose at the cursor")),
+      &QAction::triggered, this, [this] {
+        if (const int id = keyPoseAtCursor()) review_model_->deleteKeyPose(id);
+      });
   // Beat lines a master corrects (issue 8); dragging one on the timeline moves it.
   connect(make(review_, tr("Add beat"), Qt::Key_B, tr("Add a beat line at the cursor")),
           &QAction::triggered, this, [this] {
@@ -110,20 +130,26 @@ WorkspaceActions::WorkspaceActions(TimeCursor* cursor, Transport* transport, Key
           &QAction::triggered, vp, &TimelineViewport::zoomOut);
   connect(make(view_, tr("Zoom to fit"), Qt::CTRL | Qt::Key_0, tr("Show the whole performance")),
           &QAction::triggered, vp, &TimelineViewport::zoomToFit);
-  connect(make(view_, tr("Zoom to selection"), Qt::Key_Z, tr("Show the time range selected with Shift+drag")),
+  connect(make(view_, tr("Zoom to selection"), Qt::Key_Z,
+               tr("Show the time range selected with Shift+drag")),
           &QAction::triggered, timeline_, &TimelineWidget::zoomToSelection);
-  connect(make(view_, tr("Scroll left"), Qt::SHIFT | Qt::Key_Left, tr("Move the view back by a tenth")),
-          &QAction::triggered, vp, [vp] { vp->panByFraction(-0.1); });
-  connect(make(view_, tr("Scroll right"), Qt::SHIFT | Qt::Key_Right, tr("Move the view on by a tenth")),
-          &QAction::triggered, vp, [vp] { vp->panByFraction(0.1); });
-  QAction* log = make(view_, tr("Logarithmic frequency"), Qt::Key_L, tr("Spectrogram frequency axis: logarithmic or linear"));
+  connect(
+      make(view_, tr("Scroll left"), Qt::SHIFT | Qt::Key_Left, tr("Move the view back by a tenth")),
+      &QAction::triggered, vp, [vp] { vp->panByFraction(-0.1); });
+  connect(
+      make(view_, tr("Scroll right"), Qt::SHIFT | Qt::Key_Right, tr("Move the view on by a tenth")),
+      &QAction::triggered, vp, [vp] { vp->panByFraction(0.1); });
+  QAction* log = make(view_, tr("Logarithmic frequency"), Qt::Key_L,
+                      tr("Spectrogram frequency axis: logarithmic or linear"));
   log->setCheckable(true);
   log->setChecked(timeline_->logFrequency());
   connect(log, &QAction::toggled, timeline_, &TimelineWidget::setLogFrequency);
 
-  connect(make(offset_, tr("Music earlier by 10 ms"), Qt::Key_BracketLeft, tr("Nudge the offset between music and motion by -10 ms")),
+  connect(make(offset_, tr("Music earlier by 10 ms"), Qt::Key_BracketLeft,
+               tr("Nudge the offset between music and motion by -10 ms")),
           &QAction::triggered, this, [this] { emit offsetNudged(-kOffsetNudge_s); });
-  connect(make(offset_, tr("Music later by 10 ms"), Qt::Key_BracketRight, tr("Nudge the offset between music and motion by +10 ms")),
+  connect(make(offset_, tr("Music later by 10 ms"), Qt::Key_BracketRight,
+               tr("Nudge the offset between music and motion by +10 ms")),
           &QAction::triggered, this, [this] { emit offsetNudged(kOffsetNudge_s); });
 }
 

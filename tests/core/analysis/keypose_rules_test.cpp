@@ -123,7 +123,7 @@ TEST(KeyposeRules, OneLimbIsNotEnoughUnlessAsked) {
   SpeedCurveBuilder b(6.0, 120.0);
   const std::vector<double> k = {1.0, 2.0, 3.0, 4.0};
   b.stops(Part::LeftHand, k, 0.5).stops(Part::Com, k, 0.2);
-  b.constant(Part::RightHand, 0.0, 6.0, 0.8);                   // never stops
+  b.constant(Part::RightHand, 0.0, 6.0, 0.8);  // never stops
   b.constant(Part::LeftFoot, 0.0, 6.0, 0.5).constant(Part::RightFoot, 0.0, 6.0, 0.5);
   const BeatTrack beats = beats_every(0.5, 0.5, 5.5);
   Parameters p;

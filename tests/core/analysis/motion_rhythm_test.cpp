@@ -157,11 +157,14 @@ TEST(MotionRhythm, FollowsAnAccelerando) {
     // The local period follows: near the start and near the end within 5 % of the truth's.
     ASSERT_EQ(beats.local_period_s.size(), beats.times_s.size());
     for (double at : {8.0, 34.0}) {
-      const auto e = std::lower_bound(beats.times_s.begin(), beats.times_s.end(), at) - beats.times_s.begin();
+      const auto e =
+          std::lower_bound(beats.times_s.begin(), beats.times_s.end(), at) - beats.times_s.begin();
       const auto t = std::lower_bound(d.beats.begin(), d.beats.end(), at) - d.beats.begin();
       ASSERT_LT(std::size_t(e), beats.times_s.size());
       ASSERT_LT(std::size_t(t) + 1, d.beats.size());
-      EXPECT_NEAR(beats.local_period_s[std::size_t(e)] / (d.beats[std::size_t(t) + 1] - d.beats[std::size_t(t)]), 1.0, 0.05)
+      EXPECT_NEAR(beats.local_period_s[std::size_t(e)] /
+                      (d.beats[std::size_t(t) + 1] - d.beats[std::size_t(t)]),
+                  1.0, 0.05)
           << from << " -> " << to << " at " << at << " s";
     }
   }
@@ -170,11 +173,13 @@ TEST(MotionRhythm, FollowsAnAccelerando) {
 // A tempo step (90 to 110 BPM within 2 s, `keypose synth --tempo-map`): the local period is each
 // side's, away from the step, and the key poses' beats are found on both sides.
 TEST(MotionRhythm, FollowsATempoStep) {
-  const KnownDance d = known_dance(733, 90.0, std::nullopt, 150.0, "0:90,20:90,22:110,45:110", 45.0);
+  const KnownDance d =
+      known_dance(733, 90.0, std::nullopt, 150.0, "0:90,20:90,22:110,45:110", 45.0);
   const BeatTrack beats = motion_beats(d);
   ASSERT_GT(beats.times_s.size(), 20u);
   for (auto [at, bpm] : {std::pair{10.0, 90.0}, std::pair{32.0, 110.0}}) {
-    const auto e = std::lower_bound(beats.times_s.begin(), beats.times_s.end(), at) - beats.times_s.begin();
+    const auto e =
+        std::lower_bound(beats.times_s.begin(), beats.times_s.end(), at) - beats.times_s.begin();
     ASSERT_LT(std::size_t(e), beats.times_s.size());
     EXPECT_NEAR(beats.local_period_s[std::size_t(e)] * bpm / 60.0, 1.0, 0.04) << at << " s";
   }

@@ -54,7 +54,7 @@ TEST(FindStops, DefaultSpansCoverEachMinimumJerkStop) {
 
 TEST(FindStops, PaperKeepsOneMinimumPerStopAndDefaultIgnoresAWobble) {
   SpeedCurveBuilder b(4.0, 120.0);
-  b.stops(Part::Com, {1.0, 2.0, 3.0}, 0.3);          // peaks of 0.56 m/s: three stops
+  b.stops(Part::Com, {1.0, 2.0, 3.0}, 0.3);  // peaks of 0.56 m/s: three stops
   b.stroke(Part::Com, 3.2, 3.6, 0.012);  // a wobble to 0.056 m/s: over `stop`, under 1.25 × stop
   std::vector<Candidate> paper, robust;
   find_stops(b.curves(), Part::Com, kHand, RuleVariant::Paper, paper);

@@ -20,8 +20,8 @@ std::shared_ptr<const AudioBuffer> clicks(double duration_s) {
     const auto start = std::size_t(t * a->sample_rate);
     for (std::size_t i = 0; i < 400 && start + i < a->samples.size(); ++i) {
       state = state * 1664525u + 1013904223u;
-      a->samples[start + i] = 0.8f * (float(state >> 8) / float(1 << 24) * 2.0f - 1.0f) *
-                              std::exp(-float(i) / 80.0f);
+      a->samples[start + i] =
+          0.8f * (float(state >> 8) / float(1 << 24) * 2.0f - 1.0f) * std::exp(-float(i) / 80.0f);
     }
   }
   return a;

@@ -100,8 +100,8 @@ TEST(AnnotationDocument, JsonRoundTripKeepsEverything) {
   const AnnotationDocument back = annotation_from_json(annotation_to_json(d));
   d.provenance = {};  // stored beside the annotations, not inside them
   EXPECT_EQ(back, d);
-  EXPECT_EQ(provenance_from_json(provenance_to_json(Provenance{{{"a", 1}}, "0.1", "2026", "music",
-                                                              "music"})),
+  EXPECT_EQ(provenance_from_json(
+                provenance_to_json(Provenance{{{"a", 1}}, "0.1", "2026", "music", "music"})),
             (Provenance{{{"a", 1}}, "0.1", "2026", "music", "music"}));
 }
 

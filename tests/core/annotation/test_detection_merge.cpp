@@ -25,7 +25,8 @@ const KeyPose* at(const AnnotationDocument& d, double t) {
 }
 
 TEST(DetectionMerge, FreshDocumentHoldsTheDetectionAndItsProvenance) {
-  const AnnotationDocument d = document_from_analysis(detection({1.2, 2.6}), "2026-12-14T10:00:00Z");
+  const AnnotationDocument d =
+      document_from_analysis(detection({1.2, 2.6}), "2026-12-14T10:00:00Z");
   ASSERT_EQ(d.key_poses().size(), 2u);
   EXPECT_EQ(d.key_poses()[0].status, KeyPoseStatus::Detected);
   EXPECT_EQ(d.key_poses()[0].detected_time_s, 1.2);

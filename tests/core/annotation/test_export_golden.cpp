@@ -16,7 +16,8 @@
 namespace kp {
 namespace {
 
-const std::filesystem::path kGolden = std::filesystem::path(KP_SOURCE_DIR) / "tests/core/annotation/golden";
+const std::filesystem::path kGolden =
+    std::filesystem::path(KP_SOURCE_DIR) / "tests/core/annotation/golden";
 constexpr const char* kVersionToken = "@PROGRAM_VERSION@";
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -36,10 +37,13 @@ void expect_golden(const std::string& name, const std::string& actual) {
   EXPECT_EQ(actual, expected) << "golden file " << path;
 }
 
-TEST(ExportGolden, Csv) { expect_golden("keyposes.csv", key_poses_csv(test::reviewed_document())); }
+TEST(ExportGolden, Csv) {
+  expect_golden("keyposes.csv", key_poses_csv(test::reviewed_document()));
+}
 
 TEST(ExportGolden, Json) {
-  expect_golden("keyposes.json", key_poses_json(test::reviewed_document(), test::reviewed_source()));
+  expect_golden("keyposes.json",
+                key_poses_json(test::reviewed_document(), test::reviewed_source()));
 }
 
 TEST(ExportGolden, AudacityLabels) {
@@ -99,7 +103,8 @@ std::string tiny_bvh(const std::filesystem::path& dir) {
   doc.frame_time = 0.1;
   doc.frame_count = 10;
   for (int f = 0; f < doc.frame_count; ++f)
-    for (double v : {f * 1.0, 90.0, 0.0, f * 2.0, 0.0, 0.0, 0.0, f * 3.0, 0.0}) doc.values.push_back(v);
+    for (double v : {f * 1.0, 90.0, 0.0, f * 2.0, 0.0, 0.0, 0.0, f * 3.0, 0.0})
+      doc.values.push_back(v);
   const std::string path = (dir / "小さな踊り.bvh").string();
   write_bvh_document(path, doc);
   return path;
@@ -118,7 +123,8 @@ TEST(ExportGolden, PrimitiveClipsAsBvh) {
   const MotionClip clip = load_motion(bvh);
   const auto paths = write_primitive_clips((dir / "out").string(), bvh, clip, three_key_poses());
   ASSERT_EQ(paths.size(), 2u);
-  EXPECT_EQ(std::filesystem::path(paths[0]).filename().string(), "小さな踊り_primitive_01_0.100-0.400.bvh");
+  EXPECT_EQ(std::filesystem::path(paths[0]).filename().string(),
+            "小さな踊り_primitive_01_0.100-0.400.bvh");
   expect_golden("primitive_01.bvh", test::read_file(paths[0]));
   expect_golden("primitive_02.bvh", test::read_file(paths[1]));
 }

@@ -34,7 +34,8 @@ void expect_valid_pdf(const std::string& pdf) {
   EXPECT_NE(pdf.find("/Size " + std::to_string(count)), std::string::npos);
   // Every stream's /Length is its real length.
   const std::regex stream("/Length (\\d+) >>\nstream\n");
-  for (auto it = std::sregex_iterator(pdf.begin(), pdf.end(), stream); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(pdf.begin(), pdf.end(), stream); it != std::sregex_iterator();
+       ++it) {
     const std::size_t start = std::size_t(it->position() + it->length());
     const std::size_t length = std::stoul((*it)[1]);
     EXPECT_EQ(pdf.compare(start + length, 9, "endstream"), 0);
@@ -48,7 +49,7 @@ TEST(PdfWriter, TextRunsFontsAndWidths) {
   const std::string bytes = pdf.bytes();
   expect_valid_pdf(bytes);
   EXPECT_NE(bytes.find("(Key \\(1\\) \\\\ ) Tj"), std::string::npos);
-  EXPECT_NE(bytes.find("<624B> Tj"), std::string::npos);  // 手 = U+624B in the CID font
+  EXPECT_NE(bytes.find("<624B> Tj"), std::string::npos);        // 手 = U+624B in the CID font
   EXPECT_NE(bytes.find("( end \\351) Tj"), std::string::npos);  // é in WinAnsi
   EXPECT_NE(bytes.find("/Title <FEFF4F1A6D2578D068AF5C71>"), std::string::npos);
   EXPECT_NE(bytes.find("50.57 821.89 Td"), std::string::npos);  // x advanced; y from the top
@@ -71,7 +72,7 @@ TEST(KeyPoseSheet, HeaderTableAndStrips) {
                            "(rejected) Tj", "(left_hand, com) Tj", "(Reviewed: 4 / 5   "})
     EXPECT_NE(pdf.find(text), std::string::npos) << text;
   EXPECT_NE(pdf.find("<624B30925408308F305B308B> Tj"), std::string::npos);  // 手を合わせる
-  EXPECT_EQ(pdf.find("/Count 1 "), pdf.find("/Count"));  // one page
+  EXPECT_EQ(pdf.find("/Count 1 "), pdf.find("/Count"));                     // one page
   // Japanese labels.
   options.language = "ja";
   const std::string ja = key_pose_sheet_pdf(d, test::reviewed_source(), options);

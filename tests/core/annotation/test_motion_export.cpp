@@ -49,7 +49,8 @@ TEST(MotionExport, C3dCarriesTheKeyPosesAsEvents) {
   }
   expect_same_frames(back, clip, 0, clip.frame_count);
   AnnotationDocument crowded;
-  for (int i = 0; i < 300; ++i) crowded.insert_key_pose({0, 0.01 * i, KeyPoseStatus::Added, "", {}, {}});
+  for (int i = 0; i < 300; ++i)
+    crowded.insert_key_pose({0, 0.01 * i, KeyPoseStatus::Added, "", {}, {}});
   EXPECT_THROW(write_c3d_with_key_poses(path, clip, crowded), FileError);
 }
 
@@ -73,7 +74,8 @@ TEST(MotionExport, PrimitivesOfARealBvhAreCutFromTheFile) {
   ASSERT_EQ(paths.size(), 3u);
   EXPECT_EQ(std::filesystem::path(paths[0]).filename().string(),
             "dataset-1_dance-short_normal_001_primitive_01_0.512-1.216.bvh");
-  const int first = int(std::lround(1.216 * clip.frame_rate)), last = int(std::lround(2.624 * clip.frame_rate));
+  const int first = int(std::lround(1.216 * clip.frame_rate)),
+            last = int(std::lround(2.624 * clip.frame_rate));
   // The cut is read with the original's axes and units (a short excerpt may look different to the
   // reader's guess).
   MotionLoadOptions same;
@@ -83,13 +85,16 @@ TEST(MotionExport, PrimitivesOfARealBvhAreCutFromTheFile) {
 }
 
 TEST(MotionExport, PrimitivesOfARealC3dAreC3dClips) {
-  const std::string c3d = std::string(KP_SHARED_DATA_DIR) + "/c3d/c3d_org_sample13_phoenix_dance/Dance1.c3d";
+  const std::string c3d =
+      std::string(KP_SHARED_DATA_DIR) + "/c3d/c3d_org_sample13_phoenix_dance/Dance1.c3d";
   const MotionClip clip = load_motion(c3d);
   AnnotationDocument d;
   for (double t : {1.0, 2.5, 4.0}) d.insert_key_pose({0, t, KeyPoseStatus::Accepted, "", {}, t});
-  const auto paths = write_primitive_clips(test::fresh_directory("clips_c3d").string(), c3d, clip, d);
+  const auto paths =
+      write_primitive_clips(test::fresh_directory("clips_c3d").string(), c3d, clip, d);
   ASSERT_EQ(paths.size(), 2u);
-  const int first = int(std::lround(2.5 * clip.frame_rate)), last = int(std::lround(4.0 * clip.frame_rate));
+  const int first = int(std::lround(2.5 * clip.frame_rate)),
+            last = int(std::lround(4.0 * clip.frame_rate));
   const MotionClip second = load_motion(paths[1]);
   EXPECT_DOUBLE_EQ(second.frame_rate, clip.frame_rate);
   expect_same_frames(second, clip, first, last - first + 1);

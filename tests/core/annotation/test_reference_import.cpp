@@ -12,12 +12,15 @@ namespace kp {
 namespace {
 namespace fs = std::filesystem;
 
-std::vector<double> active_times(const AnnotationDocument& d) { return d.active_key_pose_times(); }
+std::vector<double> active_times(const AnnotationDocument& d) {
+  return d.active_key_pose_times();
+}
 
 void expect_times(const std::vector<double>& actual, const std::vector<double>& expected,
                   double tolerance) {
   ASSERT_EQ(actual.size(), expected.size());
-  for (std::size_t i = 0; i < actual.size(); ++i) EXPECT_NEAR(actual[i], expected[i], tolerance) << i;
+  for (std::size_t i = 0; i < actual.size(); ++i)
+    EXPECT_NEAR(actual[i], expected[i], tolerance) << i;
 }
 
 std::string error_of(const fs::path& p) {
@@ -129,8 +132,9 @@ TEST(ReferenceImport, MalformedFilesGiveOneClearError) {
   EXPECT_EQ(error_of(f), f.string() + " (line 3): malformed XML: </TIER> closes <TIME_ORDER>");
   std::ofstream(f) << "<ANNOTATION_DOCUMENT><TIME_ORDER><TIME_SLOT TIME_SLOT_ID=\"ts1\" "
                       "TIME_VALUE=\"1.5\"/></TIME_ORDER></ANNOTATION_DOCUMENT>";
-  EXPECT_EQ(error_of(f), f.string() + " (line 1): TIME_VALUE \"1.5\" is not a whole number of "
-                                      "milliseconds");
+  EXPECT_EQ(error_of(f), f.string() +
+                             " (line 1): TIME_VALUE \"1.5\" is not a whole number of "
+                             "milliseconds");
   std::ofstream(f) << "<ANNOTATION_DOCUMENT><TIME_ORDER/><TIER><ANNOTATION><ALIGNABLE_ANNOTATION "
                       "TIME_SLOT_REF1=\"ts9\"/></ANNOTATION></TIER></ANNOTATION_DOCUMENT>";
   EXPECT_EQ(error_of(f), f.string() + " (line 1): annotation refers to an unknown time slot");

@@ -17,7 +17,9 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
 
 std::string load_error(const fs::path& p) {
   try {
@@ -92,14 +94,17 @@ TEST(SessionFile, OtherVersionsAndMalformedFilesGiveOneClearError) {
   const fs::path dir = fresh_dir("errors");
   const fs::path f = dir / "bad.json";
   write(f, R"({"schema": "keypose.session/2", "inputs": {}})");
-  EXPECT_EQ(load_error(f), f.string() + " (schema): written by a newer Keypose Studio (schema "
-                           "\"keypose.session/2\"); this version reads \"keypose.session/1\"");
+  EXPECT_EQ(load_error(f), f.string() +
+                               " (schema): written by a newer Keypose Studio (schema "
+                               "\"keypose.session/2\"); this version reads \"keypose.session/1\"");
   write(f, R"({"schema": "keypose.session/0"})");
-  EXPECT_EQ(load_error(f), f.string() + " (schema): an older session format "
-                           "(\"keypose.session/0\") that this version cannot read");
+  EXPECT_EQ(load_error(f), f.string() +
+                               " (schema): an older session format "
+                               "(\"keypose.session/0\") that this version cannot read");
   write(f, R"({"schema": "keypose.analysis/1"})");
-  EXPECT_EQ(load_error(f), f.string() + " (schema): not a Keypose session (schema "
-                           "\"keypose.analysis/1\")");
+  EXPECT_EQ(load_error(f), f.string() +
+                               " (schema): not a Keypose session (schema "
+                               "\"keypose.analysis/1\")");
   write(f, "{\n  \"schema\": \"keypose.session/1\",\n  \"inputs\": {\"offset_s\": 0.5,,}\n}");
   EXPECT_EQ(load_error(f).rfind(f.string() + " (line 3, column 30): not valid JSON", 0), 0u)
       << load_error(f);
@@ -111,8 +116,9 @@ TEST(SessionFile, OtherVersionsAndMalformedFilesGiveOneClearError) {
   EXPECT_EQ(load_error(f), f.string() + " (annotations.key_poses[0].time_s): missing");
   write(f, "");
   EXPECT_EQ(load_error(f).rfind(f.string() + " (line 1, column 1): not valid JSON", 0), 0u);
-  EXPECT_EQ(load_error(dir / "absent.json").rfind((dir / "absent.json").string() + ": cannot open", 0),
-            0u);
+  EXPECT_EQ(
+      load_error(dir / "absent.json").rfind((dir / "absent.json").string() + ": cannot open", 0),
+      0u);
   write(f, "[1, 2]");
   EXPECT_EQ(load_error(f), f.string() + " (top level): not a Keypose session");
 }

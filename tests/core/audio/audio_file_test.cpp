@@ -9,7 +9,8 @@
 
 namespace {
 
-const std::string kSample = std::string(KP_SHARED_DATA_DIR) + "/beat_audio/madmom_sample/sample.wav";
+const std::string kSample =
+    std::string(KP_SHARED_DATA_DIR) + "/beat_audio/madmom_sample/sample.wav";
 
 TEST(AudioFile, ReadsTheMadmomSampleRateAndLength) {
   const kp::AudioBuffer audio = kp::load_audio(kSample);

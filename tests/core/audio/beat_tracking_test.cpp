@@ -17,8 +17,10 @@ namespace {
 using kp::BeatTrackerParams;
 using kp::testing::PieceSpec;
 
-PieceSpec piece_spec(double rate, double bpm0, double bpm1, bool drums, double offbeat, double intro, int seed) {
-  return kp::testing::piece_spec(rate, bpm0, bpm1, drums, offbeat, intro, std::uint32_t(seed), 30.0);
+PieceSpec piece_spec(double rate, double bpm0, double bpm1, bool drums, double offbeat,
+                     double intro, int seed) {
+  return kp::testing::piece_spec(rate, bpm0, bpm1, drums, offbeat, intro, std::uint32_t(seed),
+                                 30.0);
 }
 
 // Untrimmed F-measure (+-70 ms): the start of the piece counts too.
@@ -30,7 +32,8 @@ TEST(BeatTracking, ConstantTempoFrom70To140BpmWithoutOctaveErrors) {
   int seed = 1;
   for (double bpm : {70.0, 84.0, 97.0, 111.0, 126.0, 140.0}) {
     for (bool drums : {false, true}) {
-      const auto piece = kp::testing::make_piece(piece_spec(44100, bpm, bpm, drums, 0.0, 0.0, seed++));
+      const auto piece =
+          kp::testing::make_piece(piece_spec(44100, bpm, bpm, drums, 0.0, 0.0, seed++));
       const kp::AudioAnalysis a = kp::analyze_audio(piece.audio, {});
       EXPECT_GE(f_measure(piece, a.beats), 0.97) << bpm << " BPM, drums " << drums;
       EXPECT_NEAR(a.beats.bpm, bpm, 0.01 * bpm) << bpm << " BPM, drums " << drums;
@@ -40,7 +43,8 @@ TEST(BeatTracking, ConstantTempoFrom70To140BpmWithoutOctaveErrors) {
 
 TEST(BeatTracking, PaperModeFindsTheConstantTempo) {
   for (double bpm : {85.0, 104.0, 132.0}) {
-    const auto piece = kp::testing::make_piece(piece_spec(32000, bpm, bpm, true, 0.0, 0.0, int(bpm)));
+    const auto piece =
+        kp::testing::make_piece(piece_spec(32000, bpm, bpm, true, 0.0, 0.0, int(bpm)));
     BeatTrackerParams p;
     p.mode = BeatTrackerParams::Mode::Paper;
     const kp::AudioAnalysis a = kp::analyze_audio(piece.audio, p);
@@ -55,15 +59,17 @@ TEST(BeatTracking, FollowsAccelerandoAndRitardandoWherePaperModeCannot) {
     double rate, bpm0, bpm1;
     bool drums;
   };
-  for (const Case& c : {Case{22050, 80, 125, true}, Case{32000, 90, 135, false}, Case{48000, 130, 95, true},
-                        Case{44100, 75, 110, false}}) {
-    const auto piece = kp::testing::make_piece(piece_spec(c.rate, c.bpm0, c.bpm1, c.drums, 0.0, 0.0, 5));
+  for (const Case& c : {Case{22050, 80, 125, true}, Case{32000, 90, 135, false},
+                        Case{48000, 130, 95, true}, Case{44100, 75, 110, false}}) {
+    const auto piece =
+        kp::testing::make_piece(piece_spec(c.rate, c.bpm0, c.bpm1, c.drums, 0.0, 0.0, 5));
     const kp::AudioAnalysis a = kp::analyze_audio(piece.audio, {});
     EXPECT_GE(f_measure(piece, a.beats), 0.95) << c.bpm0 << " -> " << c.bpm1;
     ASSERT_GT(a.beats.local_period_s.size(), 10u);
     // The local period follows the tempo: near 60/bpm0 at the start, 60/bpm1 at the end.
     EXPECT_NEAR(a.beats.local_period_s[2], 60.0 / c.bpm0, 0.05 * 60.0 / c.bpm0);
-    EXPECT_NEAR(a.beats.local_period_s[a.beats.local_period_s.size() - 3], 60.0 / c.bpm1, 0.05 * 60.0 / c.bpm1);
+    EXPECT_NEAR(a.beats.local_period_s[a.beats.local_period_s.size() - 3], 60.0 / c.bpm1,
+                0.05 * 60.0 / c.bpm1);
     BeatTrackerParams paper;
     paper.mode = BeatTrackerParams::Mode::Paper;
     EXPECT_LT(f_measure(piece, kp::analyze_audio(piece.audio, paper).beats), 0.8)
@@ -98,7 +104,8 @@ TEST(BeatTracking, NoBeatsInAnIntroOrABreakOfSilence) {
   auto piece = kp::testing::make_piece(spec);
   // A 6-second break: silence from 20 to 26 s (the notes ringing into it are cut).
   const double gap0 = 20.0, gap1 = 26.0;
-  for (std::size_t i = std::size_t(gap0 * 44100); i < std::size_t(gap1 * 44100); ++i) piece.audio.samples[i] = 0.0f;
+  for (std::size_t i = std::size_t(gap0 * 44100); i < std::size_t(gap1 * 44100); ++i)
+    piece.audio.samples[i] = 0.0f;
   std::vector<double> truth;
   for (double b : piece.beats)
     if (b < gap0 || b >= gap1) truth.push_back(b);
@@ -106,7 +113,8 @@ TEST(BeatTracking, NoBeatsInAnIntroOrABreakOfSilence) {
   const kp::AudioAnalysis a = kp::analyze_audio(piece.audio, {});
   ASSERT_FALSE(a.beats.times_s.empty());
   EXPECT_GT(a.beats.times_s.front(), 7.0 - 0.02) << "a beat in the intro";
-  for (double t : a.beats.times_s) EXPECT_FALSE(t > gap0 + 0.1 && t < gap1 - 0.02) << "a beat in the break at " << t;
+  for (double t : a.beats.times_s)
+    EXPECT_FALSE(t > gap0 + 0.1 && t < gap1 - 0.02) << "a beat in the break at " << t;
   EXPECT_GE(f_measure(piece, a.beats), 0.95);
   for (double c : a.beats.confidence) {
     EXPECT_GE(c, 0.0);
@@ -117,7 +125,8 @@ TEST(BeatTracking, NoBeatsInAnIntroOrABreakOfSilence) {
 TEST(BeatTracking, WorksAt8And192kHz) {
   // A 1024-sample window is 128 ms at 8 kHz and 5.3 ms at 192 kHz; the beats stay on time.
   for (double rate : {8000.0, 192000.0}) {
-    const auto piece = kp::testing::make_piece(kp::testing::piece_spec(rate, 104, 104, true, 0.5, 2.0, 5, 20.0));
+    const auto piece =
+        kp::testing::make_piece(kp::testing::piece_spec(rate, 104, 104, true, 0.5, 2.0, 5, 20.0));
     const kp::AudioAnalysis a = kp::analyze_audio(piece.audio, {});
     EXPECT_GE(f_measure(piece, a.beats), 0.97) << rate;
     double sum = 0.0;
@@ -138,7 +147,8 @@ TEST(BeatTracking, MadmomSampleMatchesItsHandAnnotatedBeats) {
   std::vector<double> truth;
   std::string line;
   while (std::getline(in, line))
-    if (!line.empty() && line[0] != '#') truth.push_back(std::stod(line));  // "time<TAB>bar position"
+    if (!line.empty() && line[0] != '#')
+      truth.push_back(std::stod(line));  // "time<TAB>bar position"
   ASSERT_EQ(truth.size(), 4u);
   const kp::AudioAnalysis a = kp::analyze_audio(kp::load_audio(dir + "sample.wav"), {});
   // The annotation says 87.5 BPM with 175 as the other reading (sample.tempo); madmom's own

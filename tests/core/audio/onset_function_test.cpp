@@ -12,7 +12,8 @@
 namespace {
 
 // eq. 1-2 written out as literally as possible, in double.
-double literal_d(const std::vector<float>& prev, const std::vector<float>& cur, const std::vector<float>& next) {
+double literal_d(const std::vector<float>& prev, const std::vector<float>& cur,
+                 const std::vector<float>& next) {
   const int bins = int(cur.size());
   double sum = 0.0;
   for (int f = 0; f < bins; ++f) {
@@ -37,7 +38,8 @@ TEST(OnsetFunction, MatchesTheLiteralEquationsForEverySize) {
         next[f] = cur[f] + u(rng) - 0.4f;
       }
       const double expected = literal_d(prev, cur, next);
-      EXPECT_NEAR(kp::onset_sum(prev.data(), cur.data(), next.data(), bins), expected, 1e-5 * (1.0 + expected))
+      EXPECT_NEAR(kp::onset_sum(prev.data(), cur.data(), next.data(), bins), expected,
+                  1e-5 * (1.0 + expected))
           << bins << " bins";
     }
   }
@@ -85,7 +87,8 @@ TEST(Spectrogram, OneOrTwoThreadsGiveTheSameResult) {
   kp::StftSettings one, two;
   one.threads = 1;
   two.threads = 2;
-  const kp::StftResult a = kp::compute_stft_onsets(audio, one), b = kp::compute_stft_onsets(audio, two);
+  const kp::StftResult a = kp::compute_stft_onsets(audio, one),
+                       b = kp::compute_stft_onsets(audio, two);
   EXPECT_EQ(a.onset.values, b.onset.values);
   EXPECT_EQ(a.spectrogram.power, b.spectrogram.power);
   EXPECT_EQ(a.low_power, b.low_power);
@@ -113,7 +116,8 @@ TEST(Spectrogram, FrameTimeIsTheWindowCentre) {
 TEST(Spectrogram, StoresBinsUpToTheDisplayLimitAndAFullScaleSineNearOne) {
   kp::AudioBuffer audio;
   audio.sample_rate = 44100;
-  for (int i = 0; i < 44100; ++i) audio.samples.push_back(float(std::sin(2 * M_PI * 1000.0 * i / 44100.0)));
+  for (int i = 0; i < 44100; ++i)
+    audio.samples.push_back(float(std::sin(2 * M_PI * 1000.0 * i / 44100.0)));
   kp::StftSettings settings;
   settings.stored_max_hz = 3000.0;
   const kp::StftResult r = kp::compute_stft_onsets(audio, settings);

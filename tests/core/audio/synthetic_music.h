@@ -16,18 +16,19 @@ namespace kp::testing {
 struct PieceSpec {
   double rate = 44100.0;
   double bpm_start = 100.0;
-  double bpm_end = 100.0;      // tempo changes linearly in time from bpm_start to bpm_end
+  double bpm_end = 100.0;  // tempo changes linearly in time from bpm_start to bpm_end
   double duration_s = 30.0;
-  double intro_s = 0.0;        // silence before the first beat
-  bool drums = true;           // kick on every beat, snare on 2 and 4, hi-hat on eighths
-  bool clicks_only = false;    // only a click on every beat (no notes, no drums)
-  bool melody = true;          // plucked bass on every beat, melody on some beats
-  double offbeat_gain = 0.0;   // plucked chord notes half-way between beats (0: none)
+  double intro_s = 0.0;       // silence before the first beat
+  bool drums = true;          // kick on every beat, snare on 2 and 4, hi-hat on eighths
+  bool clicks_only = false;   // only a click on every beat (no notes, no drums)
+  bool melody = true;         // plucked bass on every beat, melody on some beats
+  double offbeat_gain = 0.0;  // plucked chord notes half-way between beats (0: none)
   std::uint32_t seed = 1;
 };
 
-inline PieceSpec piece_spec(double rate, double bpm_start, double bpm_end, bool drums, double offbeat_gain,
-                           double intro_s, std::uint32_t seed, double duration_s) {
+inline PieceSpec piece_spec(double rate, double bpm_start, double bpm_end, bool drums,
+                            double offbeat_gain, double intro_s, std::uint32_t seed,
+                            double duration_s) {
   PieceSpec s;
   s.rate = rate;
   s.bpm_start = bpm_start;
@@ -42,7 +43,7 @@ inline PieceSpec piece_spec(double rate, double bpm_start, double bpm_end, bool 
 
 struct Piece {
   AudioBuffer audio;
-  std::vector<double> beats;   // true beat times (s): the first sample of each beat's sounds
+  std::vector<double> beats;  // true beat times (s): the first sample of each beat's sounds
 };
 
 // Beat times: the tempo is a linear function of time, each interval 60 / bpm at its start.
@@ -57,11 +58,14 @@ inline std::vector<double> beat_times(const PieceSpec& s) {
   return beats;
 }
 
-inline std::size_t sample_at(double t, double rate) { return std::size_t(std::llround(t * rate)); }
+inline std::size_t sample_at(double t, double rate) {
+  return std::size_t(std::llround(t * rate));
+}
 
 inline void add_click(std::vector<float>& x, double rate, double t, float gain) {
   const std::size_t s = sample_at(t, rate);
-  for (std::size_t i = 0; i < 8 && s + i < x.size(); ++i) x[s + i] += gain * (i % 2 == 0 ? 1.0f : -1.0f);
+  for (std::size_t i = 0; i < 8 && s + i < x.size(); ++i)
+    x[s + i] += gain * (i % 2 == 0 ? 1.0f : -1.0f);
 }
 
 // Karplus-Strong plucked string: a noise burst circulating in a delay line of one period,
@@ -69,13 +73,16 @@ inline void add_click(std::vector<float>& x, double rate, double t, float gain) 
 // bachi, brightness 0) excites all harmonics; a finger pluck (brightness b > 0) low-passes the
 // burst at b times the fundamental, so that a bass note has most of its energy in its first
 // harmonics, as a real one does.
-inline void add_pluck(std::vector<float>& x, double rate, double t, double hz, float gain, std::mt19937& rng,
-                      double brightness = 0.0, double length_s = 1.5) {
+inline void add_pluck(std::vector<float>& x, double rate, double t, double hz, float gain,
+                      std::mt19937& rng, double brightness = 0.0, double length_s = 1.5) {
   const std::size_t start = sample_at(t, rate);
   const int period = std::max(2, int(std::lround(rate / hz)));
   std::uniform_real_distribution<float> noise(-1.0f, 1.0f);
   std::vector<float> line(static_cast<std::size_t>(period));
-  const float a = brightness > 0.0 ? float(1.0 - std::exp(-2.0 * M_PI * std::min(0.45 * rate, brightness * hz) / rate)) : 1.0f;
+  const float a =
+      brightness > 0.0
+          ? float(1.0 - std::exp(-2.0 * M_PI * std::min(0.45 * rate, brightness * hz) / rate))
+          : 1.0f;
   float state = 0.0f, peak = 1e-9f;
   for (int pass = 0; pass < 2; ++pass)  // twice round the loop, so the filter has settled
     for (float& v : line) {
@@ -88,7 +95,8 @@ inline void add_pluck(std::vector<float>& x, double rate, double t, double hz, f
   for (float& v : line) v /= peak;
   // The last 0.2 s (at most a third of the note) faded out: an abrupt end would click, and a
   // click is an onset.
-  const std::size_t length = std::size_t(length_s * rate), fade = std::max<std::size_t>(1, std::min(length / 3, std::size_t(0.2 * rate)));
+  const std::size_t length = std::size_t(length_s * rate),
+                    fade = std::max<std::size_t>(1, std::min(length / 3, std::size_t(0.2 * rate)));
   for (std::size_t i = 0; i < length && start + i < x.size(); ++i) {
     const std::size_t k = i % std::size_t(period);
     const float out = line[k];
@@ -142,11 +150,14 @@ inline Piece make_piece(const PieceSpec& s) {
     if (s.melody) {
       // The bass is played one note at a time: each note is damped as the next one starts.
       add_pluck(x, s.rate, t, 110.0 * scale[degree(rng)], 0.4f, rng, 4.0, next - t);
-      if (chance(rng) < 0.7) add_pluck(x, s.rate, t, 220.0 * (chance(rng) < 0.5 ? 1 : 2) * scale[degree(rng)], 0.25f, rng);
+      if (chance(rng) < 0.7)
+        add_pluck(x, s.rate, t, 220.0 * (chance(rng) < 0.5 ? 1 : 2) * scale[degree(rng)], 0.25f,
+                  rng);
     }
     if (s.offbeat_gain > 0.0) {
       const double mid = 0.5 * (t + next);
-      for (int n = 0; n < 2; ++n) add_pluck(x, s.rate, mid, 330.0 * scale[degree(rng)], float(0.25 * s.offbeat_gain), rng);
+      for (int n = 0; n < 2; ++n)
+        add_pluck(x, s.rate, mid, 330.0 * scale[degree(rng)], float(0.25 * s.offbeat_gain), rng);
     }
     if (s.drums) {
       add_kick(x, s.rate, t, 0.5f);

@@ -4,9 +4,9 @@
 
 #include <fstream>
 #include <iomanip>
-#include <string>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
 
 #include "eval/beat_metrics.h"
 

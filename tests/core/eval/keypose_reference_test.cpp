@@ -18,8 +18,9 @@ protected:
     return path.string();
   }
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("kp_ref_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ =
+        std::filesystem::temp_directory_path() /
+        ("kp_ref_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }

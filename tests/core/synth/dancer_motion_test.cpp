@@ -90,9 +90,11 @@ TEST_P(DancerAtTempo, NoOtherBeatHasTwoStillLimbGroupsAndAStillCentreOfMass) {
     if (special.count(int(b))) continue;
     const double t = p.beats_s[b];
     const int still_groups = (body_speed(p.joints, t, "LeftHand") < 0.05) +
-                             (body_speed(p.joints, t, "RightHand") < 0.05) + (feet_speed(p.joints, t) < 0.05);
+                             (body_speed(p.joints, t, "RightHand") < 0.05) +
+                             (feet_speed(p.joints, t) < 0.05);
     const bool com_still = com_speed(p.joints, t) < 0.05;
-    EXPECT_FALSE(still_groups >= 2 && com_still) << "beat " << b << " at " << t << " looks like a key pose";
+    EXPECT_FALSE(still_groups >= 2 && com_still)
+        << "beat " << b << " at " << t << " looks like a key pose";
     ++checked;
   }
   EXPECT_GT(checked, 10);
@@ -200,7 +202,8 @@ TEST(Dancer, TargetsStayWithinReachSoPlantedFeetNeverSlide) {
     s.dance.sloppy_probability = 0.2;
     const Performance p = synthesize_performance(s);
     int unreachable = 0;
-    for (double t = 0.0; t < s.duration_s; t += 0.01) unreachable += rig.solve(p.dance.pose_at(t)).unreachable_targets;
+    for (double t = 0.0; t < s.duration_s; t += 0.01)
+      unreachable += rig.solve(p.dance.pose_at(t)).unreachable_targets;
     EXPECT_EQ(unreachable, 0) << "seed " << seed;
   }
 }

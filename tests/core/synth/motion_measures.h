@@ -19,7 +19,8 @@ inline Eigen::Vector3d point(const MotionClip& clip, int frame, const std::strin
 
 inline Eigen::Vector3d in_body_frame(const MotionClip& joints, int frame, const std::string& name) {
   const Eigen::Vector3d origin = point(joints, frame, "Hips");
-  const Eigen::Vector3d x = (point(joints, frame, "LeftArm") - point(joints, frame, "RightArm")).normalized();
+  const Eigen::Vector3d x =
+      (point(joints, frame, "LeftArm") - point(joints, frame, "RightArm")).normalized();
   Eigen::Vector3d z = point(joints, frame, "Neck") - origin;
   z = (z - z.dot(x) * x).normalized();
   const Eigen::Vector3d y = z.cross(x);
@@ -46,7 +47,9 @@ inline double world_speed(const MotionClip& clip, double t, const std::string& n
 
 // Centre of mass: segment midpoints weighted by de Leva's (1996) mass fractions (rounded).
 inline Eigen::Vector3d centre_of_mass(const MotionClip& j, int f) {
-  const auto mid = [&](const char* a, const char* b) -> Eigen::Vector3d { return 0.5 * (point(j, f, a) + point(j, f, b)); };
+  const auto mid = [&](const char* a, const char* b) -> Eigen::Vector3d {
+    return 0.5 * (point(j, f, a) + point(j, f, b));
+  };
   Eigen::Vector3d c = 0.43 * mid("Hips", "Neck") + 0.07 * mid("Neck", "Head");
   for (const char* side : {"Left", "Right"}) {
     const std::string s = side;
@@ -62,7 +65,8 @@ inline Eigen::Vector3d centre_of_mass(const MotionClip& j, int f) {
 
 inline double com_speed(const MotionClip& joints, double t) {
   const int f = frame_at(joints, t);
-  return (centre_of_mass(joints, f + 1) - centre_of_mass(joints, f - 1)).norm() * joints.frame_rate / 2;
+  return (centre_of_mass(joints, f + 1) - centre_of_mass(joints, f - 1)).norm() *
+         joints.frame_rate / 2;
 }
 
 }  // namespace kp::synth::test

@@ -37,7 +37,8 @@ class MusicAtRate : public ::testing::TestWithParam<Case> {};
 
 TEST_P(MusicAtRate, EveryBeatStartsANoteOnItsSample) {
   const Case c = GetParam();
-  const TempoMap map = c.accelerate ? TempoMap::ramp(90.0, 130.0, 1.0, 20.0) : TempoMap::constant(117.0);
+  const TempoMap map =
+      c.accelerate ? TempoMap::ramp(90.0, 130.0, 1.0, 20.0) : TempoMap::constant(117.0);
   const auto beats = map.beat_times(1.0, 19.0);
   MusicSettings settings;
   settings.sample_rate = c.sample_rate;
@@ -50,7 +51,8 @@ TEST_P(MusicAtRate, EveryBeatStartsANoteOnItsSample) {
   EXPECT_EQ(audio.sample_rate, c.sample_rate);
 
   // Silence until the first beat's sample, sound from it on.
-  const auto first = std::find_if(audio.samples.begin(), audio.samples.end(), [](float v) { return v != 0.0f; });
+  const auto first =
+      std::find_if(audio.samples.begin(), audio.samples.end(), [](float v) { return v != 0.0f; });
   EXPECT_EQ(first - audio.samples.begin(), std::lround(beats[0] * c.sample_rate));
 
   // At every beat the broadband energy jumps: 3 ms after the beat's sample against 3 ms before.
@@ -159,13 +161,15 @@ TEST(MusicSynth, StereoFileMixesToTheMonoBufferWhenRead) {
   const AudioBuffer back = load_audio(path);
   EXPECT_EQ(back.source_channels, 2);
   ASSERT_EQ(back.samples.size(), mono.samples.size());
-  for (std::size_t i = 0; i < mono.samples.size(); i += 31) EXPECT_NEAR(back.samples[i], mono.samples[i], 1e-4);
+  for (std::size_t i = 0; i < mono.samples.size(); i += 31)
+    EXPECT_NEAR(back.samples[i], mono.samples[i], 1e-4);
   std::filesystem::remove(path);
 }
 
 TEST(MusicSynth, RejectsAbsurdSampleRates) {
   RandomSource random(1);
-  EXPECT_THROW(synthesize_music({0.5}, 1.0, MusicSettings{.sample_rate = 1000}, random), std::invalid_argument);
+  EXPECT_THROW(synthesize_music({0.5}, 1.0, MusicSettings{.sample_rate = 1000}, random),
+               std::invalid_argument);
 }
 
 }  // namespace

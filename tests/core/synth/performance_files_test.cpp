@@ -33,7 +33,8 @@ protected:
     s.dance.decoys = 0;
     performance_ = new Performance(synthesize_performance(s));
     // One folder per process: ctest runs these tests as parallel processes of their own.
-    dir_ = (fs::temp_directory_path() / ("kp_synth_files_test_" + std::to_string(::getpid()))).string();
+    dir_ = (fs::temp_directory_path() / ("kp_synth_files_test_" + std::to_string(::getpid())))
+               .string();
     fs::remove_all(dir_);
     files_ = write_performance(*performance_, dir_, MotionFormat::Both);
   }
@@ -83,7 +84,8 @@ TEST_F(PerformanceFiles, BvhForwardKinematicsGivesTheSkeletonsJointPositions) {
     ASSERT_GE(q, 0) << name;
     const int r = p.joints.find_point(name);
     for (int f = 0; f < clip.frame_count; f += 11)
-      ASSERT_LT((clip.position(f, q) - p.joints.position(f, r)).norm(), 1e-4f) << name << " frame " << f;
+      ASSERT_LT((clip.position(f, q) - p.joints.position(f, r)).norm(), 1e-4f)
+          << name << " frame " << f;
   }
 }
 
@@ -127,7 +129,8 @@ TEST(TruthFile, MalformedFilesGiveOneFileErrorNamingTheFile) {
   expect_error("{\"schema\": \"keypose.synth-truth/1\"}", "clocks");
   expect_error(R"({"schema": "keypose.synth-truth/1", "clocks": {"offset_s": 0},
                    "motion": {"fps": 100, "duration_s": 5}, "tempo": {"map": []}, "beats": [],
-                   "keyposes": [{"time_s": "x"}]})", "keyposes[0]");
+                   "keyposes": [{"time_s": "x"}]})",
+               "keyposes[0]");
   fs::remove(path);
   EXPECT_THROW(read_synth_truth("/nonexistent/truth.json"), FileError);
 }

@@ -31,7 +31,8 @@ TEST(Performance, SameSeedGivesTheSamePerformanceAndAnotherSeedDoesNot) {
   const Performance c = synthesize_performance(small(10));
   EXPECT_EQ(a.music.samples, b.music.samples);
   ASSERT_EQ(a.markers.xyz.size(), b.markers.xyz.size());
-  EXPECT_EQ(0, std::memcmp(a.markers.xyz.data(), b.markers.xyz.data(), a.markers.xyz.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(a.markers.xyz.data(), b.markers.xyz.data(),
+                           a.markers.xyz.size() * sizeof(float)));
   EXPECT_EQ(a.bvh.values, b.bvh.values);
   EXPECT_NE(a.music.samples, c.music.samples);
   EXPECT_NE(a.bvh.values, c.bvh.values);
@@ -72,10 +73,12 @@ TEST(Performance, GapsAreNaNExactlyWhereTheTruthSays) {
     EXPECT_GE(g.frame_count, int(0.05 * s.fps) - 1);
     EXPECT_LE(g.frame_count, int(0.3 * s.fps) + 1);
     EXPECT_NEAR(g.end_s - g.start_s, g.frame_count / s.fps, 1e-9);
-    for (int f = g.first_frame; f < g.first_frame + g.frame_count; ++f) expected[std::size_t(f) * 39 + m] = 1;
+    for (int f = g.first_frame; f < g.first_frame + g.frame_count; ++f)
+      expected[std::size_t(f) * 39 + m] = 1;
   }
   for (int f = 0; f < p.markers.frame_count; ++f)
-    for (int m = 0; m < 39; ++m) EXPECT_EQ(!p.markers.valid(f, m), expected[std::size_t(f) * 39 + m] == 1);
+    for (int m = 0; m < 39; ++m)
+      EXPECT_EQ(!p.markers.valid(f, m), expected[std::size_t(f) * 39 + m] == 1);
   // The skeleton has no gaps.
   for (float v : p.joints.xyz) ASSERT_FALSE(std::isnan(v));
 }

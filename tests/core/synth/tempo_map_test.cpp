@@ -44,10 +44,10 @@ TEST(TempoMap, PiecewiseMapHoldsOutsideItsNodesAndInvertsItsIntegral) {
 
 TEST(TempoMap, RejectsMalformedMaps) {
   EXPECT_THROW(TempoMap::parse(""), std::invalid_argument);
-  EXPECT_THROW(TempoMap::parse("5:90,3:100"), std::invalid_argument);   // times go back
-  EXPECT_THROW(TempoMap::parse("5:0"), std::invalid_argument);          // absurd BPM
-  EXPECT_THROW(TempoMap::parse("5-90"), std::invalid_argument);         // no colon
-  EXPECT_THROW(TempoMap::parse("5:90x"), std::invalid_argument);        // trailing text
+  EXPECT_THROW(TempoMap::parse("5:90,3:100"), std::invalid_argument);  // times go back
+  EXPECT_THROW(TempoMap::parse("5:0"), std::invalid_argument);         // absurd BPM
+  EXPECT_THROW(TempoMap::parse("5-90"), std::invalid_argument);        // no colon
+  EXPECT_THROW(TempoMap::parse("5:90x"), std::invalid_argument);       // trailing text
   EXPECT_THROW(TempoMap::parse("nan:90"), std::invalid_argument);
 }
 

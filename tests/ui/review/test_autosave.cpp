@@ -22,7 +22,9 @@ namespace {
 
 // The child's edits are a known sequence: key pose i is added at 0.25 * i and every third one is
 // rejected, so the parent can tell exactly which edits a recovery holds.
-double editTime(int i) { return 0.25 * i; }
+double editTime(int i) {
+  return 0.25 * i;
+}
 
 Session sessionOf(const KeyPoseModel& model) {
   Session s;
@@ -186,10 +188,11 @@ void TestAutosave::killedWhileEditingLosesNothingOlderThanTheLastAutosave() {
     QCOMPARE(found.size(), 1);
     const Session recovered = loadRecovery(found.first().path);
     const std::vector<KeyPose>& keys = recovered.annotations.key_poses();
-    qInfo("round %d: killed after %d autosaves; the last reported %d key poses, recovered %d", round,
-          saves, lastSaved, int(keys.size()));
-    QVERIFY2(int(keys.size()) >= lastSaved,
-             qPrintable(QString("recovered %1, last autosave had %2").arg(keys.size()).arg(lastSaved)));
+    qInfo("round %d: killed after %d autosaves; the last reported %d key poses, recovered %d",
+          round, saves, lastSaved, int(keys.size()));
+    QVERIFY2(
+        int(keys.size()) >= lastSaved,
+        qPrintable(QString("recovered %1, last autosave had %2").arg(keys.size()).arg(lastSaved)));
     for (int i = 1; i <= int(keys.size()); ++i) {
       const KeyPose& k = keys[i - 1];
       QCOMPARE(k.time_s, editTime(i));

@@ -195,7 +195,8 @@ void TestKeyPoseModel::rerunningDetectionIsOneUndoStepKeepingDecisions() {
   const int a = model.idAtRow(0);
   model.acceptKeyPose(a);
   const AnnotationDocument before = model.document();
-  const MergeReport report = model.applyDetection(detection({1.02, 2.5}), MergePolicy::KeepDecisions);
+  const MergeReport report =
+      model.applyDetection(detection({1.02, 2.5}), MergePolicy::KeepDecisions);
   QCOMPARE(report.kept, 1);
   QCOMPARE(report.duplicates, 1);
   QCOMPARE(report.added, 1);
@@ -216,7 +217,8 @@ void TestKeyPoseModel::rolesAndSignals() {
   const QModelIndex i = model.index(0);
   QCOMPARE(model.data(i, KeyPoseModel::StatusKeyRole).toString(), QString("detected"));
   QCOMPARE(model.data(i, KeyPoseModel::FrameRole).toInt(), 100);
-  QCOMPARE(model.data(i, KeyPoseModel::PartsRole).toStringList(), QStringList({"left_hand", "com"}));
+  QCOMPARE(model.data(i, KeyPoseModel::PartsRole).toStringList(),
+           QStringList({"left_hand", "com"}));
   QCOMPARE(model.data(i, KeyPoseModel::DetectedTimeRole).toDouble(), 1.0);
   QSignalSpy changed(&model, &KeyPoseModel::keyPoseChanged);
   QSignalSpy data(&model, &QAbstractItemModel::dataChanged);

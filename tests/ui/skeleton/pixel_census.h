@@ -14,10 +14,14 @@ enum class Hue { Left, Right, Centre, Com };
 inline bool is_hue(QRgb c, Hue hue) {
   const int r = qRed(c), g = qGreen(c), b = qBlue(c);
   switch (hue) {
-    case Hue::Left: return r > 150 && g < 110 && b < 110;
-    case Hue::Right: return g > 140 && r < 120 && b < 120;
-    case Hue::Centre: return r > 170 && g > 170 && b > 170;
-    case Hue::Com: return r > 180 && g > 130 && b < 90 && r - g < 90;
+    case Hue::Left:
+      return r > 150 && g < 110 && b < 110;
+    case Hue::Right:
+      return g > 140 && r < 120 && b < 120;
+    case Hue::Centre:
+      return r > 170 && g > 170 && b > 170;
+    case Hue::Com:
+      return r > 180 && g > 130 && b < 90 && r - g < 90;
   }
   return false;
 }
@@ -35,7 +39,8 @@ inline int count_colour(const QImage& image, const QColor& colour) {
     for (int x = 0; x < image.width(); ++x) {
       const QColor c = image.pixelColor(x, y);
       n += std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
-               std::abs(c.blue() - colour.blue()) < 12;
+               std::abs(c.blue() - colour.blue()) <
+           12;
     }
   return n;
 }

@@ -29,14 +29,14 @@ struct TPoseJoint {
 
 inline const std::vector<TPoseJoint>& t_pose_joints() {
   static const std::vector<TPoseJoint> joints = {
-      {"hips", -1, {0.0f, 0.0f, 1.0f}},        {"spine", 0, {0.0f, 0.0f, 1.3f}},
-      {"neck", 1, {0.0f, 0.0f, 1.5f}},         {"head", 2, {0.0f, 0.0f, 1.7f}},
-      {"l_shoulder", 1, {0.2f, 0.0f, 1.45f}},  {"l_elbow", 4, {0.5f, 0.0f, 1.45f}},
-      {"l_hand", 5, {0.8f, 0.0f, 1.45f}},      {"r_shoulder", 1, {-0.2f, 0.0f, 1.45f}},
-      {"r_elbow", 7, {-0.5f, 0.0f, 1.45f}},    {"r_hand", 8, {-0.8f, 0.0f, 1.45f}},
-      {"l_hip", 0, {0.1f, 0.0f, 0.95f}},       {"l_knee", 10, {0.1f, 0.0f, 0.5f}},
-      {"l_foot", 11, {0.1f, 0.0f, 0.05f}},     {"r_hip", 0, {-0.1f, 0.0f, 0.95f}},
-      {"r_knee", 13, {-0.1f, 0.0f, 0.5f}},     {"r_foot", 14, {-0.1f, 0.0f, 0.05f}},
+      {"hips", -1, {0.0f, 0.0f, 1.0f}},       {"spine", 0, {0.0f, 0.0f, 1.3f}},
+      {"neck", 1, {0.0f, 0.0f, 1.5f}},        {"head", 2, {0.0f, 0.0f, 1.7f}},
+      {"l_shoulder", 1, {0.2f, 0.0f, 1.45f}}, {"l_elbow", 4, {0.5f, 0.0f, 1.45f}},
+      {"l_hand", 5, {0.8f, 0.0f, 1.45f}},     {"r_shoulder", 1, {-0.2f, 0.0f, 1.45f}},
+      {"r_elbow", 7, {-0.5f, 0.0f, 1.45f}},   {"r_hand", 8, {-0.8f, 0.0f, 1.45f}},
+      {"l_hip", 0, {0.1f, 0.0f, 0.95f}},      {"l_knee", 10, {0.1f, 0.0f, 0.5f}},
+      {"l_foot", 11, {0.1f, 0.0f, 0.05f}},    {"r_hip", 0, {-0.1f, 0.0f, 0.95f}},
+      {"r_knee", 13, {-0.1f, 0.0f, 0.5f}},    {"r_foot", 14, {-0.1f, 0.0f, 0.05f}},
   };
   return joints;
 }
@@ -45,11 +45,11 @@ inline const std::vector<TPoseJoint>& t_pose_joints() {
 inline BodyModel t_pose_body(bool with_bones) {
   BodyModel body;
   const std::pair<Landmark, int> map[] = {
-      {Landmark::LeftHand, 6},  {Landmark::RightHand, 9},     {Landmark::LeftFoot, 12},
-      {Landmark::RightFoot, 15}, {Landmark::Waist, 0},        {Landmark::LeftShoulder, 4},
-      {Landmark::RightShoulder, 7}, {Landmark::Head, 3},      {Landmark::LeftElbow, 5},
-      {Landmark::RightElbow, 8}, {Landmark::LeftHip, 10},     {Landmark::RightHip, 13},
-      {Landmark::LeftKnee, 11}, {Landmark::RightKnee, 14},    {Landmark::Neck, 2}};
+      {Landmark::LeftHand, 6},      {Landmark::RightHand, 9},  {Landmark::LeftFoot, 12},
+      {Landmark::RightFoot, 15},    {Landmark::Waist, 0},      {Landmark::LeftShoulder, 4},
+      {Landmark::RightShoulder, 7}, {Landmark::Head, 3},       {Landmark::LeftElbow, 5},
+      {Landmark::RightElbow, 8},    {Landmark::LeftHip, 10},   {Landmark::RightHip, 13},
+      {Landmark::LeftKnee, 11},     {Landmark::RightKnee, 14}, {Landmark::Neck, 2}};
   for (auto [l, j] : map) body.points[int(l)] = {j};
   if (with_bones) {
     body.landmark_bones = {{Landmark::Head, Landmark::Neck},

@@ -37,9 +37,11 @@ private slots:
     kp::ui::KeyPoseGallery gallery;
     gallery.setClip(dancer.clip, dancer.body);
     const KeyPoseStatus all[] = {KeyPoseStatus::Detected, KeyPoseStatus::Accepted,
-                                 KeyPoseStatus::Moved, KeyPoseStatus::Rejected, KeyPoseStatus::Added};
+                                 KeyPoseStatus::Moved, KeyPoseStatus::Rejected,
+                                 KeyPoseStatus::Added};
     std::vector<KeyPose> keys;
-    for (int i = 0; i < 5; ++i) keys.push_back(key(0.2 * (4 - i), all[i]));  // out of order on purpose
+    for (int i = 0; i < 5; ++i)
+      keys.push_back(key(0.2 * (4 - i), all[i]));  // out of order on purpose
     gallery.setKeyPoses(keys);
     gallery.resize(700, 220);
     gallery.show();
@@ -48,7 +50,8 @@ private slots:
     const auto& thumbs = gallery.keyPoseThumbnails();
     QCOMPARE(int(thumbs.size()), 5);
     QVERIFY(gallery.referenceThumbnails().empty());
-    for (std::size_t i = 1; i < thumbs.size(); ++i) QVERIFY(thumbs[i - 1]->time() < thumbs[i]->time());
+    for (std::size_t i = 1; i < thumbs.size(); ++i)
+      QVERIFY(thumbs[i - 1]->time() < thumbs[i]->time());
     std::set<QRgb> seen;
     for (KeyPoseThumbnail* t : thumbs) {
       const QImage image = t->grab().toImage();
@@ -56,8 +59,10 @@ private slots:
       // The frame round the thumbnail (at least its perimeter x 4 px, less the badge) is the
       // status colour...
       const int frame = kp::test::count_colour(image, status);
-      QVERIFY2(frame > 2 * (image.width() + image.height()) * 3,
-               qPrintable(QString("%1: %2 px").arg(KeyPoseThumbnail::statusName(*t->status())).arg(frame)));
+      QVERIFY2(
+          frame > 2 * (image.width() + image.height()) * 3,
+          qPrintable(
+              QString("%1: %2 px").arg(KeyPoseThumbnail::statusName(*t->status())).arg(frame)));
       seen.insert(status.rgb());
       // ...and the skeleton shows its left arm red on the right and its right arm green on the
       // left (front view), except when rejected, when it is greyed out.
@@ -204,14 +209,16 @@ private slots:
 
   void emptyGallerySaysSo() {
     kp::ui::KeyPoseGallery gallery;
-    gallery.setKeyPoses({key(1.0, KeyPoseStatus::Detected)});  // no clip: thumbnails without a figure
+    gallery.setKeyPoses(
+        {key(1.0, KeyPoseStatus::Detected)});  // no clip: thumbnails without a figure
     QCOMPARE(int(gallery.keyPoseThumbnails().size()), 1);
     gallery.setKeyPoses({});
     QVERIFY(gallery.keyPoseThumbnails().empty());
     gallery.show();
     QVERIFY(QTest::qWaitForWindowExposed(&gallery));
     const auto labels = gallery.findChildren<QLabel*>();
-    QVERIFY(std::any_of(labels.begin(), labels.end(), [](QLabel* l) { return l->isVisible() && !l->text().isEmpty(); }));
+    QVERIFY(std::any_of(labels.begin(), labels.end(),
+                        [](QLabel* l) { return l->isVisible() && !l->text().isEmpty(); }));
   }
 };
 

@@ -36,15 +36,15 @@ private slots:
     OrbitCamera c;
     c.setTarget({0, 0, 1});
     c.setPreset(CameraPreset::Front);
-    QVERIFY(px(c, {1, 0, 1}).x() > 400);      // +X to the right
-    QVERIFY(px(c, {0, 0, 2}).y() < 300);      // +Z up
-    QVERIFY(c.eye().y() < -1.0f);             // from -Y
+    QVERIFY(px(c, {1, 0, 1}).x() > 400);  // +X to the right
+    QVERIFY(px(c, {0, 0, 2}).y() < 300);  // +Z up
+    QVERIFY(c.eye().y() < -1.0f);         // from -Y
     c.setPreset(CameraPreset::Side);
-    QVERIFY(px(c, {0, 1, 1}).x() > 400);      // +Y to the right, seen from +X
+    QVERIFY(px(c, {0, 1, 1}).x() > 400);  // +Y to the right, seen from +X
     QVERIFY(c.eye().x() > 1.0f);
     c.setPreset(CameraPreset::Top);
-    QVERIFY(px(c, {1, 0, 1}).x() > 400);      // +X right
-    QVERIFY(px(c, {0, 1, 1}).y() < 300);      // +Y up the screen
+    QVERIFY(px(c, {1, 0, 1}).x() > 400);  // +X right
+    QVERIFY(px(c, {0, 1, 1}).y() < 300);  // +Y up the screen
     QVERIFY(c.eye().z() > 4.0f);
   }
 
@@ -56,7 +56,7 @@ private slots:
       OrbitCamera c;
       c.setTarget({0, 0, 1});
       c.setPreset(CameraPreset::Front, forward);
-      QVERIFY((c.eye() - c.target()).dot(forward) > 0);  // in front of them
+      QVERIFY((c.eye() - c.target()).dot(forward) > 0);           // in front of them
       QVERIFY(px(c, Eigen::Vector3f(0, 0, 1) + left).x() > 400);  // their left on our right
       c.setPreset(CameraPreset::Side, forward);
       QVERIFY((c.eye() - c.target()).dot(left) > 0);  // from their left
@@ -87,7 +87,8 @@ private slots:
       c.setPreset(CameraPreset::Front);
       c.frame(b, float(w) / h);
       for (int corner = 0; corner < 8; ++corner) {
-        const Eigen::Vector3f p((corner & 1) ? b.max.x() : b.min.x(), (corner & 2) ? b.max.y() : b.min.y(),
+        const Eigen::Vector3f p((corner & 1) ? b.max.x() : b.min.x(),
+                                (corner & 2) ? b.max.y() : b.min.y(),
                                 (corner & 4) ? b.max.z() : b.min.z());
         const Eigen::Vector2f s = px(c, p, w, h);
         QVERIFY(s.x() >= 0 && s.x() <= w && s.y() >= 0 && s.y() <= h);

@@ -68,7 +68,8 @@ private slots:
     QCOMPARE(int(trail.size()), 20 + 1);  // frames 31..50, plus the cursor itself
     for (std::size_t i = 1; i < trail.size(); ++i) QVERIFY(trail[i].dt > trail[i - 1].dt);
     QVERIFY(trail.front().dt >= -0.5f && trail.back().dt <= 0.5f);
-    const auto at_cursor = std::find_if(trail.begin(), trail.end(), [](auto& s) { return s.dt == 0.0f; });
+    const auto at_cursor =
+        std::find_if(trail.begin(), trail.end(), [](auto& s) { return s.dt == 0.0f; });
     QVERIFY(at_cursor != trail.end());
     QVERIFY(std::abs(at_cursor->position.x() - 2.025f) < 1e-5f);
     sample_trail(clip, figure, Landmark::LeftFoot, now, 0.5, trail);  // not mapped: no trail
@@ -147,21 +148,21 @@ private slots:
     QCOMPARE(int(f.segments.size()), 1);  // Hips-Spine only
     QCOMPARE(f.segments[0].a, 1);
     QVERIFY(f.hidden[0] && !f.hidden[1]);  // nor a marker
-    clip.point_names[0] = "Pelvis";  // an ordinary root: its bone stays
+    clip.point_names[0] = "Pelvis";        // an ordinary root: its bone stays
     f = SkeletonFigure::build(clip, body);
     QCOMPARE(int(f.segments.size()), 2);
   }
 
   void sidesFromNames() {
     const std::pair<const char*, BodySide> cases[] = {
-        {"LeftHand", BodySide::Left},       {"mixamorig:RightFoot", BodySide::Right},
-        {"LFHD", BodySide::Left},           {"Dancer:RKNE", BodySide::Right},
-        {"lhumerus", BodySide::Left},       {"rfemur", BodySide::Right},
-        {"lowerback", BodySide::Centre},    {"Hand_L", BodySide::Left},
-        {"knee.r", BodySide::Right},        {"l_wrist", BodySide::Left},
-        {"Root", BodySide::Centre},         {"CLAV", BodySide::Centre},
-        {"T10", BodySide::Centre},          {"", BodySide::Centre},
-        {"Hips", BodySide::Centre},         {"RShoulder", BodySide::Right}};
+        {"LeftHand", BodySide::Left},    {"mixamorig:RightFoot", BodySide::Right},
+        {"LFHD", BodySide::Left},        {"Dancer:RKNE", BodySide::Right},
+        {"lhumerus", BodySide::Left},    {"rfemur", BodySide::Right},
+        {"lowerback", BodySide::Centre}, {"Hand_L", BodySide::Left},
+        {"knee.r", BodySide::Right},     {"l_wrist", BodySide::Left},
+        {"Root", BodySide::Centre},      {"CLAV", BodySide::Centre},
+        {"T10", BodySide::Centre},       {"", BodySide::Centre},
+        {"Hips", BodySide::Centre},      {"RShoulder", BodySide::Right}};
     for (auto [name, side] : cases) QVERIFY2(side_from_name(name) == side, name);
   }
 };

@@ -26,7 +26,8 @@ private slots:
     view.show();
     QCoreApplication::processEvents();
     const auto labels = view.findChildren<QLabel*>();
-    const auto shown = std::find_if(labels.begin(), labels.end(), [](QLabel* l) { return l->isVisible(); });
+    const auto shown =
+        std::find_if(labels.begin(), labels.end(), [](QLabel* l) { return l->isVisible(); });
     QVERIFY(shown != labels.end());
     QVERIFY((*shown)->text().contains(view.openGLProblem()));
     QVERIFY((*shown)->text().contains(QStringLiteral("OpenGL")));

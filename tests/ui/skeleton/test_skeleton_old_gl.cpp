@@ -32,7 +32,8 @@ private slots:
     view.show();
     QVERIFY(QTest::qWaitForWindowExposed(&view));
     QCoreApplication::processEvents();
-    QVERIFY2(view.openGLProblem().contains(QStringLiteral("3.0")), qPrintable(view.openGLProblem()));
+    QVERIFY2(view.openGLProblem().contains(QStringLiteral("3.0")),
+             qPrintable(view.openGLProblem()));
     const auto labels = view.findChildren<QLabel*>();
     QVERIFY(std::any_of(labels.begin(), labels.end(), [&](QLabel* l) {
       return l->isVisible() && l->text().contains(view.openGLProblem());

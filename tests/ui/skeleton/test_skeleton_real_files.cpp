@@ -21,11 +21,13 @@ using kp::test::Hue;
 
 namespace {
 
-const char* const kBvh = KP_SHARED_DATA_DIR "/bvh/bandai_namco_dataset1/dataset-1_dance-short_normal_001.bvh";
+const char* const kBvh =
+    KP_SHARED_DATA_DIR "/bvh/bandai_namco_dataset1/dataset-1_dance-short_normal_001.bvh";
 const char* const kC3d = KP_SHARED_DATA_DIR "/c3d/c3d_org_sample13_phoenix_dance/Dance1.c3d";
 
 bool skeleton_pixel(QRgb c) {
-  return kp::test::is_hue(c, Hue::Left) || kp::test::is_hue(c, Hue::Right) || kp::test::is_hue(c, Hue::Centre);
+  return kp::test::is_hue(c, Hue::Left) || kp::test::is_hue(c, Hue::Right) ||
+         kp::test::is_hue(c, Hue::Centre);
 }
 
 // Some skeleton-coloured pixel within r pixels of p.
@@ -76,7 +78,8 @@ class SkeletonRealFilesTest : public QObject {
       return {};
     }
     // ...and really drawn there.
-    if (!drawn_near(image, *head, 8) || !drawn_near(image, *left_foot, 8) || !drawn_near(image, *right_foot, 8)) {
+    if (!drawn_near(image, *head, 8) || !drawn_near(image, *left_foot, 8) ||
+        !drawn_near(image, *right_foot, 8)) {
       qWarning("nothing drawn at the head or feet");
       return {};
     }
@@ -122,8 +125,11 @@ private slots:
       const auto markers = census(image, Hue::Centre);
       QVERIFY(markers.count > 200);
       QVERIFY2(markers.max_y - markers.min_y > 1.2 * (markers.max_x - markers.min_x),
-               qPrintable(QString("t %1: %2 x %3 px, up axis %4").arg(t).arg(markers.max_x - markers.min_x)
-                              .arg(markers.max_y - markers.min_y).arg(QString::fromStdString(info.up_axis))));
+               qPrintable(QString("t %1: %2 x %3 px, up axis %4")
+                              .arg(t)
+                              .arg(markers.max_x - markers.min_x)
+                              .arg(markers.max_y - markers.min_y)
+                              .arg(QString::fromStdString(info.up_axis))));
     }
   }
 

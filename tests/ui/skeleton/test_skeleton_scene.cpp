@@ -20,8 +20,12 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 using namespace kp::ui;
 
@@ -44,7 +48,7 @@ private slots:
     float brightest = 0;
     for (int i = g.trails.first; i < g.trails.first + g.trails.count; ++i)
       brightest = std::max(brightest, g.vertices[i].a);
-    QVERIFY(brightest > 0.8f);  // at the cursor
+    QVERIFY(brightest > 0.8f);                     // at the cursor
     QVERIFY(g.vertices[g.trails.first].a < 0.1f);  // half a second before
 
     scene.build(0.5, g);  // frame 10: the head and its bone are not drawn

@@ -149,8 +149,9 @@ private slots:
     // From the CoM at waist height (below the head, well above the feet) down to its shadow on
     // the floor, level with the feet.
     const auto left = census(image, Hue::Left), centre = census(image, Hue::Centre);
-    QVERIFY2(com.min_y > centre.min_y + 20 && com.min_y < left.max_y - 0.4 * (left.max_y - centre.min_y),
-             qPrintable(QString("%1 %2 %3").arg(com.min_y).arg(centre.min_y).arg(left.max_y)));
+    QVERIFY2(
+        com.min_y > centre.min_y + 20 && com.min_y < left.max_y - 0.4 * (left.max_y - centre.min_y),
+        qPrintable(QString("%1 %2 %3").arg(com.min_y).arg(centre.min_y).arg(left.max_y)));
     QVERIFY2(com.max_y >= left.max_y - 5 && com.max_y < left.max_y + 25,
              qPrintable(QString("%1 %2").arg(com.max_y).arg(left.max_y)));
     QVERIFY(std::abs(com.mean_x - image.width() / 2.0) < 0.05 * image.width());
