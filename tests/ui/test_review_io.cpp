@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "analysed_window.h"
 #include "annotation/reference_import.h"
 #include "eval/keypose_matching.h"
 #include "main_window.h"
@@ -44,14 +45,10 @@ private slots:
     QCoreApplication::setOrganizationName(QStringLiteral("KeyposeTests"));
     perf_ = new SyntheticPerformance(20.0, 100.0);
     window_ = new MainWindow;
-    window_->setProperty("noDialogs", true);
-    window_->recovery()->autosave()->setRecoveryDirectory(
-        dir_.filePath(QStringLiteral("recovery")));
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_));
-    QSignalSpy finished(window_, &MainWindow::analysisFinished);
-    window_->openFromCommandLine({}, perf_->music, perf_->motion);
-    QVERIFY2(finished.wait(120000), "the analysis never finished");
+    QVERIFY2(open_analysed(*window_, *perf_, dir_.filePath(QStringLiteral("recovery"))),
+             "the analysis never finished");
     QVERIFY(window_->review()->keyPoseCount() >= 6);
   }
   void cleanupTestCase() {
