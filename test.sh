@@ -16,4 +16,6 @@ if [[ "${1:-}" == "--sanitize" ]]; then
 fi
 [[ "${CI:-}" == "true" ]] && flags+=(-DKP_WERROR=ON)
 kp_build "$dir" "${flags[@]}"
+# In CI the sources must also be as clang-format leaves them (`ninja -C build format` fixes them).
+if [[ "${CI:-}" == "true" ]]; then cmake --build "$dir" --target check-format; fi
 ctest --test-dir "$dir" --output-on-failure --parallel "$(nproc)" --timeout 900
