@@ -22,7 +22,7 @@
 
 #include "main_window.h"
 #include "review/key_pose_model.h"
-#include "synth/performance_synth.h"
+#include "ten_minute_performance.h"
 #include "timeline/speed_lane.h"
 #include "timeline/threshold_drag.h"
 #include "timeline/timeline_viewport.h"
@@ -84,13 +84,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   std::setvbuf(stdout, nullptr, _IONBF, 0);
   const fs::path dir = argc > 1 ? fs::path(argv[1]) : fs::temp_directory_path() / "kp_bench_drag";
-  kp::synth::SynthSettings s;
-  s.seed = 11;
-  s.duration_s = 600.0;
-  s.bpm = 100.0;
-  s.fps = 120.0;
-  const auto files = kp::synth::write_performance(kp::synth::synthesize_performance(s),
-                                                  dir.string(), kp::synth::MotionFormat::C3d);
+  const auto files = write_ten_minute_performance(dir);
 
   kp::ui::MainWindow window;
   window.setProperty("noDialogs", true);

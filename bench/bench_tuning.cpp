@@ -21,7 +21,7 @@
 #include "audio/audio_file.h"
 #include "motion/motion_file.h"
 #include "runner/analysis_runner.h"
-#include "synth/performance_synth.h"
+#include "ten_minute_performance.h"
 #include "tuning/parameter_panel.h"
 
 namespace fs = std::filesystem;
@@ -45,13 +45,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   std::setvbuf(stdout, nullptr, _IONBF, 0);  // figures appear as measured
   const fs::path dir = argc > 1 ? fs::path(argv[1]) : fs::temp_directory_path() / "kp_bench_tuning";
-  kp::synth::SynthSettings s;
-  s.seed = 11;
-  s.duration_s = 600.0;
-  s.bpm = 100.0;
-  s.fps = 120.0;
-  const auto perf = kp::synth::synthesize_performance(s);
-  const auto files = kp::synth::write_performance(perf, dir.string(), kp::synth::MotionFormat::C3d);
+  const auto files = write_ten_minute_performance(dir);
   std::printf("10-minute performance in %s\n", dir.string().c_str());
 
   // 1. The rules stage in the core pipeline.
