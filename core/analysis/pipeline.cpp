@@ -16,186 +16,235 @@ bool cancelled(const std::atomic<bool>* cancel) {
   return cancel && cancel->load();
 }
 
-// The earliest stage a parameter change invalidates (the variant also picks the beat tracker).
-int earliest_changed_stage(const Parameters& a, const Parameters& b) {
-  if (a.variant() != b.variant()) return int(Stage::Audio);
-  int stage = int(Stage::Rules) + 1;
-  for (const auto& spec : parameter_specs())
-    if (a.get(spec.key) != b.get(spec.key)) stage = std::min(stage, int(spec.stage));
-  return stage;
-}
-
 ProgressCallback sub_progress(const ProgressCallback& progress, double from, double to) {
   if (!progress) return {};
   return [progress, from, to](double f) { progress(from + (to - from) * std::clamp(f, 0.0, 1.0)); };
 }
 
+// The values of the parameters that feed `stage`, and the variant (which also picks the beat
+// tracker); every parameter when `stage` is empty.
+StageParameters parameters_of(const Parameters& parameters, std::optional<Stage> stage) {
+  StageParameters values;
+  for (const ParameterSpec& spec : parameter_specs())
+    if (!stage || spec.stage == *stage) values[spec.key] = parameters.get(spec.key);
+  if (!stage || *stage == Stage::Audio)
+    values["variant"] = rule_variant(parameters) == RuleVariant::Paper ? 1.0 : 0.0;
+  return values;
+}
+
+const AnalysisResult& no_result() {
+  static const AnalysisResult empty;
+  return empty;
+}
+
 }  // namespace
 
-void AnalysisPipeline::set_inputs(const AnalysisInputs& given) {
-  AnalysisInputs inputs = given;
-  if (given.same_audio_as_before) {
-    if (!audio_given_ || given.audio)
-      throw std::invalid_argument(
-          "AnalysisPipeline: same_audio_as_before needs music before and no new audio");
-    inputs.audio = inputs_.audio;  // still held, or null once released
-  } else {
-    // A released buffer given again is new to the pipeline: it cannot tell the two apart.
-    if (inputs.audio != inputs_.audio || (audio_given_ && !inputs_.audio)) audio_stale_ = true;
-    audio_given_ = bool(inputs.audio);
-    audio_duration_s_ = inputs.audio ? inputs.audio->duration_s() : 0.0;
-  }
-  inputs.same_audio_as_before = false;
-  if (inputs.motion != inputs_.motion || inputs.body != inputs_.body) motion_stale_ = true;
-  if (inputs.offset_s != inputs_.offset_s || inputs.tempo_bpm != inputs_.tempo_bpm ||
-      inputs.first_beat_s != inputs_.first_beat_s)
-    beats_stale_ = true;
-  if (inputs.method != inputs_.method) rules_stale_ = true;
+void AnalysisPipeline::set_inputs(const AnalysisInputs& inputs) {
+  // A new buffer is new music, even at the address of one let go before: number each one.
+  if (inputs.audio && inputs.audio != inputs_.audio) ++buffer_serial_;
   inputs_ = inputs;
 }
 
 void AnalysisPipeline::set_parameters(const Parameters& parameters) {
-  const int stage = earliest_changed_stage(parameters_, parameters);
-  if (stage <= int(Stage::Audio)) audio_stale_ = true;
-  if (stage <= int(Stage::Motion)) motion_stale_ = true;
-  if (stage <= int(Stage::Rules)) rules_stale_ = true;
   parameters_ = parameters;
 }
 
+std::string AnalysisPipeline::music_identity() const {
+  if (inputs_.audio) return "buffer #" + std::to_string(buffer_serial_);
+  return inputs_.audio_source.identity;
+}
+
+StageParameters AnalysisPipeline::audio_parameters() const {
+  return parameters_of(parameters_, Stage::Audio);
+}
+
+StageParameters AnalysisPipeline::motion_parameters() const {
+  return parameters_of(parameters_, Stage::Motion);
+}
+
+bool AnalysisPipeline::audio_stale() const {
+  return !audio_ || audio_->music != music_identity() || audio_->parameters != audio_parameters();
+}
+
+bool AnalysisPipeline::motion_stale() const {
+  return !motion_ || motion_->clip != inputs_.motion || motion_->body != inputs_.body ||
+         motion_->parameters != motion_parameters();
+}
+
+bool AnalysisPipeline::beats_stale() const {
+  return !beats_ || beats_->audio != audio_->generation || beats_->motion != motion_->generation ||
+         beats_->offset_s != inputs_.offset_s || beats_->tempo_bpm != inputs_.tempo_bpm ||
+         beats_->first_beat_s != inputs_.first_beat_s || beats_->parameters != audio_parameters();
+}
+
+bool AnalysisPipeline::rules_stale() const {
+  return !rules_ || rules_->beats != beats_->generation || rules_->motion != motion_->generation ||
+         rules_->method != inputs_.method || rules_->parameters != parameters_of(parameters_, {});
+}
+
 const AudioAnalysis* AnalysisPipeline::audio_analysis() const {
-  return audio_ ? &*audio_ : nullptr;
+  return audio_ && !audio_->music.empty() ? &audio_->analysis : nullptr;
 }
 const SpeedCurves* AnalysisPipeline::speeds() const {
-  return motion_ ? &motion_->speeds : nullptr;
+  return motion_ && motion_->clip ? &motion_->motion.speeds : nullptr;
 }
 const ProcessedMotion* AnalysisPipeline::processed_motion() const {
-  return motion_ ? &*motion_ : nullptr;
+  return motion_ && motion_->clip ? &motion_->motion : nullptr;
+}
+const AnalysisResult& AnalysisPipeline::result() const {
+  return rules_ ? *rules_->result : no_result();
 }
 
-void AnalysisPipeline::release_audio() {
-  if (!audio_stale_) inputs_.audio.reset();
-}
-
-void AnalysisPipeline::release_spectrogram_power() {
-  if (audio_) std::vector<float>().swap(audio_->spectrogram.power);  // gives the memory back
-}
-
-// run_audio and run_motion may run at the same time: each writes only its own members.
-bool AnalysisPipeline::run_audio(const ProgressCallback& progress,
-                                 const std::atomic<bool>* cancel) {
-  if (audio_given_ && !inputs_.audio)
-    throw std::logic_error(
-        "AnalysisPipeline: the audio stage must run again, but its samples "
-        "were released: give the audio again");
-  audio_.reset();
-  if (inputs_.audio) {
-    BeatTrackerParams bp;
-    bp.mode = rule_variant(parameters_) == RuleVariant::Paper ? BeatTrackerParams::Mode::Paper
-                                                              : BeatTrackerParams::Mode::Default;
-    bp.min_bpm = parameters_.get("beats.min_bpm");
-    bp.max_bpm = std::max(parameters_.get("beats.max_bpm"), bp.min_bpm + 1.0);
-    audio_ = analyze_audio(*inputs_.audio, bp, progress, cancel);
-    if (cancelled(cancel)) {
-      audio_.reset();
-      return false;
-    }
+std::shared_ptr<AudioStageResult> AnalysisPipeline::run_audio(
+    const ProgressCallback& progress, const std::atomic<bool>* cancel) const {
+  auto out = std::make_shared<AudioStageResult>();
+  out->music = music_identity();
+  out->parameters = audio_parameters();
+  if (out->music.empty()) return out;
+  // The samples are held only while this stage runs (unless the caller holds them itself).
+  std::shared_ptr<const AudioBuffer> audio = inputs_.audio;
+  if (!audio) {
+    if (!inputs_.audio_source.decode)
+      throw std::invalid_argument("AnalysisPipeline: the music has no way to be decoded");
+    audio = inputs_.audio_source.decode();
+    if (!audio) throw std::invalid_argument("AnalysisPipeline: the music decoded to nothing");
   }
-  ++runs_.audio;
-  audio_stale_ = false;
-  return true;
+  BeatTrackerParams bp;
+  bp.mode = rule_variant(parameters_) == RuleVariant::Paper ? BeatTrackerParams::Mode::Paper
+                                                            : BeatTrackerParams::Mode::Default;
+  bp.min_bpm = parameters_.get("beats.min_bpm");
+  bp.max_bpm = std::max(parameters_.get("beats.max_bpm"), bp.min_bpm + 1.0);
+  // Nobody to draw the spectrogram: keep one bin of it (its shape), not 29 MB per 10 minutes.
+  if (!spectrogram_consumer_) bp.spectrogram_max_hz = 1e-9;
+  out->analysis = analyze_audio(*audio, bp, progress, cancel);
+  if (cancelled(cancel)) return nullptr;
+  out->duration_s = audio->duration_s();
+  if (spectrogram_consumer_) spectrogram_consumer_(out->analysis.spectrogram);
+  std::vector<float>().swap(out->analysis.spectrogram.power);  // gives the memory back
+  if (cancelled(cancel)) return nullptr;  // the consumer may have stopped halfway
+  return out;
 }
 
-void AnalysisPipeline::run_motion() {
-  motion_.reset();
-  scale_ = {};
+std::shared_ptr<MotionStageResult> AnalysisPipeline::run_motion() const {
+  auto out = std::make_shared<MotionStageResult>();
+  out->clip = inputs_.motion;
+  out->body = inputs_.body;
+  out->parameters = motion_parameters();
   if (inputs_.motion) {
     const BodyModel body = inputs_.body ? *inputs_.body : BodyModel::detect(*inputs_.motion);
     MotionProcessingParams mp;
     mp.lowpass_hz = parameters_.get("motion.lowpass_hz");
     mp.max_gap_fill_s = parameters_.get("motion.max_gap_fill_s");
-    motion_ = process_motion(*inputs_.motion, body, mp);
-    scale_ = speed_scale(motion_->speeds, parameters_.get("motion.reference_percentile"));
+    out->motion = process_motion(*inputs_.motion, body, mp);
+    out->scale = speed_scale(out->motion.speeds, parameters_.get("motion.reference_percentile"));
   }
-  ++runs_.motion;
-  motion_stale_ = false;
+  return out;
 }
 
-void AnalysisPipeline::run_beats() {
-  beats_ = {};
-  beat_source_.clear();
+std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
+  auto out = std::make_shared<BeatStageResult>();
+  out->audio = audio_->generation;
+  out->motion = motion_->generation;
+  out->offset_s = inputs_.offset_s;
+  out->tempo_bpm = inputs_.tempo_bpm;
+  out->first_beat_s = inputs_.first_beat_s;
+  out->parameters = audio_parameters();
   const SpeedCurves* s = speeds();
+  const AudioAnalysis* music = audio_analysis();
   if (inputs_.tempo_bpm) {
     double start = 0.0, end = 0.0;
     if (s && s->frame_count > 0)
       start = s->time(0), end = s->time(s->frame_count - 1);
-    else if (audio_given_)
-      end = audio_duration_s_ - inputs_.offset_s;
+    else if (music)
+      end = audio_->duration_s - inputs_.offset_s;
     std::optional<StillnessCurve> still;
-    if (s) still = stillness_curve(*s, scale_);
-    beats_ = beats_from_tempo(*inputs_.tempo_bpm, inputs_.first_beat_s, start, end,
-                              still ? &*still : nullptr);
-    beat_source_ = "tempo";
-  } else if (audio_) {
-    beats_ = audio_->beats;
-    for (double& t : beats_.times_s) t -= inputs_.offset_s;  // audio clock -> motion clock
-    beat_source_ = "music";
+    if (s) still = stillness_curve(*s, motion_->scale);
+    out->beats = beats_from_tempo(*inputs_.tempo_bpm, inputs_.first_beat_s, start, end,
+                                  still ? &*still : nullptr);
+    out->source = "tempo";
+  } else if (music) {
+    out->beats = music->beats;
+    for (double& t : out->beats.times_s) t -= inputs_.offset_s;  // audio clock -> motion clock
+    out->source = "music";
   } else if (s) {
-    beats_ = beats_from_motion(*s, scale_, parameters_.get("beats.min_bpm"),
-                               parameters_.get("beats.max_bpm"));
-    beat_source_ = "motion";
+    out->beats = beats_from_motion(*s, motion_->scale, parameters_.get("beats.min_bpm"),
+                                   parameters_.get("beats.max_bpm"));
+    out->source = "motion";
   }
-  ++runs_.beats;
-  beats_stale_ = false;
-  rules_stale_ = true;
+  return out;
+}
+
+std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
+  auto out = std::make_shared<RuleStageResult>();
+  out->beats = beats_->generation;
+  out->motion = motion_->generation;
+  out->method = inputs_.method;
+  out->parameters = parameters_of(parameters_, {});
+  auto result = std::make_shared<AnalysisResult>();
+  result->method = inputs_.method;
+  result->offset_s = inputs_.offset_s;
+  result->beat_source = beats_->source;
+  result->beats = beats_->beats;
+  const SpeedCurves* s = speeds();
+  if (s && rule_variant(parameters_) == RuleVariant::Default &&
+      parameters_.get("rule.tempo_guard") > 0.5 && beats_->source != "tempo")
+    result->beats =
+        guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_, &result->tempo_doubled);
+  result->parameters = parameters_.to_json();
+  result->program_version = kProgramVersion;
+  if (s)
+    kp::run_rules(*s, motion_->scale, result->beats.times_s.empty() ? nullptr : &result->beats,
+                  inputs_.method, parameters_, *result);
+  out->result = std::move(result);
+  return out;
 }
 
 const AnalysisResult& AnalysisPipeline::run(const ProgressCallback& progress,
                                             const std::atomic<bool>* cancel) {
   // Audio and motion are independent: the motion is processed on a second thread while the audio
   // is analysed on this one (which keeps the progress callback on the caller's thread).
-  if (audio_stale_ || motion_stale_) beats_stale_ = true;
-  std::future<void> motion;
-  if (motion_stale_ && audio_stale_ && inputs_.audio && inputs_.motion)
-    motion = std::async(std::launch::async, [this] { run_motion(); });
-  if (audio_stale_) {
-    const bool done = run_audio(sub_progress(progress, 0.0, 0.6), cancel);
-    if (motion.valid()) motion.get();  // rethrows what the motion stage threw
-    if (!done) return result_;
-  } else if (motion.valid()) {
-    motion.get();
-  }
-  if (cancelled(cancel)) return result_;
-  if (motion_stale_) run_motion();
-  if (progress) progress(0.9);
-  if (cancelled(cancel)) return result_;
-  if (beats_stale_) run_beats();
-  if (rules_stale_) {
-    result_.method = inputs_.method;
-    result_.offset_s = inputs_.offset_s;
-    result_.beat_source = beat_source_;
-    result_.beats = beats_;
-    result_.tempo_doubled = false;
-    const SpeedCurves* s = speeds();
-    if (s && rule_variant(parameters_) == RuleVariant::Default &&
-        parameters_.get("rule.tempo_guard") > 0.5 && beat_source_ != "tempo")
-      result_.beats = guard_half_tempo(*s, scale_, beats_, parameters_, &result_.tempo_doubled);
-    result_.parameters = parameters_.to_json();
-    result_.program_version = kProgramVersion;
-    if (s) {
-      run_rules(*s, scale_, result_.beats.times_s.empty() ? nullptr : &result_.beats,
-                inputs_.method, parameters_, result_);
-    } else {
-      for (auto& c : result_.candidates) c.clear();
-      for (auto& k : result_.keyposes_by_method) k.clear();
-      result_.keyposes.clear();
-      result_.segments.clear();
-      result_.thresholds = {};
+  const bool audio = audio_stale(), motion = motion_stale();
+  std::shared_ptr<MotionStageResult> new_motion;
+  std::future<std::shared_ptr<MotionStageResult>> motion_job;
+  if (audio && motion && !music_identity().empty() && inputs_.motion)
+    motion_job = std::async(std::launch::async, [this] { return run_motion(); });
+  if (audio) {
+    std::shared_ptr<AudioStageResult> new_audio;
+    try {
+      new_audio = run_audio(sub_progress(progress, 0.0, 0.6), cancel);
+    } catch (...) {
+      if (motion_job.valid()) motion_job.wait();  // it reads this pipeline's inputs
+      throw;
     }
+    if (motion_job.valid()) new_motion = motion_job.get();  // rethrows what the motion stage threw
+    if (!new_audio) return result();
+    new_audio->generation = ++last_generation_;
+    audio_ = std::move(new_audio);
+    ++runs_.audio;
+  }
+  if (cancelled(cancel)) return result();
+  if (motion) {
+    if (!new_motion) new_motion = run_motion();
+    new_motion->generation = ++last_generation_;
+    motion_ = std::move(new_motion);
+    ++runs_.motion;
+  }
+  if (progress) progress(0.9);
+  if (cancelled(cancel)) return result();
+  if (beats_stale()) {
+    auto made = run_beats();
+    made->generation = ++last_generation_;
+    beats_ = std::move(made);
+    ++runs_.beats;
+  }
+  if (rules_stale()) {
+    auto made = run_rules();
+    made->generation = ++last_generation_;
+    rules_ = std::move(made);
     ++runs_.rules;
-    rules_stale_ = false;
   }
   if (progress) progress(1.0);
-  return result_;
+  return result();
 }
 
 AnalysisResult analyze(const AnalysisInputs& inputs, const Parameters& parameters,

@@ -1,17 +1,21 @@
 #pragma once
 // The staged analysis (DESIGN.md "One pure entry point"): audio -> beats; motion -> speeds;
-// rules -> key poses. The pipeline caches each stage's output and re-runs only the stages whose
-// inputs or parameters changed, so a rule threshold change costs only the rule stage.
+// rules -> key poses. Each stage publishes an immutable result (analysis/stage_results.h) that
+// records what made it; a stage runs again only when what it would be made from now differs, so a
+// rule threshold change costs only the rule stage. Nothing else tracks what is stale: a caller
+// that keeps display data derived from a stage keys it on that stage's generation.
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "analysis/analysis_result.h"
 #include "analysis/parameters.h"
-#include "analysis/part_candidates.h"
+#include "analysis/stage_results.h"
 #include "audio/audio_analysis.h"
 #include "audio/audio_buffer.h"
+#include "audio/audio_source.h"
 #include "motion/body_model.h"
 #include "motion/motion_clip.h"
 #include "motion/motion_processing.h"
@@ -20,7 +24,10 @@
 namespace kp {
 
 struct AnalysisInputs {
-  std::shared_ptr<const AudioBuffer> audio;  // may be null (motion-only)
+  // The music: decoded samples, or (when `audio` is null) a source the audio stage decodes only
+  // when it has to run. Neither: no music (motion only).
+  std::shared_ptr<const AudioBuffer> audio;
+  AudioSource audio_source = {};
   std::shared_ptr<const MotionClip> motion;  // may be null (beats only)
   std::shared_ptr<const BodyModel> body;     // null: BodyModel::detect(*motion)
   double offset_s = 0.0;                     // audio time = motion time + offset
@@ -28,10 +35,6 @@ struct AnalysisInputs {
   std::optional<double> tempo_bpm;     // typed-in tempo when there is no music
   std::optional<double> first_beat_s;  // with tempo_bpm, motion clock
   // A typed-in tempo wins over the music's; without either, the rhythm comes from the motion.
-  // With a null `audio`: the music given before is unchanged, though its decoded samples are no
-  // longer at hand (see AnalysisPipeline::release_audio). Its stage outputs stay valid; only an
-  // audio parameter change needs the samples again, and run() then throws std::logic_error.
-  bool same_audio_as_before = false;
 };
 
 // The pure entry point: everything from scratch.
@@ -47,49 +50,66 @@ struct StageRunCounts {
   bool operator==(const StageRunCounts&) const = default;
 };
 
+// Receives the power spectrogram (bins up to 3 kHz, BeatTrackerParams::spectrogram_max_hz) each
+// time the audio stage runs, on the thread running it. The pipeline keeps none of it: without a
+// consumer the power is not even stored.
+using SpectrogramConsumer = std::function<void(const Spectrogram&)>;
+
 class AnalysisPipeline {
 public:
   void set_inputs(const AnalysisInputs& inputs);
   void set_parameters(const Parameters& parameters);
+  void set_spectrogram_consumer(SpectrogramConsumer consumer) {
+    spectrogram_consumer_ = std::move(consumer);
+  }
 
-  // Runs the stale stages and returns the result. Thread-compatible: one thread at a time.
+  // Runs the stale stages and returns the result. Thread-compatible: one thread at a time. When
+  // cancelled, or when a stage throws, the results published before stay as they were.
   const AnalysisResult& run(const ProgressCallback& progress = {},
                             const std::atomic<bool>* cancel = nullptr);
 
-  // Stage outputs, available after run() (null when that stage had no input).
+  // The published stage results (null before their stage first ran). A result's pointer stays
+  // valid, unchanged, for as long as its holder keeps it.
+  std::shared_ptr<const AudioStageResult> audio_stage() const { return audio_; }
+  std::shared_ptr<const MotionStageResult> motion_stage() const { return motion_; }
+  std::shared_ptr<const BeatStageResult> beat_stage() const { return beats_; }
+  std::shared_ptr<const RuleStageResult> rule_stage() const { return rules_; }
+
+  // Shorthands for the stage outputs: null when that stage had no input or has not run.
   const AudioAnalysis* audio_analysis() const;
   const SpeedCurves* speeds() const;
   const ProcessedMotion* processed_motion() const;
-  const AnalysisResult& result() const { return result_; }
+  const AnalysisResult& result() const;
   const StageRunCounts& stage_runs() const { return runs_; }
 
-  // Lets go of the decoded audio once the audio stage has used it (106 MB for 10 minutes of
-  // 44.1 kHz): no later stage reads the samples. Later inputs say `same_audio_as_before` to keep
-  // the audio stage's outputs without them. Does nothing while the audio stage still has to run.
-  void release_audio();
-
-  // Frees the spectrogram's power values (29 MB for a 10-minute piece) once the caller has drawn
-  // what it wanted from them: no later stage reads them. The spectrogram keeps its shape; the
-  // onsets and beats stay; the next run of the audio stage computes them all again.
-  void release_spectrogram_power();
-
 private:
-  bool run_audio(const ProgressCallback& progress, const std::atomic<bool>* cancel);
-  void run_motion();
-  void run_beats();
+  // What each stage would be made from now.
+  std::string music_identity() const;
+  StageParameters audio_parameters() const;
+  StageParameters motion_parameters() const;
+  bool audio_stale() const;
+  bool motion_stale() const;
+  bool beats_stale() const;
+  bool rules_stale() const;
+
+  // Each makes its stage's new result (its generation still 0); run() numbers and publishes it.
+  // run_audio returns null when cancelled. run_audio and run_motion may run at the same time.
+  std::shared_ptr<AudioStageResult> run_audio(const ProgressCallback& progress,
+                                              const std::atomic<bool>* cancel) const;
+  std::shared_ptr<MotionStageResult> run_motion() const;
+  std::shared_ptr<BeatStageResult> run_beats() const;
+  std::shared_ptr<RuleStageResult> run_rules() const;
 
   AnalysisInputs inputs_;
+  std::uint64_t buffer_serial_ = 0;  // numbers each new `audio` buffer given (its identity)
   Parameters parameters_;
-  std::optional<AudioAnalysis> audio_;
-  std::optional<ProcessedMotion> motion_;
-  SpeedScale scale_;
-  BeatTrack beats_;  // motion clock
-  std::string beat_source_;
-  AnalysisResult result_;
+  SpectrogramConsumer spectrogram_consumer_;
+  Generation last_generation_ = 0;
+  std::shared_ptr<const AudioStageResult> audio_;
+  std::shared_ptr<const MotionStageResult> motion_;
+  std::shared_ptr<const BeatStageResult> beats_;
+  std::shared_ptr<const RuleStageResult> rules_;
   StageRunCounts runs_;
-  bool audio_stale_ = true, motion_stale_ = true, beats_stale_ = true, rules_stale_ = true;
-  bool audio_given_ = false;       // the inputs have music (its samples may be released)
-  double audio_duration_s_ = 0.0;  // of that music, kept when the samples are released
 };
 
 }  // namespace kp

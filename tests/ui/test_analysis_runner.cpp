@@ -91,6 +91,10 @@ private slots:
     QCOMPARE(second->speeds.get(), first->speeds.get());
     QCOMPARE(second->audio.get(), first->audio.get());
     QVERIFY(second->result.get() != first->result.get());
+    // The snapshot says so by its stage generations: the audio and motion results are the same.
+    QCOMPARE(second->audio_generation, first->audio_generation);
+    QCOMPARE(second->motion_generation, first->motion_generation);
+    QVERIFY(second->result_generation > first->result_generation);
     QCOMPARE(kp::Parameters::from_json(second->result->parameters).get(rule->key),
              j.parameters.get(rule->key));
   }

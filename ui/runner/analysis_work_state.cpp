@@ -10,30 +10,21 @@ namespace {
 bool stopped(const std::atomic<bool>* cancel) {
   return cancel && cancel->load();
 }
-
-// The audio analysis without its power values (see AnalysisSnapshot::audio).
-std::shared_ptr<const AudioAnalysis> shape_only(const AudioAnalysis& full) {
-  auto copy = std::make_shared<AudioAnalysis>();
-  copy->onset = full.onset;
-  copy->beats = full.beats;
-  copy->spectrogram.frames = full.spectrogram.frames;
-  copy->spectrogram.bins = full.spectrogram.bins;
-  copy->spectrogram.frame_rate = full.spectrogram.frame_rate;
-  copy->spectrogram.first_frame_time_s = full.spectrogram.first_frame_time_s;
-  copy->spectrogram.bin_hz = full.spectrogram.bin_hz;
-  return copy;
-}
 }  // namespace
 
-AnalysisWorkState::StageKey AnalysisWorkState::key_for(const void* input, const QString& file,
-                                                       const Parameters& parameters, Stage stage) {
-  StageKey key;
-  key.input = input;
-  key.file = file;
-  for (const ParameterSpec& spec : parameter_specs())
-    if (spec.stage == stage) key.values[spec.key] = parameters.get(spec.key);
-  key.values["variant"] = parameters.variant() == "paper" ? 1.0 : 0.0;
-  return key;
+AudioSource AnalysisWorkState::audio_source(const QString& path) const {
+  AudioSource source;
+  if (path.isEmpty()) return source;
+  source.identity = InputFiles::audioIdentity(path).toStdString();
+  // A music file gone since it was analysed is still the music analysed: its results stay, so a
+  // threshold change keeps working (only an audio parameter change then says the file is gone).
+  const auto analysed = pipeline_.audio_stage();
+  if (analysed && !QFileInfo::exists(path) &&
+      InputFiles::sameFile(QString::fromStdString(analysed->music), path))
+    source.identity = analysed->music;
+  // Decoded only when the audio stage runs; nobody keeps the samples once it has.
+  source.decode = [path] { return InputFiles::audio(path); };
+  return source;
 }
 
 std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
@@ -44,27 +35,7 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   };
   report(0.0);
   AnalysisInputs inputs;
-  QString audio_file = InputFiles::audioIdentity(job.audio_path);
-  // A music file gone since it was analysed is still the music analysed: its results stay, so a
-  // threshold change keeps working (only an audio parameter change then says the file is gone).
-  if (!job.audio_path.isEmpty() && !QFileInfo::exists(job.audio_path) &&
-      InputFiles::sameFile(audio_key_.file, job.audio_path))
-    audio_file = audio_key_.file;
-  const StageKey audio_key = key_for(nullptr, audio_file, job.parameters, Stage::Audio);
-  const bool audio_changed = !(audio_key == audio_key_) || (!audio_file.isEmpty() && !audio_);
-  if (audio_changed) {  // drop the old display data before the new one is computed
-    audio_.reset();
-    pyramid_.reset();
-    onset_plot_.reset();
-    audio_key_ = {};
-    // The music is decoded only when its stage must run (the pipeline lets go of the samples
-    // once analysed); otherwise the pipeline keeps what it made from it.
-    inputs.audio = files_.audio(job.audio_path);
-    audio_duration_s_ = inputs.audio ? inputs.audio->duration_s() : 0.0;
-  } else {
-    inputs.same_audio_as_before = !audio_file.isEmpty();
-  }
-  if (stopped(cancel)) return nullptr;
+  inputs.audio_source = audio_source(job.audio_path);
   inputs.motion = files_.motion(job.motion_path, job.motion_options);
   if (stopped(cancel)) return nullptr;
   inputs.offset_s = job.offset_s;
@@ -73,66 +44,66 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   inputs.first_beat_s = job.first_beat_s;
   report(0.05);
 
-  const StageKey motion_key = key_for(inputs.motion.get(), {}, job.parameters, Stage::Motion);
-  const bool motion_changed = !(motion_key == motion_key_) || (inputs.motion && !speeds_);
-  if (motion_changed) {
-    speeds_.reset();
-    speed_plot_.reset();
-    motion_key_ = {};
-  }
-
+  // The pyramid is built from the power values while the audio stage runs; they go right after.
+  std::shared_ptr<const SpectrogramPyramid> fresh_pyramid;
+  pipeline_.set_spectrogram_consumer([&](const Spectrogram& spectrogram) {
+    if (spectrogram.power.empty()) return;
+    auto pyramid =
+        std::make_shared<SpectrogramPyramid>(SpectrogramPyramid::build(spectrogram, cancel));
+    if (!stopped(cancel)) fresh_pyramid = std::move(pyramid);
+  });
   pipeline_.set_inputs(inputs);
   pipeline_.set_parameters(job.parameters);
-  const double pipeline_share = audio_changed ? 0.85 : 0.95;
-  const AnalysisResult& result =
-      pipeline_.run([&](double f) { report(0.05 + pipeline_share * f); }, cancel);
-  pipeline_.release_audio();  // once analysed (not when cancelled before): 106 MB for 10 minutes
-  inputs.audio.reset();
+  try {
+    pipeline_.run([&](double f) { report(0.05 + 0.9 * f); }, cancel);
+  } catch (...) {
+    pipeline_.set_spectrogram_consumer({});  // it refers to this call's locals
+    throw;
+  }
+  pipeline_.set_spectrogram_consumer({});
   if (stopped(cancel)) return nullptr;
+
+  const auto audio = pipeline_.audio_stage();
+  const auto motion = pipeline_.motion_stage();
+  const auto rules = pipeline_.rule_stage();
+  if (!audio || !motion || !rules) return nullptr;  // only when cancelled
+
+  if (pyramid_.from != audio->generation) pyramid_ = {std::move(fresh_pyramid), audio->generation};
+  const bool music = !audio->music.empty();
+  if (!music) {
+    onset_plot_ = {};
+  } else if (onset_plot_.from != audio->generation || onset_plot_.value->offset_s != job.offset_s) {
+    onset_plot_ = {
+        std::make_shared<const OnsetPlotData>(onset_plot_data(audio->analysis.onset, job.offset_s)),
+        audio->generation};
+  }
+  if (speed_plot_.from != motion->generation)
+    speed_plot_ = {
+        motion->clip ? std::make_shared<const SpeedPlotData>(speed_plot_data(motion->motion.speeds))
+                     : nullptr,
+        motion->generation};
 
   auto snapshot = std::make_shared<AnalysisSnapshot>();
   snapshot->generation = generation;
-  snapshot->result = std::make_shared<const AnalysisResult>(result);
+  snapshot->result = rules->result;
+  snapshot->result_generation = rules->generation;
   snapshot->motion = inputs.motion;
   snapshot->motion_info = files_.motionInfo();
-
-  if (!audio_file.isEmpty()) {
-    if (audio_changed) {
-      // The power values are released once the pyramid is built from them (the views draw only
-      // the pyramid); they come back whenever the audio stage runs again, as a changed audio key
-      // always makes it do.
-      const AudioAnalysis* full = pipeline_.audio_analysis();
-      if (full && !full->spectrogram.power.empty()) {
-        audio_ = shape_only(*full);
-        auto pyramid = std::make_shared<SpectrogramPyramid>(
-            SpectrogramPyramid::build(full->spectrogram, cancel));
-        if (stopped(cancel)) return nullptr;
-        pyramid_ = std::move(pyramid);
-        pipeline_.release_spectrogram_power();
-      }
-      audio_key_ = audio_key;
-    }
-    if (audio_ && (!onset_plot_ || onset_plot_->offset_s != result.offset_s))
-      onset_plot_ =
-          std::make_shared<const OnsetPlotData>(onset_plot_data(audio_->onset, result.offset_s));
-    snapshot->audio = audio_;
-    snapshot->spectrogram = pyramid_;
-    snapshot->onset_plot = onset_plot_;
+  snapshot->audio_generation = audio->generation;
+  snapshot->motion_generation = motion->generation;
+  if (music) {
+    // Shares the stage's own result: no copy of the onsets or beats.
+    snapshot->audio = std::shared_ptr<const AudioAnalysis>(audio, &audio->analysis);
+    snapshot->spectrogram = pyramid_.value;
+    snapshot->onset_plot = onset_plot_.value;
   }
-  if (inputs.motion) {
-    if (motion_changed) {
-      if (const SpeedCurves* s = pipeline_.speeds()) {
-        speeds_ = std::make_shared<SpeedCurves>(*s);
-        speed_plot_ = std::make_shared<const SpeedPlotData>(speed_plot_data(*speeds_));
-      }
-      motion_key_ = motion_key;
-    }
-    snapshot->speeds = speeds_;
-    snapshot->speed_plot = speed_plot_;
+  if (motion->clip) {
+    snapshot->speeds = std::shared_ptr<const SpeedCurves>(motion, &motion->motion.speeds);
+    snapshot->speed_plot = speed_plot_.value;
   }
 
   double duration = 0.0;
-  if (!audio_file.isEmpty()) duration = std::max(duration, audio_duration_s_ - job.offset_s);
+  if (music) duration = std::max(duration, audio->duration_s - job.offset_s);
   if (inputs.motion)
     duration = std::max(duration, inputs.motion->start_time_s + inputs.motion->duration_s());
   snapshot->duration_s = duration;

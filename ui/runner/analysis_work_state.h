@@ -1,12 +1,12 @@
 #pragma once
-// The worker thread's side of AnalysisRunner: the pipeline (which caches each stage) and the
-// pieces of the last snapshot that a new one can share when their stage did not re-run, so a
-// threshold change copies neither the spectrogram nor the speed curves. Worker thread only.
+// The worker thread's side of AnalysisRunner: the pipeline, whose stages publish immutable
+// results with generation numbers, and the display data built from them (the spectrogram's
+// pyramid, the timeline's curves), each remembered with the generation it was built from, so a
+// threshold change rebuilds none of them and copies neither the spectrogram nor the speed
+// curves. Nothing here decides what is stale besides those generations. Worker thread only.
 #include <atomic>
 #include <functional>
-#include <map>
 #include <memory>
-#include <string>
 
 #include "analysis/pipeline.h"
 #include "analysis_snapshot.h"
@@ -24,25 +24,20 @@ public:
                                               const std::atomic<bool>* cancel);
 
 private:
-  // What a stage's output depends on; the output is reused while it stays the same.
-  struct StageKey {
-    const void* input = nullptr;
-    QString file;  // the music: its path and modification time (InputFiles::audioIdentity)
-    std::map<std::string, double> values;
-    bool operator==(const StageKey&) const = default;
+  // Display data and the generation of the stage result it was built from.
+  template <class T>
+  struct Built {
+    std::shared_ptr<const T> value;
+    Generation from = 0;
   };
-  static StageKey key_for(const void* input, const QString& file, const Parameters& parameters,
-                          Stage stage);
+
+  AudioSource audio_source(const QString& path) const;
 
   InputFiles files_;
   AnalysisPipeline pipeline_;
-  StageKey audio_key_, motion_key_;
-  double audio_duration_s_ = 0.0;  // of the music last decoded
-  std::shared_ptr<const AudioAnalysis> audio_;
-  std::shared_ptr<const SpectrogramPyramid> pyramid_;
-  std::shared_ptr<const SpeedCurves> speeds_;
-  std::shared_ptr<const SpeedPlotData> speed_plot_;
-  std::shared_ptr<const OnsetPlotData> onset_plot_;  // rebuilt when the audio or offset changes
+  Built<SpectrogramPyramid> pyramid_;  // from the audio stage
+  Built<SpeedPlotData> speed_plot_;    // from the motion stage
+  Built<OnsetPlotData> onset_plot_;    // from the audio stage, at onset_plot_.value->offset_s
 };
 
 }  // namespace kp::ui

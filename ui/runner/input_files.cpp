@@ -10,7 +10,7 @@ InputFiles::Stamp InputFiles::stamp_of(const QString& path) {
   return {path, QFileInfo(path).lastModified()};
 }
 
-std::shared_ptr<const AudioBuffer> InputFiles::audio(const QString& path) const {
+std::shared_ptr<const AudioBuffer> InputFiles::audio(const QString& path) {
   if (path.isEmpty()) return nullptr;
   return std::make_shared<const AudioBuffer>(load_audio(path.toStdString()));
 }

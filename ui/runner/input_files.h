@@ -1,9 +1,9 @@
 #pragma once
 // The performance's files as the worker thread loads them. The motion is read once and kept while
 // its path and modification time stay the same (the views draw it). The decoded music is not
-// kept here (106 MB for 10 minutes): the analysis lets go of it once analysed and only an audio
-// parameter change reads the file again; audioIdentity() tells whether it is still the same
-// file. Worker thread only.
+// kept here (106 MB for 10 minutes): the analysis decodes it only when its audio stage runs
+// (AudioSource) and keeps none of it; audioIdentity() tells whether it is still the same file.
+// Worker thread only.
 #include <memory>
 
 #include <QDateTime>
@@ -18,7 +18,7 @@ namespace kp::ui {
 class InputFiles {
 public:
   // Null for an empty path. Throws FileError when the file cannot be read.
-  std::shared_ptr<const AudioBuffer> audio(const QString& path) const;
+  static std::shared_ptr<const AudioBuffer> audio(const QString& path);
   // The file's path and modification time; empty for an empty path.
   static QString audioIdentity(const QString& path);
   // Whether an audioIdentity() was made for `path`.

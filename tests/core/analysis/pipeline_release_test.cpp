@@ -1,10 +1,12 @@
-// Releasing the spectrogram's power values or the decoded audio after a run frees them, changes
-// nothing the later stages compute, and a new run of the audio stage needs or brings them back.
+// Each stage publishes an immutable result with a generation number; memory is given back by
+// dropping pointers: the decoded music is held only while the audio stage runs (when it comes
+// from an AudioSource), the spectrogram's power only while its consumer looks at it.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "analysis/pipeline.h"
+#include "common/file_error.h"
 
 namespace kp {
 namespace {
@@ -27,32 +29,61 @@ std::shared_ptr<const AudioBuffer> clicks(double duration_s) {
   return a;
 }
 
-TEST(AnalysisPipelineRelease, SpectrogramPowerGoesAndComesBackWithTheAudioStage) {
+// A music "file" that counts its decodes and remembers the last buffer it made.
+struct CountingSource {
+  int decodes = 0;
+  bool gone = false;
+  std::weak_ptr<const AudioBuffer> last;
+  AudioSource source(const std::string& identity = "clicks.wav @1") {
+    AudioSource s;
+    s.identity = identity;
+    s.decode = [this] {
+      if (gone) throw FileError("clicks.wav", "", "cannot read audio: no such file");
+      ++decodes;
+      auto buffer = clicks(20.0);
+      last = buffer;
+      return buffer;
+    };
+    return s;
+  }
+};
+
+TEST(AnalysisPipelineRelease, SpectrogramPowerGoesToItsConsumerAndNoFurther) {
   AnalysisPipeline p;
+  int consumed = 0;
+  std::vector<float> power;
+  int frames = 0, bins = 0;
+  p.set_spectrogram_consumer([&](const Spectrogram& s) {
+    ++consumed;
+    power = s.power;
+    frames = s.frames, bins = s.bins;
+  });
   AnalysisInputs in;
   in.audio = clicks(20.0);
   p.set_inputs(in);
   p.run();
+  ASSERT_EQ(consumed, 1);
+  ASSERT_GT(frames, 100);
+  ASSERT_EQ(power.size(), std::size_t(frames) * std::size_t(bins));
   ASSERT_NE(p.audio_analysis(), nullptr);
-  const Spectrogram shape = p.audio_analysis()->spectrogram;
-  ASSERT_GT(shape.frames, 100);
-  ASSERT_EQ(shape.power.size(), std::size_t(shape.frames) * std::size_t(shape.bins));
+  const Spectrogram& kept = p.audio_analysis()->spectrogram;
+  EXPECT_TRUE(kept.power.empty());
+  EXPECT_EQ(kept.power.capacity(), 0u);  // really given back, not only cleared
+  EXPECT_EQ(kept.frames, frames);
+  EXPECT_EQ(kept.bins, bins);
+  EXPECT_EQ(p.audio_analysis()->onset.values.size(), std::size_t(frames));
   const BeatTrack beats = p.result().beats;
   ASSERT_GT(beats.times_s.size(), 30u);
+  const Generation audio_generation = p.audio_stage()->generation;
 
-  p.release_spectrogram_power();
-  const Spectrogram& released = p.audio_analysis()->spectrogram;
-  EXPECT_TRUE(released.power.empty());
-  EXPECT_EQ(released.power.capacity(), 0u);  // really given back, not only cleared
-  EXPECT_EQ(released.frames, shape.frames);
-  EXPECT_EQ(released.bins, shape.bins);
-  EXPECT_EQ(p.audio_analysis()->onset.values.size(), std::size_t(shape.frames));
-
-  // Moving the clocks re-runs beats and rules from what was kept: the same beats, shifted.
+  // Moving the clocks re-runs beats and rules from the audio stage's result: the same beats,
+  // shifted; the audio stage keeps its generation and the consumer hears nothing.
   in.offset_s = 0.1;
   p.set_inputs(in);
   p.run();
   EXPECT_EQ(p.stage_runs().audio, 1);
+  EXPECT_EQ(consumed, 1);
+  EXPECT_EQ(p.audio_stage()->generation, audio_generation);
   ASSERT_EQ(p.result().beats.times_s.size(), beats.times_s.size());
   for (std::size_t i = 0; i < beats.times_s.size(); ++i)
     EXPECT_NEAR(p.result().beats.times_s[i], beats.times_s[i] - 0.1, 1e-12);
@@ -61,62 +92,118 @@ TEST(AnalysisPipelineRelease, SpectrogramPowerGoesAndComesBackWithTheAudioStage)
   Parameters params;
   params.set("beats.min_bpm", 70.0);
   p.set_parameters(params);
+  const std::vector<float> first = power;
   p.run();
   EXPECT_EQ(p.stage_runs().audio, 2);
-  EXPECT_EQ(p.audio_analysis()->spectrogram.power, shape.power);
+  EXPECT_EQ(consumed, 2);
+  EXPECT_EQ(power, first);
+  EXPECT_GT(p.audio_stage()->generation, audio_generation);
 }
 
-TEST(AnalysisPipelineRelease, ReleasedAudioKeepsItsStageOutputsUntilAnAudioParameterChanges) {
-  AnalysisPipeline p;
+TEST(AnalysisPipelineRelease, WithoutAConsumerNoPowerIsStored) {
   AnalysisInputs in;
   in.audio = clicks(20.0);
-  const std::weak_ptr<const AudioBuffer> samples = in.audio;
+  AnalysisPipeline p;
   p.set_inputs(in);
   p.run();
+  ASSERT_NE(p.audio_analysis(), nullptr);
+  EXPECT_EQ(p.audio_analysis()->spectrogram.bins, 1);  // its shape in time, one bin
+  EXPECT_TRUE(p.audio_analysis()->spectrogram.power.empty());
+  // The beats do not depend on what is kept for drawing.
+  AnalysisPipeline drawn;
+  drawn.set_spectrogram_consumer([](const Spectrogram&) {});
+  drawn.set_inputs(in);
+  drawn.run();
+  EXPECT_EQ(drawn.result().beats.times_s, p.result().beats.times_s);
+}
+
+TEST(AnalysisPipelineRelease, MusicFromASourceIsDecodedOnlyWhenItsStageRuns) {
+  CountingSource music;
+  AnalysisPipeline p;
+  AnalysisInputs in;
+  in.audio_source = music.source();
+  p.set_inputs(in);
+  p.run();
+  EXPECT_EQ(music.decodes, 1);
+  EXPECT_TRUE(music.last.expired());  // nobody holds the decoded samples any more
   const BeatTrack beats = p.result().beats;
   ASSERT_GT(beats.times_s.size(), 30u);
 
-  p.release_audio();
-  in.audio.reset();
-  EXPECT_TRUE(samples.expired());  // nobody holds the decoded samples any more
-
-  // The same music, not at hand: moving the clocks re-runs beats and rules only.
-  AnalysisInputs same;
-  same.same_audio_as_before = true;
-  same.offset_s = 0.2;
-  p.set_inputs(same);
+  // The same music (same identity): moving the clocks re-runs beats and rules only.
+  in.offset_s = 0.2;
+  p.set_inputs(in);
   p.run();
+  EXPECT_EQ(music.decodes, 1);
   EXPECT_EQ(p.stage_runs(), (StageRunCounts{1, 1, 2, 2}));
   ASSERT_EQ(p.result().beats.times_s.size(), beats.times_s.size());
   EXPECT_NEAR(p.result().beats.times_s.front(), beats.times_s.front() - 0.2, 1e-12);
 
   // A typed tempo without motion spans the music, whose length was kept.
-  same.tempo_bpm = 100.0;
-  same.first_beat_s = 0.0;
-  p.set_inputs(same);
+  in.tempo_bpm = 100.0;
+  in.first_beat_s = 0.0;
+  p.set_inputs(in);
   p.run();
   ASSERT_GT(p.result().beats.times_s.size(), 2u);
   EXPECT_NEAR(p.result().beats.times_s.back(), 20.0 - 0.2, 0.6 + 1e-9);  // within one beat
 
-  // An audio parameter needs the samples: without them, one clear error and nothing half done.
+  // An audio parameter needs the samples: the file gone, one clear error naming it and the
+  // published results as they were.
+  music.gone = true;
+  const auto audio_before = p.audio_stage();
+  const auto result_before = p.rule_stage();
   Parameters params;
   params.set("beats.min_bpm", 70.0);
   p.set_parameters(params);
-  EXPECT_THROW(p.run(), std::logic_error);
-  // Given again, the audio stage runs.
-  same.same_audio_as_before = false;
-  same.tempo_bpm.reset();
-  same.audio = clicks(20.0);
-  p.set_inputs(same);
+  try {
+    p.run();
+    ADD_FAILURE() << "no error";
+  } catch (const FileError& e) {
+    EXPECT_EQ(e.file(), "clicks.wav");
+  }
+  EXPECT_EQ(p.audio_stage(), audio_before);
+  EXPECT_EQ(p.rule_stage(), result_before);
+  // The file back: the audio stage runs.
+  music.gone = false;
+  in.tempo_bpm.reset();
+  p.set_inputs(in);
   p.run();
+  EXPECT_EQ(music.decodes, 2);
   EXPECT_EQ(p.stage_runs().audio, 2);
   EXPECT_EQ(p.result().beats.times_s.size(), beats.times_s.size());
 
-  // Saying "the same music" without any before is a caller's mistake.
-  AnalysisPipeline fresh;
-  AnalysisInputs nothing_before;
-  nothing_before.same_audio_as_before = true;
-  EXPECT_THROW(fresh.set_inputs(nothing_before), std::invalid_argument);
+  // Other music (a new identity) is decoded.
+  in.audio_source = music.source("clicks.wav @2");
+  p.set_inputs(in);
+  p.run();
+  EXPECT_EQ(music.decodes, 3);
+}
+
+TEST(AnalysisPipelineRelease, APublishedResultNeverChangesAndLivesWhileHeld) {
+  AnalysisInputs in;
+  in.audio = clicks(20.0);
+  AnalysisPipeline p;
+  p.set_inputs(in);
+  p.run();
+  const std::shared_ptr<const RuleStageResult> first = p.rule_stage();
+  const std::vector<double> beats = first->result->beats.times_s;
+  const Generation g = first->generation;
+  std::weak_ptr<const AudioStageResult> audio = p.audio_stage();
+
+  in.offset_s = 0.3;
+  p.set_inputs(in);
+  p.run();
+  EXPECT_GT(p.rule_stage()->generation, g);
+  EXPECT_EQ(first->result->beats.times_s, beats);  // the one held is as it was
+  EXPECT_EQ(first->generation, g);
+  EXPECT_EQ(p.rule_stage()->beats, p.beat_stage()->generation);  // records what made it
+  EXPECT_EQ(p.beat_stage()->audio, p.audio_stage()->generation);
+
+  // A new buffer is new music, even with the same samples.
+  in.audio = clicks(20.0);
+  p.set_inputs(in);
+  p.run();
+  EXPECT_EQ(p.stage_runs().audio, 2);
+  EXPECT_TRUE(audio.expired());  // the pipeline dropped the old result: its memory is free
 }
 
 }  // namespace
