@@ -71,6 +71,10 @@ AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s
       s.offbeat_onsets_s.push_back(off);
     }
   }
+  for (double t : settings.accents) {
+    add_kick(drums, rate, sample_of(t), 1.0);
+    add_snare(drums, rate, sample_of(t), 0.6, random);
+  }
   constexpr float kNear = 1.0f, kFar = 0.75f;
   float peak = 0.0f;
   for (std::size_t i = 0; i < length; ++i)

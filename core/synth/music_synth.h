@@ -19,6 +19,9 @@ struct MusicSettings {
   double offbeat_level = 0.6;  // their loudness relative to the notes on the beat
   IntroKind intro = IntroKind::Drone;
   int beats_per_bar = 4;
+  // Extra hits (a deep drum and a clap, as a taiko marks a folk dance's stops), ascending seconds;
+  // empty for none. Rendered after everything else, so a piece without them is unchanged.
+  std::vector<double> accents = {};
 };
 
 struct MusicScore {

@@ -80,6 +80,13 @@ Performance synthesize_performance(const SynthSettings& settings) {
   p.beats_audio_s = p.tempo.beat_times(settings.intro_s, settings.duration_s - 0.5);
   for (double b : p.beats_audio_s) p.beats_s.push_back(p.motion_time(b));
 
+  // The dance is planned first (its random stream is its own, so the order changes nothing), so
+  // that the music can accent its key poses.
+  const SkeletonRig rig;
+  RandomSource dance_random = RandomSource::stream(settings.seed, kDanceStream);
+  p.dance =
+      plan_choreography(p.beats_audio_s, settings.duration_s, settings.dance, rig, dance_random);
+
   RandomSource music_random = RandomSource::stream(settings.seed, kMusicStream);
   MusicSettings music;
   music.sample_rate = settings.sample_rate;
@@ -87,14 +94,11 @@ Performance synthesize_performance(const SynthSettings& settings) {
   music.offbeat_notes = settings.offbeat_notes;
   music.offbeat_level = settings.offbeat_level;
   music.intro = settings.intro;
+  if (settings.accent_key_poses)
+    for (const TruthKeyPose& k : p.dance.key_poses) music.accents.push_back(k.time_s);
   p.music = synthesize_music(p.beats_audio_s, settings.duration_s, music, music_random, &p.score,
                              settings.stereo ? &p.music_stereo : nullptr);
   if (settings.stereo) p.music.source_channels = 2;
-
-  const SkeletonRig rig;
-  RandomSource dance_random = RandomSource::stream(settings.seed, kDanceStream);
-  p.dance =
-      plan_choreography(p.beats_audio_s, settings.duration_s, settings.dance, rig, dance_random);
 
   const int frames = int(std::lround(settings.duration_s * settings.fps));
   const auto& marker_names = SkeletonRig::marker_names();

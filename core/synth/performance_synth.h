@@ -35,6 +35,9 @@ struct SynthSettings {
   double gap_min_s = 0.03, gap_max_s = 0.15;
   double offset_s = 0.0;   // audio time = offset + motion time * (1 + drift)
   double drift_ppm = 0.0;  // the capture clock running fast (+) or slow (-)
+  // The music accents the beats of the key poses (music_synth.h, MusicSettings::accents): the
+  // dancer's stops then tell one beat from the next, as in a folk dance whose drum marks them.
+  bool accent_key_poses = false;
   DanceSettings dance;
 };
 
