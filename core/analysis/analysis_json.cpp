@@ -73,6 +73,15 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
     thresholds[std::string(part_key(p))] = {{"stop_speed", r.thresholds[int(p)].stop_speed},
                                             {"peak_speed", r.thresholds[int(p)].peak_speed}};
   j["thresholds"] = std::move(thresholds);
+  // Only for a partial body: the parts without a speed curve and the landmarks they need.
+  nlohmann::json missing = nlohmann::json::object();
+  for (Part p : kAllParts) {
+    if (r.missing_rule_inputs[int(p)].empty()) continue;
+    nlohmann::json needs = nlohmann::json::array();
+    for (Landmark l : r.missing_rule_inputs[int(p)]) needs.push_back(std::string(landmark_key(l)));
+    missing[std::string(part_key(p))] = std::move(needs);
+  }
+  if (!missing.empty()) j["missing_rule_inputs"] = std::move(missing);
   j["parameters"] = r.parameters.is_null() ? nlohmann::json::object() : r.parameters;
   j["program_version"] = r.program_version;
   return j;

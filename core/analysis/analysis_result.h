@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "audio/audio_analysis.h"
+#include "motion/body_model.h"
 #include "motion/speed_curves.h"
 
 namespace kp {
@@ -64,6 +65,9 @@ struct AnalysisResult {
   std::array<PartThresholds, kPartCount> thresholds;
   nlohmann::json parameters;  // the Parameters that produced this (provenance)
   std::string program_version;
+  // A partial body: per part (kAllParts order), the landmarks its speed curve needs that the body
+  // model lacks (motion/rule_inputs.h); that curve has no candidates. All empty for a whole body.
+  std::array<std::vector<Landmark>, kPartCount> missing_rule_inputs;
 };
 
 }  // namespace kp

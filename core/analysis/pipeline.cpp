@@ -8,6 +8,7 @@
 #include "analysis/motion_rhythm.h"
 #include "analysis/tempo_guard.h"
 #include "common/version.h"
+#include "motion/rule_inputs.h"
 
 namespace kp {
 namespace {
@@ -192,6 +193,9 @@ std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
         guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_, &result->tempo_doubled);
   result->parameters = parameters_.to_json();
   result->program_version = kProgramVersion;
+  // A partial body (given by the caller; the name tables' own is always whole) lacks curves.
+  if (motion_->clip && motion_->body)
+    result->missing_rule_inputs = missing_rule_inputs(*motion_->body);
   if (s)
     kp::run_rules(*s, motion_->scale, result->beats.times_s.empty() ? nullptr : &result->beats,
                   inputs_.method, parameters_, *result);

@@ -48,6 +48,7 @@ MotionClip cut_clip(const MotionClip& clip, int first_frame, int last_frame) {
   MotionClip out = clip;
   out.frame_count = clip.frame_count > 0 ? last_frame - first_frame + 1 : 0;
   out.start_time_s = 0.0;
+  out.first_frame = clip.first_frame + first_frame;  // the source's own frame numbers
   const std::size_t per_frame = std::size_t(clip.point_count()) * 3;
   out.xyz.assign(clip.xyz.begin() + std::ptrdiff_t(first_frame * per_frame),
                  clip.xyz.begin() + std::ptrdiff_t((first_frame + out.frame_count) * per_frame));

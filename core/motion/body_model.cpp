@@ -3,12 +3,10 @@
 // all required landmarks wins. Otherwise the closest attempt's missing landmarks are reported.
 #include "motion/body_model.h"
 
-#include <fstream>
 #include <map>
 
-#include <nlohmann/json.hpp>
-
 #include "common/file_error.h"
+#include "motion/body_mapping.h"
 #include "motion/body_name_tables.h"
 
 namespace kp {
@@ -89,11 +87,13 @@ void build_stick_figure(const MotionClip& clip, BodyModel& m) {
 }
 
 // Detection without the final check: the best attempt over subjects and conventions.
-BodyModel best_attempt(const MotionClip& clip, bool& complete) {
+BodyModel best_attempt(const MotionClip& clip, const std::string* only_subject, bool& complete) {
   std::map<std::string, NameIndex> subjects;
   for (int i = 0; i < clip.point_count(); ++i) {
     const std::string& name = clip.point_names[std::size_t(i)];
-    subjects[subject_of(name)].emplace(normalised_point_name(name), i);
+    const std::string subject = subject_of(name);
+    if (only_subject && subject != *only_subject) continue;
+    subjects[subject].emplace(normalised_point_name(name), i);
   }
   BodyModel best;
   std::size_t best_missing = kRequiredLandmarkCount + 1;
@@ -135,9 +135,21 @@ Eigen::Vector3f BodyModel::landmark_position(const MotionClip& clip, int frame, 
   return sum / float(ids.size());
 }
 
+BodyModel BodyModel::best_match(const MotionClip& clip, const std::string* subject) {
+  bool complete = false;
+  BodyModel m = best_attempt(clip, subject, complete);
+  if (missing_required(m).size() == std::size_t(kRequiredLandmarkCount)) m.convention.clear();
+  build_stick_figure(clip, m);
+  return m;
+}
+
+void BodyModel::rebuild_figure(const MotionClip& clip) {
+  build_stick_figure(clip, *this);
+}
+
 BodyModel BodyModel::detect(const MotionClip& clip) {
   bool complete = false;
-  BodyModel m = best_attempt(clip, complete);
+  BodyModel m = best_attempt(clip, nullptr, complete);
   if (!complete) {
     const std::vector<Landmark> missing = missing_required(m);
     throw BodyModelError("cannot find " + missing_text(missing) + " among the " +
@@ -150,56 +162,18 @@ BodyModel BodyModel::detect(const MotionClip& clip) {
 }
 
 BodyModel BodyModel::from_json(const std::string& path, const MotionClip& clip) {
-  std::ifstream in(path);
-  if (!in) throw FileError(path, "", "cannot open the mapping file");
-  nlohmann::json json;
+  const BodyMapping mapping = read_body_mapping(path);
+  BodyModel m;
   try {
-    json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw FileError(path, "", std::string("not valid JSON: ") + e.what());
+    m = body_from_mapping(mapping, clip);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(path, "", e.what());
   }
-  if (!json.is_object()) throw FileError(path, "", "the mapping must be a JSON object");
-  bool complete = false;
-  BodyModel m = best_attempt(clip, complete);
   m.convention = "mapping file";
-  // Names match exactly first, then as normalised names (prefix, case and separators ignored).
-  std::map<std::string, int> exact, normalised;
-  for (int i = 0; i < clip.point_count(); ++i) {
-    exact.emplace(clip.point_names[std::size_t(i)], i);
-    normalised.emplace(normalised_point_name(clip.point_names[std::size_t(i)]), i);
-  }
-  for (auto it = json.begin(); it != json.end(); ++it) {
-    int landmark = -1;
-    for (int l = 0; l < kLandmarkCount; ++l)
-      if (it.key() == kLandmarkKeys[l]) landmark = l;
-    if (landmark < 0) throw FileError(path, it.key(), "not a body landmark (e.g. \"left_hand\")");
-    std::vector<std::string> names;
-    if (it->is_string())
-      names.push_back(it->get<std::string>());
-    else if (it->is_array())
-      for (const auto& v : *it) {
-        if (!v.is_string()) throw FileError(path, it.key(), "point names must be strings");
-        names.push_back(v.get<std::string>());
-      }
-    else
-      throw FileError(path, it.key(), "expected a point name or a list of point names");
-    std::vector<int> ids;
-    for (const std::string& n : names) {
-      int id = -1;
-      if (const auto e = exact.find(n); e != exact.end())
-        id = e->second;
-      else if (const auto c = normalised.find(normalised_point_name(n)); c != normalised.end())
-        id = c->second;
-      if (id < 0) throw FileError(path, it.key(), "the clip has no point named \"" + n + "\"");
-      ids.push_back(id);
-    }
-    m.points[std::size_t(landmark)] = ids;
-  }
   const std::vector<Landmark> missing = missing_required(m);
   if (!missing.empty())
     throw BodyModelError(path + ": the mapping leaves " + missing_text(missing) + " unmapped",
                          missing);
-  build_stick_figure(clip, m);
   return m;
 }
 

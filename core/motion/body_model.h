@@ -83,10 +83,19 @@ struct BodyModel {
   // case and separators. Throws BodyModelError listing the required landmarks it could not map.
   static BodyModel detect(const MotionClip& clip);
 
-  // A JSON mapping file: {"left_hand": ["LFIN", "LWRA"], "waist": "Pelvis", ...}; names are
-  // matched like detect() does (prefixes, case). Keys not in the file are detected as above.
-  // Throws FileError for an unreadable or malformed file, BodyModelError for missing landmarks.
+  // The name tables' best attempt without the final check: all the landmarks they find in the
+  // subject (every subject when null; "" = labels without a prefix), perhaps not all the required
+  // ones (a partial body, e.g. legs only). Never throws.
+  static BodyModel best_match(const MotionClip& clip, const std::string* subject = nullptr);
+
+  // A JSON mapping file (docs/body-mapping.md; read_body_mapping + body_from_mapping); labels are
+  // matched like detect() does (prefixes, case). Landmarks not in the file are detected as above.
+  // Throws FileError for an unreadable or malformed file or an unknown label, BodyModelError for
+  // missing required landmarks.
   static BodyModel from_json(const std::string& path, const MotionClip& clip);
+
+  // Rebuilds `bones` and `landmark_bones` after `points` changed.
+  void rebuild_figure(const MotionClip& clip);
 };
 
 }  // namespace kp

@@ -49,6 +49,17 @@ long long frame_count(const c3d::Parameters& params, long long header_first,
   return header_last - header_first + 1;
 }
 
+// The number of the first frame: TRIAL:ACTUAL_START_FIELD (two 16-bit words) or header word 4.
+long long first_frame_number(const c3d::Parameters& params, long long header_first) {
+  const auto s0 = params.number("TRIAL", "ACTUAL_START_FIELD", 0);
+  const auto s1 = params.number("TRIAL", "ACTUAL_START_FIELD", 1);
+  if (s0 && s1) {
+    const auto word = [](double v) { return (long long)(uint16_t(int16_t(v))); };
+    if (const long long first = word(*s0) + word(*s1) * 65536; first >= 1) return first;
+  }
+  return std::max(1LL, header_first);
+}
+
 void read_events(const c3d::Parameters& params, MotionClip& clip) {
   const std::vector<std::string> labels = params.strings("EVENT", "LABELS");
   const std::vector<std::string> contexts = params.strings("EVENT", "CONTEXTS");
@@ -204,6 +215,7 @@ MotionClip read_c3d_raw(const std::string& path, MotionFileInfo& info) {
   clip.frame_count = int(frames);
   clip.point_names = point_labels(params, points);
   clip.start_time_s = 0.0;
+  clip.first_frame = first_frame_number(params, header_first);
   resize_large(clip.xyz, std::size_t(frames) * std::size_t(points) * 3);
   decode_points(data + data_offset, frame_bytes, proc, is_float, std::fabs(scale), clip);
   read_events(params, clip);

@@ -1,14 +1,18 @@
 // C3D writer (c3d.org specification): header block, parameter section with groups POINT, ANALOG,
-// TRIAL and EVENT, then float 3D point data in millimetres. Intel byte order throughout.
+// TRIAL, EVENT and SOURCE (plus the source's SUBJECTS, SEG and EVENT_CONTEXT), then float 3D point
+// data in millimetres. Intel byte order throughout.
 #include "motion/c3d_writer.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 
 #include "common/atomic_file.h"
 #include "common/file_error.h"
 #include "motion/c3d_format.h"
+#include "motion/c3d_parameters.h"
+#include "motion/file_bytes.h"
 
 namespace kp {
 
@@ -59,6 +63,15 @@ public:
     }
     end_description();
   }
+  // A parameter copied from another file, its numbers already in Intel order.
+  void raw(int group, const std::string& name, int type, const std::vector<int>& dimensions,
+           const Bytes& data) {
+    begin(group, name);
+    bytes_.push_back(uint8_t(int8_t(type)));
+    dims(dimensions);
+    bytes_.insert(bytes_.end(), data.begin(), data.end());
+    end_description();
+  }
   Bytes finish() {
     if (last_link_ != std::size_t(-1)) c3d::put_u16(&bytes_[last_link_], 0);  // last record
     return bytes_;
@@ -88,12 +101,69 @@ private:
   std::size_t last_link_ = std::size_t(-1);
 };
 
-constexpr int kPoint = 1, kAnalog = 2, kTrial = 3, kEvent = 4;
+constexpr int kPoint = 1, kAnalog = 2, kTrial = 3, kEvent = 4, kSource = 5, kFirstCarried = 6;
 constexpr float kScale = -0.1f;  // negative: float data; |scale| scales the residuals
 
-Bytes parameter_section(const MotionClip& clip, int data_start_block) {
+// Groups of the source C3D that describe the trial rather than the data written, carried over
+// unchanged. FORCE_PLATFORM is not: it belongs with analog data, which is not written.
+constexpr const char* kCarriedGroups[] = {"SUBJECTS", "SEG", "EVENT_CONTEXT"};
+
+struct CarriedParameter {
+  std::string group, name;
+  int type = 0;
+  std::vector<int> dims;
+  Bytes data;  // Intel order
+};
+
+// The carried groups of the clip's source, when it is a readable C3D file; nothing otherwise.
+std::vector<CarriedParameter> carried_parameters(const std::string& source) {
+  std::vector<CarriedParameter> out;
+  const std::size_t dot = source.find_last_of('.');
+  if (dot == std::string::npos) return out;
+  std::string ext = source.substr(dot);
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".c3d") return out;
+  try {
+    const std::string bytes = read_file_bytes(source);
+    if (bytes.size() < 512) return out;
+    const std::size_t block = static_cast<unsigned char>(bytes[0]);
+    if (block < 2) return out;
+    const c3d::Parameters params = c3d::parse_parameters(source, bytes, (block - 1) * 512);
+    for (const c3d::Parameter& p : params.list) {
+      if (std::find_if(std::begin(kCarriedGroups), std::end(kCarriedGroups),
+                       [&](const char* g) { return p.group == g; }) == std::end(kCarriedGroups))
+        continue;
+      CarriedParameter c{p.group, p.name, p.type, p.dims, {}};
+      const std::size_t size = std::size_t(std::abs(p.type));
+      c.data.resize(p.data.size());
+      for (std::size_t i = 0; i + size <= p.data.size(); i += size) {
+        const unsigned char* from = p.data.data() + i;
+        if (p.type == 2)
+          c3d::put_u16(&c.data[i], c3d::u16(from, params.processor));
+        else if (p.type == 4)
+          c3d::put_f32(&c.data[i], c3d::f32(from, params.processor));
+        else
+          std::copy(from, from + size, c.data.begin() + std::ptrdiff_t(i));
+      }
+      if (std::all_of(c.dims.begin(), c.dims.end(), [](int d) { return d >= 0 && d < 256; }))
+        out.push_back(std::move(c));
+    }
+  } catch (const std::exception&) {
+    out.clear();  // the source is gone or unreadable: the clip is still written
+  }
+  return out;
+}
+
+std::string file_name_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of("/\\");
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+Bytes parameter_section(const MotionClip& clip, int data_start_block,
+                        const std::vector<CarriedParameter>& carried) {
   ParameterSection s;
   const int frames = clip.frame_count;
+  const long long first = clip.first_frame, last = clip.first_frame + frames - 1;
   s.group(kPoint, "POINT", "3-D point parameters");
   s.int16(kPoint, "USED", {clip.point_count()}, false);
   s.float32(kPoint, "SCALE", {kScale}, {});
@@ -104,20 +174,25 @@ Bytes parameter_section(const MotionClip& clip, int data_start_block) {
   s.strings(kPoint, "X_SCREEN", {"+X"}, false);
   s.strings(kPoint, "Y_SCREEN", {"+Z"}, false);
   // Labels in chunks of 255 (a dimension is one byte): LABELS, LABELS2, LABELS3, ...
-  for (int first = 0, k = 1; first < clip.point_count() || first == 0; first += 255, ++k) {
-    const int last = std::min(first + 255, clip.point_count());
-    std::vector<std::string> chunk(clip.point_names.begin() + first,
-                                   clip.point_names.begin() + last);
-    s.strings(kPoint, k == 1 ? "LABELS" : "LABELS" + std::to_string(k), chunk, true);
-    if (last >= clip.point_count()) break;
+  for (int begin = 0, k = 1; begin < clip.point_count() || begin == 0; begin += 255, ++k) {
+    const int end = std::min(begin + 255, clip.point_count());
+    std::vector<std::string> chunk(clip.point_names.begin() + begin,
+                                   clip.point_names.begin() + end);
+    const std::string suffix = k == 1 ? "" : std::to_string(k);
+    s.strings(kPoint, "LABELS" + suffix, chunk, true);
+    s.strings(kPoint, "DESCRIPTIONS" + suffix, chunk, true);
+    if (end >= clip.point_count()) break;
   }
+  // No analog data: ANALOG:RATE is header word 10 (0 samples per frame) x the frame rate = 0, as
+  // py-c3d and ezc3d check.
   s.group(kAnalog, "ANALOG", "Analog data parameters");
   s.int16(kAnalog, "USED", {0}, false);
-  s.float32(kAnalog, "RATE", {float(clip.frame_rate)}, {});
+  s.float32(kAnalog, "RATE", {0.0f}, {});
+  s.float32(kAnalog, "GEN_SCALE", {1.0f}, {});
   s.group(kTrial, "TRIAL", "Trial parameters");
   // First and last frame as two 16-bit words each (low, high), for more than 65,535 frames.
-  s.int16(kTrial, "ACTUAL_START_FIELD", {1, 0}, true);
-  s.int16(kTrial, "ACTUAL_END_FIELD", {frames & 0xffff, frames >> 16}, true);
+  s.int16(kTrial, "ACTUAL_START_FIELD", {int(first & 0xffff), int(first >> 16)}, true);
+  s.int16(kTrial, "ACTUAL_END_FIELD", {int(last & 0xffff), int(last >> 16)}, true);
   s.group(kEvent, "EVENT", "Events");
   const int events = std::min<int>(int(clip.events.size()), 255);
   s.int16(kEvent, "USED", {events}, false);
@@ -136,6 +211,22 @@ Bytes parameter_section(const MotionClip& clip, int data_start_block) {
     s.strings(kEvent, "CONTEXTS", contexts, true);
     s.float32(kEvent, "TIMES", times, {2, events});
   }
+  // Where the frames come from: the source file's name and its frame numbers.
+  if (!clip.source_path.empty()) {
+    s.group(kSource, "SOURCE", "The file and frames this was written from");
+    s.strings(kSource, "FILE", {file_name_of(clip.source_path)}, false);
+    s.float32(kSource, "FRAMES", {float(first), float(last)}, {2});
+  }
+  int id = kFirstCarried;
+  for (const char* group : kCarriedGroups) {
+    bool opened = false;
+    for (const CarriedParameter& p : carried) {
+      if (p.group != group) continue;
+      if (!opened) s.group(id, group, ""), opened = true;
+      s.raw(id, p.name, p.type, p.dims, p.data);
+    }
+    if (opened) ++id;
+  }
   return s.finish();
 }
 
@@ -148,11 +239,12 @@ void write_c3d(const std::string& path, const MotionClip& clip) {
     throw FileError(path, "", "cannot write a C3D file: the clip is empty or inconsistent");
   // The parameter section's size depends on DATA_START's value only through its digits, which are
   // fixed-size here: build once to measure, then with the real block number.
-  const std::size_t param_size = parameter_section(clip, 0).size() + 4;
+  const std::vector<CarriedParameter> carried = carried_parameters(clip.source_path);
+  const std::size_t param_size = parameter_section(clip, 0, carried).size() + 4;
   const int param_blocks = int((param_size + 511) / 512);
   if (param_blocks > 255) throw FileError(path, "", "too many parameters for a C3D file");
   const int data_start = 2 + param_blocks;
-  Bytes params = parameter_section(clip, data_start);
+  Bytes params = parameter_section(clip, data_start, carried);
 
   const std::size_t frame_bytes = points * 16;
   const std::size_t data_bytes = frame_bytes * std::size_t(clip.frame_count);
@@ -165,8 +257,10 @@ void write_c3d(const std::string& path, const MotionClip& clip) {
   out[1] = 0x50;
   word(2, int(points));
   word(3, 0);
-  word(4, 1);
-  word(5, std::min(clip.frame_count, 65535));
+  if (clip.first_frame < 1)
+    throw FileError(path, "", "cannot write a C3D file: frame numbers start at 1");
+  word(4, int(std::min(clip.first_frame, 65535LL)));
+  word(5, int(std::min(clip.first_frame + clip.frame_count - 1, 65535LL)));
   word(6, 10);
   c3d::put_f32(out + 12, kScale);
   word(9, data_start);
@@ -196,7 +290,7 @@ void write_c3d(const std::string& path, const MotionClip& clip) {
   for (std::size_t i = 0; i < points * std::size_t(clip.frame_count); ++i, xyz += 3, d += 16) {
     const bool valid = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
     for (int a = 0; a < 3; ++a) c3d::put_f32(d + 4 * a, valid ? xyz[a] * 1000.0f : 0.0f);
-    c3d::put_f32(d + 12, valid ? 1.0f : -1.0f);
+    c3d::put_f32(d + 12, valid ? 0.0f : -1.0f);  // residual 0: valid (all its bytes are 0)
   }
   write_text_atomically(path, file);
 }

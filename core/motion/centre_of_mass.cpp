@@ -82,7 +82,10 @@ bool has_segment_model(const BodyModel& body) {
 }
 
 std::vector<Eigen::Vector3f> centre_of_mass(const LandmarkTracks& tracks) {
-  std::vector<Eigen::Vector3f> com(std::size_t(tracks.frame_count));
+  std::vector<Eigen::Vector3f> com(std::size_t(tracks.frame_count), V::Constant(NAN));
+  // Both models need every required landmark: a partial body has no centre of mass.
+  for (int l = 0; l < kRequiredLandmarkCount; ++l)
+    if (!tracks.has(L(l))) return com;
   const bool segments = tracks.has(L::LeftElbow) && tracks.has(L::RightElbow) &&
                         tracks.has(L::LeftKnee) && tracks.has(L::RightKnee);
   for (int f = 0; f < tracks.frame_count; ++f)

@@ -21,6 +21,10 @@ struct MotionClip {
   double frame_rate = 0.0;    // frames per second
   double start_time_s = 0.0;  // time of frame 0 (usually 0)
   int frame_count = 0;
+  // The number the source file gives frame 0 (a C3D's first frame, header word 4 or
+  // TRIAL:ACTUAL_START_FIELD); 1 when the file does not number its frames. A clip cut from frame
+  // k has first_frame + k, so that a written C3D keeps the source's numbering.
+  long long first_frame = 1;
   std::vector<std::string> point_names;  // markers or joints
   // Hierarchy for skeletons (BVH, ASF/AMC): parent point index, -1 for a root. Empty for marker
   // sets, whose stick figure comes from the body model instead.

@@ -125,8 +125,14 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
 
   // Hands in the body frame, feet and CoM in the world frame (paper 4.1).
   std::vector<Eigen::Vector3f> path(static_cast<std::size_t>(frames));
+  // A partial body (legs only, one arm): a part whose landmarks are missing gets a curve that is
+  // invalid throughout, so the rules see no candidate there (missing_rule_inputs says why).
+  const std::vector<Eigen::Vector3f> nowhere(std::size_t(frames), Eigen::Vector3f::Constant(NAN));
+  auto track = [&](Landmark l) -> const std::vector<Eigen::Vector3f>& {
+    return landmarks.has(l) ? landmarks[l] : nowhere;
+  };
   auto hand_in_body = [&](Landmark l) {
-    const std::vector<Eigen::Vector3f>& hand = landmarks[l];
+    const std::vector<Eigen::Vector3f>& hand = track(l);
     for (int f = 0; f < frames; ++f) {
       const BodyFrame& b = out.body_frames[std::size_t(f)];
       path[std::size_t(f)] =
@@ -141,8 +147,8 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
   s.frame_count = frames;
   s[Part::LeftHand] = curve_from(hand_in_body(Landmark::LeftHand));
   s[Part::RightHand] = curve_from(hand_in_body(Landmark::RightHand));
-  s[Part::LeftFoot] = curve_from(speed_of(landmarks[Landmark::LeftFoot], clip.frame_rate));
-  s[Part::RightFoot] = curve_from(speed_of(landmarks[Landmark::RightFoot], clip.frame_rate));
+  s[Part::LeftFoot] = curve_from(speed_of(track(Landmark::LeftFoot), clip.frame_rate));
+  s[Part::RightFoot] = curve_from(speed_of(track(Landmark::RightFoot), clip.frame_rate));
   s[Part::Com] = curve_from(speed_of(out.com, clip.frame_rate));
   return out;
 }
