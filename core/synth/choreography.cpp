@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "synth/stance.h"
+
 namespace kp::synth {
 namespace {
 
@@ -16,35 +18,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kStageRadius = 1.2;  // the dancer stays within this distance of the origin (m)
 constexpr int kLeftHand = 0, kRightHand = 1, kFeet = 2, kCom = 3;
 constexpr std::array<const char*, 4> kGroupKeys = {"left_hand", "right_hand", "feet", "com"};
-
-// Where the feet and the pelvis are at a key pose.
-struct Stance {
-  Vector2d centre = Vector2d::Zero();  // between the ankles, world
-  double heading = 0.0;
-  double width = 0.22;                // between the ankles (m)
-  double stagger = 0.0;               // left ankle ahead of the right by this (m)
-  double toe_out = 0.15;              // rad
-  Vector2d shift = Vector2d::Zero();  // pelvis relative to the centre, body frame
-  double height = 0.90;               // Hips joint above the floor
-};
-
-Vector2d turned(double heading, const Vector2d& v) {
-  const double c = std::cos(heading), s = std::sin(heading);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
-Vector3d ankle_of(const Stance& st, int side, double ankle_height) {
-  const double sgn = side == 0 ? 1.0 : -1.0;
-  const Vector2d p = st.centre + turned(st.heading, {sgn * st.width / 2, sgn * st.stagger / 2});
-  return {p.x(), p.y(), ankle_height};
-}
-double foot_heading_of(const Stance& st, int side) {
-  return st.heading - (side == 0 ? 1.0 : -1.0) * st.toe_out;  // toes turn outwards
-}
-Vector3d pelvis_of(const Stance& st) {
-  const Vector2d p = st.centre + turned(st.heading, st.shift);
-  return {p.x(), p.y(), st.height};
-}
 
 // Wrist targets of dance poses, relative to the LEFT shoulder in the body frame (mirrored for
 // the right hand): overhead, high and level to the side, in front of the chest, high in front,

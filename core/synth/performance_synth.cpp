@@ -12,15 +12,24 @@ namespace kp::synth {
 namespace {
 
 // Independent random streams, one per purpose (see RandomSource::stream).
-enum Stream : uint64_t { kMusicStream = 1, kDanceStream = 2, kNoiseStream = 3, kGapStream = 4 };
+enum Stream : uint64_t {
+  kMusicStream = 1,
+  kDanceStream = 2,
+  kNoiseStream = 3,
+  kGapStream = 4,
+  kTimingStream = 5
+};
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
-double com_speed(const Choreography& dance, const SkeletonRig& rig, double t) {
+double com_speed(const Choreography& dance, const SkeletonRig& rig, const DancerClock& clock,
+                 double t) {
   constexpr double h = 0.004;
-  const auto com = [&](double at) { return rig.centre_of_mass(rig.solve(dance.pose_at(at))); };
+  const auto com = [&](double at) {
+    return rig.centre_of_mass(rig.solve(dance.pose_at(clock.choreography_time(at))));
+  };
   return (com(t + h) - com(t - h)).norm() / (2 * h);
 }
 
@@ -61,6 +70,20 @@ void validate(const SynthSettings& s) {
   require(s.dance.phrase_min_beats >= 1 && s.dance.phrase_max_beats >= s.dance.phrase_min_beats &&
               s.dance.phrase_max_beats <= 16,
           "beats between key poses need 1 <= min <= max <= 16");
+  if (s.phrases)
+    require(s.phrases->phrase_count >= 1 && s.phrases->phrase_count <= 26 &&
+                s.phrases->moves_min >= 1 && s.phrases->moves_max >= s.phrases->moves_min &&
+                s.phrases->moves_max <= 8 && s.phrases->mirror_probability >= 0.0 &&
+                s.phrases->mirror_probability <= 1.0,
+            "phrases need 1..26 phrases of 1 <= min <= max <= 8 movements and a mirror "
+            "probability between 0 and 1");
+  if (s.second_dancer) {
+    const BodyProportions& b = s.second_dancer->body;
+    for (double scale : {b.legs, b.arms, b.torso})
+      require(scale >= 0.7 && scale <= 1.4, "the second dancer's proportions must lie in 0.7..1.4");
+    require(s.second_dancer->timing_error_s >= 0.0 && s.second_dancer->timing_error_s <= 0.1,
+            "the second dancer's timing error must lie between 0 and 0.1 s");
+  }
   tempo_map_of(s);  // throws for a malformed map
 }
 
@@ -82,10 +105,28 @@ Performance synthesize_performance(const SynthSettings& settings) {
 
   // The dance is planned first (its random stream is its own, so the order changes nothing), so
   // that the music can accent its key poses.
-  const SkeletonRig rig;
+  const SkeletonRig planned_rig;  // the choreography is planned for the default body
   RandomSource dance_random = RandomSource::stream(settings.seed, kDanceStream);
-  p.dance =
-      plan_choreography(p.beats_audio_s, settings.duration_s, settings.dance, rig, dance_random);
+  if (settings.phrases)
+    p.dance = plan_phrase_choreography(p.beats_audio_s, settings.dance, *settings.phrases,
+                                       planned_rig, dance_random, p.primitives);
+  else
+    p.dance = plan_choreography(p.beats_audio_s, settings.duration_s, settings.dance, planned_rig,
+                                dance_random);
+  const SkeletonRig rig =
+      settings.second_dancer ? SkeletonRig(settings.second_dancer->body) : SkeletonRig();
+  DancerClock clock;
+  if (settings.second_dancer) {
+    p.dance = retarget_choreography(p.dance, planned_rig, rig);
+    RandomSource timing = RandomSource::stream(settings.seed, kTimingStream);
+    p.timing_errors_s =
+        key_pose_timing_errors(p.dance.key_poses.size(), *settings.second_dancer, timing);
+    std::vector<double> times;
+    for (const TruthKeyPose& k : p.dance.key_poses) times.push_back(k.time_s);
+    clock = DancerClock(times, p.timing_errors_s, p.beats_audio_s);
+    for (std::size_t k = 0; k < p.dance.key_poses.size(); ++k)
+      for (double& t : p.dance.key_poses[k].part_times_s) t += p.timing_errors_s[k];
+  }
 
   RandomSource music_random = RandomSource::stream(settings.seed, kMusicStream);
   MusicSettings music;
@@ -118,7 +159,7 @@ Performance synthesize_performance(const SynthSettings& settings) {
   p.bvh.values.reserve(std::size_t(frames) * (3 + 3 * kRigJointCount));
   for (int f = 0; f < frames; ++f) {
     const double t_audio = p.audio_time(f / settings.fps);
-    const RigPose pose = p.dance.pose_at(t_audio);
+    const RigPose pose = p.dance.pose_at(clock.choreography_time(t_audio));
     const RigFrame frame = rig.solve(pose);
     rig.place_markers(frame, pose, &m.xyz[std::size_t(f) * kPlugInGaitMarkerCount * 3]);
     for (int k = 0; k < kRigJointCount; ++k)
@@ -151,9 +192,9 @@ Performance synthesize_performance(const SynthSettings& settings) {
     p.gaps.push_back(gap);
   }
   for (const TruthKeyPose& k : p.dance.key_poses)
-    p.key_pose_com_speed.push_back(com_speed(p.dance, rig, k.time_s));
+    p.key_pose_com_speed.push_back(com_speed(p.dance, rig, clock, k.time_s));
   for (const TruthDecoy& d : p.dance.decoys)
-    p.decoy_com_speed.push_back(com_speed(p.dance, rig, d.time_s));
+    p.decoy_com_speed.push_back(com_speed(p.dance, rig, clock, d.time_s));
   return p;
 }
 

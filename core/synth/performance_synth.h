@@ -12,6 +12,8 @@
 #include "motion/motion_clip.h"
 #include "synth/choreography.h"
 #include "synth/music_synth.h"
+#include "synth/phrase_choreography.h"
+#include "synth/second_dancer.h"
 #include "synth/tempo_map.h"
 
 namespace kp::synth {
@@ -39,6 +41,10 @@ struct SynthSettings {
   // dancer's stops then tell one beat from the next, as in a folk dance whose drum marks them.
   bool accent_key_poses = false;
   DanceSettings dance;
+  // A choreography of repeated phrases instead (truth: each primitive's movement class).
+  std::optional<PhraseSettings> phrases;
+  // The same choreography danced by another body with known timing errors at the key poses.
+  std::optional<SecondDancerSettings> second_dancer;
 };
 
 // Throws std::invalid_argument naming the first setting out of its range.
@@ -66,6 +72,10 @@ struct Performance {
   std::vector<TruthGap> gaps;
   std::vector<double> key_pose_com_speed;  // m/s of the true centre of mass at each key pose
   std::vector<double> decoy_com_speed;     // ... and at each decoy (it keeps moving)
+  std::vector<TruthPrimitive> primitives;  // with settings.phrases: the classes (audio clock)
+  // With settings.second_dancer: how late (+) each key pose is danced, s; the key poses'
+  // part_times_s include it, their time_s stays the beat they belong to.
+  std::vector<double> timing_errors_s;
 
   // The two clocks: audio = offset + motion * (1 + drift_ppm / 1e6).
   double motion_time(double audio_time) const {

@@ -107,8 +107,16 @@ const std::array<const char*, kPlugInGaitMarkerCount>& SkeletonRig::marker_names
   return names;
 }
 
-SkeletonRig::SkeletonRig() {
-  // A dancer about 1.65 m tall; lengths in metres.
+SkeletonRig::SkeletonRig() : SkeletonRig(BodyProportions{}) {}
+
+SkeletonRig::SkeletonRig(const BodyProportions& body) : proportions_(body) {
+  // A dancer about 1.65 m tall (at scale 1); lengths in metres.
+  const double leg = body.legs, arm = body.arms, torso = body.torso;
+  thigh_ *= leg;
+  shank_ *= leg;
+  ankle_height_ *= leg;
+  upper_arm_ *= arm;
+  forearm_ *= arm;
   const auto set = [&](RigJoint j, RigJoint p, Vector3d o) {
     parent_[J(j)] = J(p);
     offset_[J(j)] = o;
@@ -118,23 +126,25 @@ SkeletonRig::SkeletonRig() {
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? 1.0 : -1.0;
     const int k = side * 4;
-    set(RigJoint(J(RigJoint::LeftUpLeg) + k), RigJoint::Hips, {0.09 * s, 0.0, -0.07});
+    set(RigJoint(J(RigJoint::LeftUpLeg) + k), RigJoint::Hips,
+        {0.09 * s * torso, 0.0, -0.07 * leg});
     set(RigJoint(J(RigJoint::LeftLeg) + k), RigJoint(J(RigJoint::LeftUpLeg) + k), {0, 0, -thigh_});
     set(RigJoint(J(RigJoint::LeftFoot) + k), RigJoint(J(RigJoint::LeftLeg) + k), {0, 0, -shank_});
     set(RigJoint(J(RigJoint::LeftToeBase) + k), RigJoint(J(RigJoint::LeftFoot) + k),
-        {0, 0.13, -0.06});
-    set(RigJoint(J(RigJoint::LeftShoulder) + k), RigJoint::Spine1, {0.03 * s, 0.0, 0.17});
+        {0, 0.13 * leg, -0.06 * leg});
+    set(RigJoint(J(RigJoint::LeftShoulder) + k), RigJoint::Spine1,
+        {0.03 * s * torso, 0.0, 0.17 * torso});
     set(RigJoint(J(RigJoint::LeftArm) + k), RigJoint(J(RigJoint::LeftShoulder) + k),
-        {0.15 * s, 0, 0});
+        {0.15 * s * torso, 0, 0});
     set(RigJoint(J(RigJoint::LeftForeArm) + k), RigJoint(J(RigJoint::LeftArm) + k),
         {upper_arm_ * s, 0, 0});
     set(RigJoint(J(RigJoint::LeftHand) + k), RigJoint(J(RigJoint::LeftForeArm) + k),
         {forearm_ * s, 0, 0});
   }
-  set(RigJoint::Spine, RigJoint::Hips, {0, 0, 0.10});
-  set(RigJoint::Spine1, RigJoint::Spine, {0, 0, 0.16});
-  set(RigJoint::Neck, RigJoint::Spine1, {0, 0, 0.22});
-  set(RigJoint::Head, RigJoint::Neck, {0, 0, 0.09});
+  set(RigJoint::Spine, RigJoint::Hips, {0, 0, 0.10 * torso});
+  set(RigJoint::Spine1, RigJoint::Spine, {0, 0, 0.16 * torso});
+  set(RigJoint::Neck, RigJoint::Spine1, {0, 0, 0.22 * torso});
+  set(RigJoint::Head, RigJoint::Neck, {0, 0, 0.09 * torso});
 }
 
 Vector3d SkeletonRig::shoulder_in_body(Side side) const {

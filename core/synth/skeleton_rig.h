@@ -64,9 +64,16 @@ struct RigFrame {
   const Eigen::Vector3d& at(RigJoint j) const { return position[int(j)]; }
 };
 
+// Scales of a dancer's body against the default one (about 1.65 m tall): the legs (and the
+// ankle height and hip depth), the arms, and the torso, neck and shoulders.
+struct BodyProportions {
+  double legs = 1.0, arms = 1.0, torso = 1.0;
+};
+
 class SkeletonRig {
 public:
   SkeletonRig();
+  explicit SkeletonRig(const BodyProportions& proportions);
 
   static const std::array<const char*, kRigJointCount>& joint_names();
   static const std::array<const char*, kPlugInGaitMarkerCount>& marker_names();
@@ -80,6 +87,7 @@ public:
   double leg_reach() const { return thigh_ + shank_; }
   double ankle_height() const { return ankle_height_; }  // ankle joint above the floor, flat foot
   double standing_hip_height() const;                    // Hips joint height with straight legs
+  const BodyProportions& proportions() const { return proportions_; }
 
   RigFrame solve(const RigPose& pose) const;
 
@@ -102,6 +110,7 @@ private:
   std::array<Eigen::Vector3d, kRigJointCount> offset_;
   double thigh_ = 0.42, shank_ = 0.41, upper_arm_ = 0.29, forearm_ = 0.25;
   double ankle_height_ = 0.08;
+  BodyProportions proportions_;
 };
 
 }  // namespace kp::synth

@@ -85,6 +85,16 @@ json settings_to_json(const SynthSettings& s) {
   j["hold_max_s"] = s.dance.hold_max_s;
   j["pause_probability"] = s.dance.pause_probability;
   j["phrase_beats"] = {s.dance.phrase_min_beats, s.dance.phrase_max_beats};
+  // Written only when used, so that the files of every other performance stay as they were.
+  if (s.phrases)
+    j["phrases"] = {{"phrase_count", s.phrases->phrase_count},
+                    {"moves", {s.phrases->moves_min, s.phrases->moves_max}},
+                    {"mirror_probability", s.phrases->mirror_probability}};
+  if (s.second_dancer)
+    j["second_dancer"] = {{"legs", s.second_dancer->body.legs},
+                          {"arms", s.second_dancer->body.arms},
+                          {"torso", s.second_dancer->body.torso},
+                          {"timing_error_s", s.second_dancer->timing_error_s}};
   return j;
 }
 
@@ -145,6 +155,22 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
                         {"start_s", p.motion_time(s.start_s)},
                         {"end_s", p.motion_time(s.end_s)}});
   j["segments"] = segments;
+  if (p.settings.phrases) {  // the movement class of each primitive between two key poses
+    json primitives = json::array();
+    for (const TruthPrimitive& q : p.primitives)
+      primitives.push_back({{"start_s", p.motion_time(q.start_s)},
+                            {"end_s", p.motion_time(q.end_s)},
+                            {"first_beat", q.first_beat},
+                            {"last_beat", q.last_beat},
+                            {"class", q.label},
+                            {"mirrored", q.mirrored},
+                            {"phrase", q.phrase},
+                            {"move", q.move}});
+    j["primitives"] = primitives;
+    j["structure"] = structure_string(p.primitives);
+  }
+  if (p.settings.second_dancer)  // one per key pose: how late (+) this dancer arrives there
+    j["timing_errors_s"] = p.timing_errors_s;
   json gaps = json::array();
   for (const TruthGap& g : p.gaps)
     gaps.push_back({{"marker", g.marker},
