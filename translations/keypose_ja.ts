@@ -179,6 +179,38 @@
         <source>A foot movement counts only if the foot travels farther than this.</source>
         <translation>足がこれより遠くへ動いたときだけ、足の動きとして数えます。</translation>
     </message>
+    <message>
+        <source>Same movement within</source>
+        <translation>同じ動作とみなす距離</translation>
+    </message>
+    <message>
+        <source>Two primitives are the same movement when their hand, foot, waist and CoM-height paths differ by at most this (RMS over limbs, at the same fractions of their duration).</source>
+        <translation>二つのプリミティブは、手・足・腰の軌跡と重心の高さの差（部位ごと、所要時間の同じ割合の時点での二乗平均平方根）がこの値以下のとき同じ動作とみなします。</translation>
+    </message>
+    <message>
+        <source>Longest duration ratio</source>
+        <translation>所要時間の最大比</translation>
+    </message>
+    <message>
+        <source>Primitives whose lengths in beats differ by more than this factor are never the same movement.</source>
+        <translation>拍数で数えた長さがこの倍率より大きく異なるプリミティブは、同じ動作とみなしません。</translation>
+    </message>
+    <message>
+        <source>Mirrored repeats</source>
+        <translation>左右反転の繰り返し</translation>
+    </message>
+    <message>
+        <source>A movement danced with left and right swapped joins the class it mirrors (written A&apos;).</source>
+        <translation>左右を入れ替えて踊られた動作を、元の動作のクラスに含めます（A&apos; と表記）。</translation>
+    </message>
+    <message>
+        <source>Mirror evidence</source>
+        <translation>左右反転の判定比</translation>
+    </message>
+    <message>
+        <source>A repeat counts as mirrored when its mirror image is closer than this fraction of its distance as danced (symmetric movements stay unmirrored).</source>
+        <translation>左右を入れ替えた像が、そのままの距離のこの割合より近いとき、その繰り返しを左右反転とみなします（左右対称の動作は反転としません）。</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::ActionTooltips</name>
@@ -1119,6 +1151,15 @@
         <source>Custom</source>
         <extracomment>Thresholds that are no preset (e.g. a session&apos;s own).</extracomment>
         <translation>独自の設定</translation>
+    </message>
+    <message>
+        <source>Structure (movement classes)</source>
+        <translation>構成（動作クラス）</translation>
+    </message>
+    <message>
+        <source>×</source>
+        <comment>unit: a ratio of two quantities</comment>
+        <translation>倍</translation>
     </message>
 </context>
 <context>

@@ -93,6 +93,23 @@ namespace {
     QT_TRANSLATE_NOOP("kp::ParameterSpec", "Shortest step"),
     QT_TRANSLATE_NOOP("kp::ParameterSpec",
                       "A foot movement counts only if the foot travels farther than this."),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec", "Same movement within"),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec",
+                      "Two primitives are the same movement when their hand, foot, waist and "
+                      "CoM-height paths differ by at most this (RMS over limbs, at the same "
+                      "fractions of their duration)."),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec", "Longest duration ratio"),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec",
+                      "Primitives whose lengths in beats differ by more than this factor are never "
+                      "the same movement."),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec", "Mirrored repeats"),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec",
+                      "A movement danced with left and right swapped joins the class it mirrors "
+                      "(written A')."),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec", "Mirror evidence"),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec",
+                      "A repeat counts as mirrored when its mirror image is closer than this "
+                      "fraction of its distance as danced (symmetric movements stay unmirrored)."),
 };
 
 }  // namespace

@@ -84,7 +84,26 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
   if (!missing.empty()) j["missing_rule_inputs"] = std::move(missing);
   j["parameters"] = r.parameters.is_null() ? nlohmann::json::object() : r.parameters;
   j["program_version"] = r.program_version;
+  j["structure"] = structure_to_json(r.structure);
   return j;
+}
+
+nlohmann::json structure_to_json(const DanceStructure& s) {
+  nlohmann::json primitives = nlohmann::json::array();
+  for (const PrimitiveOccurrence& o : s.occurrences)
+    primitives.push_back({{"start_s", o.start_s},
+                          {"end_s", o.end_s},
+                          {"class", s.classes[std::size_t(o.class_index)].label},
+                          {"mirrored", o.mirrored},
+                          {"distance_m", std::isfinite(o.distance_m) ? nlohmann::json(o.distance_m)
+                                                                     : nlohmann::json(nullptr)}});
+  nlohmann::json classes = nlohmann::json::array();
+  for (const PrimitiveClass& c : s.classes)
+    classes.push_back({{"label", c.label},
+                       {"occurrences", c.occurrences},
+                       {"typical", c.typical},
+                       {"spread_m", c.spread_m}});
+  return {{"text", s.text}, {"primitives", primitives}, {"classes", classes}};
 }
 
 nlohmann::json read_json_file(const std::string& path) {

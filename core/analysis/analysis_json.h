@@ -21,6 +21,9 @@ struct AnalysisSources {
 };
 
 nlohmann::json analysis_to_json(const AnalysisResult& result, const AnalysisSources& sources);
+// The "structure" member: {"text": "A A B A'", "primitives": [{start_s, end_s, class, mirrored,
+// distance_m}], "classes": [{label, occurrences (indices into primitives), typical, spread_m}]}.
+nlohmann::json structure_to_json(const DanceStructure& structure);
 
 // What `keypose evaluate` needs from an analysis file.
 struct AnalysisSummary {

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/primitive_classes.h"
 #include "audio/audio_analysis.h"
 #include "motion/body_model.h"
 #include "motion/speed_curves.h"
@@ -68,6 +69,7 @@ struct AnalysisResult {
   // A partial body: per part (kAllParts order), the landmarks its speed curve needs that the body
   // model lacks (motion/rule_inputs.h); that curve has no candidates. All empty for a whole body.
   std::array<std::vector<Landmark>, kPartCount> missing_rule_inputs;
+  DanceStructure structure;  // classes of the primitives `segments` (analysis/primitive_classes.h)
 };
 
 }  // namespace kp

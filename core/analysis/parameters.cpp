@@ -100,6 +100,23 @@ std::vector<ParameterSpec> make_specs() {
   add("feet.min_distance", "feet", "Shortest step", "m",
       "A foot movement counts only if the foot travels farther than this.", Stage::Rules, 0.0, 0.5,
       0.005, 0.05, 0.05);
+  // The dance's structure: classes of the same movement among the primitives (beyond the paper,
+  // which points to DTW clustering of movements; analysis/primitive_classes.h).
+  add("structure.class_distance", "structure", "Same movement within", "m",
+      "Two primitives are the same movement when their hand, foot, waist and CoM-height paths "
+      "differ by at most this (RMS over limbs, at the same fractions of their duration).",
+      Stage::Rules, 0.01, 1.0, 0.005, 0.12, 0.12);
+  add("structure.duration_ratio", "structure", "Longest duration ratio", "ratio",
+      "Primitives whose lengths in beats differ by more than this factor are never the same "
+      "movement.",
+      Stage::Rules, 1.0, 4.0, 0.05, 1.35, 1.35);
+  add("structure.mirrors", "structure", "Mirrored repeats", "on/off",
+      "A movement danced with left and right swapped joins the class it mirrors (written A').",
+      Stage::Rules, 0, 1, 1, 1, 1);
+  add("structure.mirror_ratio", "structure", "Mirror evidence", "ratio",
+      "A repeat counts as mirrored when its mirror image is closer than this fraction of its "
+      "distance as danced (symmetric movements stay unmirrored).",
+      Stage::Rules, 0.1, 1.0, 0.05, 0.7, 0.7);
   return s;
 }
 

@@ -196,9 +196,16 @@ std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
   // A partial body (given by the caller; the name tables' own is always whole) lacks curves.
   if (motion_->clip && motion_->body)
     result->missing_rule_inputs = missing_rule_inputs(*motion_->body);
-  if (s)
-    kp::run_rules(*s, motion_->scale, result->beats.times_s.empty() ? nullptr : &result->beats,
-                  inputs_.method, parameters_, *result);
+  if (s) {
+    const BeatTrack* beats = result->beats.times_s.empty() ? nullptr : &result->beats;
+    kp::run_rules(*s, motion_->scale, beats, inputs_.method, parameters_, *result);
+    // The classes of the primitives just found (analysis/primitive_classes.h).
+    if (motion_->clip) {
+      const BodyModel body = motion_->body ? *motion_->body : BodyModel::detect(*motion_->clip);
+      result->structure =
+          classify_primitives(motion_->motion, body, result->segments, beats, parameters_);
+    }
+  }
   out->result = std::move(result);
   return out;
 }

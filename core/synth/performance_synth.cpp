@@ -17,7 +17,9 @@ enum Stream : uint64_t {
   kDanceStream = 2,
   kNoiseStream = 3,
   kGapStream = 4,
-  kTimingStream = 5
+  kTimingStream = 5,
+  kSecondNoiseStream = 6,  // the second dancer's capture has noise and gaps of its own
+  kSecondGapStream = 7
 };
 
 void require(bool ok, const std::string& what) {
@@ -169,11 +171,13 @@ Performance synthesize_performance(const SynthSettings& settings) {
   }
 
   if (settings.noise_mm > 0.0) {
-    RandomSource noise = RandomSource::stream(settings.seed, kNoiseStream);
+    RandomSource noise = RandomSource::stream(
+        settings.seed, settings.second_dancer ? kSecondNoiseStream : kNoiseStream);
     const double sigma = settings.noise_mm / 1000.0;
     for (float& v : m.xyz) v += float(noise.normal() * sigma);
   }
-  RandomSource gap_random = RandomSource::stream(settings.seed, kGapStream);
+  RandomSource gap_random =
+      RandomSource::stream(settings.seed, settings.second_dancer ? kSecondGapStream : kGapStream);
   for (int g = 0; g < settings.gaps && frames > 0; ++g) {
     TruthGap gap;
     const int marker = gap_random.integer(0, kPlugInGaitMarkerCount - 1);

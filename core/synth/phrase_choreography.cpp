@@ -55,7 +55,8 @@ Vector3d wrist_target(const std::array<double, 3>& p, int side, double spread,
 
 Vector3d home_wrist(int side, const SkeletonRig& rig) {
   const double sgn = side == 0 ? 1.0 : -1.0;
-  return rig.shoulder_in_body(Side(side)) + Vector3d(sgn * kHomePose[0], kHomePose[1], kHomePose[2]);
+  return rig.shoulder_in_body(Side(side)) +
+         Vector3d(sgn * kHomePose[0], kHomePose[1], kHomePose[2]);
 }
 
 // One movement of a phrase, as danced unmirrored. Everything that makes two occurrences the same
@@ -65,9 +66,9 @@ struct Move {
   int beats = 2;
   std::array<Vector3d, 2> wrist_from, wrist_to;  // body frame, relative to the Hips joint
   std::array<Vector3d, 2> arc{Vector3d::Zero(), Vector3d::Zero()};
-  double dip = 0.0;                   // the pelvis sinks this much mid-movement (arm movements)
+  double dip = 0.0;                    // the pelvis sinks this much mid-movement (arm movements)
   Vector2d travel = Vector2d::Zero();  // centre moves by this, in the body frame at the start
-  double turn = 0.0;                  // heading change (rad)
+  double turn = 0.0;                   // heading change (rad)
   double width = 0.22, stagger = 0.0;  // the stance it ends in
   Vector2d shift = Vector2d::Zero();
   double height = 0.89;
@@ -150,13 +151,13 @@ Phrase make_phrase(const std::vector<Phrase>& library, const DanceSettings& sett
                  : wrist_target(kPoses[std::size_t(random.integer(0, int(kPoses.size()) - 1))], s,
                                 0.05, rig, random);
       }
-      const bool clear = (m.wrist_to[0] - from[0]).norm() >= 0.32 &&
-                         (m.wrist_to[1] - from[1]).norm() >= 0.32;
+      const bool clear =
+          (m.wrist_to[0] - from[0]).norm() >= 0.32 && (m.wrist_to[1] - from[1]).norm() >= 0.32;
       if (clear && distinct(m, library, phrase.moves)) break;
     }
     for (int s = 0; s < 2; ++s)
-      m.arc[s] = fitted_arc(from[s], m.wrist_to[s], rig.shoulder_in_body(Side(s)),
-                            rig.arm_reach(), 0.12, random);
+      m.arc[s] = fitted_arc(from[s], m.wrist_to[s], rig.shoulder_in_body(Side(s)), rig.arm_reach(),
+                            0.12, random);
     if (m.kind == SegmentKind::Arms) {
       m.dip = random.uniform(0.0, 0.03);
       m.shift = {random.sign() * random.uniform(0.02, 0.05), random.uniform(-0.02, 0.02)};

@@ -15,7 +15,7 @@
 namespace kp::synth {
 
 struct PhraseSettings {
-  int phrase_count = 3;             // distinct phrases in the choreography
+  int phrase_count = 3;              // distinct phrases in the choreography
   int moves_min = 2, moves_max = 3;  // primitives per phrase
   double mirror_probability = 0.35;  // chance that a repeat (never a first time) is mirrored
 };
@@ -24,7 +24,7 @@ struct PhraseSettings {
 struct TruthPrimitive {
   double start_s = 0.0, end_s = 0.0;  // the beats of its two key poses (audio clock)
   int first_beat = 0, last_beat = 0;
-  std::string label;    // its movement class: "A", "B", ... in order of first appearance
+  std::string label;      // its movement class: "A", "B", ... in order of first appearance
   bool mirrored = false;  // danced with left and right swapped (written "A'")
   int phrase = 0;         // which phrase of the library (0-based), and
   int move = 0;           // which movement of that phrase

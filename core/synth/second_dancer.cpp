@@ -46,8 +46,8 @@ DancerClock::DancerClock(const std::vector<double>& key_pose_times_s,
   const auto period_at = [&](double t) {
     if (beats_s.size() < 2) return 0.6;
     auto it = std::upper_bound(beats_s.begin(), beats_s.end(), t);
-    std::size_t i = std::size_t(std::clamp<long>(long(it - beats_s.begin()) - 1, 0,
-                                                 long(beats_s.size()) - 2));
+    std::size_t i =
+        std::size_t(std::clamp<long>(long(it - beats_s.begin()) - 1, 0, long(beats_s.size()) - 2));
     return beats_s[i + 1] - beats_s[i];
   };
   for (std::size_t k = 0; k < key_pose_times_s.size() && k < errors_s.size(); ++k) {

@@ -126,8 +126,7 @@ SkeletonRig::SkeletonRig(const BodyProportions& body) : proportions_(body) {
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? 1.0 : -1.0;
     const int k = side * 4;
-    set(RigJoint(J(RigJoint::LeftUpLeg) + k), RigJoint::Hips,
-        {0.09 * s * torso, 0.0, -0.07 * leg});
+    set(RigJoint(J(RigJoint::LeftUpLeg) + k), RigJoint::Hips, {0.09 * s * torso, 0.0, -0.07 * leg});
     set(RigJoint(J(RigJoint::LeftLeg) + k), RigJoint(J(RigJoint::LeftUpLeg) + k), {0, 0, -thigh_});
     set(RigJoint(J(RigJoint::LeftFoot) + k), RigJoint(J(RigJoint::LeftLeg) + k), {0, 0, -shank_});
     set(RigJoint(J(RigJoint::LeftToeBase) + k), RigJoint(J(RigJoint::LeftFoot) + k),

@@ -38,8 +38,7 @@ std::vector<SynthSettings> phrase_set(int count, uint64_t first_seed, PhraseSetK
   return set;
 }
 
-std::vector<std::pair<SynthSettings, SynthSettings>> comparison_set(int count,
-                                                                    uint64_t first_seed,
+std::vector<std::pair<SynthSettings, SynthSettings>> comparison_set(int count, uint64_t first_seed,
                                                                     double duration_s) {
   std::vector<std::pair<SynthSettings, SynthSettings>> pairs;
   for (const SynthSettings& a : phrase_set(count, first_seed, PhraseSetKind::Steady, duration_s)) {

@@ -15,11 +15,11 @@
 
 namespace kp::synth {
 
-inline constexpr uint64_t kStructureTuningFirstSeed = 500;       // tune on these
-inline constexpr uint64_t kStructureSteadyFirstSeed = 3000;      // held out
-inline constexpr uint64_t kStructureDriftingFirstSeed = 3100;    // held out
-inline constexpr uint64_t kComparisonFirstSeed = 3200;           // held out
-inline constexpr uint64_t kComparisonTuningFirstSeed = 600;      // tune on these
+inline constexpr uint64_t kStructureTuningFirstSeed = 500;     // tune on these
+inline constexpr uint64_t kStructureSteadyFirstSeed = 3000;    // held out
+inline constexpr uint64_t kStructureDriftingFirstSeed = 3100;  // held out
+inline constexpr uint64_t kComparisonFirstSeed = 3200;         // held out
+inline constexpr uint64_t kComparisonTuningFirstSeed = 600;    // tune on these
 
 enum class PhraseSetKind { Steady, Drifting };
 
@@ -27,8 +27,7 @@ std::vector<SynthSettings> phrase_set(int count, uint64_t first_seed, PhraseSetK
                                       double duration_s = 60.0);
 
 // (A, B): the same choreography, music and seed; B is the second dancer.
-std::vector<std::pair<SynthSettings, SynthSettings>> comparison_set(int count,
-                                                                    uint64_t first_seed,
+std::vector<std::pair<SynthSettings, SynthSettings>> comparison_set(int count, uint64_t first_seed,
                                                                     double duration_s = 60.0);
 
 }  // namespace kp::synth

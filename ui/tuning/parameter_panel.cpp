@@ -51,6 +51,7 @@ QString ParameterPanel::groupTitle(const std::string& group) {
   if (group == "feet") return tr("Feet");
   if (group == "com") return tr("Centre of mass");
   if (group == "rule") return tr("Key pose rule");
+  if (group == "structure") return tr("Structure (movement classes)");
   return QString::fromStdString(group);
 }
 
@@ -72,6 +73,7 @@ QString ParameterPanel::unitText(const std::string& unit) {
   if (unit == "count") return tr("limbs", "unit of a count of limbs");
   if (unit == "×t_rhythm") return tr("× beat period", "unit: times the beat period");
   if (unit == "×reference") return tr("× reference", "unit: times the part's reference speed");
+  if (unit == "ratio") return tr("×", "unit: a ratio of two quantities");
   if (unit == "on/off") return {};
   return QString::fromStdString(unit);
 }

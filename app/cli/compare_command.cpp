@@ -1,0 +1,158 @@
+// `keypose compare`: two performances of the same dance compared beat by beat
+// (core/analysis/performance_comparison.h). Each side is a session (its music, motion, offset,
+// parameters and reviewed key poses) or an analysis written by `keypose analyze` (its inputs,
+// parameters and key poses); both are analysed again from their files for the motion.
+#include <filesystem>
+#include <future>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/analysis_json.h"
+#include "analysis/performance_comparison.h"
+#include "analysis/pipeline.h"
+#include "annotation/session_file.h"
+#include "audio/audio_file.h"
+#include "cli/cli.h"
+#include "cli/compare_command.h"
+#include "common/atomic_file.h"
+#include "common/file_error.h"
+#include "motion/body_model.h"
+#include "motion/motion_file.h"
+
+namespace kp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kName = "keypose compare";
+
+// One side of the comparison, analysed.
+struct LoadedPerformance {
+  std::shared_ptr<AnalysisPipeline> pipeline = std::make_shared<AnalysisPipeline>();
+  std::shared_ptr<BodyModel> body;
+  std::vector<double> key_poses_s;
+  bool key_poses_given = false;  // from the file (reviewed), else the analysis's detection
+
+  PerformanceView view() const {
+    PerformanceView v;
+    v.motion = pipeline->processed_motion();
+    v.body = body.get();
+    v.beats = &pipeline->result().beats;
+    v.key_poses_s = key_poses_s;
+    if (!key_poses_given)
+      for (const KeyPoseDetection& k : pipeline->result().keyposes)
+        v.key_poses_s.push_back(k.time_s);
+    return v;
+  }
+};
+
+std::string member_string(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+}
+
+LoadedPerformance load_performance(const std::string& path) {
+  const nlohmann::json j = read_json_file(path);
+  const std::string schema = j.is_object() ? member_string(j, "schema") : "";
+  AnalysisInputs inputs;
+  Parameters parameters;
+  std::string music, motion;
+  LoadedPerformance out;
+  if (schema.rfind("keypose.session/", 0) == 0) {
+    const Session s = read_session(path);
+    music = s.music_path;
+    motion = s.motion_path;
+    inputs.offset_s = s.offset_s;
+    inputs.method = s.method == "motion" ? Method::Motion : Method::Music;
+    inputs.tempo_bpm = s.tempo_bpm;
+    inputs.first_beat_s = s.first_beat_s;
+    parameters = s.parameters;
+    out.key_poses_s = s.annotations.active_key_pose_times();
+    out.key_poses_given = !s.annotations.key_poses().empty();
+  } else if (schema == kAnalysisSchema) {
+    const nlohmann::json& in = j.contains("inputs") ? j["inputs"] : nlohmann::json::object();
+    const fs::path base = fs::path(path).parent_path();
+    const auto resolved = [&](const char* key) {
+      const std::string p = in.is_object() ? member_string(in, key) : "";
+      return p.empty() ? p : path_resolved_from(p, base.string());
+    };
+    music = resolved("audio");
+    motion = resolved("motion");
+    if (in.is_object() && in.contains("offset_s") && in["offset_s"].is_number())
+      inputs.offset_s = in["offset_s"].get<double>();
+    if (in.is_object() && member_string(in, "method") == "motion") inputs.method = Method::Motion;
+    try {
+      if (j.contains("parameters") && j["parameters"].is_object() && !j["parameters"].empty())
+        parameters = Parameters::from_json(j["parameters"]);
+    } catch (const std::invalid_argument& e) {
+      throw FileError(path, "parameters", e.what());
+    }
+    out.key_poses_s = read_analysis_summary(path).keyposes;
+    out.key_poses_given = true;
+  } else {
+    throw FileError(path, "schema", "neither a session nor an analysis (keypose.analysis/1) file");
+  }
+  if (motion.empty())
+    throw FileError(path, "", "names no motion file: there is nothing to compare");
+  std::future<std::shared_ptr<MotionClip>> clip_loading = std::async(
+      std::launch::async, [&motion] { return std::make_shared<MotionClip>(load_motion(motion)); });
+  if (!music.empty()) inputs.audio = std::make_shared<AudioBuffer>(load_audio(music));
+  auto clip = clip_loading.get();
+  if (clip->frame_count < 2) throw FileError(motion, "", "has fewer than two frames");
+  try {
+    out.body = std::make_shared<BodyModel>(BodyModel::detect(*clip));
+  } catch (const BodyModelError& e) {
+    throw FileError(motion, "", e.what());
+  }
+  inputs.motion = std::move(clip);
+  inputs.body = out.body;
+  out.pipeline->set_inputs(inputs);
+  out.pipeline->set_parameters(parameters);
+  out.pipeline->run();
+  if (out.pipeline->result().beats.times_s.size() < 2)
+    throw FileError(path, "", "its performance has no beats to align by");
+  return out;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+int run_compare(const CompareRequest& r) {
+  try {
+    // The two sides are independent: they load and analyse at the same time.
+    auto b_loading = std::async(std::launch::async, [&r] { return load_performance(r.b); });
+    const LoadedPerformance a = load_performance(r.a);
+    const LoadedPerformance b = b_loading.get();
+    const PerformanceComparison c = compare_performances(a.view(), b.view());
+    nlohmann::json j = comparison_to_json(c);
+    j["a"] = fs::absolute(r.a).string();
+    j["b"] = fs::absolute(r.b).string();
+    if (!r.differences_csv.empty())
+      write_text_atomically(r.differences_csv, limb_differences_csv(c));
+    if (r.out.empty()) {
+      std::cout << j.dump(2) << "\n" << std::flush;
+    } else if (ends_with(r.out, ".csv")) {
+      write_text_atomically(r.out, key_pose_matches_csv(c));
+    } else {
+      write_text_atomically(r.out, j.dump(2) + "\n");
+    }
+    if (!r.out.empty())
+      std::cout << "compared: " << c.hits << " of " << c.key_poses.size()
+                << " key poses of A hit by B (aligned by " << c.alignment.method << "), mean |lag| "
+                << int(std::lround(c.mean_abs_lag_s * 1000.0)) << " ms\n";
+  } catch (const FileError& e) {
+    std::cerr << kName << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << kName << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+}  // namespace kp::cli

@@ -1,0 +1,308 @@
+#include "analysis/primitive_classes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "analysis/analysis_result.h"
+#include "analysis/parameters.h"
+#include "motion/body_model.h"
+#include "motion/motion_processing.h"
+
+namespace kp {
+namespace {
+
+using Eigen::Vector3f;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Channel groups of one sample: (first channel, size). Hands in the body frame; feet and waist in
+// the horizontal frame of the primitive's first sample; the CoM height.
+constexpr int kLeftHand = 0, kRightHand = 3, kLeftFoot = 6, kRightFoot = 9, kWaist = 12, kCom = 15;
+constexpr int kGroups = 6;
+constexpr int kGroupStart[kGroups] = {kLeftHand, kRightHand, kLeftFoot, kRightFoot, kWaist, kCom};
+constexpr int kGroupSize[kGroups] = {3, 3, 3, 3, 3, 1};
+
+int nearest_frame(const ProcessedMotion& m, double t) {
+  const double fps = m.clip.frame_rate > 0 ? m.clip.frame_rate : 1.0;
+  return std::clamp(int(std::lround((t - m.speeds.start_time_s) * fps)), 0,
+                    std::max(0, m.clip.frame_count - 1));
+}
+
+// A valid body frame at or near `frame` (searching forwards then backwards), or null.
+const BodyFrame* frame_near(const ProcessedMotion& m, int frame) {
+  const int n = int(m.body_frames.size());
+  for (int d = 0; d < n; ++d) {
+    if (frame + d < n && m.body_frames[std::size_t(frame + d)].valid())
+      return &m.body_frames[std::size_t(frame + d)];
+    if (frame - d >= 0 && m.body_frames[std::size_t(frame - d)].valid())
+      return &m.body_frames[std::size_t(frame - d)];
+    if (d > 60) break;
+  }
+  return nullptr;
+}
+
+// The fractional beat index of t on the grid (linear between beats, extrapolated at the ends).
+double beat_position(const BeatTrack& beats, double t) {
+  const std::vector<double>& b = beats.times_s;
+  if (b.size() < 2) return beats.period_s > 0 ? t / beats.period_s : t;
+  auto it = std::upper_bound(b.begin(), b.end(), t);
+  const std::size_t i =
+      std::size_t(std::clamp<long>(long(it - b.begin()) - 1, 0, long(b.size()) - 2));
+  return double(i) + (t - b[i]) / (b[i + 1] - b[i]);
+}
+
+double median_com_height(const ProcessedMotion& m) {
+  std::vector<float> z;
+  for (std::size_t f = 0; f < m.com.size(); f += 7)
+    if (!std::isnan(m.com[f].z())) z.push_back(m.com[f].z());
+  if (z.empty()) return 0.0;
+  std::nth_element(z.begin(), z.begin() + std::ptrdiff_t(z.size() / 2), z.end());
+  return z[z.size() / 2];
+}
+
+PrimitiveFeatures sample(const ProcessedMotion& m, const BodyModel& body, double start_s,
+                         double end_s, const BeatTrack* beats, double com_reference) {
+  PrimitiveFeatures f;
+  f.values.assign(std::size_t(kStructureSamples * kStructureChannels),
+                  std::numeric_limits<float>::quiet_NaN());
+  f.beats = beats && beats->period_s > 0
+                ? beat_position(*beats, end_s) - beat_position(*beats, start_s)
+                : end_s - start_s;
+  if (m.clip.frame_count == 0 || m.body_frames.empty()) return f;
+  const BodyFrame* first = frame_near(m, nearest_frame(m, start_s));
+  if (!first) return f;
+  // The horizontal frame of the first sample: the body's left and forward, levelled.
+  Vector3f left = first->axes.col(0), forward = first->axes.col(1);
+  left.z() = 0;
+  forward.z() = 0;
+  if (left.norm() < 1e-3 || forward.norm() < 1e-3) return f;
+  left.normalize();
+  forward.normalize();
+  const Vector3f origin = first->origin;
+  const auto level = [&](const Vector3f& p, float* out) {
+    const Vector3f d = p - origin;
+    out[0] = d.dot(left);
+    out[1] = d.dot(forward);
+    out[2] = d.z();
+  };
+  for (int k = 0; k < kStructureSamples; ++k) {
+    const double t = start_s + (end_s - start_s) * k / double(kStructureSamples - 1);
+    const int frame = nearest_frame(m, t);
+    float* out = &f.values[std::size_t(k * kStructureChannels)];
+    const BodyFrame& bf = m.body_frames[std::size_t(frame)];
+    if (bf.valid()) {
+      for (const auto& [landmark, channel] :
+           {std::pair{Landmark::LeftHand, kLeftHand}, std::pair{Landmark::RightHand, kRightHand}}) {
+        const Vector3f p = body.landmark_position(m.clip, frame, landmark);
+        if (std::isnan(p.x())) continue;
+        const Vector3f local = bf.axes.transpose() * (p - bf.origin);
+        for (int a = 0; a < 3; ++a) out[channel + a] = local[a];
+      }
+      level(bf.origin, out + kWaist);
+    }
+    for (const auto& [landmark, channel] :
+         {std::pair{Landmark::LeftFoot, kLeftFoot}, std::pair{Landmark::RightFoot, kRightFoot}}) {
+      const Vector3f p = body.landmark_position(m.clip, frame, landmark);
+      if (!std::isnan(p.x())) level(p, out + channel);
+    }
+    if (std::size_t(frame) < m.com.size() && !std::isnan(m.com[std::size_t(frame)].z()))
+      out[kCom] = float(m.com[std::size_t(frame)].z() - com_reference);
+  }
+  return f;
+}
+
+// Average-linkage agglomerative clustering: merges the closest two clusters while their mean
+// pairwise distance is at most `threshold`. Returns a cluster index per item. Each cluster keeps
+// its nearest neighbour, so a merge rescans only the rows that pointed at the merged pair
+// (about n^2 work in all instead of n^3).
+std::vector<int> cluster(const std::vector<double>& distance, int n, double threshold) {
+  std::vector<double> d = distance;  // n x n, cluster to cluster
+  std::vector<int> size(std::size_t(n), 1);
+  std::vector<int> owner(static_cast<std::size_t>(n));
+  std::vector<bool> active(std::size_t(n), true);
+  std::vector<int> nearest(std::size_t(n), -1);
+  std::vector<double> nearest_distance(std::size_t(n), kInfinity);
+  for (int i = 0; i < n; ++i) owner[std::size_t(i)] = i;
+  const auto at = [&](int i, int j) -> double& { return d[std::size_t(i) * std::size_t(n) + j]; };
+  const auto rescan = [&](int i) {
+    nearest[std::size_t(i)] = -1;
+    nearest_distance[std::size_t(i)] = kInfinity;
+    for (int j = 0; j < n; ++j)
+      if (j != i && active[std::size_t(j)] && at(i, j) < nearest_distance[std::size_t(i)])
+        nearest_distance[std::size_t(i)] = at(i, j), nearest[std::size_t(i)] = j;
+  };
+  for (int i = 0; i < n; ++i) rescan(i);
+  for (;;) {
+    int bi = -1;
+    for (int i = 0; i < n; ++i)
+      if (active[std::size_t(i)] && nearest[std::size_t(i)] >= 0 &&
+          (bi < 0 || nearest_distance[std::size_t(i)] < nearest_distance[std::size_t(bi)]))
+        bi = i;
+    if (bi < 0 || nearest_distance[std::size_t(bi)] > threshold) break;
+    const int bj = nearest[std::size_t(bi)];
+    const double si = size[std::size_t(bi)], sj = size[std::size_t(bj)];
+    for (int k = 0; k < n; ++k) {
+      if (!active[std::size_t(k)] || k == bi || k == bj) continue;
+      const double merged = (si * at(bi, k) + sj * at(bj, k)) / (si + sj);
+      at(bi, k) = at(k, bi) = merged;
+    }
+    active[std::size_t(bj)] = false;
+    size[std::size_t(bi)] += size[std::size_t(bj)];
+    for (int& o : owner)
+      if (o == bj) o = bi;
+    for (int k = 0; k < n; ++k) {
+      if (!active[std::size_t(k)] || k == bi) continue;
+      if (nearest[std::size_t(k)] == bi || nearest[std::size_t(k)] == bj)
+        rescan(k);
+      else if (at(k, bi) < nearest_distance[std::size_t(k)])
+        nearest_distance[std::size_t(k)] = at(k, bi), nearest[std::size_t(k)] = bi;
+    }
+    rescan(bi);
+  }
+  return owner;
+}
+
+}  // namespace
+
+std::string structure_label(int class_index) {
+  std::string label;
+  for (int i = class_index;; i = i / 26 - 1) {
+    label.insert(label.begin(), char('A' + i % 26));
+    if (i < 26) break;
+  }
+  return label;
+}
+
+PrimitiveFeatures primitive_features(const ProcessedMotion& motion, const BodyModel& body,
+                                     double start_s, double end_s, const BeatTrack* beats) {
+  return sample(motion, body, start_s, end_s, beats, median_com_height(motion));
+}
+
+PrimitiveFeatures mirrored_features(const PrimitiveFeatures& f) {
+  PrimitiveFeatures m = f;
+  if (f.values.size() != std::size_t(kStructureSamples * kStructureChannels)) return m;
+  for (int k = 0; k < kStructureSamples; ++k) {
+    const float* in = &f.values[std::size_t(k * kStructureChannels)];
+    float* out = &m.values[std::size_t(k * kStructureChannels)];
+    for (const auto& [a, b] : {std::pair{kLeftHand, kRightHand}, std::pair{kLeftFoot, kRightFoot}})
+      for (int c = 0; c < 3; ++c) {
+        const float sign = c == 0 ? -1.0f : 1.0f;  // x is the body's left
+        out[a + c] = sign * in[b + c];
+        out[b + c] = sign * in[a + c];
+      }
+    out[kWaist] = -in[kWaist];
+  }
+  return m;
+}
+
+double primitive_distance(const PrimitiveFeatures& a, const PrimitiveFeatures& b,
+                          double duration_ratio) {
+  const double shorter = std::min(a.beats, b.beats), longer = std::max(a.beats, b.beats);
+  if (!(shorter > 0) || longer > duration_ratio * shorter) return kInfinity;
+  if (a.values.size() != b.values.size() || a.values.empty()) return kInfinity;
+  double sum = 0.0;
+  int count = 0;
+  for (int k = 0; k < kStructureSamples; ++k) {
+    const float* x = &a.values[std::size_t(k * kStructureChannels)];
+    const float* y = &b.values[std::size_t(k * kStructureChannels)];
+    for (int g = 0; g < kGroups; ++g) {
+      double s = 0.0;
+      for (int c = kGroupStart[g]; c < kGroupStart[g] + kGroupSize[g]; ++c) {
+        const double diff = double(x[c]) - double(y[c]);
+        s += diff * diff;
+      }
+      if (std::isnan(s)) continue;
+      sum += s;
+      ++count;
+    }
+  }
+  return count > 0 ? std::sqrt(sum / count) : kInfinity;
+}
+
+DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
+                                 const std::vector<Segment>& segments,
+                                 const Parameters& parameters) {
+  DanceStructure out;
+  const int n = int(std::min(features.size(), segments.size()));
+  if (n == 0) return out;
+  const double threshold = parameters.get("structure.class_distance");
+  const double duration_ratio = parameters.get("structure.duration_ratio");
+  const double mirror_ratio = parameters.get("structure.mirror_ratio");
+  const bool mirrors = parameters.get("structure.mirrors") > 0.5;
+  std::vector<PrimitiveFeatures> mirror;
+  if (mirrors)
+    for (int i = 0; i < n; ++i) mirror.push_back(mirrored_features(features[std::size_t(i)]));
+  // plain[i][j], mirrored[i][j]: j as danced, and j with left and right swapped.
+  std::vector<double> plain(std::size_t(n) * n, 0.0), flipped(std::size_t(n) * n, kInfinity);
+  std::vector<double> best(std::size_t(n) * n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const std::size_t ij = std::size_t(i) * n + j, ji = std::size_t(j) * n + i;
+      plain[ij] = plain[ji] =
+          primitive_distance(features[std::size_t(i)], features[std::size_t(j)], duration_ratio);
+      if (mirrors)
+        flipped[ij] = flipped[ji] =
+            primitive_distance(features[std::size_t(i)], mirror[std::size_t(j)], duration_ratio);
+      best[ij] = best[ji] = std::min(plain[ij], flipped[ij]);
+    }
+  const std::vector<int> owner = cluster(best, n, threshold);
+  const auto is_mirror = [&](int i, int j) {
+    if (i == j) return false;
+    const std::size_t ij = std::size_t(i) * n + j;
+    return flipped[ij] < mirror_ratio * plain[ij];
+  };
+
+  // Classes in order of their first occurrence; the typical example is the medoid.
+  std::vector<int> class_of_owner(std::size_t(n), -1);
+  out.occurrences.resize(std::size_t(n));
+  for (int i = 0; i < n; ++i) {
+    int& c = class_of_owner[std::size_t(owner[std::size_t(i)])];
+    if (c < 0) {
+      c = int(out.classes.size());
+      out.classes.push_back({structure_label(c), {}, -1, 0.0});
+    }
+    out.classes[std::size_t(c)].occurrences.push_back(i);
+    PrimitiveOccurrence& o = out.occurrences[std::size_t(i)];
+    o.start_s = segments[std::size_t(i)].start_s;
+    o.end_s = segments[std::size_t(i)].end_s;
+    o.class_index = c;
+    o.features = features[std::size_t(i)];
+  }
+  for (PrimitiveClass& c : out.classes) {
+    double lowest = kInfinity;
+    for (int i : c.occurrences) {
+      double sum = 0.0;
+      for (int j : c.occurrences) sum += best[std::size_t(i) * n + j];
+      if (sum < lowest || c.typical < 0) lowest = sum, c.typical = i;
+    }
+    // Mirrored against the typical example, then turned so that the first occurrence is not.
+    const bool flip = is_mirror(c.occurrences.front(), c.typical);
+    double spread = 0.0;
+    for (int i : c.occurrences) {
+      PrimitiveOccurrence& o = out.occurrences[std::size_t(i)];
+      o.mirrored = is_mirror(i, c.typical) != flip;
+      o.distance_m = i == c.typical ? 0.0 : best[std::size_t(i) * n + c.typical];
+      if (i != c.typical && std::isfinite(o.distance_m)) spread += o.distance_m;
+    }
+    c.spread_m = c.occurrences.size() > 1 ? spread / double(c.occurrences.size() - 1) : 0.0;
+  }
+  for (const PrimitiveOccurrence& o : out.occurrences) {
+    if (!out.text.empty()) out.text += ' ';
+    out.text += out.classes[std::size_t(o.class_index)].label;
+    if (o.mirrored) out.text += '\'';
+  }
+  return out;
+}
+
+DanceStructure classify_primitives(const ProcessedMotion& motion, const BodyModel& body,
+                                   const std::vector<Segment>& segments, const BeatTrack* beats,
+                                   const Parameters& parameters) {
+  const double com_reference = median_com_height(motion);
+  std::vector<PrimitiveFeatures> features;
+  features.reserve(segments.size());
+  for (const Segment& s : segments)
+    features.push_back(sample(motion, body, s.start_s, s.end_s, beats, com_reference));
+  return classify_features(features, segments, parameters);
+}
+
+}  // namespace kp
