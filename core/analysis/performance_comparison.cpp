@@ -260,7 +260,9 @@ std::optional<double> arrival_lag(const Prepared& a, const Prepared& b, double t
   if (!std::isfinite(*best) || i == 0 || i == 2 * lags) return std::nullopt;
   const double c0 = cost[std::size_t(i - 1)], c1 = *best, c2 = cost[std::size_t(i + 1)];
   const double denominator = c0 - 2 * c1 + c2;
-  const double offset = denominator > 1e-12 ? 0.5 * (c0 - c2) / denominator : 0.0;
+  // A perfect match on the grid (the same motion) needs no refinement: the parabola through an
+  // asymmetric valley would move it.
+  const double offset = denominator > 1e-12 && c1 > 1e-12 ? 0.5 * (c0 - c2) / denominator : 0.0;
   return (i - lags + std::clamp(offset, -0.5, 0.5)) / fps;
 }
 

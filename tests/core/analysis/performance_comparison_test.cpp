@@ -87,7 +87,7 @@ TEST(PerformanceComparison, TheSameDancerAgainstHerselfDiffersNowhere) {
   EXPECT_EQ(c.hits, int(c.key_poses.size()));
   for (const KeyPoseMatch& m : c.key_poses) {
     if (m.lag_s) {
-      EXPECT_NEAR(*m.lag_s, 0.0, 1e-4);  // a hundredth of a frame
+      EXPECT_NEAR(*m.lag_s, 0.0, 1e-9);
     }
   }
   for (const LimbDifferenceSample& s : c.differences) {
