@@ -285,10 +285,6 @@
         <translation>キーポーズを新しい検出で置き換え</translation>
     </message>
     <message>
-        <source>Merge new detection</source>
-        <translation>新しい検出を統合</translation>
-    </message>
-    <message>
         <source>Load reference annotation</source>
         <translation>基準の注釈を読み込み</translation>
     </message>
@@ -569,10 +565,6 @@
 </context>
 <context>
     <name>kp::ui::MainWindow</name>
-    <message>
-        <source>Keypose Studio</source>
-        <translation>キーポーズ・スタジオ</translation>
-    </message>
     <message>
         <source>The analysis failed: %1</source>
         <translation>解析に失敗しました: %1</translation>
@@ -869,6 +861,38 @@
     <message>
         <source>3D view</source>
         <translation>3D 表示</translation>
+    </message>
+    <message>
+        <source>No sound device: playing silently (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1[*] - Keypose Studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The review of %1 has changes that are not saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an untitled session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save them before going on?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has edits that were not saved, autosaved at %2. Recover them?</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1213,6 +1237,37 @@
     </message>
 </context>
 <context>
+    <name>kp::ui::ReviewSession</name>
+    <message>
+        <source>Open music</source>
+        <translation type="unfinished">音楽を開く</translation>
+    </message>
+    <message>
+        <source>Open motion</source>
+        <translation type="unfinished">モーションを開く</translation>
+    </message>
+    <message>
+        <source>Change offset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set tempo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change thresholds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change motion import</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>kp::ui::SessionAutosave</name>
     <message>
         <source>Cannot create the recovery folder %1</source>
@@ -1427,6 +1482,17 @@
     <message>
         <source>%1: %2 m/s (%3 %4)</source>
         <translation>%1: %2 m/s(%3 %4)</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::TimeReadout</name>
+    <message>
+        <source>Current time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The cursor&apos;s time (minutes:seconds.milliseconds). Type a time and press Return to go there.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1718,6 +1784,54 @@
     <message>
         <source>Remove the beat line nearest the cursor (within a quarter of a beat)</source>
         <translation>カーソルに最も近い拍の線を削除します(4分の1拍以内)</translation>
+    </message>
+    <message>
+        <source>Go to start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the cursor to the start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go to end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the cursor to the end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move key pose to previous beat</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the key pose at the cursor to the beat before it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move key pose to next beat</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the key pose at the cursor to the beat after it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move key pose one frame earlier</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the key pose at the cursor one motion frame back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move key pose one frame later</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the key pose at the cursor one motion frame on</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

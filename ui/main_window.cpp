@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QStatusBar>
+#include <QUndoStack>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -24,6 +25,7 @@
 #include "playback/playback_clock.h"
 #include "playback/transport.h"
 #include "review/key_pose_model.h"
+#include "review_session.h"
 #include "runner/analysis_runner.h"
 #include "skeleton/skeleton_view.h"
 #include "time_cursor.h"
@@ -38,10 +40,11 @@
 #include "workspace/message_banner.h"
 #include "workspace/motion_import_dialog.h"
 #include "workspace/offset_control.h"
-#include "workspace/open_performance.h"
 #include "workspace/recent_files.h"
 #include "workspace/session_recovery.h"
+#include "workspace/shortcut_focus_guard.h"
 #include "workspace/status_summary.h"
+#include "workspace/time_readout.h"
 #include "workspace/workspace_actions.h"
 
 namespace kp::ui {
@@ -113,10 +116,10 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       cursor_(new TimeCursor(this)),
       viewport_(new TimelineViewport(this)),
-      performance_(new OpenPerformance(this)),
+      session_(new ReviewSession(this)),
       runner_(new AnalysisRunner(this)),
       transport_(new Transport(cursor_, this)),
-      review_(new KeyPoseModel(this)),
+      review_(session_->review()),
       menus_(std::make_unique<Menus>()) {
   setAcceptDrops(true);
   timeline_ = new TimelineWidget(cursor_, viewport_, this);
@@ -129,6 +132,7 @@ MainWindow::MainWindow(QWidget* parent)
   banner_ = new MessageBanner(this);
   status_ = new StatusSummary(this);
   offset_ = new OffsetControl(this);
+  time_readout_ = new TimeReadout(cursor_, this);
   statusBar()->addPermanentWidget(status_);
 
   auto* central = new QWidget(this);
@@ -151,8 +155,9 @@ MainWindow::MainWindow(QWidget* parent)
   parameters_dock_->setWidget(parameters_);
   addDockWidget(Qt::RightDockWidgetArea, parameters_dock_);
   parameters_dock_->hide();  // View > Thresholds: for researchers, out of a master's way
-  connect(parameters_, &ParameterPanel::parametersEdited, performance_,
-          &OpenPerformance::setParameters);
+  connect(parameters_, &ParameterPanel::parametersEdited, session_,
+          &ReviewSession::setParameters);
+  connect(session_, &ReviewSession::parametersChanged, parameters_, &ParameterPanel::setParameters);
   // A threshold line dragged on the timeline is an edit in the panel (its controls follow; its
   // throttle paces the re-runs).
   connect(timeline_, &TimelineWidget::thresholdDragged, parameters_, &ParameterPanel::editValue);
@@ -169,7 +174,7 @@ MainWindow::MainWindow(QWidget* parent)
   resizeDocks({skeleton_dock_}, {290}, Qt::Vertical);  // two rows of thumbnails fit beside it
   connect(this, &MainWindow::analysisFinished, key_poses_,
           [this] { key_poses_->setClip(snapshot_ ? snapshot_->motion : nullptr); });
-  recovery_ = new SessionRecovery(performance_, review_, this);
+  recovery_ = new SessionRecovery(session_, this);
   connect(recovery_, &SessionRecovery::failed, this, &MainWindow::showError);
   buildMenus();
 
@@ -183,11 +188,17 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(runner_, &AnalysisRunner::cancelled, status_, &StatusSummary::hideProgress);
   connect(status_, &StatusSummary::cancelRequested, runner_, &AnalysisRunner::cancel);
-  connect(performance_, &OpenPerformance::analysisNeeded, this, &MainWindow::requestAnalysis);
-  connect(performance_, &OpenPerformance::musicChanged, transport_, &Transport::setMusic);
-  connect(performance_, &OpenPerformance::offsetChanged, transport_, &Transport::setOffset);
-  connect(performance_, &OpenPerformance::offsetChanged, offset_, &OffsetControl::setOffset);
-  connect(offset_, &OffsetControl::offsetEdited, performance_, &OpenPerformance::setOffset);
+  connect(session_, &ReviewSession::analysisNeeded, this, &MainWindow::requestAnalysis);
+  connect(session_, &ReviewSession::musicChanged, transport_, &Transport::setMusic);
+  connect(session_, &ReviewSession::offsetChanged, transport_, &Transport::setOffset);
+  connect(session_, &ReviewSession::offsetChanged, offset_, &OffsetControl::setOffset);
+  connect(offset_, &OffsetControl::offsetEdited, session_, &ReviewSession::setOffset);
+  connect(session_, &ReviewSession::reset, this, [this] {
+    view_pending_ = true;
+    import_asked_for_.clear();
+  });
+  connect(session_, &ReviewSession::pathChanged, this, &MainWindow::showSessionTitle);
+  connect(session_, &ReviewSession::dirtyChanged, this, &MainWindow::showSessionTitle);
   connect(actions_, &WorkspaceActions::offsetNudged, offset_, &OffsetControl::nudge);
   connect(review_, &KeyPoseModel::reviewedCountChanged, status_,
           [this](int reviewed, int total) { status_->setKeyPoseCounts(total, reviewed); });
@@ -198,8 +209,17 @@ MainWindow::MainWindow(QWidget* parent)
                       &KeyPoseModel::documentReset})
     connect(review_, signal, this, &MainWindow::showReferenceScore);
   connect(review_, &KeyPoseModel::keyPoseChanged, this, &MainWindow::showReferenceScore);
-  connect(transport_->clock(), &PlaybackClock::silentChanged, this,
-          [this](bool, const QString& why) { statusBar()->showMessage(why, 8000); });
+  // Where the master looks: the status bar says while playing that no sound can be heard.
+  const auto show_playback = [this] {
+    const PlaybackClock* clock = transport_->clock();
+    if (transport_->playing() && clock->silent())
+      statusBar()->showMessage(tr("No sound device: playing silently (%1)").arg(clock->silentReason()));
+    else if (!transport_->playing())
+      statusBar()->clearMessage();
+  };
+  connect(transport_->clock(), &PlaybackClock::silentChanged, this, show_playback);
+  connect(transport_, &Transport::playingChanged, this, show_playback);
+  focus_guard_ = new ShortcutFocusGuard(timeline_, this);
   retranslate();
   add_shortcuts_to_tooltips(this);
   resize(1400, 900);
@@ -221,7 +241,8 @@ void MainWindow::buildMenus() {
   m.save = m.file->addAction(QString(), this, &MainWindow::save);
   m.save->setShortcut(QKeySequence::Save);
   m.save_as = m.file->addAction(QString(), this, &MainWindow::saveAs);
-  m.save_as->setShortcut(QKeySequence::SaveAs);
+  // Set explicitly: QKeySequence::SaveAs is empty outside GNOME and macOS.
+  m.save_as->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_S);
   m.file->addSeparator();
   m.import_reference = m.file->addAction(QString(), this, &MainWindow::importReferenceDialog);
   m.export_menu = m.file->addMenu(QString());
@@ -259,8 +280,12 @@ void MainWindow::buildMenus() {
   m.cancel->setShortcut(Qt::Key_Escape);
   m.motion_only = m.analysis->addAction(QString());
   m.motion_only->setCheckable(true);
-  connect(m.motion_only, &QAction::toggled, performance_,
-          [this](bool on) { performance_->setMethod(on ? Method::Motion : Method::Music); });
+  connect(m.motion_only, &QAction::toggled, session_,
+          [this](bool on) { session_->setMethod(on ? Method::Motion : Method::Music); });
+  connect(session_, &ReviewSession::methodChanged, m.motion_only, [action = m.motion_only](Method method) {
+    const QSignalBlocker quiet(action);
+    action->setChecked(method == Method::Motion);
+  });
 
   m.help = menuBar()->addMenu(QString());
   m.keys = m.help->addAction(QString(), this, &MainWindow::showKeyReference);
@@ -277,12 +302,14 @@ void MainWindow::buildMenus() {
   for (QAction* a : actions_->transportActions())
     if (a->isCheckable() && a != actions_->playAction()) m.tools->addAction(a);
   m.tools->addSeparator();
+  m.tools->addWidget(time_readout_);
+  m.tools->addSeparator();
   m.tools->addWidget(offset_);
 }
 
 void MainWindow::retranslate() {
   Menus& m = *menus_;
-  setWindowTitle(tr("Keypose Studio"));
+  showSessionTitle();
   m.file->setTitle(tr("&File"));
   m.open_music->setText(tr("Open &music..."));
   m.open_motion->setText(tr("Open m&otion..."));
@@ -316,23 +343,31 @@ void MainWindow::retranslate() {
   skeleton_dock_->setWindowTitle(tr("3D view"));
 }
 
+void MainWindow::showSessionTitle() {
+  // "[*]" shows the unsaved marker where the platform puts it (QWidget::windowModified).
+  const QString name = session_->path().isEmpty() ? tr("Untitled")
+                                                  : QFileInfo(session_->path()).fileName();
+  setWindowTitle(tr("%1[*] - Keypose Studio").arg(name));
+  setWindowModified(session_->isDirty());
+}
+
 void MainWindow::openFromCommandLine(const QString& session, const QString& music,
                                      const QString& motion) {
   if (!session.isEmpty()) {
     openSession(session);
     return;
   }
-  if (!music.isEmpty()) performance_->setMusic(music);
-  if (!motion.isEmpty()) performance_->setMotion(motion);
+  if (!music.isEmpty()) session_->setMusic(music);
+  if (!motion.isEmpty()) session_->setMotion(motion);
 }
 
 void MainWindow::openFile(const QString& path) {
   switch (file_kind(path)) {
     case FileKind::Music:
-      performance_->setMusic(path);
+      session_->setMusic(path);
       break;
     case FileKind::Motion:
-      performance_->setMotion(path);
+      session_->setMotion(path);
       break;
     case FileKind::Session:
       openSession(path);
@@ -344,46 +379,113 @@ void MainWindow::openFile(const QString& path) {
   recent_->add(path);
 }
 
+QString MainWindow::dialogFolder() const {
+  // The session's folder, else the folder of its motion or music, else the dialog's own choice.
+  for (const QString& file : {session_->path(), session_->motionPath(), session_->musicPath()})
+    if (!file.isEmpty()) return QFileInfo(file).absolutePath();
+  return {};
+}
+
 void MainWindow::openMusicDialog() {
   const QString path = QFileDialog::getOpenFileName(
-      this, tr("Open music"), {}, tr("Music (%1)").arg(music_patterns().join(' ')));
+      this, tr("Open music"), dialogFolder(), tr("Music (%1)").arg(music_patterns().join(' ')));
   if (!path.isEmpty()) openFile(path);
 }
 
 void MainWindow::openMotionDialog() {
-  const QString path = QFileDialog::getOpenFileName(
-      this, tr("Open motion"), {}, tr("Motion capture (%1)").arg(motion_patterns().join(' ')));
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Open motion"), dialogFolder(),
+                                   tr("Motion capture (%1)").arg(motion_patterns().join(' ')));
   if (!path.isEmpty()) openFile(path);
 }
 
 void MainWindow::openSessionDialog() {
-  const QString path =
-      QFileDialog::getOpenFileName(this, tr("Open session"), {}, tr("Sessions (*.json)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open session"), dialogFolder(),
+                                                    tr("Sessions (*.json)"));
   if (!path.isEmpty()) openSession(path);
 }
 
+bool MainWindow::maybeSave() {
+  if (!session_->isDirty()) return true;
+  if (property("noDialogs").toBool()) return true;  // the autosave keeps the edits
+  QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                  tr("The review of %1 has changes that are not saved.")
+                      .arg(session_->path().isEmpty() ? tr("an untitled session")
+                                                      : QFileInfo(session_->path()).fileName()),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setInformativeText(tr("Save them before going on?"));
+  box.setDefaultButton(QMessageBox::Save);
+  box.setObjectName(QStringLiteral("unsavedChanges"));
+  switch (box.exec()) {
+    case QMessageBox::Save:
+      return save();
+    case QMessageBox::Discard:
+      recovery_->discard();
+      return true;
+    default:
+      return false;
+  }
+}
+
 void MainWindow::openSession(const QString& path) {
+  if (!maybeSave()) return;
+  // An autosave of this session newer than the file: offered before anything can replace it.
+  if (const std::optional<RecoveryFile> found = recovery_->pendingFor(path);
+      found && !property("noDialogs").toBool()) {
+    QMessageBox box(QMessageBox::Question, tr("Recover unsaved work"),
+                    tr("%1 has edits that were not saved, autosaved at %2. Recover them?")
+                        .arg(QFileInfo(path).fileName(),
+                             QLocale().toString(found->savedAt, QLocale::ShortFormat)),
+                    QMessageBox::NoButton, this);
+    box.setObjectName(QStringLiteral("recoverSession"));
+    QPushButton* recover = box.addButton(tr("&Recover"), QMessageBox::AcceptRole);
+    QPushButton* discard = box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
+    recover->setAccessibleName(tr("Recover the autosaved edits"));
+    discard->setAccessibleName(tr("Discard the autosaved edits"));
+    box.setDefaultButton(recover);
+    box.exec();
+    if (box.clickedButton() == recover) {
+      if (restoreRecovery(found->path)) recent_->add(path);
+      return;
+    }
+    QFile::remove(found->path);
+  }
   try {
-    const Session& session = performance_->openSession(path);
-    review_->resetDocument(session.annotations);
-    parameters_->setParameters(session.parameters);
-    recovery_->sessionOpened(performance_->sessionPath());
+    session_->open(path);
     recent_->add(path);
   } catch (const std::exception& e) {
     showError(tr("The session cannot be opened: %1").arg(QString::fromStdString(e.what())));
   }
 }
 
-bool MainWindow::save() {
-  if (performance_->sessionPath().isEmpty()) return saveAs();
+nlohmann::json MainWindow::viewState() const {
+  return {{"timeline", {{"start_s", viewport_->start()}, {"end_s", viewport_->end()}}},
+          {"cursor_s", cursor_->time()},
+          {"log_frequency", timeline_->logFrequency()}};
+}
+
+void MainWindow::restoreViewState() {
+  const nlohmann::json& view = session_->view();
+  if (!view.is_object()) return;
   try {
-    const nlohmann::json view = {
-        {"timeline", {{"start_s", viewport_->start()}, {"end_s", viewport_->end()}}},
-        {"log_frequency", timeline_->logFrequency()}};
-    performance_->save(performance_->sessionPath(), review_->document(), view);
-    review_->undoStack()->setClean();
-    recovery_->sessionSaved(performance_->sessionPath());
-    statusBar()->showMessage(tr("Saved %1").arg(performance_->sessionPath()), 5000);
+    if (view.contains("log_frequency") && view["log_frequency"].is_boolean())
+      timeline_->setLogFrequency(view["log_frequency"].get<bool>());
+    const nlohmann::json range = view.value("timeline", nlohmann::json());
+    if (range.is_object() && range.value("end_s", 0.0) > range.value("start_s", 0.0))
+      viewport_->setRange(range.value("start_s", 0.0), range.value("end_s", 0.0));
+    if (view.contains("cursor_s") && view["cursor_s"].is_number())
+      cursor_->setTime(view["cursor_s"].get<double>());
+  } catch (const nlohmann::json::exception&) {
+    // View settings are a convenience: a malformed one is ignored.
+  }
+}
+
+bool MainWindow::save() {
+  if (session_->path().isEmpty()) return saveAs();
+  try {
+    session_->setView(viewState());
+    session_->save(session_->path());
+    statusBar()->showMessage(tr("Saved %1").arg(session_->path()), 5000);
     return true;
   } catch (const std::exception& e) {
     showError(tr("The session cannot be saved: %1").arg(QString::fromStdString(e.what())));
@@ -392,17 +494,29 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Save session"), {}, tr("Sessions (*.json)"));
+  // Suggested: the session's own name, else the motion's (or music's) name, in its folder.
+  QString suggestion = session_->path();
+  if (suggestion.isEmpty()) {
+    const QString source = !session_->motionPath().isEmpty() ? session_->motionPath()
+                                                             : session_->musicPath();
+    if (!source.isEmpty())
+      suggestion = QFileInfo(source).absolutePath() + "/" + QFileInfo(source).completeBaseName() +
+                   "-review.json";
+  }
+  QString path =
+      QFileDialog::getSaveFileName(this, tr("Save session"), suggestion, tr("Sessions (*.json)"));
   if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".json";
   try {
-    performance_->save(path, review_->document(), nlohmann::json());
+    session_->setView(viewState());
+    session_->save(path);
   } catch (const std::exception& e) {
     showError(tr("The session cannot be saved: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
   recent_->add(path);
-  return save();
+  statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+  return true;
 }
 
 void MainWindow::offerRecovery() {
@@ -416,6 +530,7 @@ void MainWindow::offerRecovery() {
                      "recovered.")
                       .arg(of, QLocale().toString(newest.savedAt, QLocale::ShortFormat)),
                   QMessageBox::NoButton, this);
+  box.setObjectName(QStringLiteral("recoverSession"));
   QPushButton* recover = box.addButton(tr("&Recover"), QMessageBox::AcceptRole);
   QPushButton* discard = box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
   recover->setAccessibleName(tr("Recover the autosaved edits"));
@@ -432,10 +547,8 @@ bool MainWindow::restoreRecovery(const QString& recovery_path) {
   try {
     Session session = loadRecovery(recovery_path);
     const QString of = QString::fromStdString(session.recovery_of.value_or(std::string()));
-    const Session& restored = performance_->restoreSession(std::move(session), of);
-    review_->resetDocument(restored.annotations);
-    parameters_->setParameters(restored.parameters);
-    recovery_->recovered(recovery_path, of);
+    session_->restore(std::move(session), of);
+    recovery_->recovered(recovery_path);
     return true;
   } catch (const std::exception& e) {
     showError(tr("The recovery file cannot be read: %1").arg(QString::fromStdString(e.what())));
@@ -474,10 +587,16 @@ void MainWindow::showReferenceScore() {
 void MainWindow::exportDialog(ReviewExport format) {
   QString path;
   if (writes_folder(format)) {
-    path = QFileDialog::getExistingDirectory(this, tr("Export clips into"));
+    path = QFileDialog::getExistingDirectory(this, tr("Export clips into"), dialogFolder());
   } else {
     const QString suffix = file_suffix(format);
-    path = QFileDialog::getSaveFileName(this, tr("Export"), {}, QStringLiteral("*.%1").arg(suffix));
+    const QString name = session_->path().isEmpty()
+                             ? QStringLiteral("key-poses")
+                             : QFileInfo(session_->path()).completeBaseName();
+    const QString folder = dialogFolder();
+    path = QFileDialog::getSaveFileName(
+        this, tr("Export"), (folder.isEmpty() ? name : folder + "/" + name) + "." + suffix,
+        QStringLiteral("*.%1").arg(suffix));
     if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) path += "." + suffix;
   }
   if (!path.isEmpty() && exportReview(format, path))
@@ -485,13 +604,13 @@ void MainWindow::exportDialog(ReviewExport format) {
 }
 
 bool MainWindow::exportReview(ReviewExport format, const QString& path) {
-  const Session& session = performance_->session();
+  const Session& session = session_->inputs();
   ReviewExportInputs inputs;
   inputs.document = &review_->document();
   inputs.source = {session.music_path, session.motion_path, session.offset_s};
   inputs.clip = snapshot_ ? snapshot_->motion.get() : nullptr;
   inputs.timeline = timeline_;
-  inputs.title = QFileInfo(performance_->sessionPath()).completeBaseName().toStdString();
+  inputs.title = QFileInfo(session_->path()).completeBaseName().toStdString();
   // The sheet in the interface's language: the translation says which.
   inputs.language = tr("en", "language code of the key pose sheet: en or ja").toStdString();
   try {
@@ -504,9 +623,9 @@ bool MainWindow::exportReview(ReviewExport format, const QString& path) {
 }
 
 void MainWindow::requestAnalysis() {
-  if (performance_->empty()) return;
+  if (session_->empty()) return;
   banner_->hide();
-  runner_->request(performance_->job());
+  runner_->request(session_->job());
 }
 
 void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) {
@@ -517,7 +636,7 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
       // The merge re-marks the key pose lane; its immediate replot would be thrown away at once,
       // as the timeline replots with the whole snapshot next (one full replot, not two).
       const QSignalBlocker no_replot(binding_);
-      review_->applyDetection(*snapshot->result, MergePolicy::KeepDecisions);
+      session_->applyDetection(*snapshot->result);
     }
     parameters_->showResult(*snapshot->result);
   }
@@ -537,23 +656,28 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
     status_->setBeatCount(int(review_->document().beats().size()));
   }
   status_->setKeyPoseCounts(review_->keyPoseCount(), review_->reviewedCount());
+  if (view_pending_) {
+    view_pending_ = false;
+    restoreViewState();
+  }
   emit analysisFinished();
   askMotionImport(*snapshot);
 }
 
 void MainWindow::askMotionImport(const AnalysisSnapshot& snapshot) {
   if (!snapshot.motion || !snapshot.motion_info) return;
-  const QString path = performance_->motionPath();
+  const QString path = session_->motionPath();
   // Once per file, and never when a session (or this dialog) already gave the answers.
-  if (path == import_asked_for_ || performance_->motionOptions().up_axis) return;
+  if (path == import_asked_for_ || session_->motionOptions().up_axis) return;
   import_asked_for_ = path;
   if (!MotionImportDialog::needsAsking(*snapshot.motion_info) || !isVisible() ||
       property("noDialogs").toBool())
     return;
   auto* dialog = new MotionImportDialog(snapshot.motion, *snapshot.motion_info, this);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(dialog, &QDialog::accepted, this,
-          [this, dialog] { performance_->setMotionOptions(dialog->options()); });
+  connect(dialog, &QDialog::accepted, this, [this, dialog] {
+    session_->setMotionImport(dialog->options(), session_->bodyMapping());
+  });
   dialog->open();  // window-modal but asynchronous: the analysis already shown stays usable
 }
 
@@ -583,6 +707,10 @@ void MainWindow::changeEvent(QEvent* event) {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   transport_->pause();
+  if (!maybeSave()) {
+    event->ignore();  // Cancel: the window stays, with everything in it
+    return;
+  }
   recovery_->windowClosing();
   event->accept();
 }

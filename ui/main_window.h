@@ -1,10 +1,13 @@
 #pragma once
-// The workspace window. It only composes: the timeline, the skeleton view, playback, the
-// analysis runner, the review model, the status bar and the menus are each their own class; this
-// file wires them together and turns user requests (menus, drops, the command line) into them.
+// The workspace window. It only composes: the session (ReviewSession: the one owner of the
+// user's state and its undo stack), the timeline, the skeleton view, playback, the analysis
+// runner, the status bar and the menus are each their own class; this file wires them together
+// and turns user requests (menus, drops, the command line) into calls on the session. It keeps
+// no session state of its own.
 #include <memory>
 
 #include <QMainWindow>
+#include <nlohmann/json.hpp>
 
 #include "analysis_snapshot.h"
 #include "workspace/review_export.h"
@@ -20,15 +23,17 @@ class KeyPosePanel;
 class KeyPoseReviewBinding;
 class MessageBanner;
 class OffsetControl;
-class OpenPerformance;
 class ParameterPanel;
 class RecentFiles;
+class ReviewSession;
+class ShortcutFocusGuard;
 class SessionRecovery;
 class SkeletonView;
 class StatusSummary;
 class TimeCursor;
 class TimelineViewport;
 class TimelineWidget;
+class TimeReadout;
 class Transport;
 class WorkspaceActions;
 
@@ -41,10 +46,13 @@ public:
   // What the command line asks for: a session, or music and/or motion. Errors go to the banner.
   void openFromCommandLine(const QString& session, const QString& music, const QString& motion);
   void openFile(const QString& path);  // by kind (music, motion, session)
-  // At start-up (the launcher calls it once the window shows): offers the newest recovery file
-  // newer than its session, Recover or Discard.
+  // At a plain start (the launcher calls it once the window shows): offers the newest recovery
+  // file newer than its session, Recover or Discard. Opening a session offers its own.
   void offerRecovery();
   bool restoreRecovery(const QString& recovery_path);
+  // With unsaved changes: asks Save / Discard / Cancel. True when it is fine to go on (saved,
+  // discarded, or nothing unsaved).
+  bool maybeSave();
   // File > Import reference and File > Export without their dialogs. Errors go to the banner.
   bool importReference(const QString& path);
   bool exportReview(ReviewExport format, const QString& path);
@@ -60,7 +68,7 @@ public:
   MessageBanner* banner() const { return banner_; }
   SessionRecovery* recovery() const { return recovery_; }
   WorkspaceActions* workspaceActions() const { return actions_; }
-  OpenPerformance* performance() const { return performance_; }
+  ReviewSession* session() const { return session_; }
   ParameterPanel* parameterPanel() const { return parameters_; }
   KeyPosePanel* keyPosePanel() const { return key_poses_; }
   std::shared_ptr<const AnalysisSnapshot> snapshot() const { return snapshot_; }
@@ -94,10 +102,14 @@ private:
   void exportDialog(ReviewExport format);
   void showReferenceScore();
   void askMotionImport(const AnalysisSnapshot& snapshot);
+  void showSessionTitle();
+  void restoreViewState();
+  nlohmann::json viewState() const;
+  QString dialogFolder() const;
 
   TimeCursor* cursor_;
   TimelineViewport* viewport_;
-  OpenPerformance* performance_;
+  ReviewSession* session_;
   AnalysisRunner* runner_;
   Transport* transport_;
   KeyPoseModel* review_;
@@ -107,6 +119,8 @@ private:
   StatusSummary* status_;
   MessageBanner* banner_;
   OffsetControl* offset_;
+  TimeReadout* time_readout_;
+  ShortcutFocusGuard* focus_guard_;
   WorkspaceActions* actions_;
   RecentFiles* recent_;
   SessionRecovery* recovery_;
@@ -118,6 +132,7 @@ private:
   std::shared_ptr<const AnalysisSnapshot> snapshot_;
   std::shared_ptr<const MotionClip> shown_clip_;
   QString import_asked_for_;  // the motion file the import dialog was shown for
+  bool view_pending_ = false;  // a session's view state waits for its first analysis
   struct Menus;
   std::unique_ptr<Menus> menus_;
 };

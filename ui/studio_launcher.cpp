@@ -11,7 +11,7 @@
 #include "language.h"
 #include "main_window.h"
 #include "preferences_dialog.h"
-#include "workspace/open_performance.h"
+#include "review_session.h"
 
 namespace kp::ui {
 
@@ -78,7 +78,7 @@ int run_studio(QApplication& app) {
   // A crash's autosave is offered when nothing else was asked for (noDialogs skips it).
   if (positional.isEmpty() && !parser.isSet(audio) && !parser.isSet(motion)) window.offerRecovery();
   window.openFromCommandLine(positional.value(0), parser.value(audio), parser.value(motion));
-  if (taking_screenshot && window.performance()->empty()) take();
+  if (taking_screenshot && window.session()->empty()) take();
   return app.exec();
 }
 

@@ -146,6 +146,20 @@ bool AnnotationDocument::replace_key_pose(const KeyPose& key_pose) {
   return replace_item(key_poses_, key_pose);
 }
 
+void AnnotationDocument::add_deleted_key_pose(DeletedKeyPose tombstone) {
+  check_time(tombstone.time_s);
+  next_key_pose_id_ = std::max(next_key_pose_id_, tombstone.id + 1);
+  const auto at = std::upper_bound(
+      deleted_key_poses_.begin(), deleted_key_poses_.end(), tombstone,
+      [](const DeletedKeyPose& a, const DeletedKeyPose& b) { return a.time_s < b.time_s; });
+  deleted_key_poses_.insert(at, std::move(tombstone));
+}
+
+bool AnnotationDocument::remove_deleted_key_pose(int id) {
+  return std::erase_if(deleted_key_poses_, [id](const DeletedKeyPose& t) { return t.id == id; }) >
+         0;
+}
+
 int AnnotationDocument::reviewed_count() const {
   return int(std::count_if(key_poses_.begin(), key_poses_.end(),
                            [](const KeyPose& k) { return k.reviewed(); }));
@@ -222,7 +236,8 @@ bool AnnotationDocument::set_note_text(int id, std::string text) {
 
 bool AnnotationDocument::operator==(const AnnotationDocument& o) const {
   return key_poses_ == o.key_poses_ && beats_ == o.beats_ && notes_ == o.notes_ &&
-         deleted_detected_beats_ == o.deleted_detected_beats_ && beat_period_s == o.beat_period_s &&
+         deleted_detected_beats_ == o.deleted_detected_beats_ &&
+         deleted_key_poses_ == o.deleted_key_poses_ && beat_period_s == o.beat_period_s &&
          provenance == o.provenance && reference == o.reference && frame_rate == o.frame_rate &&
          motion_start_s == o.motion_start_s && duration_s == o.duration_s;
 }

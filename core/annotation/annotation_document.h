@@ -38,6 +38,16 @@ struct KeyPose {
   bool operator==(const KeyPose&) const = default;
 };
 
+// A detected key pose the master deleted (a tombstone). It is shown in no lane and exported
+// nowhere but the session; on every re-run it suppresses the detection nearest to it (see
+// annotation/detection_merge.h), so that a deletion survives re-runs, saves and recovery.
+struct DeletedKeyPose {
+  int id = 0;                      // the id the key pose had (never given to another)
+  double time_s = 0.0;             // where the detection had put it (motion clock)
+  std::vector<std::string> parts;  // what supported that detection (breaks ties only)
+  bool operator==(const DeletedKeyPose&) const = default;
+};
+
 struct Beat {
   int id = 0;  // stable; 0 = "assign one"
   double time_s = 0.0;
@@ -93,6 +103,15 @@ public:
   bool set_key_pose_note(int id, std::string note);
   bool replace_key_pose(const KeyPose& key_pose);  // same id, every field
 
+  // Tombstones of deleted detected key poses, sorted by time. Adding one reserves its id.
+  const std::vector<DeletedKeyPose>& deleted_key_poses() const { return deleted_key_poses_; }
+  void add_deleted_key_pose(DeletedKeyPose tombstone);
+  bool remove_deleted_key_pose(int id);  // false when there is none with that id
+  template <typename Predicate>
+  void remove_deleted_key_poses_if(Predicate drop) {
+    std::erase_if(deleted_key_poses_, drop);
+  }
+
   // Reviewed = anything but "detected"; the "N of M reviewed" count.
   int reviewed_count() const;
   // The first key pose still to review after time_s (wrapping round to the start); nullopt when
@@ -144,6 +163,7 @@ private:
   std::vector<Beat> beats_;
   std::vector<TimelineNote> notes_;
   std::vector<double> deleted_detected_beats_;
+  std::vector<DeletedKeyPose> deleted_key_poses_;
   int next_key_pose_id_ = 1;
   int next_beat_id_ = 1;
   int next_note_id_ = 1;

@@ -80,6 +80,9 @@ json annotation_to_json(const AnnotationDocument& d) {
                      {"time_s", b.time_s},
                      {"edited", b.edited},
                      {"detected_time_s", optional_time(b.detected_time_s)}});
+  json deleted_key_poses = json::array();
+  for (const DeletedKeyPose& t : d.deleted_key_poses())
+    deleted_key_poses.push_back({{"id", t.id}, {"time_s", t.time_s}, {"parts", t.parts}});
   json notes = json::array();
   for (const TimelineNote& n : d.notes())
     notes.push_back({{"id", n.id}, {"time_s", n.time_s}, {"text", n.text}});
@@ -90,6 +93,7 @@ json annotation_to_json(const AnnotationDocument& d) {
             {"key_poses", key_poses},
             {"beats", beats},
             {"deleted_detected_beats", d.deleted_detected_beats()},
+            {"deleted_key_poses", deleted_key_poses},
             {"notes", notes}};
   if (d.reference)
     j["reference"] = {{"source_path", d.reference->source_path},
@@ -146,6 +150,18 @@ AnnotationDocument annotation_from_json(const json& j) {
   for (std::size_t i = 0; i < deleted.size(); ++i)
     d.deleted_detected_beats().push_back(
         jf::number(deleted[i], jf::item(root + ".deleted_detected_beats", i)));
+  const json& tombstones = jf::optional_array(j, "deleted_key_poses", root);
+  for (std::size_t i = 0; i < tombstones.size(); ++i) {
+    const std::string path = jf::item(root + ".deleted_key_poses", i);
+    const json& e = jf::require_object(tombstones[i], path);
+    DeletedKeyPose t;
+    t.id = jf::optional_int(e, "id", path, 0);
+    if (t.id <= 0) jf::fail(path + ".id", "expected a positive id");
+    t.time_s = jf::require_number(e, "time_s", path);
+    t.parts = read_strings(e, "parts", path);
+    if (d.key_pose(t.id)) jf::fail(path + ".id", "also the id of a key pose");
+    d.add_deleted_key_pose(std::move(t));
+  }
   const json& notes = jf::optional_array(j, "notes", root);
   for (std::size_t i = 0; i < notes.size(); ++i) {
     const std::string path = jf::item(root + ".notes", i);

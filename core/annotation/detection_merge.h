@@ -2,13 +2,23 @@
 // Re-running detection over a reviewed document (DESIGN.md: "Re-running detection keeps accepted,
 // moved and added key poses unless told to overwrite"; Mokka's "overwrite or append").
 //
-// KeepDecisions: every key pose the master decided on (accepted, moved, added, rejected) stays as
-// it is; the old "detected" ones are replaced by the new detection; a new detection within
-// `match_window_s` of a kept decision is the same key pose and is not added again (a rejected one
-// stays rejected, so the master is not asked twice). Beats: hand-edited beats stay, detected ones
-// are replaced, a detected beat the master deleted stays deleted, and a new beat near an edited
-// one is dropped.
-// Overwrite: everything becomes the new detection (notes on the timeline and the reference stay).
+// The detection is derived (from the files and the thresholds); the master's decisions are the
+// document's own. Merging applies the decisions over the newest detection by identity:
+// KeepDecisions: every key pose the master decided on (accepted, moved, added, rejected, or given
+// a note) stays as it is; the old "detected" ones are replaced by the new detection; a new
+// detection within `match_window_s` of a kept decision is the same key pose and is not added
+// again (a rejected one stays rejected, so the master is not asked twice); a tombstone (a deleted
+// detected key pose) suppresses the detection nearest it within a quarter of the local beat
+// period (parts only break ties: a threshold change can change which parts a detection lists).
+// A new detection takes the id of the old detected key pose within a quarter beat of it, so ids
+// are stable across re-runs. Beats: hand-edited beats stay, detected ones are replaced (keeping
+// their ids the same way), a detected beat the master deleted stays deleted, and a new beat near
+// an edited one is dropped.
+// Overwrite: everything becomes the new detection (notes on the timeline and the reference stay;
+// tombstones go).
+//
+// The provenance (parameters, program version, method, beat source) follows the detection; its
+// date is left alone unless one is given: the session stamps it when it is saved.
 #include <string>
 
 #include "analysis/analysis_result.h"
@@ -23,14 +33,15 @@ struct MergeReport {
   int replaced = 0;    // old detected key poses dropped
   int added = 0;       // new detected key poses inserted
   int duplicates = 0;  // new detections dropped because a kept decision is there
+  int suppressed = 0;  // new detections dropped because the master deleted them (tombstones)
 };
 
 // A fresh document from an analysis (all key poses "detected"). date: ISO 8601, "" = now (UTC).
 AnnotationDocument document_from_analysis(const AnalysisResult& result,
                                           const std::string& date = {});
 
-// Merges `result` into `document` in place. match_window_s <= 0 means "t_rhythm / 2 of the new
-// detection, or 0.1 s when there is no beat period".
+// Merges `result` into `document` in place. match_window_s <= 0 means "half the local beat
+// period of the new detection". date: the provenance date to set ("" = keep the document's).
 MergeReport merge_detection(AnnotationDocument& document, const AnalysisResult& result,
                             MergePolicy policy, double match_window_s = 0.0,
                             const std::string& date = {});

@@ -4,6 +4,7 @@
 
 #include "annotation/json_document.h"
 #include "annotation/json_fields.h"
+#include "annotation/session_migration.h"
 #include "common/atomic_file.h"
 #include "common/file_error.h"
 #include "common/version.h"
@@ -36,7 +37,8 @@ int schema_version(const std::string& schema) {
   }
 }
 
-void check_schema(const json& j, const std::string& file) {
+// The file's schema version; throws when it is not a session or is newer than this program.
+int check_schema(const json& j, const std::string& file) {
   const json* s = jf::find(j, "schema");
   if (!s || !s->is_string())
     throw FileError(file, "schema", "not a Keypose session (no \"schema\" field)");
@@ -48,9 +50,10 @@ void check_schema(const json& j, const std::string& file) {
     throw FileError(file, "schema",
                     "written by a newer Keypose Studio (schema \"" + schema +
                         "\"); this version reads \"" + kSessionSchema + "\"");
-  if (version < kSessionSchemaVersion)
+  if (version < 1)
     throw FileError(file, "schema",
                     "an older session format (\"" + schema + "\") that this version cannot read");
+  return version;
 }
 
 std::optional<double> optional_time(const json& j, const std::string& key,
@@ -58,6 +61,37 @@ std::optional<double> optional_time(const json& j, const std::string& key,
   const json* v = jf::find(j, key);
   if (!v) return std::nullopt;
   return jf::number(*v, jf::join(path, key));
+}
+
+
+json motion_import_to_json(const Session& s, const std::string& base) {
+  const MotionLoadOptions& o = s.motion_options;
+  json j = {{"up_axis", o.up_axis ? json(*o.up_axis) : json(nullptr)},
+            {"units_to_metres", optional_number_json(o.units_to_metres)},
+            {"frame_rate", optional_number_json(o.frame_rate)},
+            {"skeleton_path", path_relative_to(o.skeleton_path, base)},
+            {"body_mapping", s.body_mapping}};
+  return j;
+}
+
+void read_motion_import(const json& j, const std::string& base, Session& s) {
+  const std::string path = "motion_import";
+  jf::require_object(j, path);
+  MotionLoadOptions& o = s.motion_options;
+  if (const json* up = jf::find(j, "up_axis")) {
+    if (!up->is_string() || (*up != "x" && *up != "y" && *up != "z"))
+      jf::fail(path + ".up_axis", "expected \"x\", \"y\" or \"z\"");
+    o.up_axis = up->get<std::string>();
+  }
+  o.units_to_metres = optional_time(j, "units_to_metres", path);
+  o.frame_rate = optional_time(j, "frame_rate", path);
+  if ((o.units_to_metres && *o.units_to_metres <= 0) || (o.frame_rate && *o.frame_rate <= 0))
+    jf::fail(path, "units and frame rate must be positive");
+  o.skeleton_path = path_resolved_from(jf::optional_string(j, "skeleton_path", path), base);
+  if (const json* m = jf::find(j, "body_mapping")) {
+    if (!m->is_object()) jf::fail(path + ".body_mapping", "expected an object");
+    s.body_mapping = *m;
+  }
 }
 
 }  // namespace
@@ -88,7 +122,9 @@ std::string session_to_text(const Session& s, const std::string& session_path) {
                  {"method", s.method},
                  {"tempo_bpm", optional_number_json(s.tempo_bpm)},
                  {"first_beat_s", optional_number_json(s.first_beat_s)}};
+  j["motion_import"] = motion_import_to_json(s, base);
   j["parameters"] = s.parameters.to_json();
+  j["preset"] = s.preset;
   j["provenance"] = provenance_to_json(s.annotations.provenance);
   j["annotations"] = annotation_to_json(s.annotations);
   if (!s.view.is_null()) j["view"] = s.view;
@@ -97,12 +133,13 @@ std::string session_to_text(const Session& s, const std::string& session_path) {
 }
 
 Session session_from_text(const std::string& text, const std::string& session_path) {
-  const json j = parse_json_document(text, session_path);
+  json j = parse_json_document(text, session_path);
   if (!j.is_object()) throw FileError(session_path, "top level", "not a Keypose session");
-  check_schema(j, session_path);
+  const int version = check_schema(j, session_path);
   const std::string base = directory_of(session_path);
   Session s;
   try {
+    if (version < kSessionSchemaVersion) j = migrate_session_json(std::move(j), version);
     const json* inputs = jf::find(j, "inputs");
     if (inputs) {
       jf::require_object(*inputs, "inputs");
@@ -122,6 +159,8 @@ Session session_from_text(const std::string& text, const std::string& session_pa
         jf::fail("parameters", e.what());
       }
     }
+    s.preset = jf::optional_string(j, "preset", "");
+    if (const json* m = jf::find(j, "motion_import")) read_motion_import(*m, base, s);
     if (const json* a = jf::find(j, "annotations")) s.annotations = annotation_from_json(*a);
     if (const json* p = jf::find(j, "provenance"))
       s.annotations.provenance = provenance_from_json(*p);

@@ -1,9 +1,12 @@
 #pragma once
-// The session file (schema "keypose.session/1"; docs/export-formats.md): the inputs (music and
+// The session file (schema "keypose.session/2"; docs/export-formats.md): the inputs (music and
 // motion paths stored relative to the session file, the offset between the two clocks), the
-// parameters, the provenance of the detected set, the annotations and, optionally, view settings.
-// Written atomically; reading a file of another schema version or a malformed one throws one
-// FileError that says which file, where and what is wrong.
+// motion import answers, the parameters and the preset they came from, the provenance of the
+// detected set, the annotations (the resolved key poses: the detection with the master's
+// decisions applied, plus the tombstones of deleted ones) and, optionally, view settings.
+// Older schemas are migrated on reading (annotation/session_migration.h). Written atomically;
+// reading a newer or malformed file throws one FileError that says which file, where and what
+// is wrong.
 #include <optional>
 #include <string>
 
@@ -11,11 +14,12 @@
 
 #include "analysis/parameters.h"
 #include "annotation/annotation_document.h"
+#include "motion/motion_file.h"
 
 namespace kp {
 
-inline constexpr const char* kSessionSchema = "keypose.session/1";
-inline constexpr int kSessionSchemaVersion = 1;
+inline constexpr const char* kSessionSchema = "keypose.session/2";
+inline constexpr int kSessionSchemaVersion = 2;
 
 struct Session {
   std::string music_path;  // absolute in memory ("" = none); relative to the file on disk
@@ -25,6 +29,12 @@ struct Session {
   std::optional<double> tempo_bpm;  // typed-in tempo (no music)
   std::optional<double> first_beat_s;
   Parameters parameters;
+  std::string preset;  // the preset the parameters were last chosen from ("" = none)
+  // The answers of the motion import (up axis, units, frame rate, skeleton file): unset = as the
+  // file says. The body mapping (landmark -> marker labels) is a JSON object whose schema
+  // core/motion owns; null = found automatically.
+  MotionLoadOptions motion_options;
+  nlohmann::json body_mapping;
   AnnotationDocument annotations;  // its provenance is written as the file's "provenance"
   nlohmann::json view;             // view settings (null = none); the UI owns its content
   // Set only in a recovery file: the session it recovers ("" = never saved).

@@ -24,7 +24,7 @@
 #include "time_cursor.h"
 #include "workspace/key_pose_note_editor.h"
 #include "workspace/key_pose_panel.h"
-#include "workspace/open_performance.h"
+#include "review_session.h"
 #include "workspace/session_recovery.h"
 #include "workspace/workspace_actions.h"
 
@@ -286,7 +286,7 @@ private slots:
 
     // Saved in the session, and in the CSV export.
     const QString session = dir_.filePath(QStringLiteral("noted.json"));
-    window_->performance()->save(session, document(), nlohmann::json());
+    window_->session()->save(session);
     const kp::Session loaded = kp::read_session(session.toStdString());
     QCOMPARE(loaded.annotations.key_pose(key.id)->note, std::string("rest and arms"));
     const QString csv = dir_.filePath(QStringLiteral("noted.csv"));

@@ -20,7 +20,7 @@
 #include "main_window.h"
 #include "review/key_pose_model.h"
 #include "tuning/parameter_panel.h"
-#include "workspace/open_performance.h"
+#include "review_session.h"
 #include "workspace/session_recovery.h"
 
 using kp::Parameters;
@@ -210,8 +210,8 @@ private slots:
       QCOMPARE(tuned.get(kKey), 0.25);
       QVERIFY2(finished.wait(120000),
                "the re-run never finished");  // the edit re-runs the analysis
-      QVERIFY(window.performance()->session().parameters == tuned);
-      window.performance()->save(session, window.review()->document(), nlohmann::json());
+      QVERIFY(window.session()->parameters() == tuned);
+      window.session()->save(session);
     }
     kp::ui::MainWindow reopened;
     reopened.setProperty("noDialogs", true);
@@ -219,11 +219,13 @@ private slots:
         dir_.filePath(QStringLiteral("recovery2")));
     QSignalSpy finished(&reopened, &kp::ui::MainWindow::analysisFinished);
     reopened.openFile(session);
-    QVERIFY(reopened.performance()->session().parameters == tuned);
+    QVERIFY(reopened.session()->parameters() == tuned);
     QVERIFY(reopened.parameterPanel()->parameters() == tuned);
     QCOMPARE(spin_of(*reopened.parameterPanel(), kKey)->value(), 0.25);
-    QCOMPARE(reopened.parameterPanel()->presetChooser()->currentText(), QStringLiteral("Custom"));
-    QVERIFY(reopened.performance()->job().parameters == tuned);  // and the analysis runs with them
+    // The session remembers the preset the thresholds were edited away from.
+    QCOMPARE(reopened.parameterPanel()->presetChooser()->currentText(),
+             QStringLiteral("Default (modified)"));
+    QVERIFY(reopened.session()->job().parameters == tuned);  // and the analysis runs with them
     QVERIFY2(finished.wait(120000), "the analysis of the session never finished");
   }
 };

@@ -37,7 +37,10 @@ void SessionAutosave::setSessionPath(const QString& path) {
   const QString old_recovery = recoveryPath();
   session_path_ = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
   if (old_recovery != recoveryPath()) {
-    QFile::remove(old_recovery);
+    // Only a file this autosave wrote goes: another one there is a pending recovery of that
+    // session, which the user has not decided about.
+    if (written_) QFile::remove(old_recovery);
+    written_ = false;
     if (dirty_) idle_.start();
   }
 }
@@ -89,14 +92,22 @@ bool SessionAutosave::saveNow() {
     return false;
   }
   dirty_ = false;
+  written_ = true;
   emit saved(path);
   return true;
 }
 
 void SessionAutosave::discard() {
   dirty_ = false;
+  written_ = false;
   idle_.stop();
   QFile::remove(recoveryPath());
+}
+
+void SessionAutosave::nothingUnsaved() {
+  dirty_ = false;
+  idle_.stop();
+  if (written_) discard();
 }
 
 QList<RecoveryFile> findRecoveryFiles(const QString& directory, const QString& sessionPath) {

@@ -51,7 +51,10 @@ public:
 public slots:
   void noteEdit();
   bool saveNow();  // writes if there are edits not yet autosaved; false on failure
-  void discard();  // the session was saved cleanly (or the user quit without changes)
+  void discard();  // the user threw the unsaved changes away: the recovery file goes
+  // Nothing is unsaved any more (saved, or undone back to the saved state): removes the recovery
+  // file only if this autosave wrote it, never a pending one it found there.
+  void nothingUnsaved();
 
 signals:
   void saved(const QString& recovery_path);
@@ -65,6 +68,7 @@ private:
   QTimer periodic_;
   QTimer idle_;
   bool dirty_ = false;
+  bool written_ = false;  // the file at recoveryPath() is this autosave's own
 };
 
 struct RecoveryFile {

@@ -99,14 +99,24 @@ void KeyPoseModel::resetDocument(AnnotationDocument document) {
   emit documentReset();
 }
 
-MergeReport KeyPoseModel::applyDetection(const AnalysisResult& result, MergePolicy policy) {
+MergeReport KeyPoseModel::applyDetection(const AnalysisResult& result) {
   cancelDrag();
   AnnotationDocument after = document_;
-  const MergeReport report = merge_detection(after, result, policy);
+  const MergeReport report = merge_detection(after, result, MergePolicy::KeepDecisions);
+  // Derived: the decisions are untouched, so this is neither an edit nor an undo step. The
+  // undo commands keep working across it because they address key poses by id, and the merge
+  // keeps the ids of the decisions and of every detection it finds again.
+  if (after != document_) commandSetDocument(after);
+  return report;
+}
+
+MergeReport KeyPoseModel::startOver(const AnalysisResult& result) {
+  cancelDrag();
+  AnnotationDocument after = document_;
+  const MergeReport report = merge_detection(after, result, MergePolicy::Overwrite);
+  // The master asked to throw their decisions away: that is an edit, and undoable.
   undo_stack_.push(new DocumentSwapCommand(this, document_, std::move(after),
-                                           policy == MergePolicy::Overwrite
-                                               ? tr("Replace key poses with new detection")
-                                               : tr("Merge new detection")));
+                                           tr("Replace key poses with new detection")));
   return report;
 }
 
@@ -343,6 +353,12 @@ void KeyPoseModel::announceCounts() {
 }
 
 int KeyPoseModel::commandInsertKeyPose(const KeyPose& key_pose) {
+  // Undoing the deletion of a detected key pose: its tombstone goes with it.
+  if (key_pose.id != 0) document_.remove_deleted_key_pose(key_pose.id);
+  if (key_pose.id != 0 && document_.key_pose(key_pose.id)) {
+    commandReplaceKeyPose(key_pose);
+    return key_pose.id;
+  }
   // A fresh id is larger than every id in use, so it sorts last among equal times.
   KeyPose placed = key_pose;
   if (placed.id == 0) placed.id = std::numeric_limits<int>::max();
@@ -359,7 +375,11 @@ void KeyPoseModel::commandRemoveKeyPose(int id) {
   const int row = document_.key_pose_index(id);
   if (row < 0) return;
   beginRemoveRows({}, row, row);
-  document_.remove_key_pose(id);
+  const std::optional<KeyPose> removed = document_.remove_key_pose(id);
+  // A detected key pose the master deleted leaves a tombstone, so that no re-run, reopen or
+  // recovery brings it back (annotation/detection_merge.h).
+  if (removed && removed->detected_time_s)
+    document_.add_deleted_key_pose({removed->id, *removed->detected_time_s, removed->parts});
   endRemoveRows();
   emit keyPosesChanged();
   announceCounts();
@@ -367,7 +387,12 @@ void KeyPoseModel::commandRemoveKeyPose(int id) {
 
 void KeyPoseModel::commandReplaceKeyPose(const KeyPose& key_pose) {
   const int row = document_.key_pose_index(key_pose.id);
-  if (row < 0) return;
+  // A re-run may have dropped a detected key pose that an undo or redo now brings back as the
+  // master had it: restore it.
+  if (row < 0) {
+    if (key_pose.id > 0 && key_pose.reviewed()) commandInsertKeyPose(key_pose);
+    return;
+  }
   const int new_row = sorted_row(document_, key_pose);
   const bool moves = new_row != row;
   if (moves) beginMoveRows({}, row, row, {}, new_row > row ? new_row + 1 : new_row);

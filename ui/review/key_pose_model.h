@@ -48,8 +48,11 @@ public:
   void resetDocument(AnnotationDocument document);
   QUndoStack* undoStack() { return &undo_stack_; }
 
-  // Re-running detection as ONE undo step (see detection_merge.h for what is kept).
-  MergeReport applyDetection(const AnalysisResult& result, MergePolicy policy);
+  // A new detection (open, threshold or offset change): derived, so it is applied over the
+  // master's decisions by identity (detection_merge.h) and is never an undo step.
+  MergeReport applyDetection(const AnalysisResult& result);
+  // Throws the decisions away for this detection ("start over"): one undo step.
+  MergeReport startOver(const AnalysisResult& result);
   // Loads or clears the reference annotation (undoable too: it changes the scores shown).
   void setReference(std::optional<ReferenceAnnotation> reference);
 

@@ -86,7 +86,7 @@ ParameterPanel::ParameterPanel(QWidget* parent, QString settings_file)
   connect(&throttle_, &QTimer::timeout, this, [this] {
     if (!edit_pending_) return;  // the quiet end of a burst
     edit_pending_ = false;
-    emit parametersEdited(parameters_);
+    emit parametersEdited(parameters_, base_preset_);
     throttle_.start();
   });
 
@@ -275,7 +275,7 @@ bool ParameterPanel::applyUserPreset(const QString& name) {
   showPresetState();
   throttle_.stop();
   edit_pending_ = false;
-  emit parametersEdited(parameters_);
+  emit parametersEdited(parameters_, base_preset_);
   return true;
 }
 
@@ -328,7 +328,7 @@ void ParameterPanel::edited(const std::string& key, double value) {
     edit_pending_ = true;
     return;
   }
-  emit parametersEdited(parameters_);
+  emit parametersEdited(parameters_, base_preset_);
   throttle_.start();
 }
 
@@ -337,9 +337,12 @@ void ParameterPanel::editValue(const QString& key, double value) {
     edited(key.toStdString(), value);
 }
 
-void ParameterPanel::setParameters(const Parameters& parameters) {
+void ParameterPanel::setParameters(const Parameters& parameters, const QString& preset) {
+  // The session's own values, once the panel's throttled edit is out: showing them must not
+  // send an older edit afterwards.
+  if (parameters == parameters_ && preset == base_preset_) return;
   parameters_ = parameters;
-  base_preset_.clear();  // e.g. a session's: "Custom" unless they equal a preset
+  base_preset_ = preset;
   showValues();
   showPresetState();
 }
@@ -351,7 +354,7 @@ void ParameterPanel::applyPreset(const QString& name) {
   showPresetState();
   throttle_.stop();
   edit_pending_ = false;
-  emit parametersEdited(parameters_);
+  emit parametersEdited(parameters_, base_preset_);
 }
 
 void ParameterPanel::showValues() {

@@ -39,6 +39,7 @@ public:
   explicit ParameterPanel(QWidget* parent = nullptr, QString settings_file = {});
 
   const Parameters& parameters() const { return parameters_; }
+  QString preset() const { return base_preset_; }
   static constexpr int kThrottleMs = 30;
   TuningResultsView* results() const { return results_; }
   UserPresets& userPresets() { return user_presets_; }
@@ -48,8 +49,9 @@ public:
   static QString unitText(const std::string& unit);
 
 public slots:
-  // Shows these values (a session opened); emits nothing.
-  void setParameters(const Parameters& parameters);
+  // Shows these values and the preset chooser's key they came from ("" = none: "Custom" unless
+  // they equal a preset), e.g. a session opened or an undo; emits nothing.
+  void setParameters(const kp::Parameters& parameters, const QString& preset = {});
   // One value changed elsewhere (a threshold line dragged on the timeline), handled as an edit in
   // the panel: the controls show it and the throttled re-run follows. An unknown key is ignored.
   void editValue(const QString& key, double value);
@@ -65,7 +67,8 @@ public slots:
   void showResult(const kp::AnalysisResult& result);
 
 signals:
-  void parametersEdited(const kp::Parameters& parameters);
+  // The user changed the thresholds; `preset` is the chooser's key of the preset they came from.
+  void parametersEdited(const kp::Parameters& parameters, const QString& preset);
 
 protected:
   void changeEvent(QEvent* event) override;

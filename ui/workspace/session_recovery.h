@@ -1,40 +1,45 @@
 #pragma once
-// Crash recovery for the open performance: a SessionAutosave of the performance and its review
-// (ui/review/autosave.h), told when the session is opened, saved and closed, so that a clean save
-// or a clean exit leaves no recovery file behind and a crash leaves the latest one.
+// Crash recovery for the open session: a SessionAutosave of the ReviewSession
+// (ui/review/autosave.h) that writes while the session has unsaved changes and removes its file
+// as soon as it has none (saved, undone back to the saved state, discarded), so that a clean
+// exit leaves no recovery file behind and a crash leaves the latest one. Autosaves are kept per
+// session file: opening another session never overwrites one.
 #include <QObject>
 
 #include "review/autosave.h"
 
 namespace kp::ui {
 
-class KeyPoseModel;
-class OpenPerformance;
+class ReviewSession;
 
 class SessionRecovery : public QObject {
   Q_OBJECT
 public:
-  SessionRecovery(OpenPerformance* performance, KeyPoseModel* review, QObject* parent = nullptr);
+  explicit SessionRecovery(ReviewSession* session, QObject* parent = nullptr);
 
   SessionAutosave* autosave() const { return autosave_; }
   // Recovery files newer than their session, newest first (what the start-up prompt offers).
   QList<RecoveryFile> pending() const;
+  // The one of the session at `path`, when it is newer than the session.
+  std::optional<RecoveryFile> pendingFor(const QString& path) const;
 
-  void sessionOpened(const QString& path);  // the autosave follows the session's name
-  void sessionSaved(const QString& path);   // a clean save: the recovery file goes
-  // A recovery file was loaded (its session is now open): its edits are not in the session yet,
-  // so they are autosaved at once under the session's own recovery name and kept until a save.
-  void recovered(const QString& recovery_path, const QString& session_path);
-  // The window closes: a clean document discards the recovery file, unsaved edits are autosaved.
+  // The session's path changed (opened, saved as, restored): the autosave follows its name.
+  void followPath(const QString& path);
+  // A recovery file was loaded (its session is now open and dirty): its edits are autosaved at
+  // once under the session's own recovery name, and the loaded file goes once they are safe.
+  void recovered(const QString& recovery_path);
+  // The user chose to throw the unsaved changes away (Discard on close or open).
+  void discard();
+  // The window closes: nothing unsaved removes the recovery file; unsaved edits are autosaved.
   void windowClosing();
 
 signals:
   void failed(const QString& message);
 
 private:
-  KeyPoseModel* review_;
+  void sessionChanged();
+  ReviewSession* session_;
   SessionAutosave* autosave_;
-  bool unsaved_recovery_ = false;  // a loaded recovery not yet saved into its session
 };
 
 }  // namespace kp::ui

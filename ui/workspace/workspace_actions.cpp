@@ -70,6 +70,11 @@ WorkspaceActions::WorkspaceActions(TimeCursor* cursor, Transport* transport,
   connect(make(transport_, tr("Next beat"), Qt::Key_PageDown, tr("Go to the next beat")),
           &QAction::triggered, this, [this] { goToBeat(1); });
 
+  connect(make(transport_, tr("Go to start"), Qt::Key_Home, tr("Move the cursor to the start")),
+          &QAction::triggered, this, [this] { moveCursorTo(0.0); });
+  connect(make(transport_, tr("Go to end"), Qt::Key_End, tr("Move the cursor to the end")),
+          &QAction::triggered, this, [this] { moveCursorTo(cursor_->duration()); });
+
   speeds_ = new QActionGroup(this);
   const struct {
     double rate;
@@ -105,7 +110,20 @@ WorkspaceActions::WorkspaceActions(TimeCursor* cursor, Transport* transport,
       &QAction::triggered, this, [this] {
         if (const int id = keyPoseAtCursor()) review_model_->deleteKeyPose(id);
       });
-  // Beat lines a master corrects (issue 8); dragging one on the timeline moves it.
+  // The key pose at the cursor moved without the mouse: to a beat, or by one frame.
+  connect(make(review_, tr("Move key pose to previous beat"), Qt::CTRL | Qt::Key_PageUp,
+               tr("Move the key pose at the cursor to the beat before it")),
+          &QAction::triggered, this, [this] { moveKeyPoseToBeat(-1); });
+  connect(make(review_, tr("Move key pose to next beat"), Qt::CTRL | Qt::Key_PageDown,
+               tr("Move the key pose at the cursor to the beat after it")),
+          &QAction::triggered, this, [this] { moveKeyPoseToBeat(1); });
+  connect(make(review_, tr("Move key pose one frame earlier"), Qt::CTRL | Qt::SHIFT | Qt::Key_Left,
+               tr("Move the key pose at the cursor one motion frame back")),
+          &QAction::triggered, this, [this] { moveKeyPoseByFrames(-1); });
+  connect(make(review_, tr("Move key pose one frame later"), Qt::CTRL | Qt::SHIFT | Qt::Key_Right,
+               tr("Move the key pose at the cursor one motion frame on")),
+          &QAction::triggered, this, [this] { moveKeyPoseByFrames(1); });
+  // Beat lines a master corrects; dragging one on the timeline moves it.
   connect(make(review_, tr("Add beat"), Qt::Key_B, tr("Add a beat line at the cursor")),
           &QAction::triggered, this, [this] {
             if (!beatAtCursor(cursorTolerance())) review_model_->addBeat(cursor_->time());
@@ -185,6 +203,26 @@ void WorkspaceActions::goToBeat(int direction) {
   if (beats.empty() && snapshot_ && snapshot_->result) beats = snapshot_->result->beats.times_s;
   const double t = cursor_->time();
   moveCursorTo(direction > 0 ? next_time(beats, t) : previous_time(beats, t));
+}
+
+void WorkspaceActions::moveKeyPoseToBeat(int direction) {
+  const int id = keyPoseAtCursor();
+  const KeyPose* k = id ? review_model_->document().key_pose(id) : nullptr;
+  if (!k) return;
+  const std::vector<double> beats = review_model_->document().beat_times();
+  const double t = direction > 0 ? next_time(beats, k->time_s) : previous_time(beats, k->time_s);
+  if (t == k->time_s || !review_model_->moveKeyPose(id, t)) return;
+  moveCursorTo(t);
+}
+
+void WorkspaceActions::moveKeyPoseByFrames(int frames) {
+  const int id = keyPoseAtCursor();
+  const KeyPose* k = id ? review_model_->document().key_pose(id) : nullptr;
+  const MotionClip* clip = snapshot_ && snapshot_->motion ? snapshot_->motion.get() : nullptr;
+  if (!k || !clip || !(clip->frame_rate > 0)) return;
+  const double t = step_frames(k->time_s, frames, clip->frame_rate, clip->start_time_s);
+  if (t == k->time_s || !review_model_->moveKeyPose(id, t)) return;
+  moveCursorTo(t);
 }
 
 void WorkspaceActions::goToKeyPose(int direction) {

@@ -52,6 +52,8 @@ private:
   void stepFrames(int frames);
   void goToBeat(int direction);
   void goToKeyPose(int direction);
+  void moveKeyPoseToBeat(int direction);
+  void moveKeyPoseByFrames(int frames);
   void review(bool accept);
   void moveCursorTo(double t);
   double cursorTolerance() const;  // half a frame, at least 40 ms

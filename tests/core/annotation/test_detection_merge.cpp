@@ -125,5 +125,85 @@ TEST(DetectionMerge, ExplicitWindowDecidesWhatIsTheSameKeyPose) {
   EXPECT_EQ(d.key_poses().size(), 1u);
 }
 
+// Detections with their own parts, for the tie-breaking cases.
+AnalysisResult detection_with_parts(
+    const std::vector<std::pair<double, std::vector<std::string>>>& key_poses) {
+  AnalysisResult r = detection({});
+  for (const auto& [t, parts] : key_poses) r.keyposes.push_back({t, int(t * 120), parts, t});
+  return r;
+}
+
+TEST(DetectionMerge, SameDetectionKeepsItsIdsAcrossReruns) {
+  AnnotationDocument d = document_from_analysis(detection({1.2, 2.6, 4.0}), "2026");
+  const std::vector<KeyPose> before = d.key_poses();
+  // The same detection, and one a few milliseconds off (a threshold nudged): same ids.
+  merge_detection(d, detection({1.2, 2.6, 4.0}), MergePolicy::KeepDecisions);
+  EXPECT_EQ(d.key_poses(), before);
+  merge_detection(d, detection({1.21, 2.59, 4.0, 5.4}), MergePolicy::KeepDecisions);
+  ASSERT_EQ(d.key_poses().size(), 4u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(d.key_poses()[i].id, before[i].id);
+  EXPECT_GT(d.key_poses()[3].id, before[2].id);
+  // Beats keep their ids too.
+  const std::vector<Beat> beats = d.beats();
+  merge_detection(d, detection({1.21, 2.59, 4.0, 5.4}), MergePolicy::KeepDecisions);
+  EXPECT_EQ(d.beats(), beats);
+}
+
+TEST(DetectionMerge, ADeletedDetectionStaysDeletedThroughEveryRerun) {
+  AnnotationDocument d = document_from_analysis(detection({1.2, 2.6, 4.0}), "2026");
+  const KeyPose gone = *d.remove_key_pose(d.key_poses()[1].id);
+  d.add_deleted_key_pose({gone.id, *gone.detected_time_s, gone.parts});
+  // The same detection, one moved by 60 ms (within a quarter of the 0.7 s beat), and one where
+  // the detection lists other parts: it stays deleted each time.
+  for (double t : {2.6, 2.66, 2.54}) {
+    const MergeReport report =
+        merge_detection(d, detection({1.2, t, 4.0}), MergePolicy::KeepDecisions);
+    EXPECT_EQ(report.suppressed, 1) << t;
+    ASSERT_EQ(d.key_poses().size(), 2u) << t;
+    EXPECT_FALSE(at(d, t)) << t;
+  }
+  merge_detection(d, detection_with_parts({{2.6, {"feet"}}}), MergePolicy::KeepDecisions);
+  EXPECT_TRUE(d.key_poses().empty());
+  // Beyond a quarter beat it is another key pose, which the tombstone does not hide.
+  merge_detection(d, detection({2.6 + 0.7 * 0.3}), MergePolicy::KeepDecisions);
+  EXPECT_EQ(d.key_poses().size(), 1u);
+  // A tombstone hides one detection only: the nearest.
+  merge_detection(d, detection({2.5, 2.62}), MergePolicy::KeepDecisions);
+  ASSERT_EQ(d.key_poses().size(), 1u);
+  EXPECT_DOUBLE_EQ(d.key_poses()[0].time_s, 2.5);
+  // Starting over forgets it.
+  merge_detection(d, detection({2.6}), MergePolicy::Overwrite);
+  EXPECT_EQ(d.key_poses().size(), 1u);
+  EXPECT_TRUE(d.deleted_key_poses().empty());
+}
+
+TEST(DetectionMerge, PartsBreakTiesBetweenTwoEquallyNearDetections) {
+  AnnotationDocument d;
+  d.add_deleted_key_pose({1, 2.0, {"left_hand", "right_hand", "com"}});
+  merge_detection(d,
+                  detection_with_parts({{1.95, {"feet", "com"}}, {2.05, {"left_hand", "right_hand", "com"}}}),
+                  MergePolicy::KeepDecisions);
+  ASSERT_EQ(d.key_poses().size(), 1u);
+  EXPECT_DOUBLE_EQ(d.key_poses()[0].time_s, 1.95);
+}
+
+TEST(DetectionMerge, ANoteOnADetectedKeyPoseIsADecision) {
+  AnnotationDocument d = document_from_analysis(detection({1.2}), "2026");
+  const int id = d.key_poses()[0].id;
+  d.set_key_pose_note(id, "hands high");
+  merge_detection(d, detection({}), MergePolicy::KeepDecisions);
+  ASSERT_TRUE(d.key_pose(id));
+  EXPECT_EQ(d.key_pose(id)->note, "hands high");
+}
+
+TEST(DetectionMerge, TheProvenanceDateIsLeftForTheSaveToStamp) {
+  AnnotationDocument d = document_from_analysis(detection({1.2}), "2026-12-01T00:00:00Z");
+  AnalysisResult rerun = detection({1.2});
+  rerun.parameters = {{"rule.min_parts", 3}};
+  merge_detection(d, rerun, MergePolicy::KeepDecisions);
+  EXPECT_EQ(d.provenance.date, "2026-12-01T00:00:00Z");
+  EXPECT_EQ(d.provenance.parameters["rule.min_parts"], 3);
+}
+
 }  // namespace
 }  // namespace kp

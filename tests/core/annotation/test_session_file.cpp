@@ -47,6 +47,12 @@ Session sample(const fs::path& dir) {
   s.annotations.provenance = {{{"x", 1}}, "0.1.0", "2026-12-14T10:00:00Z", "music", "music"};
   s.annotations.frame_rate = 120;
   s.view = {{"zoom", 2.5}};
+  s.preset = "paper";
+  s.motion_options.up_axis = "y";
+  s.motion_options.units_to_metres = 0.001;
+  s.motion_options.skeleton_path = (dir / "mocap" / "143.asf").string();
+  s.body_mapping = {{"left_hand", {"LWRA", "LWRB"}}, {"head", "LFHD"}};
+  s.annotations.add_deleted_key_pose({7, 2.4, {"left_hand", "com"}});
   return s;
 }
 
@@ -57,7 +63,7 @@ TEST(SessionFile, RoundTripWithRelativePathsAndJapaneseNames) {
   const Session s = sample(dir);
   write_session(file.string(), s);
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(file));
-  EXPECT_EQ(j["schema"], "keypose.session/1");
+  EXPECT_EQ(j["schema"], "keypose.session/2");
   EXPECT_EQ(j["inputs"]["music"], "../audio/会津磐梯山.wav");
   EXPECT_EQ(j["inputs"]["motion"], "../mocap/female.c3d");
   const Session back = read_session(file.string());
@@ -69,6 +75,15 @@ TEST(SessionFile, RoundTripWithRelativePathsAndJapaneseNames) {
   EXPECT_EQ(back.parameters, s.parameters);
   EXPECT_EQ(back.annotations, s.annotations);
   EXPECT_EQ(back.view, s.view);
+  EXPECT_EQ(back.preset, "paper");
+  EXPECT_EQ(back.motion_options.up_axis, "y");
+  EXPECT_EQ(back.motion_options.units_to_metres, 0.001);
+  EXPECT_FALSE(back.motion_options.frame_rate);
+  EXPECT_EQ(back.motion_options.skeleton_path, s.motion_options.skeleton_path);
+  EXPECT_EQ(j["motion_import"]["skeleton_path"], "../mocap/143.asf");
+  EXPECT_EQ(back.body_mapping, s.body_mapping);
+  ASSERT_EQ(back.annotations.deleted_key_poses().size(), 1u);
+  EXPECT_EQ(back.annotations.deleted_key_poses()[0].id, 7);
   EXPECT_FALSE(back.recovery_of);
   // Moving the whole folder keeps the session working: the paths follow.
   const fs::path moved = fresh_dir("roundtrip_moved") / "copy";
@@ -93,10 +108,10 @@ TEST(SessionFile, WritesAtomicallyLeavingNoTemporaryFiles) {
 TEST(SessionFile, OtherVersionsAndMalformedFilesGiveOneClearError) {
   const fs::path dir = fresh_dir("errors");
   const fs::path f = dir / "bad.json";
-  write(f, R"({"schema": "keypose.session/2", "inputs": {}})");
+  write(f, R"({"schema": "keypose.session/3", "inputs": {}})");
   EXPECT_EQ(load_error(f), f.string() +
                                " (schema): written by a newer Keypose Studio (schema "
-                               "\"keypose.session/2\"); this version reads \"keypose.session/1\"");
+                               "\"keypose.session/3\"); this version reads \"keypose.session/2\"");
   write(f, R"({"schema": "keypose.session/0"})");
   EXPECT_EQ(load_error(f), f.string() +
                                " (schema): an older session format "
@@ -121,6 +136,54 @@ TEST(SessionFile, OtherVersionsAndMalformedFilesGiveOneClearError) {
       0u);
   write(f, "[1, 2]");
   EXPECT_EQ(load_error(f), f.string() + " (top level): not a Keypose session");
+}
+
+TEST(SessionFile, VersionOneFilesAreMigratedWithEveryDecisionKept) {
+  // A session as Keypose Studio 0.1 wrote it (schema /1: no motion import, preset or tombstones).
+  const fs::path dir = fresh_dir("migrate");
+  const fs::path f = dir / "old.json";
+  write(f, R"({"schema": "keypose.session/1", "program_version": "0.1.0",
+    "inputs": {"music": "m.wav", "motion": "d.c3d", "offset_s": 0.25, "method": "music"},
+    "parameters": {}, "provenance": {"date": "2026-12-01T10:00:00Z", "method": "music"},
+    "annotations": {"beat_period_s": 0.7, "key_poses": [
+      {"id": 3, "time_s": 1.4, "status": "accepted", "parts": ["com"], "detected_time_s": 1.4},
+      {"id": 5, "time_s": 2.9, "status": "moved", "note": "とめ", "detected_time_s": 2.8},
+      {"id": 6, "time_s": 3.5, "status": "rejected", "detected_time_s": 3.5}],
+      "beats": [0.7, 1.4], "notes": [{"id": 1, "time_s": 2.0, "text": "chorus"}]}})");
+  const Session s = read_session(f.string());
+  EXPECT_EQ(s.music_path, (dir / "m.wav").string());
+  EXPECT_DOUBLE_EQ(s.offset_s, 0.25);
+  ASSERT_EQ(s.annotations.key_poses().size(), 3u);
+  EXPECT_EQ(s.annotations.key_pose(3)->status, KeyPoseStatus::Accepted);
+  EXPECT_EQ(s.annotations.key_pose(5)->note, "とめ");
+  EXPECT_EQ(s.annotations.key_pose(6)->status, KeyPoseStatus::Rejected);
+  EXPECT_EQ(s.annotations.beats().size(), 2u);
+  EXPECT_EQ(s.annotations.notes().size(), 1u);
+  EXPECT_TRUE(s.annotations.deleted_key_poses().empty());
+  EXPECT_EQ(s.preset, "");
+  EXPECT_FALSE(s.motion_options.up_axis);
+  EXPECT_TRUE(s.body_mapping.is_null());
+  // Written back, it is a /2 file that reads the same.
+  write_session(f.string(), s);
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(f))["schema"], "keypose.session/2");
+  EXPECT_EQ(read_session(f.string()).annotations, s.annotations);
+}
+
+TEST(SessionFile, TombstonesAndMotionImportAreChecked) {
+  const fs::path dir = fresh_dir("tombstones");
+  const fs::path f = dir / "bad.json";
+  write(f, R"({"schema": "keypose.session/2", "annotations": {"key_poses": [{"id": 4, "time_s": 1}],
+               "deleted_key_poses": [{"id": 4, "time_s": 2}]}})");
+  EXPECT_EQ(load_error(f),
+            f.string() + " (annotations.deleted_key_poses[0].id): also the id of a key pose");
+  write(f, R"({"schema": "keypose.session/2", "motion_import": {"up_axis": "w"}})");
+  EXPECT_EQ(load_error(f), f.string() + " (motion_import.up_axis): expected \"x\", \"y\" or \"z\"");
+  write(f, R"({"schema": "keypose.session/2", "motion_import": {"body_mapping": [1]}})");
+  EXPECT_EQ(load_error(f), f.string() + " (motion_import.body_mapping): expected an object");
+  // A tombstone's id is never given to a new key pose.
+  write(f, R"({"schema": "keypose.session/2", "annotations": {"deleted_key_poses": [{"id": 9, "time_s": 2}]}})");
+  Session s = read_session(f.string());
+  EXPECT_EQ(s.annotations.insert_key_pose({}), 10);
 }
 
 TEST(SessionFile, RecoveryMarkerRoundTrips) {

@@ -41,7 +41,7 @@ private slots:
   void cancelledDragLeavesNoTrace();
   void acceptAndRejectMoveOnToTheNextToReview();
   void beatEditsAreUndoableAndDeletedDetectedBeatsStayDeleted();
-  void rerunningDetectionIsOneUndoStepKeepingDecisions();
+  void rerunningDetectionIsNoUndoStepAndKeepsDecisions();
   void rolesAndSignals();
 };
 
@@ -176,10 +176,11 @@ void TestKeyPoseModel::beatEditsAreUndoableAndDeletedDetectedBeatsStayDeleted() 
   QVERIFY(model.deleteBeat(third.id));
   QCOMPARE(int(model.document().beats().size()), beats - 1);
   QCOMPARE(model.document().deleted_detected_beats(), std::vector<double>{third.time_s});
-  // A re-run does not bring it back.
-  model.applyDetection(detection({}), MergePolicy::KeepDecisions);
+  // A re-run does not bring it back, and is no undo step.
+  const int steps = model.undoStack()->count();
+  model.applyDetection(detection({}));
   QCOMPARE(int(model.document().beats().size()), beats - 1);
-  model.undoStack()->undo();
+  QCOMPARE(model.undoStack()->count(), steps);
   model.undoStack()->undo();
   QCOMPARE(int(model.document().beats().size()), beats);
   QVERIFY(model.document().deleted_detected_beats().empty());
@@ -189,24 +190,39 @@ void TestKeyPoseModel::beatEditsAreUndoableAndDeletedDetectedBeatsStayDeleted() 
   QVERIFY(!model.document().beat(added)->detected_time_s);
 }
 
-void TestKeyPoseModel::rerunningDetectionIsOneUndoStepKeepingDecisions() {
+void TestKeyPoseModel::rerunningDetectionIsNoUndoStepAndKeepsDecisions() {
   KeyPoseModel model;
-  model.resetDocument(document_from_analysis(detection({1.0, 2.0, 3.0}), "2026"));
-  const int a = model.idAtRow(0);
+  model.resetDocument(document_from_analysis(detection({1.0, 2.0, 3.0, 4.0}), "2026"));
+  const int a = model.idAtRow(0), deleted = model.idAtRow(2), kept_detected = model.idAtRow(3);
   model.acceptKeyPose(a);
-  const AnnotationDocument before = model.document();
-  const MergeReport report =
-      model.applyDetection(detection({1.02, 2.5}), MergePolicy::KeepDecisions);
+  model.deleteKeyPose(deleted);
+  QCOMPARE(model.undoStack()->count(), 2);
+  const MergeReport report = model.applyDetection(detection({1.02, 2.5, 3.01, 4.0}));
   QCOMPARE(report.kept, 1);
   QCOMPARE(report.duplicates, 1);
-  QCOMPARE(report.added, 1);
-  QCOMPARE(model.keyPoseCount(), 2);
+  QCOMPARE(report.suppressed, 1);
+  QCOMPARE(report.added, 2);
+  QCOMPARE(model.undoStack()->count(), 2);  // derived: no step
+  QVERIFY(model.undoStack()->isClean() == false);
+  QCOMPARE(model.keyPoseCount(), 3);
   QCOMPARE(model.document().key_pose(a)->status, KeyPoseStatus::Accepted);
+  QVERIFY(!model.document().key_pose(deleted));
+  QVERIFY(model.document().key_pose(kept_detected));  // found again: same id
   checkRowsMatchDocument(model);
+  // Undoing the deletion after the re-run brings that key pose back, once.
   model.undoStack()->undo();
-  QVERIFY(model.document() == before);
-  model.applyDetection(detection({1.02, 2.5}), MergePolicy::Overwrite);
+  QVERIFY(model.document().key_pose(deleted));
+  QVERIFY(model.document().deleted_key_poses().empty());
+  checkRowsMatchDocument(model);
+  model.undoStack()->redo();
+  QVERIFY(!model.document().key_pose(deleted));
+  QCOMPARE(model.document().deleted_key_poses().size(), std::size_t(1));
+  // Starting over is the master's choice: one undo step.
+  model.startOver(detection({1.02, 2.5}));
   QCOMPARE(model.reviewedCount(), 0);
+  QCOMPARE(model.undoStack()->count(), 3);
+  model.undoStack()->undo();
+  QCOMPARE(model.document().key_pose(a)->status, KeyPoseStatus::Accepted);
 }
 
 void TestKeyPoseModel::rolesAndSignals() {

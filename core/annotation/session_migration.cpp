@@ -1,0 +1,38 @@
+#include "annotation/session_migration.h"
+
+#include <string>
+
+#include "annotation/session_file.h"
+
+namespace kp {
+namespace {
+
+using nlohmann::json;
+
+// /1 -> /2: the motion import answers (up axis, units, frame rate, skeleton, body mapping) and
+// the chosen preset became part of the session, and deleted detected key poses are kept as
+// tombstones. A /1 file had none of them: the import was asked again on every open (the
+// defaults below mean "as the file says"), and its deletions were already lost when it was
+// written, so there is nothing to recover for them.
+json version_1_to_2(json j) {
+  j["schema"] = "keypose.session/2";
+  if (!j.contains("motion_import")) j["motion_import"] = json::object();
+  if (!j.contains("preset")) j["preset"] = "";
+  if (j.contains("annotations") && j["annotations"].is_object() &&
+      !j["annotations"].contains("deleted_key_poses"))
+    j["annotations"]["deleted_key_poses"] = json::array();
+  return j;
+}
+
+}  // namespace
+
+json migrate_session_json(json j, int from_version) {
+  if (from_version < 1 || from_version >= kSessionSchemaVersion)
+    throw std::invalid_argument("schema: no migration from version " +
+                                std::to_string(from_version));
+  // One step per version, in order.
+  if (from_version <= 1) j = version_1_to_2(std::move(j));
+  return j;
+}
+
+}  // namespace kp

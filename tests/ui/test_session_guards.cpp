@@ -1,0 +1,235 @@
+// What stands between a master and a lost decision, in the workspace window on a generated
+// performance: closing with unsaved changes asks (and Cancel keeps the window and the edits);
+// keys go where the focus is (Return in a threshold spin box changes the value, adds no key
+// pose; Ctrl+Z in the note field undoes its text; Escape gives the keys back to the timeline);
+// and the undo history walks back and forth across review edits and threshold changes, every
+// state exactly as it was.
+#include <QCloseEvent>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "analysed_window.h"
+#include "dialog_answerer.h"
+#include "main_window.h"
+#include "review/key_pose_model.h"
+#include "review_session.h"
+#include "synthetic_performance.h"
+#include "timeline/timeline_widget.h"
+#include "tuning/parameter_panel.h"
+#include "workspace/key_pose_panel.h"
+#include "workspace/session_recovery.h"
+
+using namespace kp;
+using namespace kp::ui;
+
+namespace {
+
+constexpr int kAnalysisTimeoutMs = 180000;
+
+QDoubleSpinBox* spin_of(ParameterPanel& panel, const std::string& key) {
+  const ParameterSpec* spec = find_parameter_spec(key);
+  const QString name = QCoreApplication::translate("kp::ParameterSpec", spec->label.c_str());
+  for (QDoubleSpinBox* spin : panel.findChildren<QDoubleSpinBox*>())
+    if (spin->accessibleName() == name) return spin;
+  return nullptr;
+}
+
+// One state of the undo walk: the review and the thresholds.
+struct State {
+  AnnotationDocument document;
+  Parameters parameters;
+};
+
+// The decisions of a document and the times of its detections (ids of detections that come
+// back after a re-run may differ; their times may not).
+bool same_review(const AnnotationDocument& a, const AnnotationDocument& b) {
+  auto reviewed = [](const AnnotationDocument& d) {
+    std::vector<KeyPose> out;
+    for (const KeyPose& k : d.key_poses())
+      if (k.reviewed()) out.push_back(k);
+    return out;
+  };
+  auto detected = [](const AnnotationDocument& d) {
+    std::vector<double> out;
+    for (const KeyPose& k : d.key_poses())
+      if (!k.reviewed()) out.push_back(k.time_s);
+    return out;
+  };
+  return reviewed(a) == reviewed(b) && detected(a) == detected(b) &&
+         a.deleted_key_poses() == b.deleted_key_poses() && a.beats() == b.beats();
+}
+
+}  // namespace
+
+class SessionGuardsTest : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  SyntheticPerformance* perf_ = nullptr;
+  MainWindow* window_ = nullptr;
+
+private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("KeyposeTests"));
+    perf_ = new SyntheticPerformance(20.0, 100.0, 5);
+    window_ = new MainWindow;
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_));
+    QVERIFY2(open_analysed(*window_, *perf_, dir_.filePath(QStringLiteral("recovery"))),
+             "the analysis never finished");
+    window_->setProperty("noDialogs", false);  // the prompts are what these tests are about
+    window_->session()->save(dir_.filePath(QStringLiteral("guards.json")));
+    QVERIFY(window_->review()->keyPoseCount() >= 6);
+  }
+  void cleanupTestCase() {
+    window_->setProperty("noDialogs", true);
+    delete window_;
+    delete perf_;
+  }
+
+  void titleShowsTheSessionAndItsUnsavedMarker() {
+    QVERIFY(window_->windowTitle().startsWith(QStringLiteral("guards.json[*]")));
+    QVERIFY(!window_->isWindowModified());
+    window_->review()->acceptKeyPose(window_->review()->idAtRow(0));
+    QVERIFY(window_->isWindowModified());
+    window_->session()->undoStack()->undo();
+    QVERIFY(!window_->isWindowModified());  // back to the saved state
+  }
+
+  void closingWithUnsavedChangesAsksAndCancelKeepsEverything() {
+    KeyPoseModel* review = window_->review();
+    const int id = review->idAtRow(1);
+    review->rejectKeyPose(id);
+    {
+      DialogAnswerer cancel(QStringLiteral("unsavedChanges"), QMessageBox::Cancel);
+      QCloseEvent close;
+      QApplication::sendEvent(window_, &close);
+      QVERIFY(cancel.shown());
+      QVERIFY(!close.isAccepted());
+    }
+    QVERIFY(window_->isVisible());
+    QCOMPARE(review->document().key_pose(id)->status, KeyPoseStatus::Rejected);
+    QVERIFY(window_->session()->isDirty());
+    {
+      // Quit (Ctrl+Q) asks the same; Save saves, then the window may close.
+      DialogAnswerer save(QStringLiteral("unsavedChanges"), QMessageBox::Save);
+      QCloseEvent close;
+      QApplication::sendEvent(window_, &close);
+      QVERIFY(save.shown());
+      QVERIFY(close.isAccepted());
+    }
+    QVERIFY(!window_->session()->isDirty());
+    const Session saved = read_session(window_->session()->path().toStdString());
+    QCOMPARE(saved.annotations.key_pose(id)->status, KeyPoseStatus::Rejected);
+    window_->show();
+  }
+
+  void returnInAThresholdSpinBoxChangesTheValueAndAddsNoKeyPose() {
+    ParameterPanel* panel = window_->parameterPanel();
+    window_->findChild<QDockWidget*>(QStringLiteral("thresholds"))->show();
+    QDoubleSpinBox* spin = spin_of(*panel, "hands.stop_ratio");
+    QVERIFY(spin);
+    spin->setFocus(Qt::TabFocusReason);
+    QTRY_VERIFY(spin->hasFocus());
+    const int key_poses = window_->review()->keyPoseCount();
+    const int steps = window_->session()->undoStack()->count();
+    const double before = spin->value();
+    QSignalSpy finished(window_, &MainWindow::analysisFinished);
+    spin->selectAll();
+    const QString typed = QString::number(before + 0.02, 'f', spin->decimals());
+    QTest::keyClicks(spin, typed);
+    QTest::keyClick(spin, Qt::Key_Return);
+    QCOMPARE(spin->value(), typed.toDouble());
+    QCOMPARE(window_->session()->parameters().get("hands.stop_ratio"), typed.toDouble());
+    QCOMPARE(window_->session()->undoStack()->count(), steps + 1);
+    // A, R and Delete are the box's too: they change no key pose.
+    QTest::keyClick(spin, Qt::Key_A);
+    QTest::keyClick(spin, Qt::Key_Delete);
+    QVERIFY2(finished.wait(kAnalysisTimeoutMs), "the re-run never finished");
+    QCOMPARE(window_->review()->keyPoseCount(), key_poses);
+    QCOMPARE(window_->review()->reviewedCount(), 0);
+    // Escape gives the keys back to the timeline, where Return adds a key pose.
+    QTest::keyClick(spin, Qt::Key_Escape);
+    QTRY_VERIFY(window_->timeline()->hasFocus());
+    window_->session()->undoStack()->undo();  // the threshold back
+    QVERIFY2(finished.wait(kAnalysisTimeoutMs), "the re-run after undo never finished");
+  }
+
+  void ctrlZInTheNoteFieldUndoesItsTextNotTheReview() {
+    KeyPoseModel* review = window_->review();
+    const KeyPose first = review->document().key_poses()[0];
+    window_->cursor()->setTime(first.time_s);
+    auto* note = window_->keyPosePanel()->findChild<QLineEdit*>();
+    QVERIFY(note);
+    QTRY_VERIFY(note->isEnabled());
+    review->acceptKeyPose(first.id);  // something the window's Ctrl+Z would undo
+    const int steps = window_->session()->undoStack()->count();
+    note->setFocus(Qt::TabFocusReason);
+    QTRY_VERIFY(note->hasFocus());
+    note->clear();
+    QTest::keyClicks(note, QStringLiteral("arms"));
+    QTest::keyClick(note, Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(note->text() != QStringLiteral("arms"));  // the field's own undo
+    QCOMPARE(window_->session()->undoStack()->count(), steps);
+    QCOMPARE(review->document().key_pose(first.id)->status, KeyPoseStatus::Accepted);
+    QTest::keyClick(note, Qt::Key_Escape);
+    QTRY_VERIFY(window_->timeline()->hasFocus());
+    window_->session()->undoStack()->undo();
+  }
+
+  void undoWalksBackAndForthAcrossEditsAndThresholdChanges() {
+    ReviewSession* session = window_->session();
+    KeyPoseModel* review = window_->review();
+    QSignalSpy finished(window_, &MainWindow::analysisFinished);
+    std::vector<State> states{{review->document(), session->parameters()}};
+    const int base = session->undoStack()->index();
+    const auto record = [&] { states.push_back({review->document(), session->parameters()}); };
+    const auto rerun_done = [&] { return finished.wait(kAnalysisTimeoutMs); };
+
+    review->acceptKeyPose(review->idAtRow(0));
+    record();
+    Parameters p = session->parameters();
+    p.set("com.stop_ratio", p.get("com.stop_ratio") * 1.15);
+    session->setParameters(p, session->preset());
+    QVERIFY2(rerun_done(), "re-run 1");
+    record();
+    review->deleteKeyPose(review->document().key_poses().back().id);
+    record();
+    const int added = review->addKeyPose(review->document().key_poses()[2].time_s + 0.2);
+    QVERIFY(added > 0);
+    record();
+    p.set("rule.beat_window", p.get("rule.beat_window") * 0.85);
+    session->setParameters(p, session->preset());
+    QVERIFY2(rerun_done(), "re-run 2");
+    record();
+    QCOMPARE(session->undoStack()->index() - base, int(states.size()) - 1);
+
+    const auto threshold_step = [&](std::size_t from, std::size_t to) {
+      return !(states[from].parameters == states[to].parameters);
+    };
+    // Back, checking every state; a threshold step re-runs the analysis first.
+    for (std::size_t i = states.size() - 1; i > 0; --i) {
+      session->undoStack()->undo();
+      if (threshold_step(i, i - 1)) QVERIFY2(rerun_done(), "re-run after undo");
+      QVERIFY2(session->parameters() == states[i - 1].parameters, qPrintable(QString::number(i)));
+      QVERIFY2(same_review(review->document(), states[i - 1].document),
+               qPrintable(QStringLiteral("undo to state %1").arg(i - 1)));
+    }
+    // And forth again.
+    for (std::size_t i = 1; i < states.size(); ++i) {
+      session->undoStack()->redo();
+      if (threshold_step(i - 1, i)) QVERIFY2(rerun_done(), "re-run after redo");
+      QVERIFY(session->parameters() == states[i].parameters);
+      QVERIFY2(same_review(review->document(), states[i].document),
+               qPrintable(QStringLiteral("redo to state %1").arg(i)));
+    }
+  }
+};
+
+QTEST_MAIN(SessionGuardsTest)
+#include "test_session_guards.moc"

@@ -1,0 +1,219 @@
+#include "review_session.h"
+
+#include <QFileInfo>
+#include <QUndoStack>
+
+#include "annotation/detection_merge.h"
+#include "review/key_pose_model.h"
+#include "session_commands.h"
+
+namespace kp::ui {
+namespace {
+
+QString absolute(const QString& path) {
+  return path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+}
+
+// What the analysis reads of the inputs: a change here needs a new detection.
+bool same_job_inputs(const Session& a, const Session& b) {
+  const MotionLoadOptions &x = a.motion_options, &y = b.motion_options;
+  return a.music_path == b.music_path && a.motion_path == b.motion_path &&
+         a.offset_s == b.offset_s && a.method == b.method && a.tempo_bpm == b.tempo_bpm &&
+         a.first_beat_s == b.first_beat_s && a.parameters == b.parameters &&
+         x.up_axis == y.up_axis && x.units_to_metres == y.units_to_metres &&
+         x.frame_rate == y.frame_rate && x.skeleton_path == y.skeleton_path &&
+         a.body_mapping == b.body_mapping;
+}
+
+// The thresholds that differ between two parameter sets, as a merge key ("a,b").
+QString changed_keys(const Parameters& a, const Parameters& b) {
+  QStringList keys;
+  for (const auto& [key, value] : b.values())
+    if (a.get(key) != value) keys << QString::fromStdString(key);
+  return keys.join(',');
+}
+
+}  // namespace
+
+ReviewSession::ReviewSession(QObject* parent) : QObject(parent), review_(new KeyPoseModel(this)) {
+  connect(undoStack(), &QUndoStack::cleanChanged, this, [this] { setRestoredUnsaved(restored_unsaved_); });
+}
+
+ReviewSession::~ReviewSession() = default;
+
+QUndoStack* ReviewSession::undoStack() const {
+  return review_->undoStack();
+}
+
+Method ReviewSession::method() const {
+  return inputs_.method == "motion" ? Method::Motion : Method::Music;
+}
+
+bool ReviewSession::isDirty() const {
+  return restored_unsaved_ || !review_->undoStack()->isClean();
+}
+
+AnalysisJob ReviewSession::job() const {
+  AnalysisJob job;
+  job.audio_path = musicPath();
+  job.motion_path = motionPath();
+  job.motion_options = inputs_.motion_options;
+  job.offset_s = inputs_.offset_s;
+  job.method = method();
+  job.tempo_bpm = inputs_.tempo_bpm;
+  job.first_beat_s = inputs_.first_beat_s;
+  job.parameters = inputs_.parameters;
+  return job;
+}
+
+Session ReviewSession::snapshot() const {
+  Session s = inputs_;
+  s.annotations = review_->document();
+  return s;
+}
+
+// ---- files ----
+
+void ReviewSession::open(const QString& path) {
+  Session session = read_session(path.toStdString());  // throws before anything changes
+  session.recovery_of.reset();
+  resetTo(std::move(session), path);
+  setRestoredUnsaved(false);
+}
+
+void ReviewSession::restore(Session session, const QString& path) {
+  session.recovery_of.reset();
+  resetTo(std::move(session), path);
+  setRestoredUnsaved(true);
+}
+
+void ReviewSession::resetTo(Session session, const QString& path) {
+  review_->resetDocument(std::move(session.annotations));  // clears the undo history
+  session.annotations = {};
+  inputs_ = std::move(session);
+  path_ = absolute(path);
+  emit pathChanged(path_);
+  emit reset();
+  emit musicChanged(musicPath());
+  emit offsetChanged(inputs_.offset_s);
+  emit methodChanged(method());
+  emit parametersChanged(inputs_.parameters, preset());
+  emit motionImportChanged();
+  emit analysisNeeded();
+}
+
+void ReviewSession::save(const QString& path) {
+  Session s = snapshot();
+  // The date says when this set of key poses was written down, not when a re-run happened.
+  s.annotations.provenance.date = utc_now_iso8601();
+  write_session(path.toStdString(), s);  // atomically; throws leaving the old file
+  const QString saved = absolute(path);
+  if (saved != path_) {
+    path_ = saved;
+    emit pathChanged(path_);
+  }
+  review_->undoStack()->setClean();
+  setRestoredUnsaved(false);
+}
+
+void ReviewSession::setRestoredUnsaved(bool unsaved) {
+  restored_unsaved_ = unsaved;
+  const bool dirty = isDirty();
+  if (dirty == last_dirty_) return;
+  last_dirty_ = dirty;
+  emit dirtyChanged(dirty);
+}
+
+// ---- edits ----
+
+void ReviewSession::pushInputs(Session after, const QString& text, const QString& merge_key) {
+  if (same_job_inputs(after, inputs_) && after.preset == inputs_.preset) return;
+  review_->cancelDrag();
+  review_->undoStack()->push(new SessionInputsCommand(this, inputs_, std::move(after), text, merge_key));
+}
+
+void ReviewSession::commandSetInputs(const Session& inputs) {
+  const Session before = std::exchange(inputs_, inputs);
+  inputs_.annotations = {};
+  if (before.music_path != inputs_.music_path) emit musicChanged(musicPath());
+  if (before.offset_s != inputs_.offset_s) emit offsetChanged(inputs_.offset_s);
+  if (before.method != inputs_.method) emit methodChanged(method());
+  if (before.parameters != inputs_.parameters || before.preset != inputs_.preset)
+    emit parametersChanged(inputs_.parameters, preset());
+  if (before.motion_path != inputs_.motion_path ||
+      before.motion_options.up_axis != inputs_.motion_options.up_axis ||
+      before.motion_options.units_to_metres != inputs_.motion_options.units_to_metres ||
+      before.motion_options.frame_rate != inputs_.motion_options.frame_rate ||
+      before.motion_options.skeleton_path != inputs_.motion_options.skeleton_path ||
+      before.body_mapping != inputs_.body_mapping)
+    emit motionImportChanged();
+  if (!same_job_inputs(before, inputs_)) emit analysisNeeded();
+}
+
+void ReviewSession::setMusic(const QString& path) {
+  Session after = inputs_;
+  after.music_path = absolute(path).toStdString();
+  pushInputs(std::move(after), tr("Open music"));
+}
+
+void ReviewSession::setMotion(const QString& path) {
+  Session after = inputs_;
+  after.motion_path = absolute(path).toStdString();
+  if (after.motion_path != inputs_.motion_path) {
+    after.motion_options = {};
+    after.body_mapping = nullptr;
+  }
+  pushInputs(std::move(after), tr("Open motion"));
+}
+
+void ReviewSession::setOffset(double seconds) {
+  if (!std::isfinite(seconds)) return;
+  Session after = inputs_;
+  after.offset_s = seconds;
+  pushInputs(std::move(after), tr("Change offset"), QStringLiteral("offset"));
+}
+
+void ReviewSession::setMethod(Method method) {
+  Session after = inputs_;
+  after.method = method == Method::Motion ? "motion" : "music";
+  pushInputs(std::move(after), tr("Change method"));
+}
+
+void ReviewSession::setTempoPrior(std::optional<double> bpm, std::optional<double> first_beat_s) {
+  Session after = inputs_;
+  after.tempo_bpm = bpm;
+  after.first_beat_s = first_beat_s;
+  pushInputs(std::move(after), tr("Set tempo"));
+}
+
+void ReviewSession::setParameters(const Parameters& parameters, const QString& preset) {
+  Session after = inputs_;
+  after.parameters = parameters;
+  after.preset = preset.toStdString();
+  const QString keys = changed_keys(inputs_.parameters, parameters);
+  // A preset chosen is a step of its own; a value dragged or typed merges with its own last
+  // change (one drag, one step).
+  const bool one_value = !keys.isEmpty() && !keys.contains(',') && after.preset == inputs_.preset;
+  pushInputs(std::move(after), tr("Change thresholds"),
+             one_value ? QStringLiteral("parameters:") + keys : QString());
+}
+
+void ReviewSession::setMotionImport(const MotionLoadOptions& options,
+                                    const nlohmann::json& body_mapping) {
+  Session after = inputs_;
+  after.motion_options = options;
+  after.body_mapping = body_mapping;
+  pushInputs(std::move(after), tr("Change motion import"));
+}
+
+void ReviewSession::setView(const nlohmann::json& view) {
+  inputs_.view = view;
+}
+
+// ---- derived ----
+
+void ReviewSession::applyDetection(const AnalysisResult& result) {
+  review_->applyDetection(result);
+}
+
+}  // namespace kp::ui

@@ -1,0 +1,58 @@
+#include "workspace/shortcut_focus_guard.h"
+
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
+#include <QApplication>
+#include <QComboBox>
+#include <QKeyEvent>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QTextEdit>
+
+namespace kp::ui {
+
+ShortcutFocusGuard::ShortcutFocusGuard(QWidget* home, QObject* parent)
+    : QObject(parent), home_(home) {
+  qApp->installEventFilter(this);
+}
+
+ShortcutFocusGuard::~ShortcutFocusGuard() {
+  qApp->removeEventFilter(this);
+}
+
+bool ShortcutFocusGuard::ownsItsKeys(const QWidget* w) {
+  // A spin box's or an editable combo box's own line edit counts as the box.
+  return qobject_cast<const QLineEdit*>(w) || qobject_cast<const QAbstractSpinBox*>(w) ||
+         qobject_cast<const QTextEdit*>(w) || qobject_cast<const QPlainTextEdit*>(w) ||
+         qobject_cast<const QComboBox*>(w) || qobject_cast<const QAbstractSlider*>(w);
+}
+
+bool ShortcutFocusGuard::eventFilter(QObject* watched, QEvent* event) {
+  const QEvent::Type type = event->type();
+  if (type != QEvent::ShortcutOverride && type != QEvent::KeyPress) return false;
+  QWidget* focus = QApplication::focusWidget();
+  if (watched != focus || !ownsItsKeys(focus)) return false;
+  auto* key = static_cast<QKeyEvent*>(event);
+  if (type == QEvent::KeyPress) {
+    // Escape leaves the field (its edit stays) and puts the keys back on the timeline.
+    if (key->key() == Qt::Key_Escape && key->modifiers() == Qt::NoModifier && home_) {
+      home_->setFocus(Qt::ShortcutFocusReason);
+      return true;
+    }
+    return false;
+  }
+  const bool text_field = !qobject_cast<const QAbstractSlider*>(focus) &&
+                          !(qobject_cast<const QComboBox*>(focus) &&
+                            !static_cast<const QComboBox*>(focus)->isEditable());
+  const Qt::KeyboardModifiers commands = Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier;
+  const bool single_key = !(key->modifiers() & commands);
+  const bool own_undo =
+      text_field && (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo));
+  if (single_key || own_undo) {
+    key->accept();  // the widget takes the key; no window shortcut fires
+    return true;
+  }
+  return false;
+}
+
+}  // namespace kp::ui
