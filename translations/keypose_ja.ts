@@ -864,35 +864,35 @@
     </message>
     <message>
         <source>No sound device: playing silently (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>サウンドデバイスがありません：無音で再生中（%1）</translation>
     </message>
     <message>
         <source>Untitled</source>
-        <translation type="unfinished"></translation>
+        <translation>無題</translation>
     </message>
     <message>
         <source>%1[*] - Keypose Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] - Keypose Studio</translation>
     </message>
     <message>
         <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
+        <translation>未保存の変更</translation>
     </message>
     <message>
         <source>The review of %1 has changes that are not saved.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 のレビューには保存されていない変更があります。</translation>
     </message>
     <message>
         <source>an untitled session</source>
-        <translation type="unfinished"></translation>
+        <translation>無題のセッション</translation>
     </message>
     <message>
         <source>Save them before going on?</source>
-        <translation type="unfinished"></translation>
+        <translation>続ける前に保存しますか？</translation>
     </message>
     <message>
         <source>%1 has edits that were not saved, autosaved at %2. Recover them?</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 には保存されていない編集があります（%2 に自動保存）。復元しますか？</translation>
     </message>
 </context>
 <context>
@@ -1240,31 +1240,31 @@
     <name>kp::ui::ReviewSession</name>
     <message>
         <source>Open music</source>
-        <translation type="unfinished">音楽を開く</translation>
+        <translation>音楽を開く</translation>
     </message>
     <message>
         <source>Open motion</source>
-        <translation type="unfinished">モーションを開く</translation>
+        <translation>モーションを開く</translation>
     </message>
     <message>
         <source>Change offset</source>
-        <translation type="unfinished"></translation>
+        <translation>オフセットの変更</translation>
     </message>
     <message>
         <source>Change method</source>
-        <translation type="unfinished"></translation>
+        <translation>手法の変更</translation>
     </message>
     <message>
         <source>Set tempo</source>
-        <translation type="unfinished"></translation>
+        <translation>テンポの設定</translation>
     </message>
     <message>
         <source>Change thresholds</source>
-        <translation type="unfinished"></translation>
+        <translation>しきい値の変更</translation>
     </message>
     <message>
         <source>Change motion import</source>
-        <translation type="unfinished"></translation>
+        <translation>モーション読み込み設定の変更</translation>
     </message>
 </context>
 <context>
@@ -1488,11 +1488,11 @@
     <name>kp::ui::TimeReadout</name>
     <message>
         <source>Current time</source>
-        <translation type="unfinished"></translation>
+        <translation>現在の時刻</translation>
     </message>
     <message>
         <source>The cursor&apos;s time (minutes:seconds.milliseconds). Type a time and press Return to go there.</source>
-        <translation type="unfinished"></translation>
+        <translation>カーソルの時刻（分:秒.ミリ秒）。時刻を入力して Return キーを押すとその位置へ移動します。</translation>
     </message>
 </context>
 <context>
@@ -1787,51 +1787,51 @@
     </message>
     <message>
         <source>Go to start</source>
-        <translation type="unfinished"></translation>
+        <translation>先頭へ</translation>
     </message>
     <message>
         <source>Move the cursor to the start</source>
-        <translation type="unfinished"></translation>
+        <translation>カーソルを先頭へ移動</translation>
     </message>
     <message>
         <source>Go to end</source>
-        <translation type="unfinished"></translation>
+        <translation>末尾へ</translation>
     </message>
     <message>
         <source>Move the cursor to the end</source>
-        <translation type="unfinished"></translation>
+        <translation>カーソルを末尾へ移動</translation>
     </message>
     <message>
         <source>Move key pose to previous beat</source>
-        <translation type="unfinished"></translation>
+        <translation>キーポーズを前の拍へ</translation>
     </message>
     <message>
         <source>Move the key pose at the cursor to the beat before it</source>
-        <translation type="unfinished"></translation>
+        <translation>カーソル位置のキーポーズを一つ前の拍へ移動</translation>
     </message>
     <message>
         <source>Move key pose to next beat</source>
-        <translation type="unfinished"></translation>
+        <translation>キーポーズを次の拍へ</translation>
     </message>
     <message>
         <source>Move the key pose at the cursor to the beat after it</source>
-        <translation type="unfinished"></translation>
+        <translation>カーソル位置のキーポーズを一つ後の拍へ移動</translation>
     </message>
     <message>
         <source>Move key pose one frame earlier</source>
-        <translation type="unfinished"></translation>
+        <translation>キーポーズを1フレーム前へ</translation>
     </message>
     <message>
         <source>Move the key pose at the cursor one motion frame back</source>
-        <translation type="unfinished"></translation>
+        <translation>カーソル位置のキーポーズを1フレーム前へ移動</translation>
     </message>
     <message>
         <source>Move key pose one frame later</source>
-        <translation type="unfinished"></translation>
+        <translation>キーポーズを1フレーム後へ</translation>
     </message>
     <message>
         <source>Move the key pose at the cursor one motion frame on</source>
-        <translation type="unfinished"></translation>
+        <translation>カーソル位置のキーポーズを1フレーム後へ移動</translation>
     </message>
 </context>
 </TS>

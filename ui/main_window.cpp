@@ -14,8 +14,8 @@
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QStatusBar>
-#include <QUndoStack>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include "action_tooltips.h"
@@ -155,8 +155,7 @@ MainWindow::MainWindow(QWidget* parent)
   parameters_dock_->setWidget(parameters_);
   addDockWidget(Qt::RightDockWidgetArea, parameters_dock_);
   parameters_dock_->hide();  // View > Thresholds: for researchers, out of a master's way
-  connect(parameters_, &ParameterPanel::parametersEdited, session_,
-          &ReviewSession::setParameters);
+  connect(parameters_, &ParameterPanel::parametersEdited, session_, &ReviewSession::setParameters);
   connect(session_, &ReviewSession::parametersChanged, parameters_, &ParameterPanel::setParameters);
   // A threshold line dragged on the timeline is an edit in the panel (its controls follow; its
   // throttle paces the re-runs).
@@ -213,7 +212,8 @@ MainWindow::MainWindow(QWidget* parent)
   const auto show_playback = [this] {
     const PlaybackClock* clock = transport_->clock();
     if (transport_->playing() && clock->silent())
-      statusBar()->showMessage(tr("No sound device: playing silently (%1)").arg(clock->silentReason()));
+      statusBar()->showMessage(
+          tr("No sound device: playing silently (%1)").arg(clock->silentReason()));
     else if (!transport_->playing())
       statusBar()->clearMessage();
   };
@@ -282,10 +282,11 @@ void MainWindow::buildMenus() {
   m.motion_only->setCheckable(true);
   connect(m.motion_only, &QAction::toggled, session_,
           [this](bool on) { session_->setMethod(on ? Method::Motion : Method::Music); });
-  connect(session_, &ReviewSession::methodChanged, m.motion_only, [action = m.motion_only](Method method) {
-    const QSignalBlocker quiet(action);
-    action->setChecked(method == Method::Motion);
-  });
+  connect(session_, &ReviewSession::methodChanged, m.motion_only,
+          [action = m.motion_only](Method method) {
+            const QSignalBlocker quiet(action);
+            action->setChecked(method == Method::Motion);
+          });
 
   m.help = menuBar()->addMenu(QString());
   m.keys = m.help->addAction(QString(), this, &MainWindow::showKeyReference);
@@ -345,8 +346,8 @@ void MainWindow::retranslate() {
 
 void MainWindow::showSessionTitle() {
   // "[*]" shows the unsaved marker where the platform puts it (QWidget::windowModified).
-  const QString name = session_->path().isEmpty() ? tr("Untitled")
-                                                  : QFileInfo(session_->path()).fileName();
+  const QString name =
+      session_->path().isEmpty() ? tr("Untitled") : QFileInfo(session_->path()).fileName();
   setWindowTitle(tr("%1[*] - Keypose Studio").arg(name));
   setWindowModified(session_->isDirty());
 }
@@ -497,8 +498,8 @@ bool MainWindow::saveAs() {
   // Suggested: the session's own name, else the motion's (or music's) name, in its folder.
   QString suggestion = session_->path();
   if (suggestion.isEmpty()) {
-    const QString source = !session_->motionPath().isEmpty() ? session_->motionPath()
-                                                             : session_->musicPath();
+    const QString source =
+        !session_->motionPath().isEmpty() ? session_->motionPath() : session_->musicPath();
     if (!source.isEmpty())
       suggestion = QFileInfo(source).absolutePath() + "/" + QFileInfo(source).completeBaseName() +
                    "-review.json";

@@ -131,7 +131,7 @@ private:
   QDockWidget* key_poses_dock_;
   std::shared_ptr<const AnalysisSnapshot> snapshot_;
   std::shared_ptr<const MotionClip> shown_clip_;
-  QString import_asked_for_;  // the motion file the import dialog was shown for
+  QString import_asked_for_;   // the motion file the import dialog was shown for
   bool view_pending_ = false;  // a session's view state waits for its first analysis
   struct Menus;
   std::unique_ptr<Menus> menus_;

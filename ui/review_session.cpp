@@ -36,7 +36,8 @@ QString changed_keys(const Parameters& a, const Parameters& b) {
 }  // namespace
 
 ReviewSession::ReviewSession(QObject* parent) : QObject(parent), review_(new KeyPoseModel(this)) {
-  connect(undoStack(), &QUndoStack::cleanChanged, this, [this] { setRestoredUnsaved(restored_unsaved_); });
+  connect(undoStack(), &QUndoStack::cleanChanged, this,
+          [this] { setRestoredUnsaved(restored_unsaved_); });
 }
 
 ReviewSession::~ReviewSession() = default;
@@ -129,12 +130,15 @@ void ReviewSession::setRestoredUnsaved(bool unsaved) {
 void ReviewSession::pushInputs(Session after, const QString& text, const QString& merge_key) {
   if (same_job_inputs(after, inputs_) && after.preset == inputs_.preset) return;
   review_->cancelDrag();
-  review_->undoStack()->push(new SessionInputsCommand(this, inputs_, std::move(after), text, merge_key));
+  review_->undoStack()->push(
+      new SessionInputsCommand(this, inputs_, std::move(after), text, merge_key));
 }
 
 void ReviewSession::commandSetInputs(const Session& inputs) {
   const Session before = std::exchange(inputs_, inputs);
   inputs_.annotations = {};
+  inputs_.view = before.view;  // view state keeps no history
+  inputs_.recovery_of.reset();
   if (before.music_path != inputs_.music_path) emit musicChanged(musicPath());
   if (before.offset_s != inputs_.offset_s) emit offsetChanged(inputs_.offset_s);
   if (before.method != inputs_.method) emit methodChanged(method());

@@ -94,8 +94,7 @@ void replace_beats(AnnotationDocument& d, const AnalysisResult& result, MergePol
     Beat b;
     b.time_s = t;
     b.detected_time_s = t;
-    while (next_old < old_detected.size() && old_detected[next_old].time_s < t - window)
-      ++next_old;
+    while (next_old < old_detected.size() && old_detected[next_old].time_s < t - window) ++next_old;
     if (next_old < old_detected.size() && old_detected[next_old].time_s <= t + window)
       b.id = old_detected[next_old++].id;
     d.insert_beat(b);
@@ -152,22 +151,32 @@ MergeReport merge_detection(AnnotationDocument& d, const AnalysisResult& result,
   std::vector<char> claimed(detections.size(), 0);
   // A tombstone takes the detection nearest it (parts break ties): that one stays deleted.
   for (const DeletedKeyPose& t : d.deleted_key_poses()) {
-    const int i = nearest_unclaimed(detections, claimed, t.time_s, identity_window(t.time_s), t.parts);
+    const int i =
+        nearest_unclaimed(detections, claimed, t.time_s, identity_window(t.time_s), t.parts);
     if (i >= 0) {
       claimed[i] = 1;
       ++report.suppressed;
     }
   }
   // A detection near where a kept decision is now, or where it was detected, is that key pose
-  // (a moved one may have travelled away from its detection): it is not added again.
-  std::vector<double> kept_times;
+  // (a moved one may have travelled away from its detection): it is not added again. A key pose
+  // the master added claims only a detection within a quarter beat of it (the one it stands in
+  // for): one farther away is another key pose, which the master may want too.
+  std::vector<double> kept_times, added_times;
   for (const KeyPose* k : kept) {
+    if (!k->detected_time_s) {
+      added_times.push_back(k->time_s);
+      continue;
+    }
     kept_times.push_back(k->time_s);
-    if (k->detected_time_s) kept_times.push_back(*k->detected_time_s);
+    kept_times.push_back(*k->detected_time_s);
   }
   std::sort(kept_times.begin(), kept_times.end());
+  std::sort(added_times.begin(), added_times.end());
   for (std::size_t i = 0; i < detections.size(); ++i) {
-    if (claimed[i] || !near_any(detections[i].time_s, kept_times, decision_window(detections[i].time_s)))
+    const double t = detections[i].time_s;
+    if (claimed[i] || !(near_any(t, kept_times, decision_window(t)) ||
+                        near_any(t, added_times, identity_window(t))))
       continue;
     claimed[i] = 1;
     ++report.duplicates;

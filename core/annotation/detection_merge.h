@@ -6,8 +6,9 @@
 // document's own. Merging applies the decisions over the newest detection by identity:
 // KeepDecisions: every key pose the master decided on (accepted, moved, added, rejected, or given
 // a note) stays as it is; the old "detected" ones are replaced by the new detection; a new
-// detection within `match_window_s` of a kept decision is the same key pose and is not added
-// again (a rejected one stays rejected, so the master is not asked twice); a tombstone (a deleted
+// detection within `match_window_s` of a kept decision (within a quarter beat of one the master
+// added) is the same key pose and is not added again (a rejected one stays rejected, so the
+// master is not asked twice); a tombstone (a deleted
 // detected key pose) suppresses the detection nearest it within a quarter of the local beat
 // period (parts only break ties: a threshold change can change which parts a detection lists).
 // A new detection takes the id of the old detected key pose within a quarter beat of it, so ids

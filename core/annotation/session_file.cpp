@@ -63,7 +63,6 @@ std::optional<double> optional_time(const json& j, const std::string& key,
   return jf::number(*v, jf::join(path, key));
 }
 
-
 json motion_import_to_json(const Session& s, const std::string& base) {
   const MotionLoadOptions& o = s.motion_options;
   json j = {{"up_axis", o.up_axis ? json(*o.up_axis) : json(nullptr)},

@@ -19,9 +19,12 @@ inline bool open_analysed(kp::ui::MainWindow& window, const SyntheticPerformance
   return finished.wait(timeout_ms);
 }
 
-// The window's action on that key (the documented keys are actions), or null.
+// The window's action on that key (the documented keys are actions, in the window or its
+// menus), or null.
 inline QAction* action_with(QWidget* window, const QKeySequence& key) {
   for (QAction* a : window->actions())
+    if (a->shortcuts().contains(key)) return a;
+  for (QAction* a : window->findChildren<QAction*>())
     if (a->shortcuts().contains(key)) return a;
   return nullptr;
 }

@@ -18,13 +18,13 @@
 #include "annotation/session_file.h"
 #include "main_window.h"
 #include "review/key_pose_model.h"
+#include "review_session.h"
 #include "skeleton/key_pose_gallery.h"
 #include "skeleton/key_pose_thumbnail.h"
 #include "skeleton/pixel_census.h"  // tests/ui/skeleton/, next to this file
 #include "time_cursor.h"
 #include "workspace/key_pose_note_editor.h"
 #include "workspace/key_pose_panel.h"
-#include "review_session.h"
 #include "workspace/session_recovery.h"
 #include "workspace/workspace_actions.h"
 

@@ -5,6 +5,7 @@
 // and the undo history walks back and forth across review edits and threshold changes, every
 // state exactly as it was.
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QSignalSpy>
@@ -19,6 +20,7 @@
 #include "review/key_pose_model.h"
 #include "review_session.h"
 #include "synthetic_performance.h"
+#include "time_cursor.h"
 #include "timeline/timeline_widget.h"
 #include "tuning/parameter_panel.h"
 #include "workspace/key_pose_panel.h"
@@ -60,8 +62,24 @@ bool same_review(const AnnotationDocument& a, const AnnotationDocument& b) {
       if (!k.reviewed()) out.push_back(k.time_s);
     return out;
   };
-  return reviewed(a) == reviewed(b) && detected(a) == detected(b) &&
-         a.deleted_key_poses() == b.deleted_key_poses() && a.beats() == b.beats();
+  // Beats: the times, and every edited one whole (a detected beat that a re-run drops and the
+  // next brings back may come back with another id).
+  auto beats = [](const AnnotationDocument& d) {
+    std::vector<Beat> out;
+    for (Beat b : d.beats()) {
+      if (!b.edited) b.id = 0;
+      out.push_back(b);
+    }
+    return out;
+  };
+  const bool same = reviewed(a) == reviewed(b) && detected(a) == detected(b) &&
+                    a.deleted_key_poses() == b.deleted_key_poses() && beats(a) == beats(b);
+  if (!same)
+    qWarning("reviewed %d/%d, detected %d/%d, tombstones %d/%d, beats %d/%d",
+             int(reviewed(a).size()), int(reviewed(b).size()), int(detected(a).size()),
+             int(detected(b).size()), int(a.deleted_key_poses().size()),
+             int(b.deleted_key_poses().size()), int(a.beats().size()), int(b.beats().size()));
+  return same;
 }
 
 }  // namespace
@@ -132,11 +150,14 @@ private slots:
   void returnInAThresholdSpinBoxChangesTheValueAndAddsNoKeyPose() {
     ParameterPanel* panel = window_->parameterPanel();
     window_->findChild<QDockWidget*>(QStringLiteral("thresholds"))->show();
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_));
     QDoubleSpinBox* spin = spin_of(*panel, "hands.stop_ratio");
     QVERIFY(spin);
     spin->setFocus(Qt::TabFocusReason);
     QTRY_VERIFY(spin->hasFocus());
     const int key_poses = window_->review()->keyPoseCount();
+    const int reviewed = window_->review()->reviewedCount();
     const int steps = window_->session()->undoStack()->count();
     const double before = spin->value();
     QSignalSpy finished(window_, &MainWindow::analysisFinished);
@@ -152,7 +173,7 @@ private slots:
     QTest::keyClick(spin, Qt::Key_Delete);
     QVERIFY2(finished.wait(kAnalysisTimeoutMs), "the re-run never finished");
     QCOMPARE(window_->review()->keyPoseCount(), key_poses);
-    QCOMPARE(window_->review()->reviewedCount(), 0);
+    QCOMPARE(window_->review()->reviewedCount(), reviewed);
     // Escape gives the keys back to the timeline, where Return adds a key pose.
     QTest::keyClick(spin, Qt::Key_Escape);
     QTRY_VERIFY(window_->timeline()->hasFocus());
@@ -168,6 +189,8 @@ private slots:
     QVERIFY(note);
     QTRY_VERIFY(note->isEnabled());
     review->acceptKeyPose(first.id);  // something the window's Ctrl+Z would undo
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_));
     const int steps = window_->session()->undoStack()->count();
     note->setFocus(Qt::TabFocusReason);
     QTRY_VERIFY(note->hasFocus());
@@ -191,7 +214,10 @@ private slots:
     const auto record = [&] { states.push_back({review->document(), session->parameters()}); };
     const auto rerun_done = [&] { return finished.wait(kAnalysisTimeoutMs); };
 
-    review->acceptKeyPose(review->idAtRow(0));
+    int detected = 0;
+    for (const KeyPose& k : review->document().key_poses())
+      if (!detected && k.status == KeyPoseStatus::Detected) detected = k.id;
+    QVERIFY(review->acceptKeyPose(detected));
     record();
     Parameters p = session->parameters();
     p.set("com.stop_ratio", p.get("com.stop_ratio") * 1.15);
@@ -207,7 +233,7 @@ private slots:
     session->setParameters(p, session->preset());
     QVERIFY2(rerun_done(), "re-run 2");
     record();
-    QCOMPARE(session->undoStack()->index() - base, int(states.size()) - 1);
+    QCOMPARE(session->undoStack()->index() - base, int(states.size()) - 1);  // one step each
 
     const auto threshold_step = [&](std::size_t from, std::size_t to) {
       return !(states[from].parameters == states[to].parameters);

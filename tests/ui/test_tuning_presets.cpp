@@ -19,8 +19,8 @@
 #include "analysed_window.h"
 #include "main_window.h"
 #include "review/key_pose_model.h"
-#include "tuning/parameter_panel.h"
 #include "review_session.h"
+#include "tuning/parameter_panel.h"
 #include "workspace/session_recovery.h"
 
 using kp::Parameters;

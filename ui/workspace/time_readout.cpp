@@ -10,8 +10,7 @@
 
 namespace kp::ui {
 
-TimeReadout::TimeReadout(TimeCursor* cursor, QWidget* parent)
-    : QLineEdit(parent), cursor_(cursor) {
+TimeReadout::TimeReadout(TimeCursor* cursor, QWidget* parent) : QLineEdit(parent), cursor_(cursor) {
   setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("00:00.000")) + 16);
   setMaximumWidth(fontMetrics().horizontalAdvance(QStringLiteral("000:00.000")) + 24);
@@ -71,8 +70,9 @@ void TimeReadout::changeEvent(QEvent* event) {
 
 void TimeReadout::retranslate() {
   setAccessibleName(tr("Current time"));
-  setToolTip(tr("The cursor's time (minutes:seconds.milliseconds). Type a time and press Return "
-                "to go there."));
+  setToolTip(
+      tr("The cursor's time (minutes:seconds.milliseconds). Type a time and press Return "
+         "to go there."));
 }
 
 }  // namespace kp::ui

@@ -15,8 +15,8 @@ class TimeReadout : public QLineEdit {
 public:
   explicit TimeReadout(TimeCursor* cursor, QWidget* parent = nullptr);
 
-  static QString format(double seconds);                         // "1:23.500"
-  static std::optional<double> parse(const QString& text);       // nullopt when not a time
+  static QString format(double seconds);                    // "1:23.500"
+  static std::optional<double> parse(const QString& text);  // nullopt when not a time
 
 protected:
   void focusOutEvent(QFocusEvent* event) override;

@@ -180,11 +180,25 @@ TEST(DetectionMerge, ADeletedDetectionStaysDeletedThroughEveryRerun) {
 TEST(DetectionMerge, PartsBreakTiesBetweenTwoEquallyNearDetections) {
   AnnotationDocument d;
   d.add_deleted_key_pose({1, 2.0, {"left_hand", "right_hand", "com"}});
-  merge_detection(d,
-                  detection_with_parts({{1.95, {"feet", "com"}}, {2.05, {"left_hand", "right_hand", "com"}}}),
-                  MergePolicy::KeepDecisions);
+  merge_detection(
+      d,
+      detection_with_parts({{1.95, {"feet", "com"}}, {2.05, {"left_hand", "right_hand", "com"}}}),
+      MergePolicy::KeepDecisions);
   ASSERT_EQ(d.key_poses().size(), 1u);
   EXPECT_DOUBLE_EQ(d.key_poses()[0].time_s, 1.95);
+}
+
+TEST(DetectionMerge, AnAddedKeyPoseStandsInOnlyForADetectionRightThere) {
+  AnnotationDocument d;
+  KeyPose added;
+  added.time_s = 2.0;
+  added.status = KeyPoseStatus::Added;
+  d.insert_key_pose(added);
+  // 0.1 s away (within a quarter of the 0.7 s beat): the same key pose; 0.3 s away: another.
+  merge_detection(d, detection({2.1, 4.3}), MergePolicy::KeepDecisions);
+  EXPECT_EQ(d.key_poses().size(), 2u);
+  merge_detection(d, detection({2.3, 4.3}), MergePolicy::KeepDecisions);
+  EXPECT_EQ(d.key_poses().size(), 3u);
 }
 
 TEST(DetectionMerge, ANoteOnADetectedKeyPoseIsADecision) {

@@ -181,7 +181,9 @@ TEST(SessionFile, TombstonesAndMotionImportAreChecked) {
   write(f, R"({"schema": "keypose.session/2", "motion_import": {"body_mapping": [1]}})");
   EXPECT_EQ(load_error(f), f.string() + " (motion_import.body_mapping): expected an object");
   // A tombstone's id is never given to a new key pose.
-  write(f, R"({"schema": "keypose.session/2", "annotations": {"deleted_key_poses": [{"id": 9, "time_s": 2}]}})");
+  write(
+      f,
+      R"({"schema": "keypose.session/2", "annotations": {"deleted_key_poses": [{"id": 9, "time_s": 2}]}})");
   Session s = read_session(f.string());
   EXPECT_EQ(s.annotations.insert_key_pose({}), 10);
 }
