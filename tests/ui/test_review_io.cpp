@@ -167,11 +167,13 @@ private slots:
     const kp::AnnotationDocument before = window_->review()->document();
     autosave->noteEdit();
     QVERIFY(autosave->saveNow());
-    const QString recovery = autosave->recoveryPath();
-    QVERIFY(QFile::exists(recovery));
+    // A crash leaves the autosave on disk (a clean reset in this process would remove its own
+    // file, so the test keeps a copy of what the crash would leave).
+    const QString recovery = dir_.filePath(QStringLiteral("crashed.keypose-recovery"));
+    QVERIFY(QFile::copy(autosave->recoveryPath(), recovery));
     window_->review()->resetDocument({});  // the review is lost
     QCOMPARE(window_->review()->keyPoseCount(), 0);
-    QVERIFY(window_->restoreRecovery(recovery));
+    QVERIFY2(window_->restoreRecovery(recovery), qPrintable(window_->banner()->text()));
     QVERIFY(window_->review()->document().key_poses() == before.key_poses());
     QVERIFY(window_->review()->document().reference == before.reference);
   }

@@ -8,6 +8,7 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QTextEdit>
+#include <QTimer>
 
 namespace kp::ui {
 
@@ -34,11 +35,12 @@ bool ShortcutFocusGuard::eventFilter(QObject* watched, QEvent* event) {
   if (watched != focus || !ownsItsKeys(focus)) return false;
   auto* key = static_cast<QKeyEvent*>(event);
   if (type == QEvent::KeyPress) {
-    // Escape leaves the field (its edit stays) and puts the keys back on the timeline.
-    if (key->key() == Qt::Key_Escape && key->modifiers() == Qt::NoModifier && home_) {
-      home_->setFocus(Qt::ShortcutFocusReason);
-      return true;
-    }
+    // Escape leaves the field and puts the keys back on the timeline, once the field has had
+    // the key itself (a note editor forgets the typing on Escape).
+    if (key->key() == Qt::Key_Escape && key->modifiers() == Qt::NoModifier && home_)
+      QTimer::singleShot(0, home_, [home = home_] {
+        if (home) home->setFocus(Qt::ShortcutFocusReason);
+      });
     return false;
   }
   const bool text_field = !qobject_cast<const QAbstractSlider*>(focus) &&
