@@ -1,0 +1,87 @@
+#pragma once
+// The audio half of the method (paper section 3; DESIGN.md steps 1-5): spectrogram, onset
+// function D(t), tempo and beats. Times here are seconds on the AUDIO clock; the analysis
+// pipeline converts them to the motion clock (motion time = audio time - offset).
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "audio/audio_buffer.h"
+#include "audio/audio_stream.h"
+
+namespace kp {
+
+// Power spectrogram p(t, f), frames x bins, row-major. Frame i is centred at
+// first_frame_time_s + i / frame_rate (the centre of its window, not its start).
+struct Spectrogram {
+  int frames = 0;
+  int bins = 0;
+  double frame_rate = 0.0;        // frames per second (sample_rate / hop)
+  double first_frame_time_s = 0;  // time of frame 0's window centre
+  double bin_hz = 0.0;            // width of one frequency bin
+  std::vector<float> power;       // frames * bins
+
+  float at(int frame, int bin) const { return power[std::size_t(frame) * bins + bin]; }
+  double frame_time(int frame) const { return first_frame_time_s + frame / frame_rate; }
+};
+
+// The onset function D(t) (eq. 1-2), one value per spectrogram frame. Value i belongs to time
+// first_time_s + i / frame_rate, already corrected for where the onset really is in the frame.
+struct OnsetFunction {
+  double frame_rate = 0.0;
+  double first_time_s = 0.0;
+  std::vector<float> values;
+
+  double time(int i) const { return first_time_s + i / frame_rate; }
+};
+
+struct BeatTrack {
+  double period_s = 0.0;           // the (median) beat period t_rhythm
+  double bpm = 0.0;                // 60 / period_s
+  std::vector<double> times_s;     // beat times, ascending
+  std::vector<double> confidence;  // one per beat, in [0, 1]
+  // Local beat period at each beat (equals period_s for constant tempo).
+  std::vector<double> local_period_s;
+};
+
+struct BeatTrackerParams {
+  enum class Mode { Default, Paper };
+  Mode mode = Mode::Default;
+  int window = 1024;      // Gaussian window length in samples (paper: 1024)
+  int hop = 256;          // hop in samples (paper: 256)
+  double min_bpm = 60.0;  // tempo search range
+  double max_bpm = 200.0;
+  // The spectrogram kept for the UI holds the bins up to this frequency (<= 0: all of them), in
+  // float at full time resolution; D(t) always sums over all bins. 3 kHz (bass, melody, voice and
+  // their first harmonics; a drum hit still shows as a vertical line) keeps ten minutes at
+  // 44.1 kHz to 29 MB, so that the whole analysis of such a piece stays under 150 MB with its
+  // 106 MB of samples. All bins would take 212 MB.
+  double spectrogram_max_hz = 3000.0;
+  int threads = 2;           // STFT worker threads
+  double tightness = 100.0;  // Default mode: how strongly beat intervals follow the local period
+  double bass_gain =
+      6.0;  // Default mode: weight of the bass band's rise (< 250 Hz) in beat placement
+};
+
+struct AudioAnalysis {
+  Spectrogram spectrogram;
+  OnsetFunction onset;
+  BeatTrack beats;
+  double duration_s = 0.0;  // of the music analysed
+};
+
+// Progress in [0, 1]; returning false from it (or setting *cancel) stops the work early with an
+// empty result.
+using ProgressCallback = std::function<void(double)>;
+
+AudioAnalysis analyze_audio(const AudioBuffer& audio, const BeatTrackerParams& params,
+                            const ProgressCallback& progress = {},
+                            const std::atomic<bool>* cancel = nullptr);
+// The same from a stream, read once in order (and a few milliseconds around each beat after),
+// so the samples are never all in memory. Throws what the stream throws.
+AudioAnalysis analyze_audio(AudioStream& audio, const BeatTrackerParams& params,
+                            const ProgressCallback& progress = {},
+                            const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace kp

@@ -1,0 +1,306 @@
+#include "analysis/pipeline.h"
+
+#include <algorithm>
+#include <future>
+#include <stdexcept>
+
+#include "analysis/keypose_rules.h"
+#include "analysis/motion_rhythm.h"
+#include "analysis/offset_estimation.h"
+#include "analysis/tempo_guard.h"
+#include "common/version.h"
+
+namespace kp {
+namespace {
+
+bool cancelled(const std::atomic<bool>* cancel) {
+  return cancel && cancel->load();
+}
+
+ProgressCallback sub_progress(const ProgressCallback& progress, double from, double to) {
+  if (!progress) return {};
+  return [progress, from, to](double f) { progress(from + (to - from) * std::clamp(f, 0.0, 1.0)); };
+}
+
+// The values of the parameters that feed `stage`, and the variant (which also picks the beat
+// tracker); every parameter when `stage` is empty.
+StageParameters parameters_of(const Parameters& parameters, std::optional<Stage> stage) {
+  StageParameters values;
+  for (const ParameterSpec& spec : parameter_specs())
+    if (!stage || spec.stage == *stage) values[spec.key] = parameters.get(spec.key);
+  if (!stage || *stage == Stage::Audio)
+    values["variant"] = rule_variant(parameters) == RuleVariant::Paper ? 1.0 : 0.0;
+  return values;
+}
+
+const AnalysisResult& no_result() {
+  static const AnalysisResult empty;
+  return empty;
+}
+
+}  // namespace
+
+void AnalysisPipeline::set_inputs(const AnalysisInputs& inputs) {
+  // A new buffer is new music, even at the address of one let go before: number each one.
+  if (inputs.audio && inputs.audio != inputs_.audio) ++buffer_serial_;
+  inputs_ = inputs;
+}
+
+void AnalysisPipeline::set_parameters(const Parameters& parameters) {
+  parameters_ = parameters;
+}
+
+std::string AnalysisPipeline::music_identity() const {
+  if (inputs_.audio) return "buffer #" + std::to_string(buffer_serial_);
+  return inputs_.audio_source.identity;
+}
+
+StageParameters AnalysisPipeline::audio_parameters() const {
+  return parameters_of(parameters_, Stage::Audio);
+}
+
+StageParameters AnalysisPipeline::motion_parameters() const {
+  return parameters_of(parameters_, Stage::Motion);
+}
+
+bool AnalysisPipeline::audio_stale() const {
+  return !audio_ || audio_->music != music_identity() || audio_->parameters != audio_parameters();
+}
+
+bool AnalysisPipeline::motion_stale() const {
+  return !motion_ || motion_->clip != inputs_.motion || motion_->body != inputs_.body ||
+         motion_->parameters != motion_parameters();
+}
+
+bool AnalysisPipeline::offset_stale() const {
+  return inputs_.estimate_offset &&
+         (!offset_ || offset_->audio != audio_->generation ||
+          offset_->motion != motion_->generation || !(offset_->search == inputs_.offset_search));
+}
+
+TimeMapping AnalysisPipeline::clocks_for_beats() const {
+  if (inputs_.estimate_offset && inputs_.apply_estimated_offset && offset_ &&
+      offset_->estimate.found)
+    return offset_->estimate.best.mapping;
+  return inputs_.clocks();
+}
+
+bool AnalysisPipeline::beats_stale() const {
+  return !beats_ || beats_->audio != audio_->generation || beats_->motion != motion_->generation ||
+         !(beats_->clocks == clocks_for_beats()) || beats_->tempo_bpm != inputs_.tempo_bpm ||
+         beats_->first_beat_s != inputs_.first_beat_s || beats_->parameters != audio_parameters();
+}
+
+bool AnalysisPipeline::rules_stale() const {
+  const Generation offset = inputs_.estimate_offset && offset_ ? offset_->generation : 0;
+  return !rules_ || rules_->beats != beats_->generation || rules_->motion != motion_->generation ||
+         rules_->offset != offset ||
+         rules_->method != inputs_.method || rules_->parameters != parameters_of(parameters_, {});
+}
+
+const AudioAnalysis* AnalysisPipeline::audio_analysis() const {
+  return audio_ && !audio_->music.empty() ? &audio_->analysis : nullptr;
+}
+const SpeedCurves* AnalysisPipeline::speeds() const {
+  return motion_ && motion_->clip ? &motion_->motion.speeds : nullptr;
+}
+const ProcessedMotion* AnalysisPipeline::processed_motion() const {
+  return motion_ && motion_->clip ? &motion_->motion : nullptr;
+}
+const AnalysisResult& AnalysisPipeline::result() const {
+  return rules_ ? *rules_->result : no_result();
+}
+
+std::shared_ptr<AudioStageResult> AnalysisPipeline::run_audio(
+    const ProgressCallback& progress, const std::atomic<bool>* cancel) const {
+  auto out = std::make_shared<AudioStageResult>();
+  out->music = music_identity();
+  out->parameters = audio_parameters();
+  if (out->music.empty()) return out;
+  // The samples are held only while this stage runs (unless the caller holds them itself), and
+  // from a stream never more than a few blocks of them.
+  std::shared_ptr<const AudioBuffer> audio = inputs_.audio;
+  std::unique_ptr<AudioStream> stream;
+  if (audio) {
+    stream = buffer_stream(audio);
+  } else if (inputs_.audio_source.open) {
+    stream = inputs_.audio_source.open();
+  } else if (inputs_.audio_source.decode) {
+    audio = inputs_.audio_source.decode();
+    if (audio) stream = buffer_stream(audio);
+  } else {
+    throw std::invalid_argument("AnalysisPipeline: the music has no way to be read");
+  }
+  if (!stream) throw std::invalid_argument("AnalysisPipeline: the music could not be read");
+  BeatTrackerParams bp;
+  bp.mode = rule_variant(parameters_) == RuleVariant::Paper ? BeatTrackerParams::Mode::Paper
+                                                            : BeatTrackerParams::Mode::Default;
+  bp.min_bpm = parameters_.get("beats.min_bpm");
+  bp.max_bpm = std::max(parameters_.get("beats.max_bpm"), bp.min_bpm + 1.0);
+  // Nobody to draw the spectrogram: keep one bin of it (its shape), not 29 MB per 10 minutes.
+  if (!spectrogram_consumer_) bp.spectrogram_max_hz = 1e-9;
+  out->analysis = analyze_audio(*stream, bp, progress, cancel);
+  if (cancelled(cancel)) return nullptr;
+  out->duration_s = out->analysis.duration_s;
+  if (spectrogram_consumer_) spectrogram_consumer_(out->analysis.spectrogram);
+  std::vector<float>().swap(out->analysis.spectrogram.power);  // gives the memory back
+  if (cancelled(cancel)) return nullptr;  // the consumer may have stopped halfway
+  return out;
+}
+
+std::shared_ptr<MotionStageResult> AnalysisPipeline::run_motion() const {
+  auto out = std::make_shared<MotionStageResult>();
+  out->clip = inputs_.motion;
+  out->body = inputs_.body;
+  out->parameters = motion_parameters();
+  if (inputs_.motion) {
+    const BodyModel body = inputs_.body ? *inputs_.body : BodyModel::detect(*inputs_.motion);
+    MotionProcessingParams mp;
+    mp.lowpass_hz = parameters_.get("motion.lowpass_hz");
+    mp.max_gap_fill_s = parameters_.get("motion.max_gap_fill_s");
+    out->motion = process_motion(*inputs_.motion, body, mp);
+    out->scale = speed_scale(out->motion.speeds, parameters_.get("motion.reference_percentile"));
+  }
+  return out;
+}
+
+std::shared_ptr<OffsetStageResult> AnalysisPipeline::run_offset() const {
+  auto out = std::make_shared<OffsetStageResult>();
+  out->audio = audio_->generation;
+  out->motion = motion_->generation;
+  out->search = inputs_.offset_search;
+  const AudioAnalysis* music = audio_analysis();
+  if (music && speeds())
+    out->estimate = estimate_offset(*music, *speeds(), motion_->scale, inputs_.offset_search);
+  return out;
+}
+
+std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
+  auto out = std::make_shared<BeatStageResult>();
+  out->audio = audio_->generation;
+  out->motion = motion_->generation;
+  const TimeMapping clocks = clocks_for_beats();
+  out->clocks = clocks;
+  out->tempo_bpm = inputs_.tempo_bpm;
+  out->first_beat_s = inputs_.first_beat_s;
+  out->parameters = audio_parameters();
+  const SpeedCurves* s = speeds();
+  const AudioAnalysis* music = audio_analysis();
+  if (inputs_.tempo_bpm) {
+    double start = 0.0, end = 0.0;
+    if (s && s->frame_count > 0)
+      start = s->time(0), end = s->time(s->frame_count - 1);
+    else if (music)
+      end = clocks.motion_time(audio_->duration_s);
+    std::optional<StillnessCurve> still;
+    if (s) still = stillness_curve(*s, motion_->scale);
+    out->beats = beats_from_tempo(*inputs_.tempo_bpm, inputs_.first_beat_s, start, end,
+                                  still ? &*still : nullptr);
+    out->source = "tempo";
+  } else if (music) {
+    out->beats = music->beats;
+    for (double& t : out->beats.times_s) t = clocks.motion_time(t);  // audio -> motion clock
+    // Periods are durations: a motion second is rate() audio seconds.
+    out->beats.period_s /= clocks.rate();
+    for (double& p : out->beats.local_period_s) p /= clocks.rate();
+    if (out->beats.period_s > 0) out->beats.bpm = 60.0 / out->beats.period_s;
+    out->source = "music";
+  } else if (s) {
+    out->beats = beats_from_motion(*s, motion_->scale, parameters_.get("beats.min_bpm"),
+                                   parameters_.get("beats.max_bpm"));
+    out->source = "motion";
+  }
+  return out;
+}
+
+std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
+  auto out = std::make_shared<RuleStageResult>();
+  out->beats = beats_->generation;
+  out->motion = motion_->generation;
+  out->method = inputs_.method;
+  out->parameters = parameters_of(parameters_, {});
+  out->offset = inputs_.estimate_offset && offset_ ? offset_->generation : 0;
+  auto result = std::make_shared<AnalysisResult>();
+  result->method = inputs_.method;
+  result->offset_s = beats_->clocks.offset_s;
+  result->drift_ppm = beats_->clocks.drift_ppm;
+  if (out->offset) result->offset_estimate = offset_->estimate;
+  result->beat_source = beats_->source;
+  result->beats = beats_->beats;
+  const SpeedCurves* s = speeds();
+  if (s && rule_variant(parameters_) == RuleVariant::Default &&
+      parameters_.get("rule.tempo_guard") > 0.5 && beats_->source != "tempo")
+    result->beats = guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_,
+                                     &result->tempo_doubled);
+  result->parameters = parameters_.to_json();
+  result->program_version = kProgramVersion;
+  if (s)
+    kp::run_rules(*s, motion_->scale, result->beats.times_s.empty() ? nullptr : &result->beats,
+                  inputs_.method, parameters_, *result);
+  out->result = std::move(result);
+  return out;
+}
+
+const AnalysisResult& AnalysisPipeline::run(const ProgressCallback& progress,
+                                            const std::atomic<bool>* cancel) {
+  // Audio and motion are independent: the motion is processed on a second thread while the audio
+  // is analysed on this one (which keeps the progress callback on the caller's thread).
+  const bool audio = audio_stale(), motion = motion_stale();
+  std::shared_ptr<MotionStageResult> new_motion;
+  std::future<std::shared_ptr<MotionStageResult>> motion_job;
+  if (audio && motion && !music_identity().empty() && inputs_.motion)
+    motion_job = std::async(std::launch::async, [this] { return run_motion(); });
+  if (audio) {
+    std::shared_ptr<AudioStageResult> new_audio;
+    try {
+      new_audio = run_audio(sub_progress(progress, 0.0, 0.6), cancel);
+    } catch (...) {
+      if (motion_job.valid()) motion_job.wait();  // it reads this pipeline's inputs
+      throw;
+    }
+    if (motion_job.valid()) new_motion = motion_job.get();  // rethrows what the motion stage threw
+    if (!new_audio) return result();
+    new_audio->generation = ++last_generation_;
+    audio_ = std::move(new_audio);
+    ++runs_.audio;
+  }
+  if (cancelled(cancel)) return result();
+  if (motion) {
+    if (!new_motion) new_motion = run_motion();
+    new_motion->generation = ++last_generation_;
+    motion_ = std::move(new_motion);
+    ++runs_.motion;
+  }
+  if (progress) progress(0.9);
+  if (cancelled(cancel)) return result();
+  if (offset_stale()) {
+    auto made = run_offset();
+    made->generation = ++last_generation_;
+    offset_ = std::move(made);
+    ++offset_runs_;
+  }
+  if (beats_stale()) {
+    auto made = run_beats();
+    made->generation = ++last_generation_;
+    beats_ = std::move(made);
+    ++runs_.beats;
+  }
+  if (rules_stale()) {
+    auto made = run_rules();
+    made->generation = ++last_generation_;
+    rules_ = std::move(made);
+    ++runs_.rules;
+  }
+  if (progress) progress(1.0);
+  return result();
+}
+
+AnalysisResult analyze(const AnalysisInputs& inputs, const Parameters& parameters,
+                       const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+  AnalysisPipeline pipeline;
+  pipeline.set_inputs(inputs);
+  pipeline.set_parameters(parameters);
+  return pipeline.run(progress, cancel);
+}
+
+}  // namespace kp

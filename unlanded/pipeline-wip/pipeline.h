@@ -1,0 +1,133 @@
+#pragma once
+// The staged analysis (DESIGN.md "One pure entry point"): audio -> beats; motion -> speeds;
+// rules -> key poses. Each stage publishes an immutable result (analysis/stage_results.h) that
+// records what made it; a stage runs again only when what it would be made from now differs, so a
+// rule threshold change costs only the rule stage. Nothing else tracks what is stale: a caller
+// that keeps display data derived from a stage keys it on that stage's generation.
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "analysis/analysis_result.h"
+#include "analysis/offset_estimate.h"
+#include "analysis/parameters.h"
+#include "analysis/stage_results.h"
+#include "audio/audio_analysis.h"
+#include "audio/audio_buffer.h"
+#include "audio/audio_source.h"
+#include "motion/body_model.h"
+#include "motion/motion_clip.h"
+#include "motion/motion_processing.h"
+#include "motion/speed_curves.h"
+
+namespace kp {
+
+struct AnalysisInputs {
+  // The music: decoded samples, or (when `audio` is null) a source the audio stage decodes only
+  // when it has to run. Neither: no music (motion only).
+  std::shared_ptr<const AudioBuffer> audio;
+  AudioSource audio_source = {};
+  std::shared_ptr<const MotionClip> motion;  // may be null (beats only)
+  std::shared_ptr<const BodyModel> body;     // null: BodyModel::detect(*motion)
+  // The clocks (analysis/time_mapping.h): audio time = offset + motion time * (1 + drift / 1e6).
+  double offset_s = 0.0;
+  double drift_ppm = 0.0;
+  // Find the clocks' mapping from the stops and the music (analysis/offset_estimation.h): the
+  // estimate is published (AnalysisResult::offset_estimate) and, with apply_estimated_offset and
+  // when one was found, maps the clocks instead of offset_s and drift_ppm.
+  bool estimate_offset = false;
+  bool apply_estimated_offset = false;
+  OffsetSearch offset_search;
+  Method method = Method::Music;
+  std::optional<double> tempo_bpm;     // typed-in tempo when there is no music
+  std::optional<double> first_beat_s;  // with tempo_bpm, motion clock
+  // A typed-in tempo wins over the music's; without either, the rhythm comes from the motion.
+
+  TimeMapping clocks() const { return {offset_s, drift_ppm}; }
+};
+
+// The pure entry point: everything from scratch.
+AnalysisResult analyze(const AnalysisInputs& inputs, const Parameters& parameters,
+                       const ProgressCallback& progress = {},
+                       const std::atomic<bool>* cancel = nullptr);
+
+// How many times each stage has run since the pipeline was made (the test of "a rule threshold
+// change re-runs only the rules"). `beats` is putting the beats on the motion clock: shifting the
+// music's beats by the offset, or reading a rhythm from the motion or a typed-in tempo.
+struct StageRunCounts {
+  int audio = 0, motion = 0, beats = 0, rules = 0;
+  bool operator==(const StageRunCounts&) const = default;
+};
+
+// Receives the power spectrogram (bins up to 3 kHz, BeatTrackerParams::spectrogram_max_hz) each
+// time the audio stage runs, on the thread running it. The pipeline keeps none of it: without a
+// consumer the power is not even stored.
+using SpectrogramConsumer = std::function<void(const Spectrogram&)>;
+
+class AnalysisPipeline {
+public:
+  void set_inputs(const AnalysisInputs& inputs);
+  void set_parameters(const Parameters& parameters);
+  void set_spectrogram_consumer(SpectrogramConsumer consumer) {
+    spectrogram_consumer_ = std::move(consumer);
+  }
+
+  // Runs the stale stages and returns the result. Thread-compatible: one thread at a time. When
+  // cancelled, or when a stage throws, the results published before stay as they were.
+  const AnalysisResult& run(const ProgressCallback& progress = {},
+                            const std::atomic<bool>* cancel = nullptr);
+
+  // The published stage results (null before their stage first ran). A result's pointer stays
+  // valid, unchanged, for as long as its holder keeps it.
+  std::shared_ptr<const AudioStageResult> audio_stage() const { return audio_; }
+  std::shared_ptr<const MotionStageResult> motion_stage() const { return motion_; }
+  std::shared_ptr<const OffsetStageResult> offset_stage() const { return offset_; }
+  std::shared_ptr<const BeatStageResult> beat_stage() const { return beats_; }
+  std::shared_ptr<const RuleStageResult> rule_stage() const { return rules_; }
+
+  // Shorthands for the stage outputs: null when that stage had no input or has not run.
+  const AudioAnalysis* audio_analysis() const;
+  const SpeedCurves* speeds() const;
+  const ProcessedMotion* processed_motion() const;
+  const AnalysisResult& result() const;
+  const StageRunCounts& stage_runs() const { return runs_; }
+  int offset_runs() const { return offset_runs_; }  // offset estimates made
+
+private:
+  // What each stage would be made from now.
+  std::string music_identity() const;
+  StageParameters audio_parameters() const;
+  StageParameters motion_parameters() const;
+  bool audio_stale() const;
+  bool motion_stale() const;
+  bool offset_stale() const;
+  TimeMapping clocks_for_beats() const;
+  bool beats_stale() const;
+  bool rules_stale() const;
+
+  // Each makes its stage's new result (its generation still 0); run() numbers and publishes it.
+  // run_audio returns null when cancelled. run_audio and run_motion may run at the same time.
+  std::shared_ptr<AudioStageResult> run_audio(const ProgressCallback& progress,
+                                              const std::atomic<bool>* cancel) const;
+  std::shared_ptr<MotionStageResult> run_motion() const;
+  std::shared_ptr<OffsetStageResult> run_offset() const;
+  std::shared_ptr<BeatStageResult> run_beats() const;
+  std::shared_ptr<RuleStageResult> run_rules() const;
+
+  AnalysisInputs inputs_;
+  std::uint64_t buffer_serial_ = 0;  // numbers each new `audio` buffer given (its identity)
+  Parameters parameters_;
+  SpectrogramConsumer spectrogram_consumer_;
+  Generation last_generation_ = 0;
+  std::shared_ptr<const AudioStageResult> audio_;
+  std::shared_ptr<const MotionStageResult> motion_;
+  std::shared_ptr<const OffsetStageResult> offset_;  // null until an estimate is asked for
+  std::shared_ptr<const BeatStageResult> beats_;
+  std::shared_ptr<const RuleStageResult> rules_;
+  StageRunCounts runs_;
+  int offset_runs_ = 0;
+};
+
+}  // namespace kp
