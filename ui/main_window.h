@@ -3,7 +3,8 @@
 // user's state and its undo stack), the timeline, the skeleton view, playback, the analysis
 // runner, the status bar and the menus are each their own class; this file wires them together
 // and turns user requests (menus, drops, the command line) into calls on the session. It keeps
-// no session state of its own.
+// no session state of its own. Its session-file flows (open, save, recovery) are in
+// main_window_session.cpp.
 #include <memory>
 
 #include <QMainWindow>
@@ -103,6 +104,7 @@ private:
   void showReferenceScore();
   void askMotionImport(const AnalysisSnapshot& snapshot);
   void showSessionTitle();
+  bool askToRecover(const QString& text);  // true: Recover
   void restoreViewState();
   nlohmann::json viewState() const;
   QString dialogFolder() const;
