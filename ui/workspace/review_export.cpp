@@ -8,8 +8,7 @@
 #include <QSaveFile>
 #include <QWidget>
 
-#include "annotation/key_pose_sheet.h"
-#include "annotation/motion_export.h"
+#include "annotation/export_formats.h"
 #include "common/file_error.h"
 
 namespace kp::ui {
@@ -59,76 +58,58 @@ void write_timeline_pdf(const QString& path, QWidget* timeline) {
 
 }  // namespace
 
+const ExportFormat* core_format(ReviewExport format) {
+  switch (format) {
+    case ReviewExport::Csv:
+      return find_export_format("csv");
+    case ReviewExport::Json:
+      return find_export_format("json");
+    case ReviewExport::Audacity:
+      return find_export_format("audacity");
+    case ReviewExport::Elan:
+      return find_export_format("eaf");
+    case ReviewExport::C3dEvents:
+      return find_export_format("c3d-events");
+    case ReviewExport::Clips:
+      return find_export_format("clips");
+    case ReviewExport::KeyPoseSheet:
+      return find_export_format("pdf");
+    case ReviewExport::TimelinePng:
+    case ReviewExport::TimelinePdf:
+      return nullptr;
+  }
+  return nullptr;
+}
+
 bool writes_folder(ReviewExport format) {
-  return format == ReviewExport::Clips;
+  const ExportFormat* f = core_format(format);
+  return f && f->writes_folder;
 }
 bool needs_motion(ReviewExport format) {
-  return format == ReviewExport::C3dEvents || format == ReviewExport::Clips;
+  const ExportFormat* f = core_format(format);
+  return f && f->needs_motion;
 }
 
 QString file_suffix(ReviewExport format) {
-  switch (format) {
-    case ReviewExport::Csv:
-      return QStringLiteral("csv");
-    case ReviewExport::Json:
-      return QStringLiteral("json");
-    case ReviewExport::Audacity:
-      return QStringLiteral("txt");
-    case ReviewExport::Elan:
-      return QStringLiteral("eaf");
-    case ReviewExport::C3dEvents:
-      return QStringLiteral("c3d");
-    case ReviewExport::Clips:
-      return {};
-    case ReviewExport::KeyPoseSheet:
-      return QStringLiteral("pdf");
-    case ReviewExport::TimelinePng:
-      return QStringLiteral("png");
-    case ReviewExport::TimelinePdf:
-      return QStringLiteral("pdf");
-  }
-  return {};
+  if (const ExportFormat* f = core_format(format)) return QString::fromLatin1(f->suffix);
+  return format == ReviewExport::TimelinePng ? QStringLiteral("png") : QStringLiteral("pdf");
 }
 
 void export_review(ReviewExport format, const QString& path, const ReviewExportInputs& in) {
-  const std::string out = path.toStdString();
-  const AnnotationDocument& d = *in.document;
-  if (needs_motion(format) && !in.clip)
-    throw FileError(out, "", "this export needs the motion capture, and none is loaded");
-  switch (format) {
-    case ReviewExport::Csv:
-      write_key_poses_csv(out, d);
-      return;
-    case ReviewExport::Json:
-      write_key_poses_json(out, d, in.source);
-      return;
-    case ReviewExport::Audacity:
-      write_audacity_labels(out, d);
-      return;
-    case ReviewExport::Elan:
-      write_elan_eaf(out, d, in.source);
-      return;
-    case ReviewExport::C3dEvents:
-      write_c3d_with_key_poses(out, *in.clip, d);
-      return;
-    case ReviewExport::Clips:
-      write_primitive_clips(out, in.source.motion_path, *in.clip, d);
-      return;
-    case ReviewExport::KeyPoseSheet: {
-      SheetOptions options;
-      options.title = in.title;
-      options.language = in.language;
-      options.clip = in.clip;
-      write_key_pose_sheet(out, d, in.source, options);
-      return;
-    }
-    case ReviewExport::TimelinePng:
-      write_timeline_png(path, in.timeline);
-      return;
-    case ReviewExport::TimelinePdf:
-      write_timeline_pdf(path, in.timeline);
-      return;
+  if (const ExportFormat* f = core_format(format)) {
+    ExportInputs inputs;
+    inputs.document = in.document;
+    inputs.source = in.source;
+    inputs.clip = in.clip;
+    inputs.title = in.title;
+    inputs.language = in.language;
+    write_export(*f, path.toStdString(), inputs);
+    return;
   }
+  if (format == ReviewExport::TimelinePng)
+    write_timeline_png(path, in.timeline);
+  else
+    write_timeline_pdf(path, in.timeline);
 }
 
 }  // namespace kp::ui

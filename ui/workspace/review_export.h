@@ -12,8 +12,9 @@
 class QWidget;
 
 namespace kp {
+struct ExportFormat;
 struct MotionClip;
-}
+}  // namespace kp
 
 namespace kp::ui {
 
@@ -37,6 +38,10 @@ struct ReviewExportInputs {
   std::string title;                 // of the key pose sheet
   std::string language = "en";       // of the key pose sheet ("en" or "ja")
 };
+
+// The row of core/annotation/export_formats.h behind a format; null for the pictures of the
+// timeline, which only the application writes.
+const ExportFormat* core_format(ReviewExport format);
 
 // Clips writes a folder (path is a directory); every other format one file.
 bool writes_folder(ReviewExport format);
