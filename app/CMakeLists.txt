@@ -3,7 +3,7 @@
 file(GLOB KP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(keypose_cli STATIC ${KP_CLI_SOURCES})
 target_include_directories(keypose_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(keypose_cli PUBLIC keypose_core)
+target_link_libraries(keypose_cli PUBLIC keypose_core CLI11::CLI11)
 
 add_executable(keypose keypose_main.cpp)
 target_link_libraries(keypose PRIVATE keypose_cli)

@@ -17,6 +17,8 @@ find_package(Eigen3 3.3 CONFIG QUIET)
 kp_require(Eigen3_FOUND "Eigen3" "libeigen3-dev")
 find_package(nlohmann_json 3 CONFIG QUIET)
 kp_require(nlohmann_json_FOUND "nlohmann_json" "nlohmann-json3-dev")
+find_package(CLI11 2 CONFIG QUIET)
+kp_require(CLI11_FOUND "CLI11" "libcli11-dev")
 find_package(Threads REQUIRED)
 
 if(KP_BUILD_TESTS)

@@ -6,7 +6,7 @@ KP_PACKAGES=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libqt6openglwidgets6 qt6-qpa-plugins
   qt6-multimedia-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev
   libqcustomplot-dev libqcustomplot2.1-qt6
-  libfftw3-dev libsndfile1-dev libeigen3-dev nlohmann-json3-dev
+  libfftw3-dev libsndfile1-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good
   libgl-dev libgl1-mesa-dri xvfb xauth fonts-noto-cjk qt6-translations-l10n

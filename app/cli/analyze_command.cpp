@@ -51,43 +51,32 @@ struct Request {
   std::string skeleton;
   std::string params_path;
   std::string out;
+  std::string method = "music";
+  double offset_s = 0.0, tempo_bpm = 0.0, first_beat_s = 0.0;
+  const CLI::Option* tempo = nullptr;
+  const CLI::Option* first_beat = nullptr;
 };
 
-Request parse(const std::vector<std::string>& args) {
-  const CommandOptions o(args, {"--audio", "--motion", "--skeleton", "--offset", "--method",
-                                "--tempo", "--first-beat", "--params", "--out"});
-  Request r;
-  r.sources.audio_path = o.text("--audio").value_or("");
-  r.sources.motion_path = o.text("--motion").value_or("");
-  r.skeleton = o.text("--skeleton").value_or("");
-  r.params_path = o.text("--params").value_or("");
-  r.out = o.text("--out").value_or("");
+// What CLI11 cannot check: at least one input, and the options that need another.
+void check(Request& r) {
   if (r.sources.audio_path.empty() && r.sources.motion_path.empty())
     throw UsageError("give --audio FILE, --motion FILE or both");
   if (!r.skeleton.empty() && r.sources.motion_path.empty())
     throw UsageError("--skeleton needs --motion");
-  r.inputs.offset_s = o.number("--offset", -3600, 3600).value_or(0.0);
-  const std::string method = o.text("--method").value_or("music");
-  if (method != "music" && method != "motion")
-    throw UsageError("--method must be music or motion, not '" + method + "'");
-  r.inputs.method = method == "music" ? Method::Music : Method::Motion;
+  r.inputs.offset_s = r.offset_s;
+  r.inputs.method = r.method == "music" ? Method::Music : Method::Motion;
   if (r.inputs.method == Method::Motion && r.sources.motion_path.empty())
     throw UsageError("--method motion needs --motion");
-  r.inputs.tempo_bpm = o.number("--tempo", 10, 400);
-  r.inputs.first_beat_s = o.number("--first-beat", -3600, 36000);
+  r.inputs.tempo_bpm = given(r.tempo, r.tempo_bpm);
+  r.inputs.first_beat_s = given(r.first_beat, r.first_beat_s);
   if (r.inputs.first_beat_s && !r.inputs.tempo_bpm) throw UsageError("--first-beat needs --tempo");
-  return r;
 }
 
-}  // namespace
-
-int analyze_command(const std::vector<std::string>& args) {
-  Request r;
+int run_analyze(Request& r) {
   try {
-    r = parse(args);
+    check(r);
   } catch (const UsageError& e) {
-    std::cerr << kName << ": " << e.what() << " (try keypose --help)\n";
-    return kExitBadArguments;
+    return usage_failure(kName, e.what());
   }
   try {
     if (!r.params_path.empty()) r.parameters = read_parameters(r.params_path);
@@ -134,6 +123,49 @@ int analyze_command(const std::vector<std::string>& args) {
     return kExitBadInput;
   }
   return kExitOk;
+}
+
+}  // namespace
+
+Command add_analyze_command(CLI::App& keypose) {
+  CLI::App* cmd = keypose.add_subcommand(
+      "analyze",
+      "Find the beats, the key poses and the motion primitives of a performance from its music "
+      "and/or motion capture; writes the keypose.analysis/1 JSON.");
+  cmd->footer(
+      "At least one of --audio and --motion: music alone gives the beats; motion alone gives key "
+      "poses from a rhythm estimated from the motion (or from --tempo). An AMC file finds its ASF "
+      "beside it by CMU's naming (143_35.amc -> 143.asf) unless --skeleton names it. Times are "
+      "seconds on the motion clock.");
+  auto r = std::make_shared<Request>();
+  cmd->add_option("--audio", r->sources.audio_path, "The music (WAV, FLAC, Ogg, ...)")
+      ->type_name("FILE");
+  cmd->add_option("--motion", r->sources.motion_path, "The motion capture (C3D, BVH, ASF/AMC)")
+      ->type_name("FILE");
+  cmd->add_option("--skeleton", r->skeleton, "The ASF skeleton of an AMC motion")
+      ->type_name("FILE.asf");
+  cmd->add_option("--offset", r->offset_s,
+                  "Seconds to add to motion times to get music times (-3600 to 3600, default 0)")
+      ->type_name("S")
+      ->check(finite_in(-3600, 3600));
+  cmd->add_option("--method", r->method,
+                  "music: key poses on the music's beats (default); motion: the motion-only "
+                  "baseline")
+      ->type_name("music|motion")
+      ->check(one_of({"music", "motion"}));
+  r->tempo = cmd->add_option("--tempo", r->tempo_bpm,
+                             "A known tempo (10 to 400) instead of the estimated one")
+                 ->type_name("BPM")
+                 ->check(finite_in(10, 400));
+  r->first_beat =
+      cmd->add_option("--first-beat", r->first_beat_s, "The time of a beat, with --tempo")
+          ->type_name("S")
+          ->check(finite_in(-3600, 36000));
+  cmd->add_option("--params", r->params_path, "Detection parameters (JSON) to use")
+      ->type_name("P.json");
+  cmd->add_option("--out", r->out, "Where to write the analysis (default: stdout)")
+      ->type_name("A.json");
+  return {cmd, [r] { return run_analyze(*r); }};
 }
 
 }  // namespace kp::cli

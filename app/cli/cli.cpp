@@ -1,43 +1,65 @@
 #include "cli/cli.h"
 
 #include <iostream>
+#include <string>
+#include <vector>
 
+#include "cli/cli_options.h"
 #include "common/version.h"
 
 namespace kp::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage:\n"
-    "  keypose analyze  [--audio FILE] [--motion FILE [--skeleton FILE.asf]] [--offset S]\n"
-    "                   [--method music|motion] [--tempo BPM [--first-beat S]] [--params P.json]\n"
-    "                   [--out A.json]\n"
-    "  keypose evaluate --analysis A.json --reference REF [--tolerance S]\n"
-    "  keypose export   --session S.json --format csv|json|audacity|eaf|c3d-events|clips|pdf\n"
-    "                   --out PATH\n"
-    "  keypose synth    --out DIR [--seed N] [--duration S] [--bpm X] [--fps F]\n"
-    "  keypose --version\n";
+constexpr const char* kDescription =
+    "Keypose Studio's command-line tool: finds the key poses of a dance from its music and motion "
+    "capture, scores them against a reference, exports them and generates test performances.";
+constexpr const char* kFooter =
+    "Exit status: 0 on success, 1 on unreadable input, 2 on bad arguments (with one line on "
+    "stderr).\nkeypose COMMAND --help describes a command.";
+
+std::string command_list(const std::vector<Command>& commands) {
+  std::string names;
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    if (i > 0) names += i + 1 == commands.size() ? " or " : ", ";
+    names += commands[i].app->get_name();
+  }
+  return names;
+}
 
 }  // namespace
 
 int run(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    (args.empty() ? std::cerr : std::cout) << kUsage;
-    return args.empty() ? kExitBadArguments : kExitOk;
+  CLI::App keypose(kDescription, "keypose");
+  keypose.footer(kFooter);
+  keypose.set_version_flag("--version", std::string("keypose ") + kProgramVersion,
+                           "Print the version and exit");
+  const std::vector<Command> commands = {add_analyze_command(keypose),
+                                         add_evaluate_command(keypose), add_export_command(keypose),
+                                         add_synth_command(keypose)};
+
+  if (argc < 2) return usage_failure("keypose", "give a command: " + command_list(commands));
+  const std::string first = argv[1];
+  if (!first.empty() && first[0] != '-') {
+    bool known = false;
+    for (const Command& c : commands) known = known || c.app->get_name() == first;
+    if (!known)
+      return usage_failure("keypose", "unknown command '" + first + "' (the commands are " +
+                                          command_list(commands) + ")");
   }
-  if (args[0] == "--version") {
-    std::cout << "keypose " << kProgramVersion << "\n";
+  try {
+    keypose.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version: printed on stdout, exit status 0
+    keypose.exit(e, std::cout, std::cerr);
     return kExitOk;
+  } catch (const CLI::ParseError& e) {  // CLI11's own codes are 100 and up: the contract says 2
+    const auto selected = keypose.get_subcommands();
+    const std::string name =
+        selected.empty() ? std::string("keypose") : "keypose " + selected.front()->get_name();
+    return usage_failure(name, e.what());
   }
-  const std::string command = args[0];
-  args.erase(args.begin());
-  if (command == "analyze") return analyze_command(args);
-  if (command == "evaluate") return evaluate_command(args);
-  if (command == "export") return export_command(args);
-  if (command == "synth") return synth_command(args);
-  std::cerr << "keypose: unknown command '" << command << "' (try keypose --help)\n";
-  return kExitBadArguments;
+  for (const Command& c : commands)
+    if (c.app->parsed()) return c.run();
+  return usage_failure("keypose", "give a command: " + command_list(commands));
 }
 
 }  // namespace kp::cli

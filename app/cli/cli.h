@@ -1,8 +1,11 @@
 #pragma once
-// The `keypose` command line. Exit status: 0 success, 1 unreadable input, 2 bad arguments; one
-// clear line on stderr for every failure.
-#include <string>
-#include <vector>
+// The `keypose` command line, parsed with CLI11 (Debian libcli11-dev). Exit status: 0 success,
+// 1 unreadable input, 2 bad arguments; one clear line on stderr for every failure.
+#include <functional>
+
+namespace CLI {
+class App;
+}
 
 namespace kp::cli {
 
@@ -12,10 +15,17 @@ inline constexpr int kExitBadArguments = 2;
 
 int run(int argc, char** argv);
 
-// Each sub-command gets the arguments after its name.
-int analyze_command(const std::vector<std::string>& args);
-int evaluate_command(const std::vector<std::string>& args);
-int export_command(const std::vector<std::string>& args);
-int synth_command(const std::vector<std::string>& args);
+// A sub-command of `keypose`: its CLI11 parser and what it does once the whole command line
+// parsed (its options are bound to state that `run` owns); `run` returns the exit status.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+// Each sub-command adds itself and its options to `keypose`.
+Command add_analyze_command(CLI::App& keypose);
+Command add_evaluate_command(CLI::App& keypose);
+Command add_export_command(CLI::App& keypose);
+Command add_synth_command(CLI::App& keypose);
 
 }  // namespace kp::cli

@@ -3,6 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
+#include <limits>
+
+#include "cli/cli.h"
 
 namespace kp::cli {
 namespace {
@@ -13,46 +17,51 @@ std::string shortest(double v) {
   return buf;
 }
 
+// An empty string when `text` is a finite number in [min, max], the problem otherwise.
+std::string check_number(const std::string& text, double min, double max) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v))
+    return "needs a number, not '" + text + "'";
+  if (v < min || v > max)
+    return text + " is outside [" + shortest(min) + ", " + shortest(max) + "]";
+  return {};
+}
+
 }  // namespace
 
-CommandOptions::CommandOptions(const std::vector<std::string>& args,
-                               const std::set<std::string>& valued,
-                               const std::set<std::string>& flags) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (flags.count(a)) {
-      flags_.insert(a);
-      continue;
-    }
-    if (!valued.count(a)) {
-      if (a.rfind("--", 0) == 0) throw UsageError("unknown option " + a);
-      throw UsageError("unexpected argument '" + a + "'");
-    }
-    if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-    if (values_.count(a)) throw UsageError(a + " given twice");
-    values_[a] = args[++i];
-  }
+CLI::Validator finite_in(double min, double max) {
+  return CLI::Validator([min, max](std::string& text) { return check_number(text, min, max); }, "");
 }
 
-std::optional<std::string> CommandOptions::text(const std::string& name) const {
-  const auto it = values_.find(name);
-  if (it == values_.end()) return std::nullopt;
-  return it->second;
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        return check_number(text, -std::numeric_limits<double>::max(),
+                            std::numeric_limits<double>::max());
+      },
+      "");
 }
 
-std::optional<double> CommandOptions::number(const std::string& name, double min,
-                                             double max) const {
-  const auto t = text(name);
-  if (!t) return std::nullopt;
-  double v = 0.0;
-  const char* end = t->data() + t->size();
-  const auto r = std::from_chars(t->data(), end, v);
-  if (t->empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v))
-    throw UsageError(name + " needs a number, not '" + *t + "'");
-  if (v < min || v > max)
-    throw UsageError(name + " " + *t + " is outside [" + shortest(min) + ", " + shortest(max) +
-                     "]");
+void require(const CLI::Option* option) {
+  if (option->count() == 0) throw UsageError(option->get_name() + " is required");
+}
+
+std::optional<double> given(const CLI::Option* option, double value) {
+  if (option->count() == 0) return std::nullopt;
+  return value;
+}
+
+CLI::Validator one_of(const std::vector<std::string>& choices) {
+  CLI::Validator v = CLI::IsMember(choices);
+  v.description("");  // the option's type name lists the choices
   return v;
+}
+
+int usage_failure(const std::string& command, const std::string& message) {
+  std::cerr << command << ": " << message << " (try " << command << " --help)\n";
+  return kExitBadArguments;
 }
 
 }  // namespace kp::cli

@@ -2,6 +2,7 @@
 // Tables 1-3 (総検出数, 検出率 (正解数/真値), 過検出数) with both methods side by side, plus F1.
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -39,24 +40,20 @@ nlohmann::json score_json(const KeyPoseScore& s) {
           {"f1", s.f1}};
 }
 
-}  // namespace
-
-int evaluate_command(const std::vector<std::string>& args) {
+struct Request {
   std::string analysis_path, reference_path;
-  std::optional<double> tolerance;
+  double tolerance_s = 0.0;
+  const CLI::Option* tolerance_option = nullptr;
   bool as_json = false;
-  try {
-    const CommandOptions o(args, {"--analysis", "--reference", "--tolerance"}, {"--json"});
-    analysis_path = o.text("--analysis").value_or("");
-    reference_path = o.text("--reference").value_or("");
-    if (analysis_path.empty()) throw UsageError("--analysis A.json is required");
-    if (reference_path.empty()) throw UsageError("--reference REF is required");
-    tolerance = o.number("--tolerance", 0.0, 10.0);
-    as_json = o.flag("--json");
-  } catch (const UsageError& e) {
-    std::cerr << kName << ": " << e.what() << " (try keypose --help)\n";
-    return kExitBadArguments;
-  }
+};
+
+int run_evaluate(const Request& r) {
+  const std::string& analysis_path = r.analysis_path;
+  const std::string& reference_path = r.reference_path;
+  const std::optional<double> tolerance = given(r.tolerance_option, r.tolerance_s);
+  const bool as_json = r.as_json;
+  if (analysis_path.empty()) return usage_failure(kName, "--analysis is required");
+  if (reference_path.empty()) return usage_failure(kName, "--reference is required");
   AnalysisSummary analysis;
   KeyPoseReference reference;
   try {
@@ -115,6 +112,30 @@ int evaluate_command(const std::vector<std::string>& args) {
   else
     std::cout << "music-aware (proposed)       (no beats in the analysis)\n";
   return kExitOk;
+}
+
+}  // namespace
+
+Command add_evaluate_command(CLI::App& keypose) {
+  CLI::App* cmd = keypose.add_subcommand(
+      "evaluate",
+      "Score an analysis's key poses against a reference annotation, like the paper's tables: "
+      "detected, detection rate (hits/truth), false detections and F1, for both methods.");
+  auto r = std::make_shared<Request>();
+  cmd->add_option("--analysis", r->analysis_path,
+                  "The analysis written by keypose analyze (required)")
+      ->type_name("A.json");
+  cmd->add_option("--reference", r->reference_path,
+                  "The reference annotation (required): a session or key pose JSON, CSV/TSV, "
+                  "Audacity labels")
+      ->type_name("REF");
+  r->tolerance_option = cmd->add_option("--tolerance", r->tolerance_s,
+                                        "How far a detection may be from the reference (0 to 10; "
+                                        "default: a quarter of the beat period)")
+                            ->type_name("S")
+                            ->check(finite_in(0.0, 10.0));
+  cmd->add_flag("--json", r->as_json, "Print the scores as keypose.evaluation/1 JSON");
+  return {cmd, [r] { return run_evaluate(*r); }};
 }
 
 }  // namespace kp::cli

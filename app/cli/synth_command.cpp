@@ -1,11 +1,11 @@
 // `keypose synth`: writes a synthetic performance (music, motion, truth), a demo session, or a
 // whole generated set for measurements (bench/README.md, "Synthetic sets").
 #include <charconv>
+#include <cmath>
 #include <filesystem>
-#include <functional>
 #include <iomanip>
 #include <iostream>
-#include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,6 +13,7 @@
 
 #include "annotation/session_file.h"
 #include "cli/cli.h"
+#include "cli/cli_options.h"
 #include "common/atomic_file.h"
 #include "common/file_error.h"
 #include "synth/performance_synth.h"
@@ -25,17 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using synth::SynthSettings;
 
-constexpr const char* kSynthUsage =
-    "usage: keypose synth --out DIR [--seed N] [--duration S] [--bpm X] [--fps F]\n"
-    "         tempo:  [--accelerate TO_BPM] [--tempo-map TIME:BPM,TIME:BPM,...]\n"
-    "         music:  [--sample-rate HZ] [--intro S] [--intro-kind drone|silence] [--no-drums]\n"
-    "                 [--no-offbeats] [--offbeat-level X] [--stereo]\n"
-    "         motion: [--noise MM] [--gaps N] [--gap-length MIN:MAX] [--jitter S] [--sloppy P]\n"
-    "                 [--decoys N] [--hold S] [--pauses P] [--phrase MIN:MAX] (beats between\n"
-    "                 key poses) [--format c3d|bvh|both]\n"
-    "         clocks: [--offset S] [--drift PPM] (audio = offset + motion * (1 + PPM / 1e6))\n"
-    "         output: [--demo] (also write DIR/demo-session.json) [--set N] (N performances in\n"
-    "                 DIR/perf-01.. for measurements, seeds from --seed, default 1000) [--quiet]\n";
+constexpr const char* kName = "keypose synth";
 
 struct SynthRequest {
   SynthSettings settings;
@@ -48,16 +39,35 @@ struct SynthRequest {
   bool duration_given = false;
 };
 
-class BadArguments : public std::runtime_error {
-  using std::runtime_error::runtime_error;
+// The options whose text needs more than CLI11's conversion: parsed by `finish`.
+struct RawOptions {
+  long long seed = 0, gaps = 0, decoys = 0, set_count = 0;
+  bool no_drums = false, no_offbeats = false;
+  double accelerate_to_bpm = 0.0;
+  std::string gap_length, phrase, intro_kind, format;
+  const CLI::Option* accelerate_option = nullptr;
+  const CLI::Option* seed_option = nullptr;
+  const CLI::Option* set_option = nullptr;
+  const CLI::Option* duration_option = nullptr;
+  const CLI::Option* gaps_option = nullptr;
+  const CLI::Option* decoys_option = nullptr;
 };
+
+// "MIN:MAX" as two numbers.
+std::pair<std::string, std::string> split_range(const std::string& option, const std::string& v,
+                                                const char* unit) {
+  const auto colon = v.find(':');
+  if (colon == std::string::npos)
+    throw UsageError(option + " needs MIN:MAX " + unit + ", not '" + v + "'");
+  return {v.substr(0, colon), v.substr(colon + 1)};
+}
 
 double parse_number(const std::string& option, const std::string& text) {
   double v = 0.0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, v);
   if (ec != std::errc() || ptr != end || !std::isfinite(v))
-    throw BadArguments(option + " needs a number, not '" + text + "'");
+    throw UsageError(option + " needs a number, not '" + text + "'");
   return v;
 }
 
@@ -66,109 +76,120 @@ long long parse_integer(const std::string& option, const std::string& text) {
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, v);
   if (ec != std::errc() || ptr != end)
-    throw BadArguments(option + " needs a whole number, not '" + text + "'");
+    throw UsageError(option + " needs a whole number, not '" + text + "'");
   return v;
 }
 
-SynthRequest parse_request(const std::vector<std::string>& args) {
-  SynthRequest r;
+void add_synth_options(CLI::App& cmd, SynthRequest& r, RawOptions& raw) {
   SynthSettings& s = r.settings;
-  using Setter = std::function<void(const std::string&, const std::string&)>;
-  const std::map<std::string, Setter> with_value = {
-      {"--out", [&](auto&, auto& v) { r.out = v; }},
-      {"--seed",
-       [&](auto& o, auto& v) {
-         const long long seed = parse_integer(o, v);
-         if (seed < 0) throw BadArguments("--seed must not be negative");
-         s.seed = uint64_t(seed);
-         r.seed_given = true;
-       }},
-      {"--duration",
-       [&](auto& o, auto& v) {
-         s.duration_s = parse_number(o, v);
-         r.duration_given = true;
-       }},
-      {"--bpm", [&](auto& o, auto& v) { s.bpm = parse_number(o, v); }},
-      {"--accelerate", [&](auto& o, auto& v) { s.accelerate_to_bpm = parse_number(o, v); }},
-      {"--tempo-map", [&](auto&, auto& v) { s.tempo_map = v; }},
-      {"--fps", [&](auto& o, auto& v) { s.fps = parse_number(o, v); }},
-      {"--sample-rate", [&](auto& o, auto& v) { s.sample_rate = parse_number(o, v); }},
-      {"--intro", [&](auto& o, auto& v) { s.intro_s = parse_number(o, v); }},
-      {"--intro-kind",
-       [&](auto&, auto& v) {
-         if (v != "drone" && v != "silence")
-           throw BadArguments("--intro-kind is drone or silence, not '" + v + "'");
-         s.intro = v == "drone" ? synth::IntroKind::Drone : synth::IntroKind::Silence;
-       }},
-      {"--offbeat-level", [&](auto& o, auto& v) { s.offbeat_level = parse_number(o, v); }},
-      {"--noise", [&](auto& o, auto& v) { s.noise_mm = parse_number(o, v); }},
-      {"--gaps",
-       [&](auto& o, auto& v) { s.gaps = int(std::clamp(parse_integer(o, v), -1ll, 1000000ll)); }},
-      {"--gap-length",
-       [&](auto& o, auto& v) {
-         const auto colon = v.find(':');
-         if (colon == std::string::npos)
-           throw BadArguments("--gap-length needs MIN:MAX seconds, not '" + v + "'");
-         s.gap_min_s = parse_number(o, v.substr(0, colon));
-         s.gap_max_s = parse_number(o, v.substr(colon + 1));
-       }},
-      {"--jitter", [&](auto& o, auto& v) { s.dance.jitter_s = parse_number(o, v); }},
-      {"--sloppy", [&](auto& o, auto& v) { s.dance.sloppy_probability = parse_number(o, v); }},
-      {"--decoys",
-       [&](auto& o, auto& v) {
-         s.dance.decoys = int(std::clamp(parse_integer(o, v), -2ll, 1000000ll));
-       }},
-      {"--hold", [&](auto& o, auto& v) { s.dance.hold_max_s = parse_number(o, v); }},
-      {"--phrase",
-       [&](auto& o, auto& v) {
-         const auto colon = v.find(':');
-         if (colon == std::string::npos)
-           throw BadArguments("--phrase needs MIN:MAX beats, not '" + v + "'");
-         s.dance.phrase_min_beats =
-             int(std::clamp(parse_integer(o, v.substr(0, colon)), -1ll, 1000ll));
-         s.dance.phrase_max_beats =
-             int(std::clamp(parse_integer(o, v.substr(colon + 1)), -1ll, 1000ll));
-       }},
-      {"--pauses", [&](auto& o, auto& v) { s.dance.pause_probability = parse_number(o, v); }},
-      {"--offset", [&](auto& o, auto& v) { s.offset_s = parse_number(o, v); }},
-      {"--drift", [&](auto& o, auto& v) { s.drift_ppm = parse_number(o, v); }},
-      {"--format",
-       [&](auto&, auto& v) {
-         if (v == "c3d")
-           r.format = synth::MotionFormat::C3d;
-         else if (v == "bvh")
-           r.format = synth::MotionFormat::Bvh;
-         else if (v == "both")
-           r.format = synth::MotionFormat::Both;
-         else
-           throw BadArguments("--format is c3d, bvh or both, not '" + v + "'");
-       }},
-      {"--set",
-       [&](auto& o, auto& v) {
-         const long long n = parse_integer(o, v);
-         if (n < 1 || n > 1000) throw BadArguments("--set needs a count between 1 and 1000");
-         r.set_count = int(n);
-       }},
+  const auto number = [&cmd](const char* name, double& target, const char* help, const char* unit,
+                             const char* group) {
+    return cmd.add_option(name, target, help)
+        ->type_name(unit)
+        ->check(finite_number())
+        ->group(group);
   };
-  const std::map<std::string, std::function<void()>> flags = {
-      {"--no-drums", [&] { s.drums = false; }}, {"--no-offbeats", [&] { s.offbeat_notes = false; }},
-      {"--stereo", [&] { s.stereo = true; }},   {"--demo", [&] { r.demo = true; }},
-      {"--quiet", [&] { r.quiet = true; }},
-  };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (auto f = flags.find(a); f != flags.end()) {
-      f->second();
-    } else if (auto w = with_value.find(a); w != with_value.end()) {
-      if (i + 1 >= args.size()) throw BadArguments(a + " needs a value");
-      w->second(a, args[++i]);
-    } else {
-      throw BadArguments("unknown option '" + a + "' (try keypose synth --help)");
-    }
+  cmd.add_option("--out", r.out, "The folder to write into, created (required)")->type_name("DIR");
+  raw.seed_option =
+      cmd.add_option("--seed", raw.seed, "The random seed (default 1)")->type_name("N");
+  raw.duration_option =
+      number("--duration", s.duration_s, "Length in seconds (default 30)", "S", "Options");
+  number("--bpm", s.bpm, "Tempo at the start (default 100)", "X", "Options");
+  number("--fps", s.fps, "Motion frame rate (default 120)", "F", "Options");
+
+  raw.accelerate_option =
+      number("--accelerate", raw.accelerate_to_bpm,
+             "Speed up linearly from --bpm to this at the end", "TO_BPM", "Tempo");
+  cmd.add_option("--tempo-map", s.tempo_map, "Tempo changes, overriding --bpm and --accelerate")
+      ->type_name("TIME:BPM,...")
+      ->group("Tempo");
+
+  number("--sample-rate", s.sample_rate, "Music sample rate (default 44100)", "HZ", "Music");
+  number("--intro", s.intro_s, "Time before the first beat (default 2)", "S", "Music");
+  cmd.add_option("--intro-kind", raw.intro_kind, "What plays before the first beat (default drone)")
+      ->type_name("drone|silence")
+      ->check(one_of({"drone", "silence"}))
+      ->group("Music");
+  cmd.add_flag("--no-drums", raw.no_drums, "No drums")->group("Music");
+  cmd.add_flag("--no-offbeats", raw.no_offbeats, "No notes between the beats")->group("Music");
+  number("--offbeat-level", s.offbeat_level, "Loudness of the off-beat notes (default 0.6)", "X",
+         "Music");
+  cmd.add_flag("--stereo", s.stereo, "Two channels: strings left, drums right")->group("Music");
+
+  number("--noise", s.noise_mm, "Marker noise, standard deviation (default 0)", "MM", "Motion");
+  raw.gaps_option = cmd.add_option("--gaps", raw.gaps, "Missing-marker stretches in the C3D")
+                        ->type_name("N")
+                        ->group("Motion");
+  cmd.add_option("--gap-length", raw.gap_length, "Range of gap lengths (default 0.03:0.15)")
+      ->type_name("MIN:MAX")
+      ->group("Motion");
+  number("--jitter", s.dance.jitter_s, "Spread of each part's stop about its beat", "S", "Motion");
+  number("--sloppy", s.dance.sloppy_probability,
+         "Chance that one arm keeps moving through a key pose", "P", "Motion");
+  raw.decoys_option =
+      cmd.add_option("--decoys", raw.decoys, "Walking moments that look like key poses")
+          ->type_name("N")
+          ->group("Motion");
+  number("--hold", s.dance.hold_max_s, "Longest hold of a key pose", "S", "Motion");
+  number("--pauses", s.dance.pause_probability,
+         "Chance per segment that one hand pauses on an off-beat", "P", "Motion");
+  cmd.add_option("--phrase", raw.phrase, "Beats between key poses (default 2:4)")
+      ->type_name("MIN:MAX")
+      ->group("Motion");
+  cmd.add_option("--format", raw.format, "Motion files to write (default both)")
+      ->type_name("c3d|bvh|both")
+      ->check(one_of({"c3d", "bvh", "both"}))
+      ->group("Motion");
+
+  number("--offset", s.offset_s, "Music clock minus motion clock at the start", "S", "Clocks");
+  number("--drift", s.drift_ppm,
+         "Capture clock rate error: audio = offset + motion * (1 + PPM / 1e6)", "PPM", "Clocks");
+
+  cmd.add_flag("--demo", r.demo, "Also write DIR/demo-session.json")->group("Output");
+  raw.set_option = cmd.add_option("--set", raw.set_count,
+                                  "N (1 to 1000) performances in DIR/perf-01.. for measurements "
+                                  "(seeds from --seed, default "
+                                  "1000)")
+                       ->type_name("N")
+                       ->group("Output");
+  cmd.add_flag("--quiet", r.quiet, "Print nothing on success")->group("Output");
+}
+
+// The settings CLI11 could not set alone; UsageError for the first problem.
+void finish(SynthRequest& r, const RawOptions& raw) {
+  SynthSettings& s = r.settings;
+  if (raw.accelerate_option->count() > 0) s.accelerate_to_bpm = raw.accelerate_to_bpm;
+  if (raw.seed < 0) throw UsageError("--seed must not be negative");
+  if (raw.set_option->count() > 0) {
+    if (raw.set_count < 1 || raw.set_count > 1000)
+      throw UsageError("--set needs a count between 1 and 1000");
+    r.set_count = int(raw.set_count);
   }
-  if (r.out.empty()) throw BadArguments("--out DIR is required");
-  if (r.demo && r.set_count > 0) throw BadArguments("--demo and --set cannot be combined");
-  return r;
+  if (raw.seed_option->count() > 0) {
+    s.seed = uint64_t(raw.seed);
+    r.seed_given = true;
+  }
+  r.duration_given = raw.duration_option->count() > 0;
+  if (raw.gaps_option->count() > 0) s.gaps = int(std::clamp(raw.gaps, -1ll, 1000000ll));
+  if (raw.decoys_option->count() > 0) s.dance.decoys = int(std::clamp(raw.decoys, -2ll, 1000000ll));
+  if (!raw.gap_length.empty()) {
+    const auto [min, max] = split_range("--gap-length", raw.gap_length, "seconds");
+    s.gap_min_s = parse_number("--gap-length", min);
+    s.gap_max_s = parse_number("--gap-length", max);
+  }
+  if (!raw.phrase.empty()) {
+    const auto [min, max] = split_range("--phrase", raw.phrase, "beats");
+    s.dance.phrase_min_beats = int(std::clamp(parse_integer("--phrase", min), -1ll, 1000ll));
+    s.dance.phrase_max_beats = int(std::clamp(parse_integer("--phrase", max), -1ll, 1000ll));
+  }
+  if (!raw.intro_kind.empty())
+    s.intro = raw.intro_kind == "drone" ? synth::IntroKind::Drone : synth::IntroKind::Silence;
+  if (raw.no_drums) s.drums = false;
+  if (raw.no_offbeats) s.offbeat_notes = false;
+  if (raw.format == "c3d") r.format = synth::MotionFormat::C3d;
+  if (raw.format == "bvh") r.format = synth::MotionFormat::Bvh;
+  if (r.out.empty()) throw UsageError("--out DIR is required");
+  if (r.demo && r.set_count > 0) throw UsageError("--demo and --set cannot be combined");
 }
 
 // The session the application opens on the demo: the music, the motion, and the true key poses
@@ -232,24 +253,14 @@ int write_set(const SynthRequest& r) {
   return kExitOk;
 }
 
-}  // namespace
-
-int synth_command(const std::vector<std::string>& args) {
-  for (const std::string& a : args)
-    if (a == "--help" || a == "-h") {
-      std::cout << kSynthUsage;
-      return kExitOk;
-    }
-  SynthRequest request;
+int run_synth(SynthRequest& request, const RawOptions& raw) {
   try {
-    request = parse_request(args);
+    finish(request, raw);
     if (request.set_count == 0) synth::validate(request.settings);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "keypose synth: " << e.what() << "\n";
-    return kExitBadArguments;
-  } catch (const BadArguments& e) {
-    std::cerr << "keypose synth: " << e.what() << "\n";
-    return kExitBadArguments;
+    return usage_failure(kName, e.what());
+  } catch (const UsageError& e) {
+    return usage_failure(kName, e.what());
   }
   try {
     if (request.set_count > 0) return write_set(request);
@@ -258,13 +269,26 @@ int synth_command(const std::vector<std::string>& args) {
     if (request.demo) write_demo_session(p, files);
     if (!request.quiet) std::cout << summary(p, files);
   } catch (const FileError& e) {
-    std::cerr << "keypose synth: " << e.what() << "\n";
+    std::cerr << kName << ": " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "keypose synth: " << e.what() << "\n";
+    std::cerr << kName << ": " << e.what() << "\n";
     return kExitBadArguments;
   }
   return kExitOk;
+}
+
+}  // namespace
+
+Command add_synth_command(CLI::App& keypose) {
+  CLI::App* cmd = keypose.add_subcommand(
+      "synth",
+      "Write a synthetic performance (music.wav, motion.c3d/.bvh and truth.json with the true "
+      "beats and key poses), a demo session, or a whole generated set for measurements.");
+  auto request = std::make_shared<SynthRequest>();
+  auto raw = std::make_shared<RawOptions>();
+  add_synth_options(*cmd, *request, *raw);
+  return {cmd, [request, raw] { return run_synth(*request, *raw); }};
 }
 
 }  // namespace kp::cli

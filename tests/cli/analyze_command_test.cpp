@@ -205,7 +205,7 @@ TEST_F(AnalyzeCommand, LongInputsReportProgressOnStderr) {
 
 TEST_F(AnalyzeCommand, BadArgumentsExitTwoWithOneLine) {
   expect_failure({"analyze"}, 2, "--motion");
-  expect_failure({"analyze", "--motion"}, 2, "needs a value");
+  expect_failure({"analyze", "--motion"}, 2, "--motion");
   expect_failure({"analyze", "--motion", kMacarena, "--colour", "red"}, 2, "--colour");
   expect_failure({"analyze", "--motion", kMacarena, "--method", "best"}, 2, "--method");
   expect_failure({"analyze", "--motion", kMacarena, "--tempo", "fast"}, 2, "--tempo");

@@ -102,10 +102,9 @@ TEST_F(ExportCommand, FromAnAnalysisFile) {
 TEST_F(ExportCommand, BadArgumentsAndBadInput) {
   const std::string out = (dir_ / "x.csv").string();
   expect_failure({"--session", session_path_, "--format", "csv"}, 2, "--out is required");
-  expect_failure({"--session", session_path_, "--format", "xls", "--out", out}, 2,
-                 "--format must be one of");
+  expect_failure({"--session", session_path_, "--format", "xls", "--out", out}, 2, "--format");
   expect_failure({"--format", "csv", "--out", out}, 2, "give one of --session and --analysis");
-  expect_failure({"--session", session_path_, "--bogus", "1"}, 2, "unknown argument");
+  expect_failure({"--session", session_path_, "--bogus", "1"}, 2, "--bogus");
   expect_failure({"--session", (dir_ / "none.json").string(), "--format", "csv", "--out", out}, 1,
                  "none.json: cannot open");
   std::ofstream(dir_ / "bad.json") << "{\"schema\": \"keypose.session/9\"}";

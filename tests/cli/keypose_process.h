@@ -2,6 +2,7 @@
 // Runs the real `keypose` binary (KP_BIN_DIR/keypose) as a subprocess, as scripts do, and
 // captures its exit status, stdout and stderr.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -67,12 +68,17 @@ class CommandTest : public ::testing::Test {
 protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    // The process id keeps two runs of the suite (two worktrees on one machine) apart.
     dir_ = std::filesystem::temp_directory_path() /
-           ("kp_cli_" + std::string(info->test_suite_name())) / info->name();
+           ("kp_cli_" + std::to_string(::getpid()) + "_" + info->test_suite_name()) / info->name();
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
+  void TearDown() override {
+    std::filesystem::remove_all(dir_);
+    std::error_code ignored;  // the suite's folder, once its last test is gone
+    std::filesystem::remove(dir_.parent_path(), ignored);
+  }
   virtual ProcessResult run(const std::vector<std::string>& args) {
     return run_keypose(args, dir_ / "io");
   }

@@ -1,0 +1,88 @@
+// `keypose --help`, `--version` and every command's --help as a subprocess: exit status 0, the
+// text on stdout and nothing on stderr; and the contract for arguments CLI11 refuses (its own
+// exit codes are 100 and up): status 2 with one line on stderr naming the command.
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "keypose_process.h"
+
+namespace kp {
+namespace {
+
+class Help : public test::CommandTest {
+protected:
+  // Runs `args`, expects success with the text on stdout only, and returns it.
+  std::string help_of(const std::vector<std::string>& args) {
+    const auto r = run(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    return r.out;
+  }
+};
+
+const std::vector<std::string> kCommands = {"analyze", "evaluate", "export", "synth"};
+
+TEST_F(Help, TopLevelListsEveryCommand) {
+  for (const char* flag : {"--help", "-h"}) {
+    const std::string out = help_of({flag});
+    EXPECT_NE(out.find("Usage: keypose"), std::string::npos) << out;
+    for (const std::string& c : kCommands) EXPECT_NE(out.find(c), std::string::npos) << c;
+    EXPECT_NE(out.find("Exit status"), std::string::npos) << out;
+  }
+}
+
+TEST_F(Help, VersionNamesTheProgram) {
+  const std::string out = help_of({"--version"});
+  EXPECT_EQ(out.rfind("keypose ", 0), 0u) << out;
+  EXPECT_EQ(out.back(), '\n');
+}
+
+TEST_F(Help, EveryCommandDescribesItsOptions) {
+  const std::map<std::string, std::vector<std::string>> options = {
+      {"analyze",
+       {"--audio", "--motion", "--skeleton", "--offset", "--method", "--tempo", "--first-beat",
+        "--params", "--out"}},
+      {"evaluate", {"--analysis", "--reference", "--tolerance", "--json"}},
+      {"export", {"--session", "--analysis", "--format", "--out", "--lang", "c3d-events"}},
+      {"synth", {"--out", "--seed", "--duration", "--bpm", "--fps", "--drift", "--set"}}};
+  for (const std::string& c : kCommands) {
+    const std::string out = help_of({c, "--help"});
+    EXPECT_NE(out.find("Usage: keypose " + c), std::string::npos) << out;
+    for (const std::string& o : options.at(c)) EXPECT_NE(out.find(o), std::string::npos) << c << o;
+    // Help wins over missing required options and over the other arguments.
+    EXPECT_EQ(help_of({c, "--out", "x", "-h"}), out) << c;
+  }
+}
+
+TEST_F(Help, ParseErrorsExitTwoWithOneLineNamingTheCommand) {
+  expect_failure({}, 2, "keypose: give a command: analyze, evaluate, export or synth");
+  expect_failure({"frobnicate"}, 2, "unknown command 'frobnicate'");
+  expect_failure({"--frobnicate"}, 2, "--frobnicate");
+  for (const std::string& c : kCommands) {
+    const auto r = expect_failure({c, "--no-such-option"}, 2, "--no-such-option");
+    EXPECT_EQ(r.err.rfind("keypose " + c + ": ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("(try keypose " + c + " --help)"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  // A value missing, one that is not a number, one not in the list, one out of range.
+  expect_failure({"analyze", "--audio"}, 2, "--audio");
+  expect_failure({"evaluate", "--analysis", "a.json", "--reference", "r.csv", "--tolerance", "x"},
+                 2, "--tolerance");
+  expect_failure({"evaluate", "--analysis", "a.json", "--reference", "r.csv", "--tolerance", "nan"},
+                 2, "--tolerance");
+  expect_failure({"export", "--session", "s.json", "--format", "xls", "--out", "o"}, 2, "xls");
+  expect_failure({"analyze", "--motion", "m.c3d", "--offset", "4000"}, 2, "--offset");
+  expect_failure({"synth", "--out", "o", "--set", "0"}, 2, "--set");
+  expect_failure({"evaluate", "--reference", "r.csv"}, 2, "--analysis is required");
+}
+
+TEST_F(Help, NegativeNumbersAreValuesNotOptions) {
+  // --offset -1.5 reaches the command (which then fails on the missing file, status 1).
+  const auto r = expect_failure(
+      {"analyze", "--motion", (dir_ / "none.c3d").string(), "--offset", "-1.5"}, 1, "none.c3d");
+  EXPECT_TRUE(r.out.empty());
+}
+
+}  // namespace
+}  // namespace kp
