@@ -42,7 +42,10 @@ target_link_libraries(keypose_ui PUBLIC keypose_ui_skeleton keypose_ui_review ke
 
 # Translations: the build runs lupdate whenever a source changes (so the .ts files stay complete
 # and up to date), then lrelease; the .qm files are embedded under :/i18n. Nothing runs when no
-# source changed, so a rebuild with no change is a no-op.
+# source changed, so a rebuild with no change is a no-op. lupdate rewrites the .ts, so the .ts is
+# not an input of its own step (ninja would then find that step out of date on every build): a
+# stamp file stands for "lupdate ran", and lrelease depends on the stamp and on the .ts (which a
+# translator edits by hand).
 file(GLOB KP_TS_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/translations/*.ts)
 file(GLOB KP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 set(KP_QRC_ENTRIES "")
@@ -50,14 +53,19 @@ set(KP_QM_FILES "")
 foreach(ts ${KP_TS_FILES})
   get_filename_component(base ${ts} NAME_WE)
   set(qm ${CMAKE_CURRENT_BINARY_DIR}/i18n/${base}.qm)
-  add_custom_command(OUTPUT ${qm}
+  set(stamp ${CMAKE_CURRENT_BINARY_DIR}/i18n/${base}.lupdate-stamp)
+  add_custom_command(OUTPUT ${stamp}
     # The include paths let lupdate read each class's header ("timeline/x.h"), so that its
     # context is the class's full name (kp::ui::X), the one tr() looks up at run time.
     COMMAND Qt6::lupdate -silent -no-obsolete -locations none -I ${CMAKE_CURRENT_SOURCE_DIR}
             -I ${CMAKE_SOURCE_DIR}/core ${KP_UI_ALL} ${KP_APP_SOURCES} -ts ${ts}
+    COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
+    DEPENDS ${KP_UI_ALL} ${KP_APP_SOURCES}
+    COMMENT "Translations: lupdate for ${base}")
+  add_custom_command(OUTPUT ${qm}
     COMMAND Qt6::lrelease -silent ${ts} -qm ${qm}
-    DEPENDS ${KP_UI_ALL} ${KP_APP_SOURCES} ${ts}
-    COMMENT "Translations: lupdate and lrelease for ${base}")
+    DEPENDS ${stamp} ${ts}
+    COMMENT "Translations: lrelease for ${base}")
   list(APPEND KP_QM_FILES ${qm})
   string(APPEND KP_QRC_ENTRIES "    <file>${base}.qm</file>\n")
 endforeach()
