@@ -28,12 +28,22 @@ kp_install_dependencies() {
     "${missing[@]}" >&2
 }
 
-# Configures (once) and builds into the given folder. Extra arguments go to cmake's configure.
+# Configures and builds into the given folder. Extra arguments go to cmake's configure. The
+# folder remembers the arguments it was configured with (.kp-build-flags): when they differ (CI=true
+# or --sanitize on an existing build/), it is configured afresh with the new ones, so no old
+# flag silently stays; with the same ones nothing is reconfigured.
 kp_build() {
   local dir=$1
   shift
-  if [[ ! -f "$dir/build.ninja" ]]; then
-    cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >&2 || return 1
+  local wanted="-G Ninja -DCMAKE_BUILD_TYPE=Release $*"
+  local cached=""
+  [[ -f "$dir/.kp-build-flags" ]] && cached=$(<"$dir/.kp-build-flags")
+  if [[ ! -f "$dir/build.ninja" || "$cached" != "$wanted" ]]; then
+    local fresh=()
+    [[ -f "$dir/CMakeCache.txt" ]] && fresh=(--fresh)
+    [[ -f "$dir/CMakeCache.txt" ]] && echo "kp_build: configuring $dir afresh for: $wanted" >&2
+    cmake "${fresh[@]}" -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >&2 || return 1
+    printf '%s' "$wanted" >"$dir/.kp-build-flags"
   fi
   cmake --build "$dir" --parallel "$(nproc)" >&2
 }
