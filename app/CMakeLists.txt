@@ -14,3 +14,9 @@ if(KP_BUILD_UI)
   target_link_libraries(keypose-studio PRIVATE keypose_ui)
   install(TARGETS keypose-studio RUNTIME DESTINATION bin)
 endif()
+
+# The manual pages of both programs (docs/man; tests/cli/help_test.cpp keeps them in step with
+# the --help texts).
+include(GNUInstallDirs)
+install(FILES ${CMAKE_SOURCE_DIR}/docs/man/keypose.1 ${CMAKE_SOURCE_DIR}/docs/man/keypose-studio.1
+        DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

@@ -1,7 +1,9 @@
 // `keypose --help`, `--version` and every command's --help as a subprocess: exit status 0, the
 // text on stdout and nothing on stderr; and the contract for arguments CLI11 refuses (its own
 // exit codes are 100 and up): status 2 with one line on stderr naming the command.
+#include <filesystem>
 #include <map>
+#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -52,6 +54,26 @@ TEST_F(Help, EveryCommandDescribesItsOptions) {
     for (const std::string& o : options.at(c)) EXPECT_NE(out.find(o), std::string::npos) << c << o;
     // Help wins over missing required options and over the other arguments.
     EXPECT_EQ(help_of({c, "--out", "x", "-h"}), out) << c;
+  }
+}
+
+// Every option a --help text names is described in the manual page (docs/man/keypose.1), where
+// roff writes each '-' as "\-".
+TEST_F(Help, TheManualPageDescribesEveryOptionOfTheHelp) {
+  const std::string man =
+      test::read_text(std::filesystem::path(KP_SOURCE_DIR) / "docs/man/keypose.1");
+  ASSERT_FALSE(man.empty());
+  std::vector<std::vector<std::string>> helps = {{"--help"}};
+  for (const std::string& c : kCommands) helps.push_back({c, "--help"});
+  for (const auto& args : helps) {
+    const std::string out = help_of(args);
+    const std::regex option("--[a-z0-9][a-z0-9-]*");
+    for (auto it = std::sregex_iterator(out.begin(), out.end(), option);
+         it != std::sregex_iterator(); ++it) {
+      std::string roff;
+      for (char ch : it->str()) roff += ch == '-' ? std::string("\\-") : std::string(1, ch);
+      EXPECT_NE(man.find(roff), std::string::npos) << args[0] << ": " << it->str();
+    }
   }
 }
 
