@@ -1,9 +1,15 @@
-// `keypose-studio`: the desktop application. All the work is in keypose_ui.
+// `keypose-studio`: the desktop application. All the work is in keypose_ui. The command line is
+// parsed before the QApplication exists, so --help and --version need no display.
 #include <QApplication>
+#include <QFile>
 
 #include "studio_launcher.h"
 
 int main(int argc, char** argv) {
+  QStringList arguments;
+  for (int i = 0; i < argc; ++i) arguments << QFile::decodeName(argv[i]);
+  kp::ui::StudioArguments parsed;
+  if (const auto done = kp::ui::parse_studio_arguments(arguments, parsed)) return *done;
   QApplication app(argc, argv);
-  return kp::ui::run_studio(app);
+  return kp::ui::run_studio(app, parsed);
 }
