@@ -10,7 +10,7 @@
 #include "studio_launcher.h"
 #include "synthetic_performance.h"
 #include "workspace/message_banner.h"
-#include "workspace/open_performance.h"
+#include "review_session.h"
 
 using namespace kp::ui;
 
@@ -74,9 +74,9 @@ private slots:
     QSignalSpy finished(&window, &MainWindow::analysisFinished);
     open_studio_files(window, parsed);
     // The .c3d is the motion, not a session ("not valid JSON"); the .wav is the music.
-    QCOMPARE(window.performance()->motionPath(), perf.motion);
-    QCOMPARE(window.performance()->musicPath(), perf.music);
-    QVERIFY(window.performance()->sessionPath().isEmpty());
+    QCOMPARE(window.session()->motionPath(), perf.motion);
+    QCOMPARE(window.session()->musicPath(), perf.music);
+    QVERIFY(window.session()->path().isEmpty());
     QVERIFY2(finished.wait(120000), "the analysis never finished");
     QVERIFY(window.snapshot() && window.snapshot()->motion && window.snapshot()->audio);
   }
@@ -88,9 +88,9 @@ private slots:
     MainWindow window;
     window.setProperty("noDialogs", true);
     open_studio_files(window, parsed);
-    QCOMPARE(window.performance()->motionPath(), perf.motion);
-    QVERIFY(window.performance()->musicPath().isEmpty());
-    QVERIFY(window.performance()->sessionPath().isEmpty());
+    QCOMPARE(window.session()->motionPath(), perf.motion);
+    QVERIFY(window.session()->musicPath().isEmpty());
+    QVERIFY(window.session()->path().isEmpty());
   }
 };
 
