@@ -718,12 +718,20 @@
         <translation>書き出し(&amp;E)</translation>
     </message>
     <message>
+        <source>Include &amp;rejected key poses</source>
+        <translation>却下したキーポーズも含める(&amp;R)</translation>
+    </message>
+    <message>
+        <source>List rejected key poses too, marked as rejected, in CSV, JSON, Audacity and ELAN</source>
+        <translation>CSV、JSON、Audacity、ELAN に却下したキーポーズも「却下」の印を付けて書き出します</translation>
+    </message>
+    <message>
         <source>Key poses as &amp;CSV...</source>
         <translation>キーポーズを CSV で(&amp;C)...</translation>
     </message>
     <message>
-        <source>Write the active key poses as a CSV table</source>
-        <translation>有効なキーポーズを CSV の表として書き出します</translation>
+        <source>Write the key poses and their review status as a CSV table</source>
+        <translation>キーポーズと確認状態を CSV の表として書き出します</translation>
     </message>
     <message>
         <source>Key poses as &amp;JSON...</source>
@@ -738,8 +746,8 @@
         <translation>Audacity のラベル(&amp;A)...</translation>
     </message>
     <message>
-        <source>Write the active key poses as an Audacity label track</source>
-        <translation>有効なキーポーズを Audacity のラベルトラックとして書き出します</translation>
+        <source>Write the key poses as an Audacity label track</source>
+        <translation>キーポーズを Audacity のラベルトラックとして書き出します</translation>
     </message>
     <message>
         <source>&amp;ELAN .eaf...</source>

@@ -59,12 +59,11 @@ struct ExportLabel {
 };
 constexpr ExportLabel kExportLabels[] = {
     {ReviewExport::Csv, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Key poses as &CSV..."),
-     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the active key poses as a CSV table")},
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the key poses and their review status as a CSV table")},
     {ReviewExport::Json, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Key poses as &JSON..."),
      QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the whole review and the parameters as JSON")},
     {ReviewExport::Audacity, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "&Audacity labels..."),
-     QT_TRANSLATE_NOOP("kp::ui::MainWindow",
-                       "Write the active key poses as an Audacity label track")},
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the key poses as an Audacity label track")},
     {ReviewExport::Elan, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "&ELAN .eaf..."),
      QT_TRANSLATE_NOOP("kp::ui::MainWindow",
                        "Write the key poses and beats as ELAN tiers linked to the music")},
@@ -102,6 +101,7 @@ struct MainWindow::Menus {
   QAction* import_reference = nullptr;
   QMenu* export_menu = nullptr;
   std::vector<QAction*> exports;  // in the order of kExportLabels
+  QAction* export_rejected = nullptr;  // checked: the key pose lists include the rejected ones
   QAction* preferences = nullptr;
   QAction* quit = nullptr;
   QAction* rerun = nullptr;
@@ -249,6 +249,11 @@ void MainWindow::buildMenus() {
   for (const ExportLabel& label : kExportLabels)
     m.exports.push_back(m.export_menu->addAction(
         QString(), this, [this, format = label.format] { exportDialog(format); }));
+  m.export_menu->addSeparator();
+  m.export_rejected = m.export_menu->addAction(QString());
+  m.export_rejected->setObjectName(QStringLiteral("exportIncludesRejected"));
+  m.export_rejected->setCheckable(true);
+  m.export_rejected->setChecked(true);
   m.file->addSeparator();
   m.preferences = m.file->addAction(QString(), this, &MainWindow::preferencesRequested);
   m.preferences->setShortcut(QKeySequence::Preferences);
@@ -326,6 +331,9 @@ void MainWindow::retranslate() {
     m.exports[i]->setText(tr(kExportLabels[i].text));
     m.exports[i]->setToolTip(tr(kExportLabels[i].tip));
   }
+  m.export_rejected->setText(tr("Include &rejected key poses"));
+  m.export_rejected->setToolTip(
+      tr("List rejected key poses too, marked as rejected, in CSV, JSON, Audacity and ELAN"));
   m.preferences->setText(tr("&Preferences..."));
   m.quit->setText(tr("&Quit"));
   m.view->setTitle(tr("&View"));
@@ -398,6 +406,7 @@ bool MainWindow::exportReview(ReviewExport format, const QString& path) {
   inputs.source = {session.music_path, session.motion_path, session.offset_s};
   inputs.clip = snapshot_ ? snapshot_->motion.get() : nullptr;
   inputs.timeline = timeline_;
+  inputs.options.include_rejected = menus_->export_rejected->isChecked();
   inputs.title = QFileInfo(session_->path()).completeBaseName().toStdString();
   // The sheet in the interface's language: the translation says which.
   inputs.language = tr("en", "language code of the key pose sheet: en or ja").toStdString();

@@ -53,7 +53,14 @@ std::string format_decimal(double value, int decimals) {
   return out;
 }
 
-std::string key_poses_csv(const AnnotationDocument& d) {
+std::vector<KeyPose> exported_key_poses(const AnnotationDocument& d, const ExportOptions& options) {
+  std::vector<KeyPose> out;
+  for (const KeyPose& k : d.key_poses())
+    if (options.include_rejected || k.active()) out.push_back(k);
+  return out;
+}
+
+std::string key_poses_csv(const AnnotationDocument& d, const ExportOptions& options) {
   std::string out;
   out += "# Keypose Studio key poses (columns: docs/export-formats.md)\n";
   out += "# program_version: " + std::string(kProgramVersion) + "\n";
@@ -63,8 +70,7 @@ std::string key_poses_csv(const AnnotationDocument& d) {
   out += "# frame_rate: " + format_decimal(d.frame_rate, 3) + "\n";
   out += "# parameters: " + d.provenance.parameters.dump() + "\n";
   out += "id,time_s,frame,status,detected_time_s,parts,note\n";
-  for (const KeyPose& k : d.key_poses()) {
-    if (!k.active()) continue;
+  for (const KeyPose& k : exported_key_poses(d, options)) {
     const int frame = d.frame_of(k.time_s);
     out += std::to_string(k.id) + "," + format_decimal(k.time_s, 6) + "," +
            (frame >= 0 ? std::to_string(frame) : std::string()) + "," +
@@ -75,10 +81,11 @@ std::string key_poses_csv(const AnnotationDocument& d) {
   return out;
 }
 
-std::string key_poses_json(const AnnotationDocument& d, const ExportSource& source) {
+std::string key_poses_json(const AnnotationDocument& d, const ExportSource& source,
+                           const ExportOptions& options) {
   using ordered = nlohmann::ordered_json;
   ordered keyposes = ordered::array();
-  for (const KeyPose& k : d.key_poses()) {
+  for (const KeyPose& k : exported_key_poses(d, options)) {
     const int frame = d.frame_of(k.time_s);
     keyposes.push_back(
         {{"id", k.id},
@@ -122,10 +129,9 @@ std::string key_poses_json(const AnnotationDocument& d, const ExportSource& sour
   return j.dump(2) + "\n";
 }
 
-std::string audacity_labels(const AnnotationDocument& d) {
+std::string audacity_labels(const AnnotationDocument& d, const ExportOptions& options) {
   std::string out;
-  for (const KeyPose& k : d.key_poses()) {
-    if (!k.active()) continue;
+  for (const KeyPose& k : exported_key_poses(d, options)) {
     const std::string t = format_decimal(k.time_s, 6);
     std::string label = std::string(key_pose_status_key(k.status));
     if (!k.note.empty()) label += ": " + one_line(k.note);
@@ -134,15 +140,17 @@ std::string audacity_labels(const AnnotationDocument& d) {
   return out;
 }
 
-void write_key_poses_csv(const std::string& path, const AnnotationDocument& d) {
-  write_text_atomically(path, key_poses_csv(d));
+void write_key_poses_csv(const std::string& path, const AnnotationDocument& d,
+                         const ExportOptions& options) {
+  write_text_atomically(path, key_poses_csv(d, options));
 }
 void write_key_poses_json(const std::string& path, const AnnotationDocument& d,
-                          const ExportSource& source) {
-  write_text_atomically(path, key_poses_json(d, source));
+                          const ExportSource& source, const ExportOptions& options) {
+  write_text_atomically(path, key_poses_json(d, source, options));
 }
-void write_audacity_labels(const std::string& path, const AnnotationDocument& d) {
-  write_text_atomically(path, audacity_labels(d));
+void write_audacity_labels(const std::string& path, const AnnotationDocument& d,
+                           const ExportOptions& options) {
+  write_text_atomically(path, audacity_labels(d, options));
 }
 
 }  // namespace kp

@@ -4,9 +4,12 @@
 // .eaf. Numbers always use '.' as the decimal point whatever the locale; the output depends
 // only on its inputs (no export date), so golden files can check it byte for byte.
 //
-// Exported key poses are the active ones (rejected are left out), except in JSON, which keeps the
-// whole review (status "rejected" included; readers skip them, as core/eval does).
+// Every key pose is exported with its status, rejected ones included (a status column in CSV and
+// JSON, the status in the Audacity label and the ELAN annotation value), so the file keeps the
+// whole review; ExportOptions::include_rejected = false leaves them out. Readers that want the
+// master's key poses skip "rejected", as core/eval's reference readers do.
 #include <string>
+#include <vector>
 
 #include "annotation/annotation_document.h"
 
@@ -19,21 +22,34 @@ struct ExportSource {
   double offset_s = 0.0;  // audio time = motion time + offset
 };
 
-std::string key_poses_csv(const AnnotationDocument& document);
-std::string key_poses_json(const AnnotationDocument& document, const ExportSource& source);
-std::string audacity_labels(const AnnotationDocument& document);
+// What to write, where the formats allow a choice.
+struct ExportOptions {
+  bool include_rejected = true;  // false: only the active key poses
+};
+
+// The key poses an export writes, in time order.
+std::vector<KeyPose> exported_key_poses(const AnnotationDocument& document,
+                                        const ExportOptions& options);
+
+std::string key_poses_csv(const AnnotationDocument& document, const ExportOptions& options = {});
+std::string key_poses_json(const AnnotationDocument& document, const ExportSource& source,
+                           const ExportOptions& options = {});
+std::string audacity_labels(const AnnotationDocument& document, const ExportOptions& options = {});
 // The key poses as intervals [t, t + 40 ms] (ELAN has no points; shortened so that neighbours
 // never overlap) on tier "keyposes", the beats on tier "beats". Times are the motion clock; the
 // music's TIME_ORIGIN carries the offset, so ELAN plays the music in step.
-std::string elan_eaf(const AnnotationDocument& document, const ExportSource& source);
+std::string elan_eaf(const AnnotationDocument& document, const ExportSource& source,
+                     const ExportOptions& options = {});
 
 // Each writes its text atomically; FileError on failure.
-void write_key_poses_csv(const std::string& path, const AnnotationDocument& document);
+void write_key_poses_csv(const std::string& path, const AnnotationDocument& document,
+                         const ExportOptions& options = {});
 void write_key_poses_json(const std::string& path, const AnnotationDocument& document,
-                          const ExportSource& source);
-void write_audacity_labels(const std::string& path, const AnnotationDocument& document);
+                          const ExportSource& source, const ExportOptions& options = {});
+void write_audacity_labels(const std::string& path, const AnnotationDocument& document,
+                           const ExportOptions& options = {});
 void write_elan_eaf(const std::string& path, const AnnotationDocument& document,
-                    const ExportSource& source);
+                    const ExportSource& source, const ExportOptions& options = {});
 
 // '.'-decimal fixed notation with `decimals` digits, independent of the C and C++ locales.
 std::string format_decimal(double value, int decimals);

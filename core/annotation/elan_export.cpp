@@ -58,10 +58,11 @@ std::vector<Interval> point_intervals(const std::vector<std::pair<double, std::s
 
 }  // namespace
 
-std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source) {
+std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source,
+                     const ExportOptions& options) {
   std::vector<std::pair<double, std::string>> key_poses, beats;
-  for (const KeyPose& k : d.key_poses()) {
-    if (!k.active() || k.time_s < 0) continue;  // ELAN times are not negative
+  for (const KeyPose& k : exported_key_poses(d, options)) {
+    if (k.time_s < 0) continue;  // ELAN times are not negative
     std::string value(key_pose_status_key(k.status));
     if (!k.note.empty()) value += ": " + k.note;
     key_poses.emplace_back(k.time_s, value);
@@ -127,8 +128,8 @@ std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source) {
 }
 
 void write_elan_eaf(const std::string& path, const AnnotationDocument& d,
-                    const ExportSource& source) {
-  write_text_atomically(path, elan_eaf(d, source));
+                    const ExportSource& source, const ExportOptions& options) {
+  write_text_atomically(path, elan_eaf(d, source, options));
 }
 
 }  // namespace kp

@@ -10,19 +10,19 @@ namespace {
 using Written = std::vector<std::string>;
 
 Written csv(const std::string& path, const ExportInputs& in) {
-  write_key_poses_csv(path, *in.document);
+  write_key_poses_csv(path, *in.document, in.options);
   return {path};
 }
 Written json(const std::string& path, const ExportInputs& in) {
-  write_key_poses_json(path, *in.document, in.source);
+  write_key_poses_json(path, *in.document, in.source, in.options);
   return {path};
 }
 Written audacity(const std::string& path, const ExportInputs& in) {
-  write_audacity_labels(path, *in.document);
+  write_audacity_labels(path, *in.document, in.options);
   return {path};
 }
 Written eaf(const std::string& path, const ExportInputs& in) {
-  write_elan_eaf(path, *in.document, in.source);
+  write_elan_eaf(path, *in.document, in.source, in.options);
   return {path};
 }
 Written c3d_events(const std::string& path, const ExportInputs& in) {
@@ -42,9 +42,9 @@ Written sheet(const std::string& path, const ExportInputs& in) {
 }
 
 constexpr ExportFormat kFormats[] = {
-    {"csv", "csv", false, false, false, "the active key poses as a CSV table", csv},
+    {"csv", "csv", false, false, false, "the key poses with their status as a CSV table", csv},
     {"json", "json", false, false, false, "the whole review and the parameters as JSON", json},
-    {"audacity", "txt", false, false, false, "the active key poses as an Audacity label track",
+    {"audacity", "txt", false, false, false, "the key poses with their status as an Audacity label track",
      audacity},
     {"eaf", "eaf", false, false, false, "key poses and beats as ELAN tiers linked to the music",
      eaf},

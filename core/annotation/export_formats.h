@@ -20,6 +20,7 @@ struct ExportInputs {
   const MotionClip* clip = nullptr;  // the capture: required by some formats, used by others
   std::string title;                 // of the key pose sheet; "" = "Key poses"
   std::string language = "en";       // of the key pose sheet: "en" or "ja"
+  ExportOptions options;             // rejected key poses in the key pose lists, or not
 };
 
 struct ExportFormat {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "annotation/key_pose_status_style.h"
 #include "annotation/pdf_writer.h"
 #include "annotation/reference_import.h"
 #include "annotation/stick_figure.h"
@@ -55,40 +56,31 @@ const Labels kJapanese = {"キーポーズ一覧",
                           {"番号", "姿勢", "時刻 (秒)", "フレーム", "状態", "部位", "メモ"},
                           {"未確認", "承認", "移動", "却下", "追加"}};
 
-PdfColor status_color(KeyPoseStatus s) {
-  switch (s) {
-    case KeyPoseStatus::Accepted:
-      return {0.10, 0.60, 0.20};
-    case KeyPoseStatus::Moved:
-      return {0.10, 0.35, 0.85};
-    case KeyPoseStatus::Rejected:
-      return {0.85, 0.15, 0.15};
-    case KeyPoseStatus::Added:
-      return {0.95, 0.55, 0.05};
-    default:
-      return {0.45, 0.45, 0.45};
-  }
+PdfColor pdf_color(StatusRgb c) {
+  return {c.r / 255.0, c.g / 255.0, c.b / 255.0};
 }
 
-// Each status has its own shape as well as its colour, so the sheet reads in black and white.
+// The status's mark as core/annotation/key_pose_status_style.h draws it everywhere: its own shape
+// as well as its colour, so the sheet reads in black and white.
 void marker(PdfWriter& pdf, KeyPoseStatus s, double x, double y, double r) {
-  pdf.set_stroke(status_color(s));
-  pdf.set_fill(status_color(s));
+  const KeyPoseStatusStyle& style = key_pose_status_style(s);
+  pdf.set_stroke(pdf_color(style.colour));
+  pdf.set_fill(pdf_color(style.fill));
   pdf.set_line_width(1.2);
-  switch (s) {
-    case KeyPoseStatus::Detected:
-      pdf.circle(x, y, r, false, true);
+  switch (style.shape) {
+    case StatusMarkShape::Ring:  // filled white
+    case StatusMarkShape::Disc:
+      pdf.circle(x, y, r, true, true);
       break;
-    case KeyPoseStatus::Accepted:
-      pdf.circle(x, y, r, true, false);
+    case StatusMarkShape::Diamond:
+      pdf.polygon({{x, y - r * 1.15}, {x + r * 1.15, y}, {x, y + r * 1.15}, {x - r * 1.15, y}},
+                  true, true);
       break;
-    case KeyPoseStatus::Moved:
-      pdf.polygon({{x, y - r}, {x + r, y}, {x, y + r}, {x - r, y}}, true, false);
+    case StatusMarkShape::Square:
+      pdf.rect(x - r * 0.9, y - r * 0.9, r * 1.8, r * 1.8, true, true);
       break;
-    case KeyPoseStatus::Added:
-      pdf.polygon({{x, y - r}, {x + r, y + r}, {x - r, y + r}}, true, false);
-      break;
-    case KeyPoseStatus::Rejected:
+    case StatusMarkShape::Cross:
+      pdf.set_line_width(1.5);
       pdf.line(x - r, y - r, x + r, y + r);
       pdf.line(x - r, y + r, x + r, y - r);
       break;

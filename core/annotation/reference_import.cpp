@@ -101,9 +101,11 @@ ReferenceAnnotation read_elan_reference(const std::string& path, const std::stri
           throw FileError(path, "line " + std::to_string(a->line),
                           "annotation refers to an unknown time slot");
         if (!slot->second) continue;
-        ref.times_s.push_back(*slot->second);
         const auto values = a->children_named("ANNOTATION_VALUE");
-        ref.labels.push_back(values.empty() ? std::string() : values.front()->text);
+        std::string value = values.empty() ? std::string() : values.front()->text;
+        if (is_rejected_label(value)) continue;  // a reviewed export's rejected key pose
+        ref.times_s.push_back(*slot->second);
+        ref.labels.push_back(std::move(value));
       }
     }
   }

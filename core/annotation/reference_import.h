@@ -17,7 +17,8 @@ namespace kp {
 ReferenceAnnotation import_reference(const std::string& path);
 
 // ELAN: every ALIGNABLE_ANNOTATION of every tier (or only of `tier` when given), at the time of
-// its first time slot (TIME_ORDER's TIME_VALUE, milliseconds). Unaligned slots are skipped.
+// its first time slot (TIME_ORDER's TIME_VALUE, milliseconds). Unaligned slots are skipped, and so
+// are annotations whose value marks a rejected key pose (is_rejected_label, core/eval).
 ReferenceAnnotation read_elan_reference(const std::string& path, const std::string& tier = {});
 
 // The document's active key poses against its reference (empty score without one).

@@ -104,6 +104,51 @@ KeyPoseReference read_json(const std::string& path, const std::string& text) {
   return ref;
 }
 
+// One record of a delimited table (RFC 4180 quoting: "a ""b"", c" is one cell; a quoted cell may
+// span lines). Returns false at the end of the text; `line_no` counts the physical lines read.
+bool next_record(std::string_view text, std::size_t& at, char sep, int& line_no,
+                 std::vector<std::string>& cells) {
+  cells.clear();
+  if (at >= text.size()) return false;
+  ++line_no;
+  std::string cell;
+  bool quoted = false;
+  for (; at < text.size(); ++at) {
+    const char c = text[at];
+    if (quoted) {
+      if (c == '"' && at + 1 < text.size() && text[at + 1] == '"') {
+        cell += '"';
+        ++at;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        if (c == '\n') ++line_no;
+        cell += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == sep) {
+      cells.push_back(std::move(cell));
+      cell.clear();
+    } else if (c == '\n') {
+      ++at;
+      break;
+    } else if (c != '\r') {
+      cell += c;
+    }
+  }
+  cells.push_back(std::move(cell));
+  return true;
+}
+
+std::string header_name(std::string_view cell) {
+  std::string name;
+  for (char ch : cell)
+    if (!std::isspace(static_cast<unsigned char>(ch)))
+      name += char(std::tolower(static_cast<unsigned char>(ch)));
+  return name;
+}
+
 KeyPoseReference read_table(const std::string& path, const std::string& text) {
   KeyPoseReference ref;
   ref.format = "csv";
@@ -112,39 +157,39 @@ KeyPoseReference read_table(const std::string& path, const std::string& text) {
           ? '\t'
           : (text.find(';') != std::string::npos && text.find(',') == std::string::npos ? ';'
                                                                                         : ',');
-  std::istringstream in(text);
-  std::string line;
-  int column = -1, line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    const auto cells = split(line, sep);
+  std::vector<std::string> cells;
+  std::size_t at = 0;
+  int column = -1, status_column = -1, line_no = 0;
+  while (true) {
+    const int first_line = line_no + 1;
+    if (!next_record(text, at, sep, line_no, cells)) break;
+    if ((cells.size() == 1 && cells[0].empty()) || (!cells[0].empty() && cells[0][0] == '#'))
+      continue;
+    const std::string where = "line " + std::to_string(first_line);
     if (column < 0) {
-      for (std::size_t c = 0; c < cells.size() && column < 0; ++c) {
-        std::string name(cells[c]);
-        name.erase(
-            std::remove_if(
-                name.begin(), name.end(),
-                [](char ch) { return std::isspace(static_cast<unsigned char>(ch)) || ch == '"'; }),
-            name.end());
-        for (char& ch : name) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-        if (name == "time" || name == "time_s" || name == "seconds" || name == "t" ||
-            name == "time(s)")
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        const std::string name = header_name(cells[c]);
+        if (column < 0 && (name == "time" || name == "time_s" || name == "seconds" ||
+                           name == "t" || name == "time(s)"))
           column = int(c);
+        if (name == "status") status_column = int(c);
       }
       if (column >= 0) continue;  // that was the header
+      status_column = -1;
       for (std::size_t c = 0; c < cells.size() && column < 0; ++c)
         if (parse_number(cells[c])) column = int(c);
       if (column < 0) {
-        if (line_no == 1) continue;  // a header without a time column name: take the first number
-        throw FileError(path, "line " + std::to_string(line_no), "no numeric time column");
+        if (first_line == 1) continue;  // a header without a time column name: the first number
+        throw FileError(path, where, "no numeric time column");
       }
     }
-    const std::string where = "line " + std::to_string(line_no);
     if (column >= int(cells.size())) throw FileError(path, where, "missing the time column");
+    // A reviewed export lists rejected key poses too: they are not truth.
+    if (status_column >= 0 && status_column < int(cells.size()) &&
+        is_rejected_label(cells[status_column]))
+      continue;
     const auto t = parse_number(cells[column]);
-    if (!t) throw FileError(path, where, "'" + std::string(cells[column]) + "' is not a time");
+    if (!t) throw FileError(path, where, "'" + cells[column] + "' is not a time");
     check_time(path, where, *t);
     ref.times_s.push_back(*t);
   }
@@ -166,6 +211,7 @@ KeyPoseReference read_audacity(const std::string& path, const std::string& text)
     const std::string where = "line " + std::to_string(line_no);
     if (!t || (cells.size() >= 2 && !parse_number(cells[1])))
       throw FileError(path, where, "not an Audacity label (start<TAB>end<TAB>label)");
+    if (cells.size() >= 3 && is_rejected_label(cells[2])) continue;
     check_time(path, where, *t);
     ref.times_s.push_back(*t);
   }
@@ -173,6 +219,17 @@ KeyPoseReference read_audacity(const std::string& path, const std::string& text)
 }
 
 }  // namespace
+
+bool is_rejected_label(std::string_view label) {
+  while (!label.empty() && std::isspace(static_cast<unsigned char>(label.front())))
+    label.remove_prefix(1);
+  constexpr std::string_view kRejected = "rejected";
+  if (label.substr(0, kRejected.size()) != kRejected) return false;
+  label.remove_prefix(kRejected.size());
+  while (!label.empty() && std::isspace(static_cast<unsigned char>(label.back())))
+    label.remove_suffix(1);
+  return label.empty() || label.front() == ':';
+}
 
 KeyPoseReference read_keypose_reference(const std::string& path) {
   const std::string ext = lower_extension(path);

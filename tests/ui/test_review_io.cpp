@@ -1,7 +1,7 @@
 // The review's files in the workspace window, on a generated performance: File > Import reference
 // loads a CSV reference into the model (undoably) and the status bar shows the score that
-// score_keyposes computes on its own; File > Export > CSV writes one row per active key pose of
-// the model; an autosave recovers the review after it is lost.
+// score_keyposes computes on its own; File > Export > CSV writes one row per key pose of the model
+// (the rejected ones marked, or left out); an autosave recovers the review after it is lost.
 #include <QFile>
 #include <QImage>
 #include <QSignalSpy>
@@ -108,29 +108,49 @@ private slots:
     QVERIFY(window_->banner()->text().contains(QStringLiteral("broken.csv")));
   }
 
+  // The rows of a CSV export: its header's columns and each row's cells.
+  static QList<QList<QByteArray>> csvRows(const QString& path) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return {};
+    QList<QList<QByteArray>> rows;
+    for (const QByteArray& line : file.readAll().split('\n'))
+      if (!line.isEmpty() && !line.startsWith('#')) rows.push_back(line.split(','));
+    return rows;
+  }
+
+  // Every key pose, the rejected one marked; File > Export > Include rejected key poses unchecked,
+  // only the active ones.
   void csvExportHasTheModelsKeyPoses() {
     KeyPoseModel* model = window_->review();
-    model->rejectKeyPose(model->idAtRow(0));  // a rejected one is left out of the CSV
-    const QString path = dir_.filePath(QStringLiteral("out.csv"));
-    QVERIFY(window_->exportReview(ReviewExport::Csv, path));
-    QFile file(path);
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    QList<QByteArray> rows;
-    for (const QByteArray& line : file.readAll().split('\n'))
-      if (!line.isEmpty() && !line.startsWith('#')) rows.push_back(line);
-    QVERIFY(!rows.isEmpty());
-    const QList<QByteArray> header = rows.takeFirst().split(',');
-    const int id_column = header.indexOf("id"), time_column = header.indexOf("time_s");
-    QVERIFY(id_column >= 0 && time_column >= 0);
-    std::vector<const kp::KeyPose*> active;
-    for (const kp::KeyPose& k : model->document().key_poses())
-      if (k.status != kp::KeyPoseStatus::Rejected) active.push_back(&k);
-    QCOMPARE(rows.size(), qsizetype(active.size()));
-    for (qsizetype i = 0; i < rows.size(); ++i) {
-      const QList<QByteArray> cells = rows[i].split(',');
-      QCOMPARE(cells.value(id_column).toInt(), active[i]->id);
-      QVERIFY(std::abs(cells.value(time_column).toDouble() - active[i]->time_s) < 1e-6);
+    model->rejectKeyPose(model->idAtRow(0));
+    QAction* include_rejected = window_->findChild<QAction*>(QStringLiteral("exportIncludesRejected"));
+    QVERIFY(include_rejected && include_rejected->isChecked());
+    for (bool with_rejected : {true, false}) {
+      if (!with_rejected) include_rejected->trigger();  // as the user unticks it in the menu
+      QCOMPARE(include_rejected->isChecked(), with_rejected);
+      const QString path = dir_.filePath(QStringLiteral("out_%1.csv").arg(int(with_rejected)));
+      QVERIFY(window_->exportReview(ReviewExport::Csv, path));
+      QList<QList<QByteArray>> rows = csvRows(path);
+      QVERIFY(!rows.isEmpty());
+      const QList<QByteArray> header = rows.takeFirst();
+      const int id_column = header.indexOf("id"), time_column = header.indexOf("time_s");
+      const int status_column = header.indexOf("status");
+      QVERIFY(id_column >= 0 && time_column >= 0 && status_column >= 0);
+      std::vector<const kp::KeyPose*> expected;
+      for (const kp::KeyPose& k : model->document().key_poses())
+        if (with_rejected || k.status != kp::KeyPoseStatus::Rejected) expected.push_back(&k);
+      QCOMPARE(rows.size(), qsizetype(expected.size()));
+      int rejected_rows = 0;
+      for (qsizetype i = 0; i < rows.size(); ++i) {
+        QCOMPARE(rows[i].value(id_column).toInt(), expected[i]->id);
+        QVERIFY(std::abs(rows[i].value(time_column).toDouble() - expected[i]->time_s) < 1e-6);
+        QCOMPARE(rows[i].value(status_column),
+                 QByteArray(kp::key_pose_status_key(expected[i]->status).data()));
+        rejected_rows += rows[i].value(status_column) == "rejected";
+      }
+      QCOMPARE(rejected_rows, with_rejected ? 1 : 0);
     }
+    include_rejected->trigger();
   }
 
   void picturesSheetAndC3dAreWritten() {

@@ -1,8 +1,9 @@
 #include "skeleton/key_pose_thumbnail.h"
 
 #include <QPainter>
-#include <QPainterPath>
+#include <QPolygonF>
 
+#include "annotation/key_pose_status_style.h"
 #include "skeleton/pose_thumbnail_cache.h"
 #include "skeleton/skeleton_style.h"
 
@@ -46,20 +47,9 @@ QSize KeyPoseThumbnail::sizeHint() const {
 }
 
 QColor KeyPoseThumbnail::statusColour(std::optional<KeyPoseStatus> status) {
-  if (!status) return QColor(150, 150, 150);
-  switch (*status) {
-    case KeyPoseStatus::Detected:
-      return QColor(235, 170, 40);  // amber: still to review
-    case KeyPoseStatus::Accepted:
-      return QColor(50, 130, 240);  // blue
-    case KeyPoseStatus::Moved:
-      return QColor(170, 90, 235);  // violet
-    case KeyPoseStatus::Rejected:
-      return QColor(95, 95, 100);  // dark grey
-    case KeyPoseStatus::Added:
-      return QColor(40, 200, 220);  // cyan
-  }
-  return {};
+  if (!status) return QColor(150, 150, 150);  // a reference key pose
+  const StatusRgb c = key_pose_status_style(*status).colour;
+  return QColor(c.r, c.g, c.b);
 }
 
 QString KeyPoseThumbnail::statusName(KeyPoseStatus status) {
@@ -106,57 +96,37 @@ void KeyPoseThumbnail::paintEvent(QPaintEvent*) {
   if (status_) paintSymbol(painter, QRectF(inner.right() - kBadge, inner.top(), kBadge, kBadge));
 }
 
+// The status's mark (core/annotation/key_pose_status_style.h: the timeline lane and the PDF sheet
+// draw the same) on a white badge. Drawn as paths, so it never depends on the fonts installed.
 void KeyPoseThumbnail::paintSymbol(QPainter& painter, const QRectF& badge) const {
+  const KeyPoseStatusStyle& style = key_pose_status_style(*status_);
+  const QColor colour(style.colour.r, style.colour.g, style.colour.b);
+  const QColor fill(style.fill.r, style.fill.g, style.fill.b);
   painter.save();
-  painter.setPen(Qt::NoPen);
-  painter.setBrush(statusColour(status_));
+  painter.setPen(QPen(colour, 1));
+  painter.setBrush(Qt::white);
   painter.drawEllipse(badge);
-  // Drawn as paths rather than characters, so they never depend on the fonts installed.
   const QPointF c = badge.center();
-  const qreal r = badge.width() * 0.28;
-  QPainterPath path;
-  switch (*status_) {
-    case KeyPoseStatus::Detected: {
-      QFont font = painter.font();
-      font.setBold(true);
-      font.setPixelSize(int(badge.height() * 0.75));
-      path.addText(0, 0, font, QStringLiteral("?"));
-      path.translate(c - path.boundingRect().center());
-      painter.setBrush(Qt::black);
-      painter.drawPath(path);
-      painter.restore();
-      return;
-    }
-    case KeyPoseStatus::Accepted:
-      path.moveTo(c + QPointF(-r, 0));
-      path.lineTo(c + QPointF(-r / 3, r * 0.8));
-      path.lineTo(c + QPointF(r, -r * 0.8));
+  const qreal r = badge.width() * 0.27;
+  painter.setPen(QPen(colour, 2, Qt::SolidLine, Qt::RoundCap, Qt::MiterJoin));
+  painter.setBrush(fill);
+  switch (style.shape) {
+    case StatusMarkShape::Ring:
+    case StatusMarkShape::Disc:
+      painter.drawEllipse(c, r, r);
       break;
-    case KeyPoseStatus::Moved:  // a double-headed arrow
-      path.moveTo(c + QPointF(-r, 0));
-      path.lineTo(c + QPointF(r, 0));
-      for (qreal s : {-1.0, 1.0}) {
-        path.moveTo(c + QPointF(s * r * 0.4, -r * 0.6));
-        path.lineTo(c + QPointF(s * r, 0));
-        path.lineTo(c + QPointF(s * r * 0.4, r * 0.6));
-      }
+    case StatusMarkShape::Diamond:
+      painter.drawPolygon(QPolygonF({c + QPointF(0, -r * 1.2), c + QPointF(r * 1.2, 0),
+                                     c + QPointF(0, r * 1.2), c + QPointF(-r * 1.2, 0)}));
       break;
-    case KeyPoseStatus::Rejected:
-      path.moveTo(c + QPointF(-r, -r));
-      path.lineTo(c + QPointF(r, r));
-      path.moveTo(c + QPointF(-r, r));
-      path.lineTo(c + QPointF(r, -r));
+    case StatusMarkShape::Square:
+      painter.drawRect(QRectF(c - QPointF(r * 0.9, r * 0.9), QSizeF(r * 1.8, r * 1.8)));
       break;
-    case KeyPoseStatus::Added:
-      path.moveTo(c + QPointF(-r, 0));
-      path.lineTo(c + QPointF(r, 0));
-      path.moveTo(c + QPointF(0, -r));
-      path.lineTo(c + QPointF(0, r));
+    case StatusMarkShape::Cross:
+      painter.drawLine(c + QPointF(-r, -r), c + QPointF(r, r));
+      painter.drawLine(c + QPointF(-r, r), c + QPointF(r, -r));
       break;
   }
-  painter.setBrush(Qt::NoBrush);
-  painter.setPen(QPen(Qt::white, 2.2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-  painter.drawPath(path);
   painter.restore();
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // One thumbnail of the key pose gallery: the skeleton at a key pose's time, its time, and its
-// review status as a coloured frame AND a symbol (? detected, check accepted, arrows moved, cross
-// rejected, plus added). Status colours avoid red and green, which mean left and right here.
+// review status as a coloured frame AND the status's mark in a badge, both from the one table of
+// status styles (core/annotation/key_pose_status_style.h) that the timeline and the PDF sheet
+// use. Status colours avoid red and green, which mean left and right here.
 // Reference key poses have a plain grey frame and no symbol. A click (or Space) presses it.
 // The figure comes from the gallery's PoseThumbnailCache when the thumbnail first paints.
 #include <QAbstractButton>

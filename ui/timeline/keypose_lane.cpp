@@ -4,28 +4,34 @@
 
 #include <qcustomplot.h>
 
+#include "annotation/key_pose_status_style.h"
+
 namespace kp::ui {
 
 namespace {
 constexpr double kMarksRow = 1.0;
 constexpr double kReferenceRow = 0.0;
 
+QColor qt_colour(StatusRgb c) {
+  return QColor(c.r, c.g, c.b);
+}
+
+// The mark of core/annotation/key_pose_status_style.h, the same as on the PDF sheet.
 QCPScatterStyle style_of(KeyPoseStatus s) {
-  // Colours stay clear of red and green, which mean left and right on this timeline.
-  switch (s) {
-    case KeyPoseStatus::Detected:
-      return {QCPScatterStyle::ssCircle, QPen(QColor(200, 130, 0), 2), QBrush(Qt::white), 11};
-    case KeyPoseStatus::Accepted:
-      return {QCPScatterStyle::ssDisc, QPen(QColor(20, 70, 200), 1), QBrush(QColor(20, 70, 200)),
-              11};
-    case KeyPoseStatus::Rejected:
-      return {QCPScatterStyle::ssCross, QPen(QColor(120, 120, 120), 2), QBrush(Qt::NoBrush), 10};
-    case KeyPoseStatus::Moved:
-      return {QCPScatterStyle::ssDiamond, QPen(QColor(120, 40, 180), 2),
-              QBrush(QColor(190, 150, 230)), 12};
-    case KeyPoseStatus::Added:
-      return {QCPScatterStyle::ssSquare, QPen(QColor(0, 130, 150), 2),
-              QBrush(QColor(150, 220, 230)), 10};
+  const KeyPoseStatusStyle& style = key_pose_status_style(s);
+  const QPen pen(qt_colour(style.colour), 2);
+  const QBrush fill(qt_colour(style.fill));
+  switch (style.shape) {
+    case StatusMarkShape::Ring:
+      return {QCPScatterStyle::ssCircle, pen, fill, 11};
+    case StatusMarkShape::Disc:
+      return {QCPScatterStyle::ssDisc, QPen(qt_colour(style.colour), 1), fill, 11};
+    case StatusMarkShape::Cross:
+      return {QCPScatterStyle::ssCross, pen, QBrush(Qt::NoBrush), 10};
+    case StatusMarkShape::Diamond:
+      return {QCPScatterStyle::ssDiamond, pen, fill, 12};
+    case StatusMarkShape::Square:
+      return {QCPScatterStyle::ssSquare, pen, fill, 10};
   }
   return {};
 }
@@ -59,15 +65,17 @@ KeyPoseLane::KeyPoseLane(QCustomPlot* plot, QCPAxisRect* rect) : TimelineLane(re
   reference_->setLineStyle(QCPGraph::lsNone);
   reference_->setScatterStyle(
       QCPScatterStyle(QCPScatterStyle::ssTriangle, QPen(Qt::black, 1.5), QBrush(Qt::black), 10));
+  // A key pose being dragged previews its new place in the colour of a moved one.
+  const QColor moved = qt_colour(key_pose_status_style(KeyPoseStatus::Moved).colour);
   preview_ = plot->addGraph(x, y);
   preview_->setLineStyle(QCPGraph::lsNone);
   preview_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDiamond,
-                                            QPen(QColor(120, 40, 180), 2, Qt::DashLine),
+                                            QPen(moved, 2, Qt::DashLine),
                                             QBrush(Qt::NoBrush), 14));
   guide_ = new QCPItemStraightLine(plot);
   guide_->setClipAxisRect(rect);
   for (QCPItemPosition* p : {guide_->point1, guide_->point2}) p->setAxes(x, y);
-  guide_->setPen(QPen(QColor(120, 40, 180), 1, Qt::DashLine));
+  guide_->setPen(QPen(moved, 1, Qt::DashLine));
   guide_->setVisible(false);
   y->setRange(-0.6, 1.6);
   y->setSubTicks(false);

@@ -103,6 +103,7 @@ void export_review(ReviewExport format, const QString& path, const ReviewExportI
     inputs.clip = in.clip;
     inputs.title = in.title;
     inputs.language = in.language;
+    inputs.options = in.options;
     write_export(*f, path.toStdString(), inputs);
     return;
   }

@@ -37,6 +37,7 @@ struct ReviewExportInputs {
   QWidget* timeline = nullptr;       // for the pictures
   std::string title;                 // of the key pose sheet
   std::string language = "en";       // of the key pose sheet ("en" or "ja")
+  ExportOptions options;             // rejected key poses in the key pose lists, or not
 };
 
 // The row of core/annotation/export_formats.h behind a format; null for the pictures of the

@@ -54,6 +54,25 @@ TEST(ExportGolden, Elan) {
   expect_golden("keyposes.eaf", elan_eaf(test::reviewed_document(), test::reviewed_source()));
 }
 
+// Every export lists the rejected key pose, marked; the option leaves it out of every one.
+TEST(ExportGolden, RejectedKeyPosesAreMarkedOrLeftOut) {
+  const AnnotationDocument d = test::reviewed_document();
+  const ExportSource source = test::reviewed_source();
+  EXPECT_NE(key_poses_csv(d).find(",rejected,"), std::string::npos);
+  EXPECT_NE(audacity_labels(d).find("\trejected: not a stop\n"), std::string::npos);
+  EXPECT_NE(elan_eaf(d, source).find("<ANNOTATION_VALUE>rejected: not a stop<"),
+            std::string::npos);
+  EXPECT_NE(key_poses_json(d, source).find("\"rejected\""), std::string::npos);
+  const ExportOptions active_only{.include_rejected = false};
+  EXPECT_EQ(key_poses_csv(d, active_only).find("rejected"), std::string::npos);
+  EXPECT_EQ(audacity_labels(d, active_only).find("rejected"), std::string::npos);
+  EXPECT_EQ(elan_eaf(d, source, active_only).find("rejected"), std::string::npos);
+  EXPECT_EQ(key_poses_json(d, source, active_only).find("\"rejected\""), std::string::npos);
+  // The active ones are all still there.
+  EXPECT_EQ(exported_key_poses(d, active_only).size(), d.active_key_pose_times().size());
+  EXPECT_EQ(exported_key_poses(d, {}).size(), d.key_poses().size());
+}
+
 // A decimal comma in the C++ global locale (and in the C locale, where one is installed) must not
 // change a byte.
 struct DecimalComma : std::numpunct<char> {
