@@ -58,3 +58,10 @@ if(KP_BUILD_UI)
   kp_ui_tests(${CMAKE_CURRENT_SOURCE_DIR}/ui/skeleton/test_*.cpp keypose_ui_skeleton)
   kp_ui_tests(${CMAKE_CURRENT_SOURCE_DIR}/ui/review/test_*.cpp keypose_ui_review)
 endif()
+
+# The desktop files (.desktop, AppStream metainfo, shared-mime-info) through the freedesktop
+# validators, and their installation; skipped (77) when no validator is installed.
+add_test(NAME desktop_files
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resources/validate_desktop_files.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR} ${KP_SHARED_DATA_DIR})
+set_tests_properties(desktop_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
