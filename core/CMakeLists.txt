@@ -26,7 +26,8 @@ kp_core_module(motion DEPS keypose_common)
 kp_core_module(eval DEPS keypose_common)
 kp_core_module(analysis DEPS keypose_audio keypose_motion keypose_eval)
 kp_core_module(synth DEPS keypose_analysis)
-kp_core_module(annotation DEPS keypose_analysis)
+kp_core_module(annotation DEPS keypose_analysis PkgConfig::EXPAT PkgConfig::CAIRO
+               PkgConfig::PANGOCAIRO)
 
 add_library(keypose_core INTERFACE)
 target_link_libraries(keypose_core INTERFACE keypose_common keypose_audio keypose_motion

@@ -10,6 +10,8 @@ KP_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good
   libgl-dev libgl1-mesa-dri xvfb xauth fonts-noto-cjk qt6-translations-l10n
+  libexpat1-dev libcairo2-dev libpango1.0-dev fonts-dejavu-core
+  poppler-utils python3-pandas desktop-file-utils appstream shared-mime-info libglib2.0-bin
 )
 
 kp_install_dependencies() {

@@ -786,16 +786,24 @@
         <translation>タイムラインを PNG で(&amp;P)...</translation>
     </message>
     <message>
-        <source>Save a picture of the timeline as it is shown</source>
-        <translation>表示中のタイムラインを画像として保存します</translation>
+        <source>Save a picture of the timeline at a chosen size, without the cursor</source>
+        <translation>タイムラインを指定の大きさの画像として保存します (カーソルなし)</translation>
+    </message>
+    <message>
+        <source>Timeline as S&amp;VG...</source>
+        <translation>タイムラインを SVG で(&amp;V)...</translation>
+    </message>
+    <message>
+        <source>Save the timeline as an SVG drawing at a chosen size, without the cursor</source>
+        <translation>タイムラインを指定の大きさの SVG 図として保存します (カーソルなし)</translation>
     </message>
     <message>
         <source>Timeline as P&amp;DF...</source>
         <translation>タイムラインを PDF で(&amp;D)...</translation>
     </message>
     <message>
-        <source>Save the timeline as it is shown as a PDF page</source>
-        <translation>表示中のタイムラインを PDF のページとして保存します</translation>
+        <source>Save the timeline as a PDF page at a chosen size, without the cursor</source>
+        <translation>タイムラインを指定の大きさの PDF ページとして保存します (カーソルなし)</translation>
     </message>
     <message>
         <source>a session never saved</source>
@@ -1501,6 +1509,33 @@
     <message>
         <source>The cursor&apos;s time (minutes:seconds.milliseconds). Type a time and press Return to go there.</source>
         <translation>カーソルの時刻（分:秒.ミリ秒）。時刻を入力して Return キーを押すとその位置へ移動します。</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::TimelinePictureDialog</name>
+    <message>
+        <source>Timeline picture</source>
+        <translation>タイムラインの画像</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source> dpi</source>
+        <translation> dpi</translation>
+    </message>
+    <message>
+        <source>&amp;Width:</source>
+        <translation>幅(&amp;W):</translation>
+    </message>
+    <message>
+        <source>&amp;Height:</source>
+        <translation>高さ(&amp;H):</translation>
+    </message>
+    <message>
+        <source>&amp;Resolution:</source>
+        <translation>解像度(&amp;R):</translation>
     </message>
 </context>
 <context>

@@ -45,6 +45,7 @@
 #include "workspace/shortcut_focus_guard.h"
 #include "workspace/status_summary.h"
 #include "workspace/time_readout.h"
+#include "workspace/timeline_picture_dialog.h"
 #include "workspace/workspace_actions.h"
 
 namespace kp::ui {
@@ -59,7 +60,8 @@ struct ExportLabel {
 };
 constexpr ExportLabel kExportLabels[] = {
     {ReviewExport::Csv, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Key poses as &CSV..."),
-     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the key poses and their review status as a CSV table")},
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow",
+                       "Write the key poses and their review status as a CSV table")},
     {ReviewExport::Json, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Key poses as &JSON..."),
      QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Write the whole review and the parameters as JSON")},
     {ReviewExport::Audacity, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "&Audacity labels..."),
@@ -79,9 +81,14 @@ constexpr ExportLabel kExportLabels[] = {
      QT_TRANSLATE_NOOP("kp::ui::MainWindow",
                        "Write a printable PDF sheet of the key poses with stick figures")},
     {ReviewExport::TimelinePng, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Timeline as &PNG..."),
-     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Save a picture of the timeline as it is shown")},
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow",
+                       "Save a picture of the timeline at a chosen size, without the cursor")},
+    {ReviewExport::TimelineSvg, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Timeline as S&VG..."),
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow",
+                       "Save the timeline as an SVG drawing at a chosen size, without the cursor")},
     {ReviewExport::TimelinePdf, QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Timeline as P&DF..."),
-     QT_TRANSLATE_NOOP("kp::ui::MainWindow", "Save the timeline as it is shown as a PDF page")},
+     QT_TRANSLATE_NOOP("kp::ui::MainWindow",
+                       "Save the timeline as a PDF page at a chosen size, without the cursor")},
 };
 
 }  // namespace
@@ -100,7 +107,7 @@ struct MainWindow::Menus {
   QAction* save_as = nullptr;
   QAction* import_reference = nullptr;
   QMenu* export_menu = nullptr;
-  std::vector<QAction*> exports;  // in the order of kExportLabels
+  std::vector<QAction*> exports;       // in the order of kExportLabels
   QAction* export_rejected = nullptr;  // checked: the key pose lists include the rejected ones
   QAction* preferences = nullptr;
   QAction* quit = nullptr;
@@ -381,6 +388,14 @@ void MainWindow::showReferenceScore() {
 }
 
 void MainWindow::exportDialog(ReviewExport format) {
+  TimelinePictureSize picture;
+  if (format == ReviewExport::TimelinePng || format == ReviewExport::TimelineSvg ||
+      format == ReviewExport::TimelinePdf) {
+    TimelinePictureDialog ask(resolved_picture_size(*timeline_, {}),
+                              format == ReviewExport::TimelinePng, this);
+    if (ask.exec() != QDialog::Accepted) return;
+    picture = ask.size();
+  }
   QString path;
   if (writes_folder(format)) {
     path = QFileDialog::getExistingDirectory(this, tr("Export clips into"), dialogFolder());
@@ -395,17 +410,19 @@ void MainWindow::exportDialog(ReviewExport format) {
         QStringLiteral("*.%1").arg(suffix));
     if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) path += "." + suffix;
   }
-  if (!path.isEmpty() && exportReview(format, path))
+  if (!path.isEmpty() && exportReview(format, path, picture))
     statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
 }
 
-bool MainWindow::exportReview(ReviewExport format, const QString& path) {
+bool MainWindow::exportReview(ReviewExport format, const QString& path,
+                              TimelinePictureSize picture) {
   const Session& session = session_->inputs();
   ReviewExportInputs inputs;
   inputs.document = &review_->document();
   inputs.source = {session.music_path, session.motion_path, session.offset_s};
   inputs.clip = snapshot_ ? snapshot_->motion.get() : nullptr;
   inputs.timeline = timeline_;
+  inputs.picture = picture;
   inputs.options.include_rejected = menus_->export_rejected->isChecked();
   inputs.title = QFileInfo(session_->path()).completeBaseName().toStdString();
   // The sheet in the interface's language: the translation says which.

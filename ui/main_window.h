@@ -56,7 +56,8 @@ public:
   bool maybeSave();
   // File > Import reference and File > Export without their dialogs. Errors go to the banner.
   bool importReference(const QString& path);
-  bool exportReview(ReviewExport format, const QString& path);
+  // picture: the size of a timeline picture (zeros: as on screen); other formats ignore it.
+  bool exportReview(ReviewExport format, const QString& path, TimelinePictureSize picture = {});
 
   // The parts, for tests and benchmarks.
   TimeCursor* cursor() const { return cursor_; }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/analysis_json.h"
+#include "annotation/reference_import.h"
 #include "cli/cli.h"
 #include "cli/cli_options.h"
 #include "common/file_error.h"
@@ -58,7 +59,7 @@ int run_evaluate(const Request& r) {
   KeyPoseReference reference;
   try {
     analysis = read_analysis_summary(analysis_path);
-    reference = read_keypose_reference(reference_path);
+    reference = read_reference_key_poses(reference_path);  // every format the studio imports
   } catch (const FileError& e) {
     std::cerr << kName << ": " << e.what() << "\n";
     return kExitBadInput;

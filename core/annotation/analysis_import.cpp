@@ -35,6 +35,20 @@ std::string optional_path(const json& inputs, const char* key) {
   return v->get<std::string>();
 }
 
+// An input path as the analysis file states it: as given to `keypose analyze`, so a relative one
+// is relative to the folder that command ran in. Taken from the current folder when the file is
+// there, else from the analysis file's folder when it is there, else from the current folder.
+std::string resolved_input(const std::string& path, const std::string& analysis_path) {
+  namespace fs = std::filesystem;
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  std::error_code ec;
+  const fs::path from_here = fs::absolute(path).lexically_normal();
+  if (fs::exists(from_here, ec)) return from_here.string();
+  const fs::path beside = (fs::absolute(analysis_path).parent_path() / path).lexically_normal();
+  if (fs::exists(beside, ec)) return beside.string();
+  return from_here.string();
+}
+
 AnalysisResult result_from_json(const json& j, Session& session) {
   AnalysisResult r;
   if (const json* inputs = jf::find(j, "inputs")) {
@@ -91,6 +105,8 @@ Session session_from_analysis_file(const std::string& path) {
   Session session;
   try {
     const AnalysisResult r = result_from_json(j, session);
+    session.music_path = resolved_input(session.music_path, path);
+    session.motion_path = resolved_input(session.motion_path, path);
     session.annotations = document_from_analysis(r, modification_date(path));
     if (!r.parameters.is_null()) {
       try {

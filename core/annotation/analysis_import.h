@@ -9,7 +9,9 @@
 
 namespace kp {
 
-// Throws FileError naming the file, the member and the reason.
+// Relative input paths (as given to `keypose analyze`) become absolute: from the current folder
+// when the file is there, else from the analysis file's folder. Throws FileError naming the file,
+// the member and the reason.
 Session session_from_analysis_file(const std::string& path);
 
 }  // namespace kp

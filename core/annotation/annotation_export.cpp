@@ -1,8 +1,9 @@
-// CSV, JSON and Audacity label exports (docs/export-formats.md).
+// CSV (and its sidecar), JSON and Audacity label exports (docs/export-formats.md).
 #include "annotation/annotation_export.h"
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 
 #include "common/atomic_file.h"
 #include "common/version.h"
@@ -36,6 +37,8 @@ std::string one_line(std::string text) {
   return text;
 }
 
+constexpr const char* kCsvHeader = "id,time_s,frame,status,detected_time_s,parts,note";
+
 // Times to the microsecond, so that 0.512 + 6 * 0.704 prints as 4.736, not 4.736000000000001.
 double microseconds(double t) {
   return std::round(t * 1e6) / 1e6;
@@ -61,15 +64,7 @@ std::vector<KeyPose> exported_key_poses(const AnnotationDocument& d, const Expor
 }
 
 std::string key_poses_csv(const AnnotationDocument& d, const ExportOptions& options) {
-  std::string out;
-  out += "# Keypose Studio key poses (columns: docs/export-formats.md)\n";
-  out += "# program_version: " + std::string(kProgramVersion) + "\n";
-  out += "# detected_by: " + d.provenance.program_version + " " + d.provenance.method + " " +
-         d.provenance.date + "\n";
-  out += "# beat_period_s: " + format_decimal(d.beat_period_s, 6) + "\n";
-  out += "# frame_rate: " + format_decimal(d.frame_rate, 3) + "\n";
-  out += "# parameters: " + d.provenance.parameters.dump() + "\n";
-  out += "id,time_s,frame,status,detected_time_s,parts,note\n";
+  std::string out = std::string(kCsvHeader) + "\n";
   for (const KeyPose& k : exported_key_poses(d, options)) {
     const int frame = d.frame_of(k.time_s);
     out += std::to_string(k.id) + "," + format_decimal(k.time_s, 6) + "," +
@@ -129,6 +124,49 @@ std::string key_poses_json(const AnnotationDocument& d, const ExportSource& sour
   return j.dump(2) + "\n";
 }
 
+std::string csv_sidecar_path(const std::string& csv_path) {
+  return csv_path + ".json";
+}
+
+std::string key_poses_csv_sidecar(const AnnotationDocument& d, const ExportSource& source,
+                                  const std::string& csv_file_name, const ExportOptions& options) {
+  using ordered = nlohmann::ordered_json;
+  ordered columns = ordered::array();
+  const auto column = [&](const char* name, const char* type, const char* unit,
+                          const char* meaning) {
+    ordered c = {{"name", name}, {"type", type}};
+    if (unit) c["unit"] = unit;
+    c["meaning"] = meaning;
+    columns.push_back(c);
+  };
+  column("id", "integer", nullptr, "the key pose's stable id");
+  column("time_s", "number", "s", "time on the motion clock");
+  column("frame", "integer", "frame",
+         "nearest motion frame, round((time_s - motion_start_s) * frame_rate_hz); empty when the "
+         "frame rate is unknown");
+  column("status", "string", nullptr, "detected, accepted, moved, rejected or added");
+  column("detected_time_s", "number", "s", "where the analysis put it; empty for added ones");
+  column("parts", "string", nullptr, "candidate groups that supported the detection, ;-separated");
+  column("note", "string", nullptr, "the master's note");
+  ordered j;
+  j["schema"] = "keypose.csv-sidecar/1";
+  j["csv"] = csv_file_name;
+  j["program_version"] = kProgramVersion;
+  j["inputs"] = {
+      {"audio", source.music_path}, {"motion", source.motion_path}, {"offset_s", source.offset_s}};
+  j["provenance"] = {{"program_version", d.provenance.program_version},
+                     {"date", d.provenance.date},
+                     {"method", d.provenance.method},
+                     {"beat_source", d.provenance.beat_source}};
+  j["beat_period_s"] = d.beat_period_s;
+  j["frame_rate_hz"] = d.frame_rate;
+  j["motion_start_s"] = d.motion_start_s;
+  j["rejected_included"] = options.include_rejected;
+  j["columns"] = columns;
+  j["parameters"] = ordered::parse(d.provenance.parameters.dump());
+  return j.dump(2) + "\n";
+}
+
 std::string audacity_labels(const AnnotationDocument& d, const ExportOptions& options) {
   std::string out;
   for (const KeyPose& k : exported_key_poses(d, options)) {
@@ -141,7 +179,9 @@ std::string audacity_labels(const AnnotationDocument& d, const ExportOptions& op
 }
 
 void write_key_poses_csv(const std::string& path, const AnnotationDocument& d,
-                         const ExportOptions& options) {
+                         const ExportSource& source, const ExportOptions& options) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  write_text_atomically(csv_sidecar_path(path), key_poses_csv_sidecar(d, source, name, options));
   write_text_atomically(path, key_poses_csv(d, options));
 }
 void write_key_poses_json(const std::string& path, const AnnotationDocument& d,

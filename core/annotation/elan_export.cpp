@@ -23,9 +23,9 @@ std::string mime_type_of(const std::string& path) {
   return "unknown";
 }
 
-// file:// URL of an absolute path, percent-encoding what a URL cannot hold (UTF-8 bytes too).
-std::string file_url(const std::string& path) {
-  std::string out = "file://";
+// A path as URL text, percent-encoding what a URL cannot hold (UTF-8 bytes too).
+std::string url_encoded(const std::string& path) {
+  std::string out;
   static constexpr char hex[] = "0123456789ABCDEF";
   for (unsigned char c : path) {
     if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
@@ -37,6 +37,24 @@ std::string file_url(const std::string& path) {
     }
   }
   return out;
+}
+
+// The absolute file:/// URL of a path (a relative one is taken from the current folder).
+std::string file_url(const std::string& path) {
+  return "file://" +
+         url_encoded(std::filesystem::absolute(path).lexically_normal().generic_string());
+}
+
+// The media's URL relative to the folder of the .eaf ("./music.wav", "../audio/music.wav"), as
+// ELAN writes RELATIVE_MEDIA_URL; "" when they share no root.
+std::string relative_url(const std::string& media_path, const std::string& eaf_path) {
+  namespace fs = std::filesystem;
+  const fs::path media = fs::absolute(media_path).lexically_normal();
+  const fs::path folder = fs::absolute(eaf_path).lexically_normal().parent_path();
+  const fs::path relative = media.lexically_relative(folder);
+  if (relative.empty()) return {};
+  const std::string text = relative.generic_string();
+  return url_encoded(text.rfind("../", 0) == 0 ? text : "./" + text);
 }
 
 struct Interval {
@@ -59,7 +77,7 @@ std::vector<Interval> point_intervals(const std::vector<std::pair<double, std::s
 }  // namespace
 
 std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source,
-                     const ExportOptions& options) {
+                     const ExportOptions& options, const std::string& eaf_path) {
   std::vector<std::pair<double, std::string>> key_poses, beats;
   for (const KeyPose& k : exported_key_poses(d, options)) {
     if (k.time_s < 0) continue;  // ELAN times are not negative
@@ -82,6 +100,9 @@ std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source,
   if (!source.music_path.empty()) {
     out += "    <MEDIA_DESCRIPTOR MEDIA_URL=\"" + xml_escape(file_url(source.music_path)) +
            "\" MIME_TYPE=\"" + mime_type_of(source.music_path) + "\"";
+    const std::string relative =
+        eaf_path.empty() ? std::string() : relative_url(source.music_path, eaf_path);
+    if (!relative.empty()) out += " RELATIVE_MEDIA_URL=\"" + xml_escape(relative) + "\"";
     // audio time = motion time + offset: the music's origin is `offset` into the music.
     const long long origin = std::llround(source.offset_s * 1000.0);
     if (origin > 0) out += " TIME_ORIGIN=\"" + std::to_string(origin) + "\"";
@@ -129,7 +150,7 @@ std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source,
 
 void write_elan_eaf(const std::string& path, const AnnotationDocument& d,
                     const ExportSource& source, const ExportOptions& options) {
-  write_text_atomically(path, elan_eaf(d, source, options));
+  write_text_atomically(path, elan_eaf(d, source, options, path));
 }
 
 }  // namespace kp

@@ -10,8 +10,8 @@ namespace {
 using Written = std::vector<std::string>;
 
 Written csv(const std::string& path, const ExportInputs& in) {
-  write_key_poses_csv(path, *in.document, in.options);
-  return {path};
+  write_key_poses_csv(path, *in.document, in.source, in.options);
+  return {csv_sidecar_path(path), path};
 }
 Written json(const std::string& path, const ExportInputs& in) {
   write_key_poses_json(path, *in.document, in.source, in.options);

@@ -114,6 +114,8 @@ public:
   SheetLayout(const AnnotationDocument& d, const ExportSource& source, const SheetOptions& o)
       : d_(d), source_(source), options_(o), l_(o.language == "ja" ? kJapanese : kEnglish) {
     pdf_.set_title(o.title.empty() ? l_.title : o.title);
+    // The same inputs give the same file: the date is the detection's, not the export's.
+    pdf_.set_date(d.provenance.date.empty() ? "1970-01-01T00:00:00Z" : d.provenance.date);
     prepare_figures();
   }
 
@@ -122,7 +124,7 @@ public:
     header();
     strips();
     table();
-    return pdf_.bytes();
+    return pdf_.finish();
   }
 
 private:
@@ -149,7 +151,7 @@ private:
     pdf_.text(kMargin, y_, 16, options_.title.empty() ? l_.title : options_.title, true);
     y_ += 18;
     auto info = [&](const std::string& line) {
-      pdf_.text(kMargin, y_, 8.5, PdfWriter::fit(line, 8.5, pdf_.page_width() - 2 * kMargin));
+      pdf_.text(kMargin, y_, 8.5, pdf_.fit(line, 8.5, pdf_.page_width() - 2 * kMargin));
       y_ += 11;
     };
     info(std::string(l_.music) + ": " +
@@ -186,7 +188,7 @@ private:
       marker(pdf_, KeyPoseStatus(s), x + 4, y_ - 3, 3.5);
       pdf_.set_fill({0, 0, 0});
       pdf_.text(x + 11, y_, 8.5, l_.statuses[s]);
-      x += 20 + PdfWriter::text_width(l_.statuses[s], 8.5);
+      x += 20 + pdf_.text_width(l_.statuses[s], 8.5);
     }
     y_ += 14;
   }
@@ -281,8 +283,8 @@ private:
       marker(pdf_, k.status, x[4] + 5, base - 3, 3.2);
       pdf_.set_fill({0, 0, 0});
       pdf_.text(x[4] + 12, base, 8, l_.statuses[int(k.status)]);
-      pdf_.text(x[5] + 2, base, 7.5, PdfWriter::fit(joined(k.parts), 7.5, x[6] - x[5] - 4));
-      pdf_.text(x[6] + 2, base, 8, PdfWriter::fit(k.note, 8, x[7] - x[6] - 4));
+      pdf_.text(x[5] + 2, base, 7.5, pdf_.fit(joined(k.parts), 7.5, x[6] - x[5] - 4));
+      pdf_.text(x[6] + 2, base, 8, pdf_.fit(k.note, 8, x[7] - x[6] - 4));
       pdf_.set_stroke({0.85, 0.85, 0.85});
       pdf_.set_line_width(0.4);
       pdf_.line(kMargin, top + row, x[7], top + row);

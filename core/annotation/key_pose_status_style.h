@@ -32,12 +32,19 @@ struct KeyPoseStatusStyle {
 
 // Indexed by KeyPoseStatus.
 inline constexpr KeyPoseStatusStyle kKeyPoseStatusStyles[kKeyPoseStatusCount] = {
-    {KeyPoseStatus::Detected, {200, 130, 0}, {255, 255, 255}, StatusMarkShape::Ring, "\u25CB",
-     'D'},
+    {KeyPoseStatus::Detected, {200, 130, 0}, {255, 255, 255}, StatusMarkShape::Ring, "\u25CB", 'D'},
     {KeyPoseStatus::Accepted, {20, 70, 200}, {20, 70, 200}, StatusMarkShape::Disc, "\u25CF", 'A'},
-    {KeyPoseStatus::Moved, {120, 40, 180}, {190, 150, 230}, StatusMarkShape::Diamond, "\u25C6",
+    {KeyPoseStatus::Moved,
+     {120, 40, 180},
+     {190, 150, 230},
+     StatusMarkShape::Diamond,
+     "\u25C6",
      'M'},
-    {KeyPoseStatus::Rejected, {120, 120, 120}, {120, 120, 120}, StatusMarkShape::Cross, "\u2715",
+    {KeyPoseStatus::Rejected,
+     {120, 120, 120},
+     {120, 120, 120},
+     StatusMarkShape::Cross,
+     "\u2715",
      'R'},
     {KeyPoseStatus::Added, {0, 130, 150}, {150, 220, 230}, StatusMarkShape::Square, "\u25A0", '+'},
 };

@@ -1,264 +1,199 @@
 #include "annotation/pdf_writer.h"
 
-#include <array>
-#include <cmath>
-#include <cstdint>
-#include <cstdio>
+#include <cairo-pdf.h>
+#include <cairo.h>
+#include <glib.h>
+#include <pango/pangocairo.h>
 
-#include "annotation/annotation_export.h"
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
 #include "common/atomic_file.h"
 #include "common/version.h"
 
 namespace kp {
 namespace {
 
-// Helvetica advance widths for ASCII 32..126 in 1/1000 em (Adobe's Helvetica AFM, WinAnsi).
-constexpr std::array<int, 95> kHelvetica = {
-    278,  278, 355, 556, 556, 889, 667, 191, 333, 333, 389, 584, 278, 333, 278, 278,  // ' '../
-    556,  556, 556, 556, 556, 556, 556, 556, 556, 556, 278, 278, 584, 584, 584, 556,  // 0..?
-    1015, 667, 667, 722, 722, 667, 611, 778, 722, 278, 500, 667, 556, 833, 722, 778,  // @..O
-    667,  778, 722, 667, 611, 722, 667, 944, 667, 667, 611, 278, 278, 278, 469, 556,  // P.._
-    333,  556, 556, 500, 556, 556, 278, 556, 556, 222, 222, 500, 222, 833, 556, 556,  // `..o
-    556,  556, 333, 500, 278, 556, 500, 722, 500, 500, 500, 334, 260, 334, 584};      // p..~
-constexpr double kBoldFactor = 1.06;  // Helvetica-Bold is about this much wider on average
+// Latin in DejaVu Sans; what it lacks (Japanese) falls back to Noto Sans CJK JP first.
+constexpr const char* kFontFamilies = "DejaVu Sans,Noto Sans CJK JP";
 
-// Decodes UTF-8; malformed bytes become U+FFFD, so no input can stop the writer.
-std::vector<uint32_t> code_points(std::string_view s) {
-  std::vector<uint32_t> out;
-  for (std::size_t i = 0; i < s.size();) {
-    const unsigned char c = s[i];
-    int extra = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
-    if (extra < 0 || (extra > 0 && i + extra >= s.size())) {
-      out.push_back(0xFFFD);
-      ++i;
-      continue;
-    }
-    uint32_t cp = extra == 0 ? c : c & (0x3F >> extra);
-    bool ok = true;
-    for (int k = 1; k <= extra; ++k) {
-      const unsigned char cc = s[i + k];
-      if ((cc & 0xC0) != 0x80) ok = false;
-      cp = (cp << 6) | (cc & 0x3F);
-    }
-    out.push_back(ok ? cp : 0xFFFD);
-    i += ok ? extra + 1 : 1;
-  }
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+// Valid UTF-8 for pango (which refuses anything else), bad bytes as U+FFFD.
+std::string valid_utf8(std::string_view text) {
+  gchar* valid = g_utf8_make_valid(text.data(), gssize(text.size()));
+  std::string out(valid);
+  g_free(valid);
   return out;
-}
-
-bool latin(uint32_t cp) {
-  return (cp >= 0x20 && cp < 0x7F) || (cp >= 0xA0 && cp <= 0xFF);
-}
-
-double glyph_width(uint32_t cp, bool bold) {
-  if (cp >= 0x20 && cp < 0x7F) return kHelvetica[cp - 0x20] * (bold ? kBoldFactor : 1.0);
-  if (latin(cp)) return 556;
-  return 1000;  // CID font: DW 1000, right for kana and kanji
-}
-
-std::string number(double v) {
-  return format_decimal(v, 2);
-}
-
-std::string latin_string(const std::vector<uint32_t>& run) {
-  std::string out = "(";
-  for (uint32_t cp : run) {
-    if (cp == '(' || cp == ')' || cp == '\\') {
-      out += '\\';
-      out += char(cp);
-    } else if (cp < 0x80) {
-      out += char(cp);
-    } else {
-      char octal[16];
-      std::snprintf(octal, sizeof octal, "\\%03o", unsigned(cp));
-      out += octal;
-    }
-  }
-  return out + ")";
-}
-
-std::string ucs2_hex(const std::vector<uint32_t>& run) {
-  std::string out = "<";
-  char hex[16];
-  for (uint32_t cp : run) {
-    std::snprintf(hex, sizeof hex, "%04X",
-                  unsigned(cp > 0xFFFF ? 0xFF1F : cp));  // a full-width "?"
-    out += hex;
-  }
-  return out + ">";
-}
-
-std::string utf16_text_string(std::string_view utf8) {
-  std::string out = "<FEFF";
-  char hex[16];
-  for (uint32_t cp : code_points(utf8)) {
-    if (cp > 0xFFFF) {
-      cp -= 0x10000;
-      std::snprintf(hex, sizeof hex, "%04X", unsigned(0xD800 + (cp >> 10)));
-      out += hex;
-      cp = 0xDC00 + (cp & 0x3FF);
-    }
-    std::snprintf(hex, sizeof hex, "%04X", unsigned(cp));
-    out += hex;
-  }
-  return out + ">";
 }
 
 }  // namespace
 
-PdfWriter::Page& PdfWriter::page() {
-  if (pages_.empty()) new_page();
-  return pages_.back();
+struct PdfWriter::Cairo {
+  cairo_surface_t* surface = nullptr;
+  cairo_t* cr = nullptr;
+  PangoLayout* layout = nullptr;
+  PangoFontDescription* regular = nullptr;
+  PangoFontDescription* bold = nullptr;
+
+  ~Cairo() {
+    if (bold) pango_font_description_free(bold);
+    if (regular) pango_font_description_free(regular);
+    if (layout) g_object_unref(layout);
+    if (cr) cairo_destroy(cr);
+    if (surface) cairo_surface_destroy(surface);
+  }
+
+  // The layout holding `text` at `size` points, ready to measure or show.
+  PangoLayout* lay_out(std::string_view text, double size, bool is_bold) {
+    PangoFontDescription* font = is_bold ? bold : regular;
+    pango_font_description_set_absolute_size(font, size * PANGO_SCALE);
+    pango_layout_set_font_description(layout, font);
+    const std::string valid = valid_utf8(text);
+    pango_layout_set_text(layout, valid.data(), int(valid.size()));
+    pango_layout_set_single_paragraph_mode(layout, TRUE);  // a line break shows, on one line
+    return layout;
+  }
+};
+
+PdfWriter::PdfWriter() : cairo_(std::make_unique<Cairo>()) {
+  Cairo& c = *cairo_;
+  c.surface = cairo_pdf_surface_create_for_stream(append_to_string, &bytes_, width_, height_);
+  c.cr = cairo_create(c.surface);
+  const std::string creator = std::string("Keypose Studio ") + kProgramVersion;
+  cairo_pdf_surface_set_metadata(c.surface, CAIRO_PDF_METADATA_CREATOR, creator.c_str());
+  c.layout = pango_cairo_create_layout(c.cr);
+  // Metrics as the font designs them (no hinting to a screen's pixel grid): a PDF is scaled.
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
+  PangoContext* context = pango_layout_get_context(c.layout);
+  pango_cairo_context_set_font_options(context, options);
+  cairo_font_options_destroy(options);
+  // Han characters in their Japanese forms wherever a text does not say otherwise.
+  PangoLanguage* japanese = pango_language_from_string("ja");
+  pango_context_set_language(context, japanese);
+  pango_layout_context_changed(c.layout);
+  c.regular = pango_font_description_from_string(kFontFamilies);
+  c.bold = pango_font_description_copy(c.regular);
+  pango_font_description_set_weight(c.bold, PANGO_WEIGHT_BOLD);
+  cairo_set_line_cap(c.cr, CAIRO_LINE_CAP_BUTT);
+  cairo_set_line_join(c.cr, CAIRO_LINE_JOIN_MITER);
+}
+
+PdfWriter::~PdfWriter() = default;
+
+void PdfWriter::set_title(const std::string& title) {
+  cairo_pdf_surface_set_metadata(cairo_->surface, CAIRO_PDF_METADATA_TITLE,
+                                 valid_utf8(title).c_str());
+}
+
+void PdfWriter::set_date(const std::string& iso8601_utc) {
+  cairo_pdf_surface_set_metadata(cairo_->surface, CAIRO_PDF_METADATA_CREATE_DATE,
+                                 iso8601_utc.c_str());
 }
 
 void PdfWriter::new_page(double width, double height) {
-  pages_.push_back({width, height, {}});
+  if (pages_ > 0) cairo_show_page(cairo_->cr);
+  width_ = width;
+  height_ = height;
+  cairo_pdf_surface_set_size(cairo_->surface, width, height);
+  ++pages_;
 }
 
-void PdfWriter::set_stroke(PdfColor c) {
-  page().content += number(c.r) + " " + number(c.g) + " " + number(c.b) + " RG\n";
-}
-void PdfWriter::set_fill(PdfColor c) {
-  page().content += number(c.r) + " " + number(c.g) + " " + number(c.b) + " rg\n";
-}
 void PdfWriter::set_line_width(double w) {
-  page().content += number(w) + " w\n";
+  cairo_set_line_width(cairo_->cr, w);
+}
+
+void PdfWriter::fill_and_stroke(bool fill, bool stroke) {
+  cairo_t* cr = cairo_->cr;
+  if (fill) {
+    cairo_set_source_rgb(cr, fill_.r, fill_.g, fill_.b);
+    cairo_fill_preserve(cr);
+  }
+  if (stroke) {
+    cairo_set_source_rgb(cr, stroke_.r, stroke_.g, stroke_.b);
+    cairo_stroke_preserve(cr);
+  }
+  cairo_new_path(cr);
 }
 
 void PdfWriter::line(double x1, double y1, double x2, double y2) {
-  page().content +=
-      number(x1) + " " + number(flip(y1)) + " m " + number(x2) + " " + number(flip(y2)) + " l S\n";
-}
-
-static const char* paint_operator(bool fill, bool stroke) {
-  return fill && stroke ? "B" : fill ? "f" : stroke ? "S" : "n";
+  cairo_move_to(cairo_->cr, x1, y1);
+  cairo_line_to(cairo_->cr, x2, y2);
+  fill_and_stroke(false, true);
 }
 
 void PdfWriter::rect(double x, double y, double w, double h, bool fill, bool stroke) {
-  page().content += number(x) + " " + number(flip(y + h)) + " " + number(w) + " " + number(h) +
-                    " re " + paint_operator(fill, stroke) + "\n";
+  cairo_rectangle(cairo_->cr, x, y, w, h);
+  fill_and_stroke(fill, stroke);
 }
 
 void PdfWriter::polygon(const std::vector<std::pair<double, double>>& points, bool fill,
                         bool stroke) {
-  if (points.size() < 2) return;
-  std::string& c = page().content;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    c += number(points[i].first) + " " + number(flip(points[i].second)) + (i ? " l " : " m ");
-  c += std::string("h ") + paint_operator(fill, stroke) + "\n";
+  if (points.empty()) return;
+  for (const auto& [x, y] : points) cairo_line_to(cairo_->cr, x, y);
+  cairo_close_path(cairo_->cr);
+  fill_and_stroke(fill, stroke);
 }
 
-void PdfWriter::circle(double cx, double cy, double r, bool fill, bool stroke) {
-  // Four cubic Béziers; k = 4/3 (sqrt 2 - 1) puts the midpoints on the circle.
-  const double k = 0.5523 * r, y = flip(cy);
-  std::string& c = page().content;
-  c += number(cx + r) + " " + number(y) + " m ";
-  c += number(cx + r) + " " + number(y + k) + " " + number(cx + k) + " " + number(y + r) + " " +
-       number(cx) + " " + number(y + r) + " c ";
-  c += number(cx - k) + " " + number(y + r) + " " + number(cx - r) + " " + number(y + k) + " " +
-       number(cx - r) + " " + number(y) + " c ";
-  c += number(cx - r) + " " + number(y - k) + " " + number(cx - k) + " " + number(y - r) + " " +
-       number(cx) + " " + number(y - r) + " c ";
-  c += number(cx + k) + " " + number(y - r) + " " + number(cx + r) + " " + number(y - k) + " " +
-       number(cx + r) + " " + number(y) + " c ";
-  c += std::string(paint_operator(fill, stroke)) + "\n";
+void PdfWriter::circle(double cx, double cy, double radius, bool fill, bool stroke) {
+  cairo_new_sub_path(cairo_->cr);
+  cairo_arc(cairo_->cr, cx, cy, radius, 0, 2 * std::numbers::pi);
+  fill_and_stroke(fill, stroke);
 }
 
 void PdfWriter::text(double x, double y, double size, std::string_view utf8, bool bold) {
-  const std::vector<uint32_t> cps = code_points(utf8);
-  std::string& c = page().content;
-  double pen = x;
-  // Runs of one font each: Helvetica for Latin, the CID font for everything else.
-  for (std::size_t i = 0; i < cps.size();) {
-    const bool is_latin = latin(cps[i]) || cps[i] < 0x20;
-    std::vector<uint32_t> run;
-    double width = 0;
-    for (; i < cps.size() && (latin(cps[i]) || cps[i] < 0x20) == is_latin; ++i) {
-      const uint32_t cp = cps[i] < 0x20 ? ' ' : cps[i];  // control characters print as spaces
-      run.push_back(cp);
-      width += glyph_width(cp, bold) * size / 1000.0;
-    }
-    const char* font = is_latin ? (bold ? "/F2" : "/F1") : "/F3";
-    c += std::string("BT ") + font + " " + number(size) + " Tf " + number(pen) + " " +
-         number(flip(y)) + " Td " + (is_latin ? latin_string(run) : ucs2_hex(run)) + " Tj ET\n";
-    pen += width;
-  }
+  cairo_t* cr = cairo_->cr;
+  PangoLayout* layout = cairo_->lay_out(utf8, size, bold);
+  cairo_set_source_rgb(cr, fill_.r, fill_.g, fill_.b);
+  cairo_move_to(cr, x, y - double(pango_layout_get_baseline(layout)) / PANGO_SCALE);
+  pango_cairo_show_layout(cr, layout);
+  cairo_new_path(cr);
 }
 
-double PdfWriter::text_width(std::string_view utf8, double size, bool bold) {
-  double w = 0;
-  for (uint32_t cp : code_points(utf8)) w += glyph_width(cp < 0x20 ? ' ' : cp, bold);
-  return w * size / 1000.0;
+double PdfWriter::text_width(std::string_view utf8, double size, bool bold) const {
+  PangoRectangle logical;
+  pango_layout_get_extents(cairo_->lay_out(utf8, size, bold), nullptr, &logical);
+  return double(logical.width) / PANGO_SCALE;
 }
 
-std::string PdfWriter::fit(std::string_view utf8, double size, double max_width, bool bold) {
-  if (text_width(utf8, size, bold) <= max_width) return std::string(utf8);
-  const double budget = max_width - text_width("...", size, bold);
-  double w = 0;
-  std::size_t end = 0;
-  for (std::size_t i = 0; i < utf8.size();) {
-    std::size_t next = i + 1;
-    while (next < utf8.size() && (static_cast<unsigned char>(utf8[next]) & 0xC0) == 0x80) ++next;
-    const auto cps = code_points(utf8.substr(i, next - i));
-    w += glyph_width(cps.empty() ? ' ' : cps[0], bold) * size / 1000.0;
-    if (w > budget) break;
-    end = next;
-    i = next;
+std::string PdfWriter::fit(std::string_view utf8, double size, double max_width, bool bold) const {
+  const std::string text = valid_utf8(utf8);
+  if (text_width(text, size, bold) <= max_width) return text;
+  // Cut at character boundaries: the longest prefix that fits with the ellipsis.
+  std::vector<std::size_t> ends;
+  for (const char* p = text.c_str(); *p; p = g_utf8_next_char(p))
+    ends.push_back(std::size_t(g_utf8_next_char(p) - text.c_str()));
+  std::size_t lo = 0, hi = ends.size();  // prefixes of ends[i] bytes; find the largest that fits
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi + 1) / 2;
+    if (text_width(text.substr(0, ends[mid - 1]) + "...", size, bold) <= max_width)
+      lo = mid;
+    else
+      hi = mid - 1;
   }
-  return std::string(utf8.substr(0, end)) + "...";
+  return (lo == 0 ? std::string() : text.substr(0, ends[lo - 1])) + "...";
 }
 
-std::string PdfWriter::bytes() const {
-  std::string out = "%PDF-1.4\n%\xE2\xE3\xCF\xD3\n";
-  std::vector<std::size_t> offsets;  // of objects 1..n
-  auto object = [&](const std::string& body) {
-    offsets.push_back(out.size());
-    out += std::to_string(offsets.size()) + " 0 obj\n" + body + "\nendobj\n";
-  };
-  const int pages = std::max<int>(1, int(pages_.size()));
-  const int first_page_object = 9;
-  std::string kids;
-  for (int i = 0; i < pages; ++i) kids += std::to_string(first_page_object + 2 * i) + " 0 R ";
-  object("<< /Type /Catalog /Pages 2 0 R >>");
-  object("<< /Type /Pages /Kids [" + kids + "] /Count " + std::to_string(pages) + " >>");
-  // The producer is ASCII: a plain string (PDFDocEncoding), readable in the file.
-  object("<< /Title " + utf16_text_string(title_) + " /Producer (" + kProgramName + " " +
-         kProgramVersion + ") >>");
-  object("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica /Encoding /WinAnsiEncoding >>");
-  object("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica-Bold /Encoding /WinAnsiEncoding >>");
-  object(
-      "<< /Type /Font /Subtype /Type0 /BaseFont /HeiseiKakuGo-W5 /Encoding /UniJIS-UCS2-H "
-      "/DescendantFonts [7 0 R] >>");
-  object(
-      "<< /Type /Font /Subtype /CIDFontType0 /BaseFont /HeiseiKakuGo-W5 /CIDSystemInfo "
-      "<< /Registry (Adobe) /Ordering (Japan1) /Supplement 2 >> /FontDescriptor 8 0 R "
-      "/DW 1000 >>");
-  object(
-      "<< /Type /FontDescriptor /FontName /HeiseiKakuGo-W5 /Flags 4 /FontBBox [-92 -250 1010 "
-      "922] /ItalicAngle 0 /Ascent 752 /Descent -221 /CapHeight 737 /StemV 114 >>");
-  for (int i = 0; i < pages; ++i) {
-    const Page blank;
-    const Page& p = i < int(pages_.size()) ? pages_[i] : blank;
-    object("<< /Type /Page /Parent 2 0 R /MediaBox [0 0 " + number(p.width) + " " +
-           number(p.height) + "] /Resources << /Font << /F1 4 0 R /F2 5 0 R /F3 6 0 R >> >> " +
-           "/Contents " + std::to_string(first_page_object + 2 * i + 1) + " 0 R >>");
-    object("<< /Length " + std::to_string(p.content.size()) + " >>\nstream\n" + p.content +
-           "endstream");
-  }
-  const std::size_t xref = out.size();
-  out += "xref\n0 " + std::to_string(offsets.size() + 1) + "\n0000000000 65535 f \n";
-  char entry[32];
-  for (std::size_t offset : offsets) {
-    std::snprintf(entry, sizeof entry, "%010zu 00000 n \n", offset);
-    out += entry;
-  }
-  out += "trailer\n<< /Size " + std::to_string(offsets.size() + 1) +
-         " /Root 1 0 R /Info 3 0 R >>\nstartxref\n" + std::to_string(xref) + "\n%%EOF\n";
-  return out;
+std::string PdfWriter::finish() {
+  if (!cairo_->surface) throw std::runtime_error("the PDF was already finished");
+  if (pages_ == 0) new_page();
+  cairo_show_page(cairo_->cr);
+  cairo_surface_finish(cairo_->surface);
+  const cairo_status_t status = cairo_surface_status(cairo_->surface);
+  cairo_ = std::make_unique<Cairo>();  // frees the surface; the bytes are complete
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(std::string("cairo: ") + cairo_status_to_string(status));
+  return std::move(bytes_);
 }
 
-void PdfWriter::write(const std::string& path) const {
-  write_text_atomically(path, bytes());
+void PdfWriter::write(const std::string& path) {
+  write_text_atomically(path, finish());
 }
 
 }  // namespace kp

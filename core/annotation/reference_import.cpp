@@ -47,9 +47,16 @@ bool is_session_json(const std::string& path) {
   }
 }
 
-ReferenceAnnotation session_reference(const std::string& path) {
+struct AnyReference {
+  ReferenceAnnotation annotation;
+  std::optional<double> beat_period_s;
+};
+
+AnyReference session_reference(const std::string& path) {
   const Session s = read_session(path);
-  ReferenceAnnotation r;
+  AnyReference any;
+  if (s.annotations.beat_period_s > 0) any.beat_period_s = s.annotations.beat_period_s;
+  ReferenceAnnotation& r = any.annotation;
   r.source_path = path;
   r.format = "json";
   for (const KeyPose& k : s.annotations.key_poses()) {
@@ -57,7 +64,7 @@ ReferenceAnnotation session_reference(const std::string& path) {
     r.times_s.push_back(k.time_s);
     r.labels.push_back(k.note);
   }
-  return r;
+  return any;
 }
 
 }  // namespace
@@ -114,18 +121,37 @@ ReferenceAnnotation read_elan_reference(const std::string& path, const std::stri
   return ref;
 }
 
-ReferenceAnnotation import_reference(const std::string& path) {
+namespace {
+
+// The one reader behind import_reference and read_reference_key_poses.
+AnyReference read_any_reference(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext == ".eaf") return read_elan_reference(path);
+  if (ext == ".eaf") return {read_elan_reference(path), std::nullopt};
   if (ext == ".json" && is_session_json(path)) return session_reference(path);
+  if (ext != ".json" && ext != ".csv" && ext != ".tsv" && ext != ".txt" && ext != ".labels")
+    throw FileError(path, "",
+                    "unknown reference format (expected .eaf, .json, .csv, .tsv, .txt or .labels)");
   const KeyPoseReference read = read_keypose_reference(path);
-  ReferenceAnnotation r;
+  AnyReference any;
+  any.beat_period_s = read.beat_period_s;
+  ReferenceAnnotation& r = any.annotation;
   r.source_path = path;
   r.format = read.format;
   r.times_s = read.times_s;
   r.labels.assign(r.times_s.size(), std::string());
   sort_by_time(r);
-  return r;
+  return any;
+}
+
+}  // namespace
+
+ReferenceAnnotation import_reference(const std::string& path) {
+  return read_any_reference(path).annotation;
+}
+
+KeyPoseReference read_reference_key_poses(const std::string& path) {
+  AnyReference any = read_any_reference(path);
+  return {any.annotation.format, std::move(any.annotation.times_s), any.beat_period_s};
 }
 
 KeyPoseScore score_against_reference(const AnnotationDocument& d, double tolerance_s) {

@@ -1,13 +1,15 @@
 #pragma once
 // Importing a reference annotation (a master's manual key poses) and scoring the document
 // against it. ELAN .eaf and Keypose session files are read here; JSON (analysis files, the
-// reference format), CSV/TSV and Audacity labels by core/eval's read_keypose_reference, so that
-// `keypose evaluate` and the studio read references the same way. An interval (Audacity, ELAN)
-// stands for the key pose at its start, as in core/eval.
+// reference format), CSV/TSV and Audacity labels by core/eval's read_keypose_reference. The
+// studio (import_reference) and `keypose evaluate` (read_reference_key_poses) both read through
+// read_any_reference below, so they take the same formats the same way. An interval (Audacity,
+// ELAN) stands for the key pose at its start, as in core/eval; rejected key poses are no truth.
 #include <string>
 
 #include "annotation/annotation_document.h"
 #include "eval/keypose_matching.h"
+#include "eval/keypose_reference.h"
 
 namespace kp {
 
@@ -15,6 +17,10 @@ namespace kp {
 // session's active (not rejected) key poses, their notes as labels; anything else -> core/eval.
 // Throws FileError naming file, position and reason.
 ReferenceAnnotation import_reference(const std::string& path);
+
+// The same files read for scoring: the times, the format and the beat period when the file
+// states one (a JSON "tempo", a session's detected beat period). Throws FileError as above.
+KeyPoseReference read_reference_key_poses(const std::string& path);
 
 // ELAN: every ALIGNABLE_ANNOTATION of every tier (or only of `tier` when given), at the time of
 // its first time slot (TIME_ORDER's TIME_VALUE, milliseconds). Unaligned slots are skipped, and so

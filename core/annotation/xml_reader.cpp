@@ -1,226 +1,110 @@
+// The XML reader on expat (Debian's libexpat1-dev), which checks everything XML 1.0 requires:
+// well-formedness, the character set (no surrogates or forbidden control characters, even as
+// character references), the encoding (raw bytes that are not UTF-8 in a UTF-8 document), entity
+// references. This file only builds the element tree and adds two limits of its own.
 #include "annotation/xml_reader.h"
 
+#include <expat.h>
+
 #include <algorithm>
-#include <cstdint>
+#include <memory>
 
 #include "common/file_error.h"
 
 namespace kp {
 namespace {
 
-bool is_space(char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r';
-}
-bool is_name_char(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-         c == ':' || c == '-' || c == '.' || static_cast<unsigned char>(c) >= 0x80;
-}
-
-void append_utf8(std::string& out, uint32_t cp) {
-  if (cp < 0x80) {
-    out += char(cp);
-  } else if (cp < 0x800) {
-    out += char(0xC0 | (cp >> 6));
-    out += char(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += char(0xE0 | (cp >> 12));
-    out += char(0x80 | ((cp >> 6) & 0x3F));
-    out += char(0x80 | (cp & 0x3F));
-  } else {
-    out += char(0xF0 | (cp >> 18));
-    out += char(0x80 | ((cp >> 12) & 0x3F));
-    out += char(0x80 | ((cp >> 6) & 0x3F));
-    out += char(0x80 | (cp & 0x3F));
-  }
-}
-
-class Parser {
+class TreeBuilder {
 public:
-  Parser(std::string_view text, const std::string& file) : s_(text), file_(file) {}
+  TreeBuilder(XML_Parser parser, const std::string& file) : parser_(parser), file_(file) {
+    XML_SetUserData(parser_, this);
+    XML_SetElementHandler(parser_, &TreeBuilder::start, &TreeBuilder::end);
+    XML_SetCharacterDataHandler(parser_, &TreeBuilder::characters);
+    XML_SetEntityDeclHandler(parser_, &TreeBuilder::entity_declaration);
+    XML_SetSkippedEntityHandler(parser_, &TreeBuilder::skipped_entity);
+  }
 
-  XmlElement document() {
-    if (s_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // UTF-8 byte order mark
-    skip_misc();
-    if (at_end() || s_[pos_] != '<') fail("expected the root element");
-    XmlElement root = element(0);
-    skip_misc();
-    if (!at_end()) fail("content after the root element");
-    return root;
+  XmlElement parse(std::string_view text) {
+    // Fed in pieces: XML_Parse takes an int length.
+    constexpr std::size_t kPiece = 1 << 20;
+    do {
+      const std::size_t n = std::min(kPiece, text.size());
+      const bool last = n == text.size();
+      if (XML_Parse(parser_, text.data(), int(n), last ? XML_TRUE : XML_FALSE) != XML_STATUS_OK)
+        fail();
+      text.remove_prefix(n);
+    } while (!text.empty());
+    return std::move(root_);
   }
 
 private:
-  [[noreturn]] void fail(const std::string& why) {
-    throw FileError(file_, "line " + std::to_string(line()), "malformed XML: " + why);
+  [[noreturn]] void fail() {
+    const XML_Error code = XML_GetErrorCode(parser_);
+    const std::string why =
+        code == XML_ERROR_ABORTED ? refusal_ : std::string(XML_ErrorString(code));
+    throw FileError(file_, "line " + std::to_string(XML_GetCurrentLineNumber(parser_)),
+                    "malformed XML: " + why);
   }
-  bool at_end() const { return pos_ >= s_.size(); }
-  bool starts(std::string_view token) const { return s_.substr(pos_, token.size()) == token; }
-  // The position only moves forward, so lines are counted once, incrementally.
-  int line() {
-    for (const std::size_t end = std::min(pos_, s_.size()); counted_ < end; ++counted_)
-      line_ += s_[counted_] == '\n';
-    return line_;
-  }
-  void skip_spaces() {
-    while (!at_end() && is_space(s_[pos_])) ++pos_;
-  }
-  void skip_past(std::string_view end, const char* what) {
-    const std::size_t at = s_.find(end, pos_);
-    if (at == std::string_view::npos) fail(std::string("unterminated ") + what);
-    pos_ = at + end.size();
-  }
-  void skip_doctype() {
-    // <!DOCTYPE root [ internal subset ]>: skip to the '>' that is outside brackets and quotes.
-    int depth = 0;
-    char quote = 0;
-    for (; !at_end(); ++pos_) {
-      const char c = s_[pos_];
-      if (quote) {
-        if (c == quote) quote = 0;
-      } else if (c == '"' || c == '\'') {
-        quote = c;
-      } else if (c == '[') {
-        ++depth;
-      } else if (c == ']') {
-        --depth;
-      } else if (c == '>' && depth <= 0) {
-        ++pos_;
-        return;
-      }
-    }
-    fail("unterminated DOCTYPE");
-  }
-  // Comments, processing instructions, a DOCTYPE and white space between elements.
-  void skip_misc() {
-    for (;;) {
-      skip_spaces();
-      if (starts("<?"))
-        skip_past("?>", "processing instruction");
-      else if (starts("<!--"))
-        skip_past("-->", "comment");
-      else if (starts("<!DOCTYPE"))
-        skip_doctype();
-      else
-        return;
-    }
-  }
-  std::string name() {
-    const std::size_t start = pos_;
-    while (!at_end() && is_name_char(s_[pos_])) ++pos_;
-    if (pos_ == start) fail("expected a name");
-    return std::string(s_.substr(start, pos_ - start));
-  }
-  // Character data up to `stop`, with entities and character references decoded.
-  std::string decoded_until(char stop) {
-    std::string out;
-    while (!at_end() && s_[pos_] != stop) {
-      const char c = s_[pos_];
-      if (c == '<' && stop != '<') fail("'<' inside an attribute value");
-      if (c != '&') {
-        out += c;
-        ++pos_;
-        continue;
-      }
-      const std::size_t semi = s_.find(';', pos_);
-      if (semi == std::string_view::npos || semi - pos_ > 12) fail("unterminated entity");
-      const std::string_view entity = s_.substr(pos_ + 1, semi - pos_ - 1);
-      if (entity == "amp")
-        out += '&';
-      else if (entity == "lt")
-        out += '<';
-      else if (entity == "gt")
-        out += '>';
-      else if (entity == "quot")
-        out += '"';
-      else if (entity == "apos")
-        out += '\'';
-      else if (entity.size() > 1 && entity[0] == '#') {
-        const bool hex = entity[1] == 'x' || entity[1] == 'X';
-        uint32_t cp = 0;
-        const std::string_view digits = entity.substr(hex ? 2 : 1);
-        if (digits.empty()) fail("empty character reference");
-        for (char d : digits) {
-          int v = -1;
-          if (d >= '0' && d <= '9')
-            v = d - '0';
-          else if (hex && d >= 'a' && d <= 'f')
-            v = d - 'a' + 10;
-          else if (hex && d >= 'A' && d <= 'F')
-            v = d - 'A' + 10;
-          if (v < 0) fail("bad character reference");
-          cp = cp * (hex ? 16 : 10) + uint32_t(v);
-          if (cp > 0x10FFFF) fail("character reference out of range");
-        }
-        append_utf8(out, cp);
-      } else {
-        fail("unknown entity &" + std::string(entity) + ";");
-      }
-      pos_ = semi + 1;
-    }
-    return out;
-  }
-  XmlElement element(int depth) {
-    if (depth >= kMaxXmlDepth) fail("elements nested too deeply");
-    XmlElement e;
-    e.line = line();
-    ++pos_;  // '<'
-    e.name = name();
-    for (;;) {
-      skip_spaces();
-      if (at_end()) fail("unterminated start tag <" + e.name + ">");
-      if (starts("/>")) {
-        pos_ += 2;
-        return e;
-      }
-      if (s_[pos_] == '>') {
-        ++pos_;
-        break;
-      }
-      std::string key = name();
-      skip_spaces();
-      if (at_end() || s_[pos_] != '=') fail("expected '=' after attribute " + key);
-      ++pos_;
-      skip_spaces();
-      if (at_end() || (s_[pos_] != '"' && s_[pos_] != '\'')) fail("expected a quoted value");
-      const char quote = s_[pos_++];
-      std::string value = decoded_until(quote);
-      if (at_end()) fail("unterminated attribute value");
-      ++pos_;
-      e.attributes.emplace_back(std::move(key), std::move(value));
-    }
-    // Content: text, children, comments, CDATA, until the matching end tag.
-    for (;;) {
-      if (at_end()) fail("missing </" + e.name + ">");
-      if (starts("</")) {
-        pos_ += 2;
-        const std::string closing = name();
-        if (closing != e.name) fail("</" + closing + "> closes <" + e.name + ">");
-        skip_spaces();
-        if (at_end() || s_[pos_] != '>') fail("expected '>'");
-        ++pos_;
-        return e;
-      }
-      if (starts("<!--")) {
-        skip_past("-->", "comment");
-      } else if (starts("<![CDATA[")) {
-        const std::size_t start = pos_ + 9;
-        skip_past("]]>", "CDATA section");
-        e.text += s_.substr(start, pos_ - 3 - start);
-      } else if (starts("<?")) {
-        skip_past("?>", "processing instruction");
-      } else if (s_[pos_] == '<') {
-        e.children.push_back(element(depth + 1));
-      } else {
-        e.text += decoded_until('<');
-      }
-    }
+  void refuse(std::string why) {
+    if (refusal_.empty()) refusal_ = std::move(why);
+    XML_StopParser(parser_, XML_FALSE);
   }
 
-  std::string_view s_;
+  static void start(void* self, const XML_Char* name, const XML_Char** attributes) {
+    auto& b = *static_cast<TreeBuilder*>(self);
+    if (int(b.open_.size()) >= kMaxXmlDepth) return b.refuse("elements nested too deeply");
+    // Only the innermost open element gains children, so the pointers to the open ones stay valid.
+    XmlElement* e = b.open_.empty() ? &b.root_ : &b.open_.back()->children.emplace_back();
+    e->name = name;
+    e->line = int(XML_GetCurrentLineNumber(b.parser_));
+    for (const XML_Char** a = attributes; a[0]; a += 2) e->attributes.emplace_back(a[0], a[1]);
+    b.open_.push_back(e);
+  }
+  static void end(void* self, const XML_Char*) {
+    static_cast<TreeBuilder*>(self)->open_.pop_back();
+  }
+  static void characters(void* self, const XML_Char* text, int length) {
+    auto& b = *static_cast<TreeBuilder*>(self);
+    if (!b.open_.empty()) b.open_.back()->text.append(text, std::size_t(length));
+  }
+  // Annotation files never declare entities; refusing them rules out entity expansion attacks.
+  static void entity_declaration(void* self, const XML_Char*, int, const XML_Char*, int,
+                                 const XML_Char*, const XML_Char*, const XML_Char*,
+                                 const XML_Char*) {
+    static_cast<TreeBuilder*>(self)->refuse("entity declarations are not allowed");
+  }
+  // An entity expat could not expand (declared in an external DTD it does not read).
+  static void skipped_entity(void* self, const XML_Char* name, int) {
+    static_cast<TreeBuilder*>(self)->refuse(std::string("undefined entity &") + name + ";");
+  }
+
+  XML_Parser parser_;
   const std::string& file_;
-  std::size_t pos_ = 0;
-  std::size_t counted_ = 0;
-  int line_ = 1;
+  XmlElement root_;
+  std::vector<XmlElement*> open_;
+  std::string refusal_;
 };
+
+struct ParserFree {
+  void operator()(XML_ParserStruct* p) const { XML_ParserFree(p); }
+};
+
+// The length of the UTF-8 sequence starting at text[i] when it is a valid XML character, else 0.
+std::size_t utf8_length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+  if (n == 0 || i + n > text.size()) return 0;
+  unsigned cp = n == 1 ? c : n == 2 ? (c & 0x1F) : n == 3 ? (c & 0x0F) : (c & 0x07);
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((byte(i + k) >> 6) != 2) return 0;
+    cp = (cp << 6) | (byte(i + k) & 0x3F);
+  }
+  const unsigned min[] = {0, 0, 0x80, 0x800, 0x10000};
+  if (cp < min[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+  if (cp == 0xFFFE || cp == 0xFFFF) return 0;  // not XML characters
+  return n;
+}
 
 }  // namespace
 
@@ -238,13 +122,22 @@ std::vector<const XmlElement*> XmlElement::children_named(std::string_view child
 }
 
 XmlElement parse_xml(std::string_view text, const std::string& file) {
-  return Parser(text, file).document();
+  const std::unique_ptr<XML_ParserStruct, ParserFree> parser(XML_ParserCreate(nullptr));
+  if (!parser) throw FileError(file, "", "out of memory for the XML parser");
+  return TreeBuilder(parser.get(), file).parse(text);
 }
 
 std::string xml_escape(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  for (char c : text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    const std::size_t n = utf8_length(text, i);
+    if (n == 0 || (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')) {
+      out += "\xEF\xBF\xBD";  // U+FFFD: what XML cannot hold (a control character, not UTF-8)
+      ++i;
+      continue;
+    }
     switch (c) {
       case '&':
         out += "&amp;";
@@ -261,9 +154,20 @@ std::string xml_escape(std::string_view text) {
       case '\'':
         out += "&apos;";
         break;
+      // Character references, so that a parser's normalisation keeps them (in attributes too).
+      case '\t':
+        out += "&#9;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
       default:
-        out += c;
+        out.append(text.substr(i, n));
     }
+    i += n;
   }
   return out;
 }

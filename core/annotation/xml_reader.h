@@ -1,9 +1,10 @@
 #pragma once
-// A small, careful XML reader for the annotation files that are XML (ELAN .eaf): elements,
-// attributes, character data, comments, CDATA, processing instructions and a DOCTYPE (skipped),
-// the five predefined entities and character references. No DTDs, no external entities, no
-// namespaces beyond keeping prefixed names as they are. Malformed input throws one FileError
-// naming the line; nesting deeper than kMaxXmlDepth is refused rather than risking the stack.
+// Reading the annotation files that are XML (ELAN .eaf) into a small element tree, through expat
+// (libexpat1-dev), which rejects everything XML 1.0 forbids (malformed markup, characters outside
+// XML's set such as a surrogate &#xD800;, bytes that are not in the document's encoding).
+// Entity declarations are refused (no entity expansion); namespaces are not processed (prefixed
+// names stay as they are). Malformed input throws one FileError naming the line; nesting deeper
+// than kMaxXmlDepth is refused rather than building an absurd tree.
 #include <string>
 #include <string_view>
 #include <utility>
@@ -27,7 +28,8 @@ struct XmlElement {
 // Parses a whole document; returns its root element. `file` names the file in errors.
 XmlElement parse_xml(std::string_view text, const std::string& file);
 
-// Escapes text for an attribute value or character data.
+// Escapes text for an attribute value or character data; what XML cannot hold (control
+// characters, bytes that are not UTF-8) becomes U+FFFD, so the output is always well-formed.
 std::string xml_escape(std::string_view text);
 
 }  // namespace kp

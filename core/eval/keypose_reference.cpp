@@ -169,8 +169,8 @@ KeyPoseReference read_table(const std::string& path, const std::string& text) {
     if (column < 0) {
       for (std::size_t c = 0; c < cells.size(); ++c) {
         const std::string name = header_name(cells[c]);
-        if (column < 0 && (name == "time" || name == "time_s" || name == "seconds" ||
-                           name == "t" || name == "time(s)"))
+        if (column < 0 && (name == "time" || name == "time_s" || name == "seconds" || name == "t" ||
+                           name == "time(s)"))
           column = int(c);
         if (name == "status") status_column = int(c);
       }

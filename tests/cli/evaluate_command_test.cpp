@@ -68,11 +68,27 @@ TEST_F(EvaluateCommand, ToleranceDecidesAndEveryFormatReads) {
     csv << "k" << i << "," << k[i] + 0.05 << "\n";
     labels << k[i] + 0.05 << "\t" << k[i] + 0.05 << "\tkeypose\n";
   }
-  for (const std::string& path : {write("r.csv", csv.str()), write("r.txt", labels.str())}) {
+  // ELAN, as the studio imports it: one annotation per key pose, a rejected one to skip.
+  std::ostringstream eaf;
+  eaf << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ANNOTATION_DOCUMENT FORMAT=\"3.0\">\n"
+      << "<HEADER TIME_UNITS=\"milliseconds\"/>\n<TIME_ORDER>\n";
+  for (std::size_t i = 0; i <= k.size(); ++i)
+    eaf << "<TIME_SLOT TIME_SLOT_ID=\"ts" << i << "\" TIME_VALUE=\""
+        << std::llround(1000 * (i < k.size() ? k[i] + 0.05 : k.back() + 3.0)) << "\"/>\n";
+  eaf << "</TIME_ORDER>\n<TIER TIER_ID=\"keyposes\">\n";
+  for (std::size_t i = 0; i <= k.size(); ++i)
+    eaf << "<ANNOTATION><ALIGNABLE_ANNOTATION ANNOTATION_ID=\"a" << i << "\" TIME_SLOT_REF1=\"ts"
+        << i << "\" TIME_SLOT_REF2=\"ts" << i << "\"><ANNOTATION_VALUE>"
+        << (i < k.size() ? "accepted" : "rejected: not a stop")
+        << "</ANNOTATION_VALUE></ALIGNABLE_ANNOTATION></ANNOTATION>\n";
+  eaf << "</TIER>\n</ANNOTATION_DOCUMENT>\n";
+  for (const std::string& path :
+       {write("r.csv", csv.str()), write("r.txt", labels.str()), write("r.eaf", eaf.str())}) {
     auto r = run({"evaluate", "--analysis", analysis_, "--reference", path, "--json", "--tolerance",
                   "0.06"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(r.out)["music"]["hits"], int(k.size())) << path;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["music"]["reference"], int(k.size())) << path;
     r = run({"evaluate", "--analysis", analysis_, "--reference", path, "--json", "--tolerance",
              "0.04"});
     EXPECT_EQ(nlohmann::json::parse(r.out)["music"]["hits"], 0) << path;

@@ -46,7 +46,7 @@ TEST_F(ExportCommand, TextFormatsMatchTheLibrary) {
       {"csv", key_poses_csv(d)},
       {"json", key_poses_json(d, source)},
       {"audacity", audacity_labels(d)},
-      {"eaf", elan_eaf(d, source)}};
+      {"eaf", elan_eaf(d, source, {}, (dir_ / "出力.eaf").string())}};
   for (const auto& [format, expected] : formats) {
     const fs::path out = dir_ / ("出力." + format);
     const auto r = run({"--session", session_path_, "--format", format, "--out", out.string()});
@@ -77,8 +77,8 @@ TEST_F(ExportCommand, MotionFormatsAndTheSheet) {
   r = run({"--session", session_path_, "--format", "pdf", "--out", pdf.string(), "--lang", "ja"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string bytes = test::read_file(pdf);
-  EXPECT_EQ(bytes.rfind("%PDF-1.4", 0), 0u);
-  EXPECT_NE(bytes.find("0.85 0.15 0.15 RG"), std::string::npos);  // stick figures drawn
+  EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u);  // what it shows: core/annotation/test_key_pose_sheet.cpp
+  EXPECT_NE(bytes.find("%%EOF", bytes.size() - 8), std::string::npos);
 }
 
 TEST_F(ExportCommand, FromAnAnalysisFile) {
@@ -97,6 +97,37 @@ TEST_F(ExportCommand, FromAnAnalysisFile) {
   EXPECT_NE(test::read_file(out).find("\n1,0.900000,27,detected,0.900000,left_hand;com,\n"),
             std::string::npos)
       << test::read_file(out);
+}
+
+// `keypose analyze --audio demo/music.wav` stores the path as given; the .eaf from that analysis
+// links the music by its absolute file:/// URL and relative to the .eaf, from the analysis's
+// folder and from another one.
+TEST_F(ExportCommand, ElanLinksTheMusicFromRelativeInputs) {
+  fs::create_directories(dir_ / "demo");
+  fs::create_directories(dir_ / "elan");
+  std::ofstream(dir_ / "demo" / "music.wav") << "RIFF";
+  std::ofstream(dir_ / "analysis.json") << nlohmann::json{
+      {"schema", "keypose.analysis/1"},
+      {"inputs", {{"audio", "demo/music.wav"}, {"motion", nullptr}, {"method", "music"}}},
+      {"tempo", {{"period_s", 0.6}, {"bpm", 100.0}}},
+      {"beats", {0.3, 0.9}},
+      {"keyposes", {{{"time_s", 0.9}}}}}.dump();
+  const std::string keypose = test::shell_quote(std::string(KP_BIN_DIR) + "/keypose");
+  for (const auto& [folder, analysis] : std::vector<std::pair<fs::path, std::string>>{
+           {dir_, "analysis.json"}, {dir_ / "elan", "../analysis.json"}}) {
+    const fs::path out = dir_ / "elan" / "out.eaf";
+    fs::remove(out);
+    const std::string command = "cd " + test::shell_quote(folder.string()) + " && " + keypose +
+                                " export --analysis " + analysis + " --format eaf --out " +
+                                test::shell_quote(out.string()) + " 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const std::string eaf = test::read_file(out);
+    EXPECT_EQ(eaf.find("file://demo"), std::string::npos) << eaf;
+    const std::size_t url = eaf.find("MEDIA_URL=\"file:///");
+    ASSERT_NE(url, std::string::npos) << eaf;
+    EXPECT_EQ(eaf.compare(eaf.find('"', url + 11) - 15, 15, "/demo/music.wav"), 0) << eaf;
+    EXPECT_NE(eaf.find("RELATIVE_MEDIA_URL=\"../demo/music.wav\""), std::string::npos) << eaf;
+  }
 }
 
 TEST_F(ExportCommand, BadArgumentsAndBadInput) {

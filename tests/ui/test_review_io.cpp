@@ -11,10 +11,12 @@
 
 #include "analysed_window.h"
 #include "annotation/reference_import.h"
+#include "core/annotation/pdf_tools.h"
 #include "eval/keypose_matching.h"
 #include "main_window.h"
 #include "motion/motion_file.h"
 #include "review/key_pose_model.h"
+#include "skeleton/pixel_census.h"
 #include "synthetic_performance.h"
 #include "timeline/timeline_widget.h"
 #include "workspace/message_banner.h"
@@ -123,7 +125,8 @@ private slots:
   void csvExportHasTheModelsKeyPoses() {
     KeyPoseModel* model = window_->review();
     model->rejectKeyPose(model->idAtRow(0));
-    QAction* include_rejected = window_->findChild<QAction*>(QStringLiteral("exportIncludesRejected"));
+    QAction* include_rejected =
+        window_->findChild<QAction*>(QStringLiteral("exportIncludesRejected"));
     QVERIFY(include_rejected && include_rejected->isChecked());
     for (bool with_rejected : {true, false}) {
       if (!with_rejected) include_rejected->trigger();  // as the user unticks it in the menu
@@ -158,14 +161,44 @@ private slots:
       QFile file(path);
       return file.open(QIODevice::ReadOnly) ? file.read(5) : QByteArray();
     };
+    // The play cursor in the middle of the view: on screen, not in the pictures.
+    TimelineWidget* timeline = window_->timeline();
+    window_->cursor()->setTime(0.5 * (timeline->timeAt(0) + timeline->timeAt(timeline->width())));
+    const QColor cursor_colour(230, 0, 120);  // ui/timeline/timeline_widget.cpp
+    QTRY_VERIFY(kp::test::count_colour(timeline->grab().toImage(), cursor_colour) > 50);
     const QString png = dir_.filePath(QStringLiteral("timeline.png"));
-    QVERIFY(window_->exportReview(ReviewExport::TimelinePng, png));
+    QVERIFY(window_->exportReview(ReviewExport::TimelinePng, png, {700, 400, 192}));
     const QImage image(png);
     QVERIFY(!image.isNull());
-    QCOMPARE(image.size(), window_->timeline()->grab().size());
+    QCOMPARE(image.size(), QSize(1400, 800));  // 700 x 400 at 192 dpi
+    QCOMPARE(qRound(image.dotsPerMeterX() * 0.0254), 192);
+    QCOMPARE(kp::test::count_colour(image, cursor_colour), 0);
+    // The default: the size on screen.
+    QVERIFY(window_->exportReview(ReviewExport::TimelinePng, png));
+    QCOMPARE(QImage(png).size(), timeline->plot()->size());
+    const QString svg = dir_.filePath(QStringLiteral("timeline.svg"));
+    QVERIFY(window_->exportReview(ReviewExport::TimelineSvg, svg, {900, 500, 96}));
+    QFile svg_file(svg);
+    QVERIFY(svg_file.open(QIODevice::ReadOnly));
+    const QByteArray svg_text = svg_file.readAll();
+    QVERIFY(svg_text.contains("viewBox=\"0 0 900 500\""));
+    QVERIFY(!svg_text.contains("#e60078"));  // the cursor's colour
+    // The timeline PDF, like the key pose sheet, embeds its fonts and prints the same with only
+    // DejaVu installed.
     const QString timeline_pdf = dir_.filePath(QStringLiteral("timeline.pdf"));
-    QVERIFY(window_->exportReview(ReviewExport::TimelinePdf, timeline_pdf));
+    QVERIFY(window_->exportReview(ReviewExport::TimelinePdf, timeline_pdf, {900, 500, 96}));
     QCOMPARE(pdf_header(timeline_pdf), QByteArray("%PDF-"));
+    if (kp::test::has_poppler()) {
+      const std::filesystem::path pdf = timeline_pdf.toStdString();
+      const auto fonts = kp::test::pdf_fonts(pdf);
+      QVERIFY(!fonts.empty());
+      for (const kp::test::PdfFont& f : fonts) QVERIFY2(f.embedded, f.name.c_str());
+      const std::string normal = kp::test::render_first_page(pdf, 72, false);
+      QVERIFY(!normal.empty());
+      QVERIFY(normal == kp::test::render_first_page(pdf, 72, true));
+    } else {
+      qWarning("poppler-utils is not installed: the timeline PDF's fonts are not checked");
+    }
     const QString sheet = dir_.filePath(QStringLiteral("sheet.pdf"));
     QVERIFY(window_->exportReview(ReviewExport::KeyPoseSheet, sheet));
     QCOMPARE(pdf_header(sheet), QByteArray("%PDF-"));

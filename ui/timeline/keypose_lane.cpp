@@ -70,8 +70,7 @@ KeyPoseLane::KeyPoseLane(QCustomPlot* plot, QCPAxisRect* rect) : TimelineLane(re
   preview_ = plot->addGraph(x, y);
   preview_->setLineStyle(QCPGraph::lsNone);
   preview_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDiamond,
-                                            QPen(moved, 2, Qt::DashLine),
-                                            QBrush(Qt::NoBrush), 14));
+                                            QPen(moved, 2, Qt::DashLine), QBrush(Qt::NoBrush), 14));
   guide_ = new QCPItemStraightLine(plot);
   guide_->setClipAxisRect(rect);
   for (QCPItemPosition* p : {guide_->point1, guide_->point2}) p->setAxes(x, y);

@@ -106,6 +106,14 @@ TimelineWidget::TimelineWidget(TimeCursor* cursor, TimelineViewport* viewport, Q
 
 TimelineWidget::~TimelineWidget() = default;
 
+void TimelineWidget::paintPicture(QCPPainter& painter, const QSize& size) {
+  QCPLayer* cursor = plot_->layer(kCursorLayer);
+  cursor->setVisible(false);
+  plot_->toPainter(&painter, size.width(), size.height());
+  cursor->setVisible(true);
+  plot_->replot(QCustomPlot::rpQueuedReplot);  // the layout of the widget's own size again
+}
+
 void TimelineWidget::addLane(TimelineLane* lane) {
   QCPAxisRect* rect = lane->rect();
   plot_->plotLayout()->setRowStretchFactor(plot_->plotLayout()->rowCount() - 1,

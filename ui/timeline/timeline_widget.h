@@ -18,6 +18,7 @@ class QScrollArea;
 class QCPItemStraightLine;
 class QCPItemRect;
 class QCPAxisRect;
+class QCPPainter;
 
 namespace kp::ui {
 
@@ -67,6 +68,9 @@ public:
   long long replotCount() const { return replots_; }
   // Full redraw now (benchmarks and tests; normal updates are queued).
   void replotNow();
+  // Draws the timeline laid out at `size` onto `painter` (a picture export), without the play
+  // cursor; the widget itself is left as it was.
+  void paintPicture(QCPPainter& painter, const QSize& size);
 
 signals:
   // A threshold line was dragged on its speed curve: the parameter's new value, in its own unit

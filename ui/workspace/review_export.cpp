@@ -1,62 +1,10 @@
 #include "workspace/review_export.h"
 
-#include <algorithm>
-
-#include <QPainter>
-#include <QPdfWriter>
-#include <QPixmap>
-#include <QSaveFile>
-#include <QWidget>
-
 #include "annotation/export_formats.h"
 #include "common/file_error.h"
+#include "workspace/timeline_picture.h"
 
 namespace kp::ui {
-namespace {
-
-// Written through QSaveFile: the picture replaces the file only once complete (atomic, as the
-// core writers are).
-class PictureFile {
-public:
-  explicit PictureFile(const QString& path) : file_(path) {
-    if (!file_.open(QIODevice::WriteOnly))
-      throw FileError(path.toStdString(), "", file_.errorString().toStdString());
-  }
-  QIODevice* device() { return &file_; }
-  void commit() {
-    if (!file_.commit())
-      throw FileError(file_.fileName().toStdString(), "", file_.errorString().toStdString());
-  }
-
-private:
-  QSaveFile file_;
-};
-
-void write_timeline_png(const QString& path, QWidget* timeline) {
-  PictureFile file(path);
-  if (!timeline->grab().save(file.device(), "PNG"))
-    throw FileError(path.toStdString(), "", "the PNG encoder failed");
-  file.commit();
-}
-
-void write_timeline_pdf(const QString& path, QWidget* timeline) {
-  PictureFile file(path);
-  {
-    QPdfWriter writer(file.device());
-    writer.setPageOrientation(QPageLayout::Landscape);
-    writer.setTitle(QStringLiteral("Keypose Studio timeline"));
-    QPainter painter(&writer);
-    // The widget at its own size, scaled to fit the page (keeping its proportions).
-    const QSize size = timeline->size();
-    const double scale = std::min(double(writer.width()) / std::max(1, size.width()),
-                                  double(writer.height()) / std::max(1, size.height()));
-    painter.scale(scale, scale);
-    timeline->render(&painter);
-  }
-  file.commit();
-}
-
-}  // namespace
 
 const ExportFormat* core_format(ReviewExport format) {
   switch (format) {
@@ -75,6 +23,7 @@ const ExportFormat* core_format(ReviewExport format) {
     case ReviewExport::KeyPoseSheet:
       return find_export_format("pdf");
     case ReviewExport::TimelinePng:
+    case ReviewExport::TimelineSvg:
     case ReviewExport::TimelinePdf:
       return nullptr;
   }
@@ -92,7 +41,14 @@ bool needs_motion(ReviewExport format) {
 
 QString file_suffix(ReviewExport format) {
   if (const ExportFormat* f = core_format(format)) return QString::fromLatin1(f->suffix);
-  return format == ReviewExport::TimelinePng ? QStringLiteral("png") : QStringLiteral("pdf");
+  switch (format) {
+    case ReviewExport::TimelinePng:
+      return QStringLiteral("png");
+    case ReviewExport::TimelineSvg:
+      return QStringLiteral("svg");
+    default:
+      return QStringLiteral("pdf");
+  }
 }
 
 void export_review(ReviewExport format, const QString& path, const ReviewExportInputs& in) {
@@ -107,10 +63,13 @@ void export_review(ReviewExport format, const QString& path, const ReviewExportI
     write_export(*f, path.toStdString(), inputs);
     return;
   }
-  if (format == ReviewExport::TimelinePng)
-    write_timeline_png(path, in.timeline);
-  else
-    write_timeline_pdf(path, in.timeline);
+  if (!in.timeline) throw FileError(path.toStdString(), "", "there is no timeline to draw");
+  const TimelinePictureFormat picture = format == ReviewExport::TimelinePng
+                                            ? TimelinePictureFormat::Png
+                                        : format == ReviewExport::TimelineSvg
+                                            ? TimelinePictureFormat::Svg
+                                            : TimelinePictureFormat::Pdf;
+  write_timeline_picture(picture, path, *in.timeline, in.picture);
 }
 
 }  // namespace kp::ui

@@ -8,8 +8,7 @@
 #include <QString>
 
 #include "annotation/annotation_export.h"
-
-class QWidget;
+#include "workspace/timeline_picture.h"
 
 namespace kp {
 struct ExportFormat;
@@ -27,17 +26,19 @@ enum class ReviewExport {
   Clips,
   KeyPoseSheet,
   TimelinePng,
+  TimelineSvg,
   TimelinePdf
 };
 
 struct ReviewExportInputs {
   const AnnotationDocument* document = nullptr;
   ExportSource source;
-  const MotionClip* clip = nullptr;  // needed by C3D events and clips; figures in the sheet
-  QWidget* timeline = nullptr;       // for the pictures
-  std::string title;                 // of the key pose sheet
-  std::string language = "en";       // of the key pose sheet ("en" or "ja")
-  ExportOptions options;             // rejected key poses in the key pose lists, or not
+  const MotionClip* clip = nullptr;    // needed by C3D events and clips; figures in the sheet
+  TimelineWidget* timeline = nullptr;  // for the pictures
+  TimelinePictureSize picture;         // their size and resolution (zeros: as on screen)
+  std::string title;                   // of the key pose sheet
+  std::string language = "en";         // of the key pose sheet ("en" or "ja")
+  ExportOptions options;               // rejected key poses in the key pose lists, or not
 };
 
 // The row of core/annotation/export_formats.h behind a format; null for the pictures of the

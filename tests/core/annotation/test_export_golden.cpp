@@ -39,6 +39,22 @@ void expect_golden(const std::string& name, const std::string& actual) {
 
 TEST(ExportGolden, Csv) {
   expect_golden("keyposes.csv", key_poses_csv(test::reviewed_document()));
+  expect_golden(
+      "keyposes.csv.json",
+      key_poses_csv_sidecar(test::reviewed_document(), test::reviewed_source(), "keyposes.csv"));
+}
+
+// The sidecar is written beside the CSV, named after it, and names it.
+TEST(ExportGolden, CsvWritesItsSidecar) {
+  const auto dir = test::fresh_directory("sidecar");
+  const std::string csv = (dir / "会津.csv").string();
+  write_key_poses_csv(csv, test::reviewed_document(), test::reviewed_source());
+  EXPECT_EQ(csv_sidecar_path(csv), csv + ".json");
+  const auto sidecar = nlohmann::json::parse(test::read_file(csv + ".json"));
+  EXPECT_EQ(sidecar["schema"], "keypose.csv-sidecar/1");
+  EXPECT_EQ(sidecar["csv"], "会津.csv");
+  EXPECT_EQ(sidecar["frame_rate_hz"], 120.0);
+  EXPECT_EQ(test::read_file(csv), key_poses_csv(test::reviewed_document()));
 }
 
 TEST(ExportGolden, Json) {
@@ -51,7 +67,8 @@ TEST(ExportGolden, AudacityLabels) {
 }
 
 TEST(ExportGolden, Elan) {
-  expect_golden("keyposes.eaf", elan_eaf(test::reviewed_document(), test::reviewed_source()));
+  expect_golden("keyposes.eaf", elan_eaf(test::reviewed_document(), test::reviewed_source(), {},
+                                         "/archive/aizu/elan/keyposes.eaf"));
 }
 
 // Every export lists the rejected key pose, marked; the option leaves it out of every one.
@@ -60,8 +77,7 @@ TEST(ExportGolden, RejectedKeyPosesAreMarkedOrLeftOut) {
   const ExportSource source = test::reviewed_source();
   EXPECT_NE(key_poses_csv(d).find(",rejected,"), std::string::npos);
   EXPECT_NE(audacity_labels(d).find("\trejected: not a stop\n"), std::string::npos);
-  EXPECT_NE(elan_eaf(d, source).find("<ANNOTATION_VALUE>rejected: not a stop<"),
-            std::string::npos);
+  EXPECT_NE(elan_eaf(d, source).find("<ANNOTATION_VALUE>rejected: not a stop<"), std::string::npos);
   EXPECT_NE(key_poses_json(d, source).find("\"rejected\""), std::string::npos);
   const ExportOptions active_only{.include_rejected = false};
   EXPECT_EQ(key_poses_csv(d, active_only).find("rejected"), std::string::npos);
@@ -161,12 +177,8 @@ TEST(ExportGolden, C3dWithKeyPoseEvents) {
   expect_golden("keyposes.c3d", test::read_file(path));
 }
 
-TEST(ExportGolden, KeyPoseSheetPdf) {
-  SheetOptions options;
-  options.title = "会津磐梯山 (female)";
-  expect_golden("keyposes_sheet.pdf",
-                key_pose_sheet_pdf(test::reviewed_document(), test::reviewed_source(), options));
-}
+// The key pose sheet has no golden file: its bytes depend on the fonts and the cairo version
+// (tests/core/annotation/test_key_pose_sheet.cpp checks what it shows instead).
 
 }  // namespace
 }  // namespace kp

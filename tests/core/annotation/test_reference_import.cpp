@@ -37,7 +37,7 @@ TEST(ReferenceImport, RoundTripThroughEveryExporterWithJapaneseNames) {
   fs::create_directories(dir);
   const AnnotationDocument d = test::reviewed_document();
   const auto source = test::reviewed_source();
-  write_key_poses_csv((dir / "会津磐梯山.csv").string(), d);
+  write_key_poses_csv((dir / "会津磐梯山.csv").string(), d, source);
   write_key_poses_json((dir / "会津磐梯山.json").string(), d, source);
   write_audacity_labels((dir / "会津磐梯山.txt").string(), d);
   write_elan_eaf((dir / "会津磐梯山.eaf").string(), d, source);
@@ -129,7 +129,7 @@ TEST(ReferenceImport, MalformedFilesGiveOneClearError) {
   const fs::path dir = test::fresh_directory("bad");
   const fs::path f = dir / "bad.eaf";
   std::ofstream(f) << "<ANNOTATION_DOCUMENT>\n<TIME_ORDER>\n</TIER>\n";
-  EXPECT_EQ(error_of(f), f.string() + " (line 3): malformed XML: </TIER> closes <TIME_ORDER>");
+  EXPECT_EQ(error_of(f), f.string() + " (line 3): malformed XML: mismatched tag");
   std::ofstream(f) << "<ANNOTATION_DOCUMENT><TIME_ORDER><TIME_SLOT TIME_SLOT_ID=\"ts1\" "
                       "TIME_VALUE=\"1.5\"/></TIME_ORDER></ANNOTATION_DOCUMENT>";
   EXPECT_EQ(error_of(f), f.string() +
@@ -141,7 +141,7 @@ TEST(ReferenceImport, MalformedFilesGiveOneClearError) {
   std::ofstream(f) << "<html></html>";
   EXPECT_EQ(error_of(f), f.string() + " (line 1): not an ELAN file (root <html>)");
   std::ofstream(f) << "";
-  EXPECT_EQ(error_of(f), f.string() + " (line 1): malformed XML: expected the root element");
+  EXPECT_EQ(error_of(f), f.string() + " (line 1): malformed XML: no element found");
   const fs::path s = dir / "s.json";
   std::ofstream(s) << R"({"schema": "keypose.session/1", "annotations": {"key_poses": 5}})";
   EXPECT_EQ(error_of(s), s.string() + " (annotations.key_poses): expected an array");
@@ -174,6 +174,49 @@ TEST(XmlReader, EntitiesCommentsAndLimits) {
     EXPECT_EQ(e.reason(), "malformed XML: elements nested too deeply");
   }
   EXPECT_EQ(xml_escape("a<b>&\"'"), "a&lt;b&gt;&amp;&quot;&apos;");
+}
+
+// What XML forbids is refused, wherever it is, with the line; what it allows is read.
+TEST(XmlReader, RejectsWhatXmlForbids) {
+  const auto reason = [](const std::string& text) {
+    try {
+      parse_xml(text, "f.eaf");
+    } catch (const FileError& e) {
+      return e.position() + ": " + e.reason();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(reason("<a>\n&#xD800;</a>"),
+            "line 2: malformed XML: reference to invalid character number");
+  EXPECT_EQ(reason("<a x='&#0;'/>"),
+            "line 1: malformed XML: reference to invalid character number");
+  EXPECT_EQ(reason("<a>caf\xE9</a>"), "line 1: malformed XML: not well-formed (invalid token)");
+  EXPECT_EQ(reason("<a>\x01</a>"), "line 1: malformed XML: not well-formed (invalid token)");
+  EXPECT_EQ(reason("<!DOCTYPE a [<!ENTITY e 'x'>]><a>&e;</a>"),
+            "line 1: malformed XML: entity declarations are not allowed");
+  EXPECT_EQ(reason("<a>&bogus;</a>"), "line 1: malformed XML: undefined entity");
+  // The document's declared encoding is honoured: Latin-1 bytes are fine in a Latin-1 file.
+  EXPECT_EQ(parse_xml("<?xml version='1.0' encoding='ISO-8859-1'?><a>caf\xE9</a>", "f").text,
+            "caf\xC3\xA9");
+  EXPECT_EQ(parse_xml("<a><![CDATA[<x> & y]]><?pi z?></a>", "f").text, "<x> & y");
+}
+
+// The writer's escaping always gives XML that the reader takes back unchanged.
+TEST(XmlReader, EscapedTextRoundTrips) {
+  const std::string text = "tab\there\nline\r\"q\" 'a' <b> & 手";
+  const XmlElement e =
+      parse_xml("<a v=\"" + xml_escape(text) + "\">" + xml_escape(text) + "</a>", "f");
+  EXPECT_EQ(*e.attribute("v"), text);
+  EXPECT_EQ(e.text, text);
+  // Control characters and broken UTF-8 cannot be in XML: U+FFFD in their place.
+  EXPECT_EQ(xml_escape(std::string("a\x01"
+                                   "b\xFF"
+                                   "c",
+                                   5)),
+            "a\xEF\xBF\xBD"
+            "b\xEF\xBF\xBD"
+            "c");
+  EXPECT_NO_THROW(parse_xml("<a>" + xml_escape(std::string("\x01\xC3", 2)) + "</a>", "f"));
 }
 
 TEST(ReferenceImport, ScoreAgainstTheReference) {

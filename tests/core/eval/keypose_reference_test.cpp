@@ -52,12 +52,11 @@ TEST_F(KeyPoseReferenceTest, CsvWithAndWithoutHeader) {
 // A reviewed export: quoted notes (with the separator, quotes and a line break inside) and a
 // status column whose rejected rows are no truth.
 TEST_F(KeyPoseReferenceTest, CsvQuotedCellsAndRejectedRows) {
-  const auto r = read_keypose_reference(
-      write("r.csv",
-            "id,time_s,status,note\n"
-            "1,0.5,accepted,\"arms \"\"high\"\", then\ndown\"\n"
-            "2,1.0,rejected,not a stop\n"
-            "3,1.5,added,\"a, b\"\n"));
+  const auto r = read_keypose_reference(write("r.csv",
+                                              "id,time_s,status,note\n"
+                                              "1,0.5,accepted,\"arms \"\"high\"\", then\ndown\"\n"
+                                              "2,1.0,rejected,not a stop\n"
+                                              "3,1.5,added,\"a, b\"\n"));
   EXPECT_EQ(r.times_s, (std::vector<double>{0.5, 1.5}));
   // The line numbers count the physical lines, a quoted line break included.
   try {
@@ -70,8 +69,9 @@ TEST_F(KeyPoseReferenceTest, CsvQuotedCellsAndRejectedRows) {
 
 TEST_F(KeyPoseReferenceTest, AudacityLabels) {
   const auto r = read_keypose_reference(
-      write("l.txt", "1.250000\t1.250000\tkeypose 1\n\\\t100\t2000\n0.5\t0.7\tkeypose 0\n"
-                     "2.0\t2.0\trejected: not a stop\n3.0\t3.0\trejected\n4.0\t4.0\trejectedness\n"));
+      write("l.txt",
+            "1.250000\t1.250000\tkeypose 1\n\\\t100\t2000\n0.5\t0.7\tkeypose 0\n"
+            "2.0\t2.0\trejected: not a stop\n3.0\t3.0\trejected\n4.0\t4.0\trejectedness\n"));
   EXPECT_EQ(r.format, "audacity");
   EXPECT_EQ(r.times_s, (std::vector<double>{0.5, 1.25, 4.0}));
 }
