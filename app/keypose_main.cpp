@@ -1,4 +1,4 @@
-// `keypose`: the command-line tool (DESIGN.md, "Command-line contract").
+// `keypose`: the command-line tool (README.md, "Command line").
 #include "cli/cli.h"
 
 int main(int argc, char** argv) {

@@ -1,4 +1,4 @@
-// Analysis benchmark (issue 5 targets), a plain main:
+// Analysis benchmark (targets: bench/README.md), a plain main:
 //  1. accuracy: synthetic performances from kp::synth::measurement_set (seeds from 1000: never
 //     used by the tests) written to WAV + C3D, read back and analysed like `keypose analyze`
 //     does; key poses scored against truth.json (tolerance a quarter of the beat period) for the

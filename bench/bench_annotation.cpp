@@ -1,10 +1,9 @@
-// Annotation benchmark (issue 8), a plain main. Two documents: a 10-minute dance (300 key poses,
-// 1,200 beats) and a 2-hour archive session (3,600 key poses, 14,400 beats), half of the key poses
-// reviewed. Times, best and median of 5 runs (wall clock): re-running detection over the review
-// (merge keeping decisions), the session text (what every autosave writes, on the GUI thread),
-// writing and reading the session file, the CSV export and the PDF key pose sheet.
-// Targets (10-minute dance): merge <= 5 ms, session text <= 20 ms, PDF <= 50 ms.
-// Usage: bench_annotation
+// Annotation benchmark (bench/README.md), a plain main. Two documents: a 10-minute dance (300 key
+// poses, 1,200 beats) and a 2-hour archive session (3,600 key poses, 14,400 beats), half of the key
+// poses reviewed. Times, best and median of 5 runs (wall clock): re-running detection over the
+// review (merge keeping decisions), the session text (what every autosave writes, on the GUI
+// thread), writing and reading the session file, the CSV export and the PDF key pose sheet. Targets
+// (10-minute dance): merge <= 5 ms, session text <= 20 ms, PDF <= 50 ms. Usage: bench_annotation
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// Audio benchmark (issue 3 targets), a plain main:
+// Audio benchmark (targets: bench/README.md), a plain main:
 //  1. quality: varied synthetic pieces with known beats (70-140 BPM, accelerando, no drums,
 //     off-beat notes, an intro, four sample rates) written to WAV, analysed from the file by
 //     kp::analyze_audio (default and paper modes) and by `aubio beat` (Debian's aubio-tools);

@@ -1,4 +1,5 @@
-// Motion benchmark (issue 4 targets), a plain main. Generates, with this project's own writers,
+// Motion benchmark (targets: bench/README.md), a plain main. Generates, with this project's own
+// writers,
 //  1. a 10-minute 120 fps C3D of 39 Plug-in Gait markers, float, with short and long gaps
 //     (72,000 frames, 45 MB), and
 //  2. a 10-minute 120 fps text BVH of 30 joints (93 channels, values to 4 decimals),

@@ -1,5 +1,5 @@
 // Drawn frames per second of the 3D skeleton view while the cursor moves as in playback: the
-// target is >= 60 on Mesa llvmpipe with 40 markers (issue 7). Plain main rather than Google
+// target is >= 60 on Mesa llvmpipe with 40 markers (bench/README.md). Plain main rather than Google
 // Benchmark: what counts is frames the widget really showed (rendered, then painted) per second
 // of wall time, the window's own drawing included, not a loop around one function.
 //

@@ -1,4 +1,4 @@
-// Dragging on the timeline of a 10-minute performance, in the workspace window (issues 8 and 9):
+// Dragging on the timeline of a 10-minute performance, in the workspace window (bench/README.md):
 //  1. threshold line: one pointer move -> ThresholdDrag moves the lines -> full replot;
 //  2. threshold line: one pointer move -> the panel's throttle -> the rules re-run -> the new
 //     snapshot shown (MainWindow::analysisFinished);

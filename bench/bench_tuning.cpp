@@ -1,4 +1,4 @@
-// Issue 9: on a 10-minute performance, the time from a threshold change to its result.
+// bench/README.md: on a 10-minute performance, the time from a threshold change to its result.
 //  1. core: AnalysisPipeline::set_parameters + run() (the rules stage only), median and max of 40;
 //  2. UI path: a threshold panel spin box edit -> the panel's 30 ms throttle -> AnalysisRunner
 //     (worker thread, rules only) -> snapshot delivered on the UI thread -> results box updated,

@@ -1,4 +1,4 @@
-// bench_ui: the workspace window on a 10-minute performance (issue 6 targets).
+// bench_ui: the workspace window on a 10-minute performance (targets: bench/README.md).
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/bench_ui [DIR]
 // DIR holds music.wav + motion.c3d (made with `keypose synth --seed 11 --duration 600` when
 // missing; default /tmp/kp_bench_ui_600). Reports:

@@ -1,6 +1,6 @@
 # keypose_core: the analysis library. No Qt anywhere below this folder.
 # Each sub-folder is its own small library, so that a module builds and tests alone; a module
-# links only to the modules it names (DESIGN.md: each layer depends only on those above it).
+# links only to the modules it names (docs/architecture.md: each layer depends only on those above it).
 function(kp_core_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)

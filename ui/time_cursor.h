@@ -1,5 +1,5 @@
 #pragma once
-// The one time cursor every view shares (DESIGN.md, interaction conventions). Seconds on the
+// The one time cursor every view shares (docs/architecture.md, UI conventions). Seconds on the
 // motion clock. Views get it passed in; nothing reaches it globally.
 #include <QObject>
 

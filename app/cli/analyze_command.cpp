@@ -1,4 +1,4 @@
-// `keypose analyze` (DESIGN.md, "Command-line contract"): music and/or motion in, the
+// `keypose analyze` (README.md, "Command line"): music and/or motion in, the
 // keypose.analysis/1 JSON out (stdout, or atomically to --out).
 #include <future>
 #include <iostream>

@@ -1,5 +1,5 @@
 #pragma once
-// The `keypose analyze` output (DESIGN.md, schema keypose.analysis/1) and reading it back for
+// The `keypose analyze` output (docs/export-formats.md, keypose.analysis/1) and reading it back for
 // `keypose evaluate`. Extra members beyond the contract: "beat_source", "methods" (both methods'
 // key pose times, for side-by-side scoring), "thresholds" (m/s per speed curve) and
 // "program_version".

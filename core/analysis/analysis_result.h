@@ -1,6 +1,6 @@
 #pragma once
-// What one analysis produces (DESIGN.md's `keypose analyze` JSON is its serialisation). Every time
-// is seconds on the MOTION clock.
+// What one analysis produces (docs/export-formats.md: the analysis JSON is its serialisation).
+// Every time is seconds on the MOTION clock.
 #include <array>
 #include <string>
 #include <vector>

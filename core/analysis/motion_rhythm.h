@@ -1,5 +1,5 @@
 #pragma once
-// A rhythm for a capture without music (DESIGN.md "No music"): read from the motion itself, or
+// A rhythm for a capture without music (docs/method.md "No music"): read from the motion itself, or
 // from a tempo the user typed in. Times are seconds on the motion clock.
 #include <optional>
 

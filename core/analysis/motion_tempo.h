@@ -1,6 +1,6 @@
 #pragma once
-// The tempo of a dance read from its motion alone (DESIGN.md "No music"): the pulse of its stops
-// and a tempogram over it whose score knows that a dancer stops on some beats, not on all.
+// The tempo of a dance read from its motion alone (docs/method.md "No music"): the pulse of its
+// stops and a tempogram over it whose score knows that a dancer stops on some beats, not on all.
 #include <vector>
 
 #include "analysis/motion_rhythm.h"

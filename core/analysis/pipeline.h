@@ -1,5 +1,5 @@
 #pragma once
-// The staged analysis (DESIGN.md "One pure entry point"): audio -> beats; motion -> speeds;
+// The staged analysis (docs/architecture.md): audio -> beats; motion -> speeds;
 // rules -> key poses. Each stage publishes an immutable result (analysis/stage_results.h) that
 // records what made it; a stage runs again only when what it would be made from now differs, so a
 // rule threshold change costs only the rule stage. Nothing else tracks what is stale: a caller

@@ -1,5 +1,5 @@
 #pragma once
-// What each stage of the analysis publishes (DESIGN.md "State: who owns what"): an immutable
+// What each stage of the analysis publishes (docs/architecture.md, "Data flow"): an immutable
 // result shared by pointer, with a generation number that is new whenever the result is, and the
 // inputs and parameters that made it (Sonic Visualiser's derived models record how they were
 // made). A stage is stale exactly when what it would be made from now differs from what its

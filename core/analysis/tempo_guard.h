@@ -1,5 +1,5 @@
 #pragma once
-// Guard against a beat tracker locked to half the tempo (DESIGN.md, "Tempo": guard against
+// Guard against a beat tracker locked to half the tempo (docs/method.md: guard against
 // half/double tempo). Measured on the synthetic sets: at fast tempi (> ~120 BPM) the music's
 // beats sometimes come out at half the tempo, and every key pose on an odd beat is then lost.
 // The motion tells: if the key pose rule finds about as many key poses halfway between the beats

@@ -1,8 +1,8 @@
 #pragma once
-// A `keypose analyze` output file (schema keypose.analysis/1, DESIGN.md) as a session, so that
-// `keypose export --analysis A.json` exports a detection nobody has reviewed yet. Every key pose
-// is "detected"; the provenance date is the file's modification time (the analysis file does not
-// record when it ran).
+// A `keypose analyze` output file (schema keypose.analysis/1, docs/export-formats.md) as a session,
+// so that `keypose export --analysis A.json` exports a detection nobody has reviewed yet. Every key
+// pose is "detected"; the provenance date is the file's modification time (the analysis file does
+// not record when it ran).
 #include <string>
 
 #include "annotation/session_file.h"

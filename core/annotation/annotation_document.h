@@ -2,7 +2,7 @@
 // The annotation document: what an expert's review produces. Key poses (each with a stable id, a
 // review status and a note), the beat lines (which a master may correct), free notes on the
 // timeline, the provenance of the detected set, and an optional reference annotation to score
-// against. Every time is seconds on the MOTION clock (DESIGN.md "Time").
+// against. Every time is seconds on the MOTION clock (docs/architecture.md).
 //
 // The document is plain data with small invariant-keeping edits (sorted by time, unique ids); the
 // undo history lives in the UI (ui/review/key_pose_model.h), which calls these edits.
@@ -63,7 +63,7 @@ struct TimelineNote {
   bool operator==(const TimelineNote&) const = default;
 };
 
-// How the detected key pose set was made (DESIGN.md "Provenance").
+// How the detected key pose set was made (docs/architecture.md).
 struct Provenance {
   nlohmann::json parameters = nlohmann::json::object();  // kp::Parameters::to_json()
   std::string program_version;
@@ -169,7 +169,7 @@ private:
   int next_note_id_ = 1;
 };
 
-// The segments between consecutive active key poses (DESIGN.md step 10), ascending.
+// The segments between consecutive active key poses (docs/method.md), ascending.
 struct Primitive {
   int index = 0;
   double start_s = 0.0;

@@ -1,6 +1,6 @@
 #pragma once
-// Re-running detection over a reviewed document (DESIGN.md: "Re-running detection keeps accepted,
-// moved and added key poses unless told to overwrite"; Mokka's "overwrite or append").
+// Re-running detection over a reviewed document (docs/architecture.md: "Re-running detection keeps
+// accepted, moved and added key poses unless told to overwrite"; Mokka's "overwrite or append").
 //
 // The detection is derived (from the files and the thresholds); the master's decisions are the
 // document's own. Merging applies the decisions over the newest detection by identity:

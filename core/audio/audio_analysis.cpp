@@ -94,7 +94,7 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
   std::vector<double> period = local_period_frames(onsets, tempo);
   if (period.empty()) return track;
   std::vector<double> frames = dp_beat_frames(novelty, period, p.tightness);
-  // Every other beat much weaker: those are off-beats, the tempo is half (issue 3: no double
+  // Every other beat much weaker: those are off-beats, the tempo is half (no double
   // tempo). Judged on D itself, where the contrast is plainest (beat_tracker.h, AlternationRule).
   const int radius = std::max(1, int(std::lround(0.03 * d.frame_rate)));
   AlternationRule rule;

@@ -1,5 +1,5 @@
 #pragma once
-// The audio half of the method (paper section 3; DESIGN.md steps 1-5): spectrogram, onset
+// The audio half of the method (paper section 3; docs/method.md): spectrogram, onset
 // function D(t), tempo and beats. Times here are seconds on the AUDIO clock; the analysis
 // pipeline converts them to the motion clock (motion time = audio time - offset).
 #include <atomic>

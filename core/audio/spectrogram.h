@@ -1,5 +1,5 @@
 #pragma once
-// Short-time Fourier analysis with a Gaussian window (paper section 3.2; DESIGN.md step 1),
+// Short-time Fourier analysis with a Gaussian window (paper section 3.2; docs/method.md),
 // fused with the onset function so that a long piece is read once and its full-resolution
 // power never has to be stored: the STFT keeps three power rows per thread, hands them to
 // onset_sum(), and stores for the UI only the bins below a display limit.

@@ -1,5 +1,5 @@
 #pragma once
-// The one exception type for every file boundary (DESIGN.md, "Errors"): it names the file, where
+// The one exception type for every file boundary (docs/architecture.md): it names the file, where
 // in it the problem is, and what is wrong, so that one line on stderr or one message box says it.
 #include <stdexcept>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // The body model: which points of a clip are the hands, feet, waist, shoulders and head the
-// method needs (DESIGN.md step 6), plus the joints a segment centre-of-mass model wants when the
+// method needs (docs/method.md), plus the joints a segment centre-of-mass model wants when the
 // file has them, and a stick figure to draw. Found from name tables of common marker sets and
 // skeletons, or from a JSON mapping file for anything else.
 #include <array>

@@ -1,7 +1,7 @@
 #pragma once
 // Zero-phase Butterworth low-pass filtering: the filter runs forward then backward, so phase
 // cancels and a stop stays where it was (a causal 6 Hz filter delays motion by 40-70 ms, as much
-// as the method's whole snap window; DESIGN.md, "Timing is everything").
+// as the method's whole snap window; docs/method.md, "Motion: speeds").
 #include <vector>
 
 namespace kp {

@@ -1,6 +1,6 @@
 #pragma once
 // Loading any supported capture file into a MotionClip (metres, Z-up, seconds), whatever the
-// file's own units and axes. DESIGN.md, "Real capture files": files disagree about up axis
+// file's own units and axes. docs/method.md, "Motion": files disagree about up axis
 // (Y or Z), units (mm, cm, m, CMU's 1/0.45 inch) and sometimes do not state them at all, so the
 // loader reports what it found in the file and what it had to assume, and the caller (the UI)
 // can override any of them.

@@ -1,5 +1,5 @@
 #pragma once
-// From a raw clip to what the method works on (DESIGN.md step 6; paper 4.1): short gaps filled,
+// From a raw clip to what the method works on (docs/method.md; paper 4.1): short gaps filled,
 // zero-phase low-pass filtered, the centre of mass, the body-centred frame and the five speed
 // curves in m/s. Long gaps stay gaps: their frames are marked and no candidate may come from them.
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// The five speed curves the method works on (DESIGN.md step 6): both hands in the body-centred
+// The five speed curves the method works on (docs/method.md): both hands in the body-centred
 // frame, both feet and the centre of mass in the world frame. m/s, one value per motion frame.
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// `keypose analyze` as a subprocess: the DESIGN.md contract (JSON shape, exit codes 0/1/2, one
+// `keypose analyze` as a subprocess: the README.md contract (JSON shape, exit codes 0/1/2, one
 // clear line on stderr, --out written atomically). Real file: CMU 143_35 Macarena (motion only;
 // /work/shared/data/asf_amc/cmu_dance/SOURCE.md).
 #include <cmath>

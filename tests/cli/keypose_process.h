@@ -63,7 +63,7 @@ inline ProcessResult run_keypose(const std::vector<std::string>& args,
 }
 
 // The fixture every command's tests share: a scratch folder of the test's own (removed after),
-// `run` for the command line, and the error contract of DESIGN.md (exit status, one stderr line).
+// `run` for the command line, and the error contract of README.md (exit status, one stderr line).
 class CommandTest : public ::testing::Test {
 protected:
   void SetUp() override {

@@ -1,4 +1,4 @@
-// The language and text size chosen in File > Preferences are remembered between runs (issue 10):
+// The language and text size chosen in File > Preferences are remembered between runs:
 // the dialog writes them to the settings, a later run (a new InterfacePreferences on the same
 // settings) starts in them, and --lang on the command line still wins; keypose-studio itself is
 // run to show it. Settings live in a temporary folder, never in the user's own.

@@ -1,4 +1,4 @@
-// The tuning panel's preset chooser tells the truth about the thresholds in use (issue 9): a
+// The tuning panel's preset chooser tells the truth about the thresholds in use: a
 // preset's name while they equal it, "<preset> (modified)" after an edit, "Custom" for thresholds
 // that are no preset (a session's own); choosing a preset again restores it; user presets are on
 // disk and offered by a panel made later (a restart); preset names, units, group titles and

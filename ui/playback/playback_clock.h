@@ -1,8 +1,8 @@
 #pragma once
 // The clock of playback, on the AUDIO time line. With a sound device the music plays through
-// QMediaPlayer + QAudioOutput and the device's position is the clock (DESIGN.md: the audio
-// device is the master clock). Without one (a server, Xvfb), or when the player fails or stalls,
-// the same interface runs silently on a QElapsedTimer, so playback never just fails.
+// QMediaPlayer + QAudioOutput and the device's position is the clock (docs/architecture.md: the
+// audio device is the master clock). Without one (a server, Xvfb), or when the player fails or
+// stalls, the same interface runs silently on a QElapsedTimer, so playback never just fails.
 #include <QElapsedTimer>
 #include <QObject>
 #include <QString>

@@ -1,5 +1,5 @@
 #pragma once
-// Autosave for crash recovery (issue 8: "after a crash the next start offers recovery, losing
+// Autosave for crash recovery (the promise: "after a crash the next start offers recovery, losing
 // nothing older than the last autosave"). Every 30 s, and ~2 s after each burst of edits, the
 // session is written (atomically) to a recovery file in the recovery directory
 // (QStandardPaths::AppDataLocation/recovery by default, so that the next start finds it whatever

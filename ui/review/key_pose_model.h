@@ -1,8 +1,8 @@
 #pragma once
 // The review model: an AnnotationDocument behind a list model, every edit an undo command on its
-// own QUndoStack (annotation edits only; view settings keep a history of their own, DESIGN.md).
-// Timeline lanes, the gallery and tables read the document through this model and edit it only
-// through these slots, so that every change is undoable and announced.
+// own QUndoStack (annotation edits only; view settings keep a history of their own,
+// docs/architecture.md). Timeline lanes, the gallery and tables read the document through this
+// model and edit it only through these slots, so that every change is undoable and announced.
 //
 // One drag is one undo step: beginKeyPoseDrag(id), any number of dragKeyPose(id, t) (the
 // document follows live, nothing is pushed), then endKeyPoseDrag() pushes one MoveKeyPose command

@@ -1,8 +1,8 @@
 #pragma once
-// Snapping for drags on the timeline (DESIGN.md: snap to beats and subdivisions, other key poses
-// and frames, with a visible guide line; Shift disables). The caller converts its pixel tolerance
-// to seconds at the current zoom and passes whether Shift is held; the answer says where to put
-// the item and what it snapped to, so the timeline can draw the guide line at target.time_s.
+// Snapping for drags on the timeline (docs/architecture.md: snap to beats and subdivisions, other
+// key poses and frames, with a visible guide line; Shift disables). The caller converts its pixel
+// tolerance to seconds at the current zoom and passes whether Shift is held; the answer says where
+// to put the item and what it snapped to, so the timeline can draw the guide line at target.time_s.
 //
 // Order: the nearest beat, subdivision or other key pose within the tolerance wins (beats win a
 // tie, then key poses, then subdivisions); only when none is in reach does the time snap to the

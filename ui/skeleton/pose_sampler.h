@@ -1,7 +1,7 @@
 #pragma once
-// Sampling a clip at a time, never at a UI frame counter (DESIGN.md: the skeleton samples the
-// motion at the cursor's time): linear interpolation between the two frames around the time.
-// Outputs go into caller-owned vectors that are reused, so drawing a frame allocates nothing.
+// Sampling a clip at a time, never at a UI frame counter (docs/architecture.md: the skeleton
+// samples the motion at the cursor's time): linear interpolation between the two frames around the
+// time. Outputs go into caller-owned vectors that are reused, so drawing a frame allocates nothing.
 #include <optional>
 #include <vector>
 

@@ -1,7 +1,8 @@
 #pragma once
 // The colours of the skeleton, shared by the GL view and the QPainter thumbnails so that both
-// agree. Left red and right green (Vicon, Mokka; DESIGN.md), always with a shape or letter too:
-// left markers are discs, right markers squares, and hands and feet carry an L or R label.
+// agree. Left red and right green (Vicon, Mokka; docs/architecture.md), always with a shape or
+// letter too: left markers are discs, right markers squares, and hands and feet carry an L or R
+// label.
 #include <QColor>
 
 #include "skeleton/skeleton_figure.h"

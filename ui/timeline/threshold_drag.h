@@ -1,5 +1,5 @@
 #pragma once
-// Dragging a threshold line on its speed curve (issue 9). Each speed lane draws its thresholds in
+// Dragging a threshold line on its speed curve. Each speed lane draws its thresholds in
 // m/s, but the parameters are fractions of the part's reference speed, floored by a noise level
 // (core/analysis/part_candidates.h). A drag turns the pointer's height into that fraction
 // (rounded to the parameter's step, as the panel's slider rounds), and draws the line where the

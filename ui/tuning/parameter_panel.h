@@ -1,5 +1,5 @@
 #pragma once
-// The threshold panel (issue 9): every parameter of parameter_specs(), grouped as the table
+// The threshold panel: every parameter of parameter_specs(), grouped as the table
 // groups them (beats, motion, hands, feet, CoM, rule), each with a slider and a spin box (or a
 // check box for on/off switches), its unit, and a tooltip saying what it does; a preset chooser.
 // Edits are throttled: the first at once, then the newest parameter set at most once per

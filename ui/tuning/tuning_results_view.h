@@ -1,5 +1,5 @@
 #pragma once
-// The tuning panel's results box (issue 9): the music-aware method and the motion-only baseline
+// The tuning panel's results box: the music-aware method and the motion-only baseline
 // side by side - how many key poses each finds with the current thresholds and, once a reference
 // is loaded, each one's detection rate, false detections and F1 (core/eval/keypose_matching.h),
 // refreshed on every re-run.

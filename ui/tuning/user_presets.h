@@ -1,5 +1,5 @@
 #pragma once
-// Threshold presets the user saved by name (issue 9), beside the built-in ones of
+// Threshold presets the user saved by name, beside the built-in ones of
 // Parameters::preset(). Kept in QSettings as one map name -> the Parameters' JSON, so any name
 // (slashes included) is a valid key and the set is read and written whole.
 #include <optional>

@@ -1,6 +1,6 @@
 #pragma once
 // The key poses under the workspace's views (View > Key poses): the note editor of the selected
-// key pose beside the gallery of thumbnails (issue 7, the paper's Fig. 10). It keeps both in step
+// key pose beside the gallery of thumbnails (the paper's Fig. 10). It keeps both in step
 // with the review model (every accept, reject, move, add, delete, undo and reset), shows the
 // reference key poses as the gallery's second row once a reference is imported, and a click on a
 // thumbnail moves the shared cursor there, which selects that key pose: the selected key pose

@@ -1,5 +1,5 @@
 #pragma once
-// The keyboard of the workspace (DESIGN.md, interaction conventions), each key a QAction with its
+// The keyboard of the workspace (docs/architecture.md, UI conventions), each key a QAction with its
 // shortcut, so menus, tool bars and the key reference window are all built from the same objects:
 // Space play/pause; Left/Right one frame (Alt: ten); Ctrl+Left/Right previous/next key pose;
 // PgUp/PgDn previous/next beat; A accept and next; R reject and next; Enter add a key pose at

@@ -1,5 +1,5 @@
-// The formats issue 3 names (WAV, FLAC, OGG/Vorbis, MP3, AIFF), written here with libsndfile and
-// read back through load_audio: the same beats come out of each.
+// The formats README.md promises (WAV, FLAC, OGG/Vorbis, MP3, AIFF), written here with libsndfile
+// and read back through load_audio: the same beats come out of each.
 #include <gtest/gtest.h>
 
 #include <sndfile.h>
