@@ -15,6 +15,7 @@ option(KP_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(KP_BUILD_UI "Build the Qt user interface" ON)
 option(KP_BUILD_TESTS "Build the tests" ON)
 option(KP_BUILD_BENCH "Build the benchmarks" ON)
+option(KP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see tests/fuzz/README.md)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(KP_WERROR)
@@ -25,6 +26,17 @@ if(KP_WERROR)
 endif()
 if(KP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(KP_FUZZ)
+  # Everything instrumented for coverage and checked by ASan and UBSan; only the fuzz_* binaries
+  # link libFuzzer's main (tests/fuzz/CMakeLists.txt). scripts/fuzz.sh configures this build.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KP_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

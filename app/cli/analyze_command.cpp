@@ -13,6 +13,7 @@
 #include "cli/cli_options.h"
 #include "common/atomic_file.h"
 #include "common/file_error.h"
+#include "common/path_json.h"
 #include "motion/body_model.h"
 #include "motion/motion_file.h"
 
@@ -110,16 +111,16 @@ int run_analyze(Request& r) {
     const ProgressCallback progress =
         duration > kProgressAfterSeconds ? stderr_progress() : ProgressCallback{};
     const AnalysisResult result = analyze(r.inputs, r.parameters, progress);
-    const std::string text = analysis_to_json(result, r.sources).dump(2) + "\n";
+    const std::string text = json_text(analysis_to_json(result, r.sources)) + "\n";
     if (r.out.empty())
       std::cout << text << std::flush;
     else
       write_text_atomically(r.out, text);
-  } catch (const FileError& e) {
-    std::cerr << kName << ": " << e.what() << "\n";
+  } catch (const std::exception& e) {  // FileError names file, position and reason
+    std::cerr << kName << ": " << one_line(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {  // e.g. a motion too degenerate for the body frame
-    std::cerr << kName << ": " << e.what() << "\n";
+    std::cerr << kName << ": " << one_line(e.what()) << "\n";
     return kExitBadInput;
   }
   return kExitOk;

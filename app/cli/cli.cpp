@@ -1,6 +1,7 @@
 #include "cli/cli.h"
 
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,20 @@ std::string command_list(const std::vector<Command>& commands) {
 
 }  // namespace
 
+std::string one_line(std::string message) {
+  std::string out;
+  out.reserve(message.size());
+  for (const char c : message) {
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else
+      out += c;
+  }
+  return out;
+}
+
 int run(int argc, char** argv) {
   CLI::App keypose(kDescription, "keypose");
   keypose.footer(kFooter);
@@ -43,7 +58,7 @@ int run(int argc, char** argv) {
     bool known = false;
     for (const Command& c : commands) known = known || c.app->get_name() == first;
     if (!known)
-      return usage_failure("keypose", "unknown command '" + first + "' (the commands are " +
+      return usage_failure("keypose", "unknown command '" + one_line(first) + "' (the commands are " +
                                           command_list(commands) + ")");
   }
   try {
@@ -55,10 +70,24 @@ int run(int argc, char** argv) {
     const auto selected = keypose.get_subcommands();
     const std::string name =
         selected.empty() ? std::string("keypose") : "keypose " + selected.front()->get_name();
-    return usage_failure(name, e.what());
+    return usage_failure(name, one_line(e.what()));
   }
-  for (const Command& c : commands)
-    if (c.app->parsed()) return c.run();
+  for (const Command& c : commands) {
+    if (!c.app->parsed()) continue;
+    const std::string name = "keypose " + c.app->get_name();
+    // Each command reports the failures it knows (naming the file); anything else still ends as
+    // the contract says, never as std::terminate.
+    try {
+      return c.run();
+    } catch (const std::bad_alloc&) {
+      std::cerr << name << ": out of memory (an input is too large)\n";
+    } catch (const std::exception& e) {
+      std::cerr << name << ": " << one_line(e.what()) << "\n";
+    } catch (...) {
+      std::cerr << name << ": failed (unknown error)\n";
+    }
+    return kExitBadInput;
+  }
   return usage_failure("keypose", "give a command: " + command_list(commands));
 }
 

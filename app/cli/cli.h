@@ -2,6 +2,7 @@
 // The `keypose` command line, parsed with CLI11 (Debian libcli11-dev). Exit status: 0 success,
 // 1 unreadable input, 2 bad arguments; one clear line on stderr for every failure.
 #include <functional>
+#include <string>
 
 namespace CLI {
 class App;
@@ -13,7 +14,13 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;
 inline constexpr int kExitBadArguments = 2;
 
+// Runs the command argv names. Nothing thrown leaves it: an exception a command did not turn
+// into its own message becomes exit status 1 and one line on stderr.
 int run(int argc, char** argv);
+
+// A message as one line of stderr: line breaks (a file name may hold one) written as "\n", and
+// bytes that are not UTF-8 kept as they are (the terminal shows the file's own name).
+std::string one_line(std::string message);
 
 // A sub-command of `keypose`: its CLI11 parser and what it does once the whole command line
 // parsed (its options are bound to state that `run` owns); `run` returns the exit status.

@@ -60,7 +60,7 @@ CLI::Validator one_of(const std::vector<std::string>& choices) {
 }
 
 int usage_failure(const std::string& command, const std::string& message) {
-  std::cerr << command << ": " << message << " (try " << command << " --help)\n";
+  std::cerr << command << ": " << one_line(message) << " (try " << command << " --help)\n";
   return kExitBadArguments;
 }
 

@@ -12,6 +12,7 @@
 #include "cli/cli.h"
 #include "cli/cli_options.h"
 #include "common/file_error.h"
+#include "common/path_json.h"
 #include "eval/keypose_matching.h"
 #include "eval/keypose_reference.h"
 
@@ -60,8 +61,8 @@ int run_evaluate(const Request& r) {
   try {
     analysis = read_analysis_summary(analysis_path);
     reference = read_reference_key_poses(reference_path);  // every format the studio imports
-  } catch (const FileError& e) {
-    std::cerr << kName << ": " << e.what() << "\n";
+  } catch (const std::exception& e) {  // FileError names file, position and reason
+    std::cerr << kName << ": " << one_line(e.what()) << "\n";
     return kExitBadInput;
   }
   const std::optional<double> period =
@@ -84,12 +85,12 @@ int run_evaluate(const Request& r) {
 
   if (as_json) {
     nlohmann::json j = {{"schema", "keypose.evaluation/1"},
-                        {"analysis", analysis_path},
-                        {"reference", reference_path},
+                        {"analysis", path_to_json(analysis_path)},
+                        {"reference", path_to_json(reference_path)},
                         {"tolerance_s", tol}};
     if (baseline) j["motion"] = score_json(*baseline);
     if (proposed) j["music"] = score_json(*proposed);
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
     return kExitOk;
   }
   std::cout << "Key poses of " << analysis_path << " against " << reference_path << " ("

@@ -35,7 +35,7 @@ std::optional<MotionClip> motion_of(const Session& s, bool required) {
     return load_motion(s.motion_path);
   } catch (const std::exception& e) {
     if (required) throw;
-    std::cerr << kName << ": warning: " << e.what() << " (continuing without the motion)\n";
+    std::cerr << kName << ": warning: " << one_line(e.what()) << " (continuing without the motion)\n";
     return std::nullopt;
   }
 }
@@ -88,7 +88,7 @@ int run_export_command(const ExportArguments& a) {
   try {
     run_export(a);
   } catch (const std::exception& e) {  // FileError names file, position and reason
-    std::cerr << kName << ": " << e.what() << "\n";
+    std::cerr << kName << ": " << one_line(e.what()) << "\n";
     return kExitBadInput;
   }
   return kExitOk;

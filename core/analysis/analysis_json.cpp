@@ -1,16 +1,16 @@
 #include "analysis/analysis_json.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "common/file_error.h"
+#include "common/json_file.h"
+#include "common/path_json.h"
 
 namespace kp {
 namespace {
 
 nlohmann::json nullable_path(const std::string& path) {
-  return path.empty() ? nlohmann::json(nullptr) : nlohmann::json(path);
+  return path.empty() ? nlohmann::json(nullptr) : path_to_json(path);
 }
 
 nlohmann::json times_of(const std::vector<KeyPoseDetection>& k) {
@@ -107,13 +107,7 @@ nlohmann::json structure_to_json(const DanceStructure& s) {
 }
 
 nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "", "cannot open the file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw FileError(path, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
+  return read_json_text_file(path, kMaxAnalysisFileBytes, "an analysis or parameter file");
 }
 
 AnalysisSummary read_analysis_summary(const std::string& path) {

@@ -34,7 +34,11 @@ struct AnalysisSummary {
   std::optional<std::vector<double>> motion;  // methods.motion when present
 };
 
-// A whole JSON file; FileError naming the file (and the byte) when it cannot be read or parsed.
+// Analysis and parameter files larger than this are not one (a 10-minute analysis is ~1 MB).
+inline constexpr std::size_t kMaxAnalysisFileBytes = std::size_t(256) << 20;
+
+// A whole JSON file; FileError naming the file (line and column) when it cannot be read or
+// parsed (common/json_file.h).
 nlohmann::json read_json_file(const std::string& path);
 
 // Throws FileError (file, JSON position or member, reason) for anything that is not a

@@ -8,6 +8,7 @@
 #include "annotation/json_document.h"
 #include "annotation/json_fields.h"
 #include "common/file_error.h"
+#include "common/path_json.h"
 
 namespace kp {
 namespace jf = json_fields;
@@ -31,8 +32,7 @@ std::string modification_date(const std::string& path) {
 std::string optional_path(const json& inputs, const char* key) {
   const json* v = jf::find(inputs, key);
   if (!v) return {};
-  if (!v->is_string()) jf::fail(std::string("inputs.") + key, "expected a string");
-  return v->get<std::string>();
+  return path_from_json(*v, std::string("inputs.") + key);
 }
 
 // An input path as the analysis file states it: as given to `keypose analyze`, so a relative one

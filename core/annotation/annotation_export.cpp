@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "common/atomic_file.h"
+#include "common/path_json.h"
 #include "common/version.h"
 
 namespace kp {
@@ -104,8 +105,8 @@ std::string key_poses_json(const AnnotationDocument& d, const ExportSource& sour
   ordered j;
   j["schema"] = "keypose.keyposes/1";
   j["program_version"] = kProgramVersion;
-  j["inputs"] = {{"audio", source.music_path},
-                 {"motion", source.motion_path},
+  j["inputs"] = {{"audio", path_to_json<ordered>(source.music_path)},
+                 {"motion", path_to_json<ordered>(source.motion_path)},
                  {"offset_s", source.offset_s},
                  {"method", d.provenance.method}};
   j["provenance"] = {{"program_version", d.provenance.program_version},
@@ -121,7 +122,7 @@ std::string key_poses_json(const AnnotationDocument& d, const ExportSource& sour
   j["segments"] = segments;
   j["notes"] = notes;
   j["parameters"] = ordered::parse(d.provenance.parameters.dump());
-  return j.dump(2) + "\n";
+  return json_text(j) + "\n";
 }
 
 std::string csv_sidecar_path(const std::string& csv_path) {

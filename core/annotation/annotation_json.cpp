@@ -1,6 +1,7 @@
 // The "annotations" object of a session file (docs/export-formats.md describes the fields).
 #include "annotation/annotation_document.h"
 #include "annotation/json_fields.h"
+#include "common/path_json.h"
 
 namespace kp {
 namespace jf = json_fields;
@@ -96,7 +97,7 @@ json annotation_to_json(const AnnotationDocument& d) {
             {"deleted_key_poses", deleted_key_poses},
             {"notes", notes}};
   if (d.reference)
-    j["reference"] = {{"source_path", d.reference->source_path},
+    j["reference"] = {{"source_path", path_to_json(d.reference->source_path)},
                       {"format", d.reference->format},
                       {"times_s", d.reference->times_s},
                       {"labels", d.reference->labels}};
@@ -176,7 +177,8 @@ AnnotationDocument annotation_from_json(const json& j) {
     const std::string path = root + ".reference";
     jf::require_object(*r, path);
     ReferenceAnnotation ref;
-    ref.source_path = jf::optional_string(*r, "source_path", path);
+    if (const json* source = jf::find(*r, "source_path"))
+      ref.source_path = path_from_json(*source, path + ".source_path");
     ref.format = jf::optional_string(*r, "format", path);
     const json& times = jf::optional_array(*r, "times_s", path);
     for (std::size_t i = 0; i < times.size(); ++i)

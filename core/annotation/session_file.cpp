@@ -7,6 +7,7 @@
 #include "annotation/session_migration.h"
 #include "common/atomic_file.h"
 #include "common/file_error.h"
+#include "common/path_json.h"
 #include "common/version.h"
 
 namespace kp {
@@ -63,12 +64,18 @@ std::optional<double> optional_time(const json& j, const std::string& key,
   return jf::number(*v, jf::join(path, key));
 }
 
+// A path member (common/path_json.h: a string, or {"percent_encoded": ...}); "" when absent.
+std::string optional_path(const json& j, const std::string& key, const std::string& path) {
+  const json* v = jf::find(j, key);
+  return v ? path_from_json(*v, jf::join(path, key)) : std::string();
+}
+
 json motion_import_to_json(const Session& s, const std::string& base) {
   const MotionLoadOptions& o = s.motion_options;
   json j = {{"up_axis", o.up_axis ? json(*o.up_axis) : json(nullptr)},
             {"units_to_metres", optional_number_json(o.units_to_metres)},
             {"frame_rate", optional_number_json(o.frame_rate)},
-            {"skeleton_path", path_relative_to(o.skeleton_path, base)},
+            {"skeleton_path", path_to_json(path_relative_to(o.skeleton_path, base))},
             {"body_mapping", s.body_mapping}};
   return j;
 }
@@ -86,7 +93,7 @@ void read_motion_import(const json& j, const std::string& base, Session& s) {
   o.frame_rate = optional_time(j, "frame_rate", path);
   if ((o.units_to_metres && *o.units_to_metres <= 0) || (o.frame_rate && *o.frame_rate <= 0))
     jf::fail(path, "units and frame rate must be positive");
-  o.skeleton_path = path_resolved_from(jf::optional_string(j, "skeleton_path", path), base);
+  o.skeleton_path = path_resolved_from(optional_path(j, "skeleton_path", path), base);
   if (const json* m = jf::find(j, "body_mapping")) {
     if (!m->is_object()) jf::fail(path + ".body_mapping", "expected an object");
     s.body_mapping = *m;
@@ -115,8 +122,8 @@ std::string session_to_text(const Session& s, const std::string& session_path) {
   json j;
   j["schema"] = kSessionSchema;
   j["program_version"] = kProgramVersion;
-  j["inputs"] = {{"music", path_relative_to(s.music_path, base)},
-                 {"motion", path_relative_to(s.motion_path, base)},
+  j["inputs"] = {{"music", path_to_json(path_relative_to(s.music_path, base))},
+                 {"motion", path_to_json(path_relative_to(s.motion_path, base))},
                  {"offset_s", s.offset_s},
                  {"method", s.method},
                  {"tempo_bpm", optional_number_json(s.tempo_bpm)},
@@ -127,8 +134,9 @@ std::string session_to_text(const Session& s, const std::string& session_path) {
   j["provenance"] = provenance_to_json(s.annotations.provenance);
   j["annotations"] = annotation_to_json(s.annotations);
   if (!s.view.is_null()) j["view"] = s.view;
-  if (s.recovery_of) j["recovery_of"] = *s.recovery_of;
-  return j.dump(2) + "\n";
+  if (s.recovery_of) j["recovery_of"] = path_to_json(*s.recovery_of);
+  // Paths are escaped above and every other string was read as UTF-8: this never fails a save.
+  return json_text(j) + "\n";
 }
 
 Session session_from_text(const std::string& text, const std::string& session_path) {
@@ -142,8 +150,8 @@ Session session_from_text(const std::string& text, const std::string& session_pa
     const json* inputs = jf::find(j, "inputs");
     if (inputs) {
       jf::require_object(*inputs, "inputs");
-      s.music_path = path_resolved_from(jf::optional_string(*inputs, "music", "inputs"), base);
-      s.motion_path = path_resolved_from(jf::optional_string(*inputs, "motion", "inputs"), base);
+      s.music_path = path_resolved_from(optional_path(*inputs, "music", "inputs"), base);
+      s.motion_path = path_resolved_from(optional_path(*inputs, "motion", "inputs"), base);
       s.offset_s = jf::optional_number(*inputs, "offset_s", "inputs", 0.0);
       s.method = jf::optional_string(*inputs, "method", "inputs", "music");
       if (s.method != "music" && s.method != "motion")
@@ -164,10 +172,8 @@ Session session_from_text(const std::string& text, const std::string& session_pa
     if (const json* p = jf::find(j, "provenance"))
       s.annotations.provenance = provenance_from_json(*p);
     if (const json* v = jf::find(j, "view")) s.view = *v;
-    if (const json* r = jf::find(j, "recovery_of")) {
-      if (!r->is_string()) jf::fail("recovery_of", "expected a string");
-      s.recovery_of = r->get<std::string>();
-    }
+    if (const json* r = jf::find(j, "recovery_of"))
+      s.recovery_of = path_from_json(*r, "recovery_of");
   } catch (const std::invalid_argument& e) {
     throw jf::file_error(session_path, e);
   }

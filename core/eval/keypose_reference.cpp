@@ -4,12 +4,12 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "common/file_error.h"
+#include "common/json_file.h"
 
 namespace kp {
 namespace {
@@ -23,20 +23,6 @@ std::string lower_extension(const std::string& path) {
   std::string ext = path.substr(dot);
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   return ext;
-}
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "", "cannot open the file");
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0) throw FileError(path, "", "cannot read the file");
-  if (std::size_t(size) > kMaxReferenceBytes)
-    throw FileError(path, "", "too large for a key pose reference");
-  in.seekg(0);
-  std::string text(std::size_t(size), '\0');
-  in.read(text.data(), size);
-  return text;
 }
 
 std::optional<double> parse_number(std::string_view s) {
@@ -64,12 +50,7 @@ void check_time(const std::string& path, const std::string& where, double t) {
 }
 
 KeyPoseReference read_json(const std::string& path, const std::string& text) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw FileError(path, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
+  const nlohmann::json j = parse_json_text(text, path);
   KeyPoseReference ref;
   ref.format = "json";
   const nlohmann::json* list = nullptr;
@@ -236,7 +217,7 @@ KeyPoseReference read_keypose_reference(const std::string& path) {
   if (ext != ".json" && ext != ".csv" && ext != ".tsv" && ext != ".txt" && ext != ".labels")
     throw FileError(path, "",
                     "unknown reference format (expected .json, .csv, .tsv, .txt or .labels)");
-  const std::string text = read_all(path);
+  const std::string text = read_text_file(path, kMaxReferenceBytes, "a key pose reference");
   KeyPoseReference ref = ext == ".json"                     ? read_json(path, text)
                          : (ext == ".csv" || ext == ".tsv") ? read_table(path, text)
                                                             : read_audacity(path, text);

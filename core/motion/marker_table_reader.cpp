@@ -82,6 +82,16 @@ bool parse_cell(std::string_view cell, float& value) {
   return ec == std::errc() && p == cell.data() + cell.size() && !std::isinf(value);
 }
 
+// "inf", "-Infinity", "1e39" (beyond float): a number, but not a coordinate; not a units word.
+bool is_infinity(std::string_view cell) {
+  if (!cell.empty() && (cell[0] == '+' || cell[0] == '-')) cell.remove_prefix(1);
+  double value = 0;
+  const auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+  if (p != cell.data() + cell.size() || cell.empty()) return false;
+  return ec == std::errc::result_out_of_range || std::isinf(value) ||
+         std::fabs(value) > double(std::numeric_limits<float>::max());
+}
+
 // Numbers stated in comments: "60 Hz", "units mm".
 void read_comment(std::string_view line, MotionFileInfo& info) {
   const std::string l = lower(line);
@@ -166,6 +176,8 @@ MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) 
     }
     delimiter = detect_delimiter(line);
     split(line, delimiter, cells);
+    if (std::all_of(cells.begin(), cells.end(), [](std::string_view c) { return c.empty(); }))
+      continue;  // a line of blanks (or of empty cells) only
     const std::string key = lower(cells[0]);
     if (key == "frequency" && cells.size() >= 2) {
       float rate = 0;
@@ -259,6 +271,7 @@ MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) 
     const std::string_view line = lines[i].text;
     if (line.empty() || line[0] == '#') continue;
     split(line, delimiter, cells);
+    if (cells.empty()) continue;  // a line of blanks only
     if (int(cells.size()) <= last_column) {
       float v;
       if (clip.frame_count > 0 && !parse_cell(cells[0], v)) break;  // Vicon's next block
@@ -271,6 +284,10 @@ MotionClip read_marker_table_raw(const std::string& path, MotionFileInfo& info) 
     for (std::size_t c = 0; c < cells.size() && c < column_point.size(); ++c) {
       if (column_point[c] < 0) continue;
       float v;
+      if (is_infinity(cells[c]))
+        throw FileError(
+            path, "line " + std::to_string(lines[i].number) + ", column " + std::to_string(c + 1),
+            "not a finite number: \"" + std::string(cells[c].substr(0, 30)) + "\"");
       if (!parse_cell(cells[c], v) && clip.frame_count == 0 &&
           std::isalpha(static_cast<unsigned char>(cells[c][0]))) {
         numeric = false;  // a units row ("mm") between the header and the data

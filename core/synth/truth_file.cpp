@@ -1,10 +1,9 @@
 #include "synth/truth_file.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "common/file_error.h"
+#include "common/json_file.h"
 #include "common/version.h"
 
 namespace kp::synth {
@@ -196,17 +195,7 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
 }
 
 SynthTruth read_synth_truth(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "", "cannot open the truth file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().size() > kMaxTruthBytes) throw FileError(path, "", "too large for a truth file");
-  json j;
-  try {
-    j = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    throw FileError(path, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
+  const json j = read_json_text_file(path, kMaxTruthBytes, "a truth file");
   if (!j.is_object() || !j.contains("schema") || j["schema"] != kTruthSchema)
     throw FileError(path, "schema",
                     std::string("not a synthetic truth file (expected \"") + kTruthSchema + "\")");

@@ -95,7 +95,7 @@ TEST_F(KeyPoseReferenceTest, BadFilesNameFileAndPosition) {
       EXPECT_FALSE(e.reason().empty());
     }
   };
-  expect_error(write("a.json", "{\"keyposes\": [1, "), "byte 18");
+  expect_error(write("a.json", "{\"keyposes\": [1, "), "line 1, column 18");
   expect_error(write("b.json", R"({"keyposes": [1, {"t": 2}]})"), "keyposes[1]");
   expect_error(write("c.json", R"({"beats": []})"), "");
   expect_error(write("d.csv", "time\n1.0\nabc\n"), "line 3");

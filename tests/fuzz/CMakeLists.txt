@@ -1,0 +1,47 @@
+# Fuzz harnesses (tests/fuzz/README.md). Every harness is built twice:
+#  - in every build, as replay_<name>: the harness under a plain main() that runs the files of
+#    regression/<name>/ (every input that ever crashed it) and seeds/<name>/, replayed by ctest;
+#  - with -DKP_FUZZ=ON (clang), as fuzz_<name>: the libFuzzer binary that scripts/fuzz.sh runs.
+set(KP_FUZZ_REGRESSION_DIR ${CMAKE_CURRENT_SOURCE_DIR}/regression)
+set(KP_FUZZ_SEED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/seeds)
+
+function(kp_fuzz_harness name source)
+  add_executable(replay_${name} ${source} fuzz_replay_main.cpp)
+  target_link_libraries(replay_${name} PRIVATE keypose_core)
+  target_include_directories(replay_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(replay_${name} PRIVATE ${ARGN})
+  add_test(NAME fuzz_replay_${name}
+           COMMAND replay_${name} ${KP_FUZZ_REGRESSION_DIR}/${name} ${KP_FUZZ_SEED_DIR}/${name})
+  set_tests_properties(fuzz_replay_${name} PROPERTIES TIMEOUT 120 LABELS fuzz)
+  if(KP_FUZZ)
+    add_executable(fuzz_${name} ${source})
+    target_link_libraries(fuzz_${name} PRIVATE keypose_core)
+    target_include_directories(fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(fuzz_${name} PRIVATE ${ARGN})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(kp_fuzzers fuzz_${name})
+  endif()
+endfunction()
+
+if(KP_FUZZ)
+  add_custom_target(kp_fuzzers)
+endif()
+
+kp_fuzz_harness(c3d fuzz_motion_reader.cpp KP_FUZZ_MOTION_NAME="fuzz.c3d")
+kp_fuzz_harness(bvh fuzz_motion_reader.cpp KP_FUZZ_MOTION_NAME="fuzz.bvh")
+kp_fuzz_harness(csv fuzz_motion_reader.cpp KP_FUZZ_MOTION_NAME="fuzz.csv")
+kp_fuzz_harness(tsv fuzz_motion_reader.cpp KP_FUZZ_MOTION_NAME="fuzz.tsv")
+kp_fuzz_harness(asf fuzz_asf_amc.cpp KP_FUZZ_ASF)
+kp_fuzz_harness(amc fuzz_asf_amc.cpp KP_FUZZ_AMC)
+kp_fuzz_harness(session fuzz_session.cpp)
+kp_fuzz_harness(analysis_file fuzz_analysis_file.cpp)
+kp_fuzz_harness(parameters fuzz_parameters.cpp)
+kp_fuzz_harness(reference_json fuzz_reference.cpp KP_FUZZ_REFERENCE_NAME="fuzz.json")
+kp_fuzz_harness(reference_csv fuzz_reference.cpp KP_FUZZ_REFERENCE_NAME="fuzz.csv")
+kp_fuzz_harness(reference_tsv fuzz_reference.cpp KP_FUZZ_REFERENCE_NAME="fuzz.tsv")
+kp_fuzz_harness(reference_audacity fuzz_reference.cpp KP_FUZZ_REFERENCE_NAME="fuzz.txt")
+kp_fuzz_harness(reference_eaf fuzz_reference.cpp KP_FUZZ_REFERENCE_NAME="fuzz.eaf")
+kp_fuzz_harness(xml fuzz_xml.cpp)
+kp_fuzz_harness(audio_file fuzz_audio_file.cpp)
+kp_fuzz_harness(motion_analysis fuzz_motion_analysis.cpp)
+kp_fuzz_harness(audio_analysis fuzz_audio_analysis.cpp)
