@@ -221,6 +221,28 @@
     </message>
 </context>
 <context>
+    <name>kp::ui::AnalysisRunner</name>
+    <message>
+        <source>unexpected error</source>
+        <translation>予期しないエラー</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::GuardedApplication</name>
+    <message>
+        <source>Out of memory: the last action could not be completed.</source>
+        <translation>メモリが足りません。直前の操作は完了していません。</translation>
+    </message>
+    <message>
+        <source>Unexpected error: %1</source>
+        <translation>予期しないエラー: %1</translation>
+    </message>
+    <message>
+        <source>Unexpected error.</source>
+        <translation>予期しないエラー。</translation>
+    </message>
+</context>
+<context>
     <name>kp::ui::KeyPoseGallery</name>
     <message>
         <source>Key pose gallery</source>

@@ -5,6 +5,7 @@
 
 #include <exception>
 
+#include "common/path_json.h"
 #include "runner/analysis_work_state.h"
 
 namespace kp::ui {
@@ -105,7 +106,10 @@ void AnalysisRunner::run() {
       if (abandon_)
         emit workerCancelled(generation);
       else
-        emit workerFailed(generation, QString::fromStdString(e.what()));
+        emit workerFailed(generation, QString::fromStdString(readable_text(e.what())));
+    } catch (...) {
+      // Nothing may leave QThread::run (it would end the program): the job failed, say so.
+      emit workerFailed(generation, tr("unexpected error"));
     }
     busy_ = false;
   }
