@@ -17,11 +17,18 @@ bool earlier(const T& a, const T& b) {
   return a.time_s < b.time_s || (a.time_s == b.time_s && a.id < b.id);
 }
 
+using TimeIndex = std::unordered_map<int, double>;
+
+// The item's place: a binary search for (its time, id) among the sorted items.
 template <typename T>
-int index_of(const std::vector<T>& items, int id) {
-  for (std::size_t i = 0; i < items.size(); ++i)
-    if (items[i].id == id) return int(i);
-  return -1;
+int index_of(const std::vector<T>& items, const TimeIndex& times, int id) {
+  const auto t = times.find(id);
+  if (t == times.end()) return -1;
+  T probe;
+  probe.id = id;
+  probe.time_s = t->second;
+  const auto it = std::lower_bound(items.begin(), items.end(), probe, earlier<T>);
+  return it != items.end() && it->id == id ? int(it - items.begin()) : -1;
 }
 
 template <typename T>
@@ -38,11 +45,12 @@ void resort(std::vector<T>& items, int index) {
 }
 
 template <typename T>
-std::optional<T> remove_by_id(std::vector<T>& items, int id) {
-  const int i = index_of(items, id);
+std::optional<T> remove_by_id(std::vector<T>& items, TimeIndex& times, int id) {
+  const int i = index_of(items, times, id);
   if (i < 0) return std::nullopt;
   T item = std::move(items[i]);
   items.erase(items.begin() + i);
+  times.erase(id);
   return item;
 }
 
@@ -51,45 +59,75 @@ void check_time(double t) {
 }
 
 template <typename T>
-const T* find_by_id(const std::vector<T>& items, int id) {
-  const int i = index_of(items, id);
+const T* find_by_id(const std::vector<T>& items, const TimeIndex& times, int id) {
+  const int i = index_of(items, times, id);
   return i < 0 ? nullptr : &items[i];
 }
 
-// Inserts with its own id, or a fresh one for id 0; ids are never reused, so the counter only
-// grows. `what` names the kind of item in the error for a duplicate id.
+// Checks an item for insertion and gives it its id (a fresh one for id 0); ids are never
+// reused, so the counter only grows. `what` names the kind of item in the error for a duplicate.
 template <typename T>
-int insert_with_id(std::vector<T>& items, T item, int& next_id, const char* what) {
+void admit(T& item, const TimeIndex& times, int& next_id, const char* what) {
   check_time(item.time_s);
   if (item.id < 0) throw std::invalid_argument("negative id");
-  if (item.id != 0 && index_of(items, item.id) >= 0)
+  if (item.id != 0 && times.count(item.id))
     throw std::invalid_argument(std::string(what) + " id " + std::to_string(item.id) +
                                 " already exists");
   if (item.id == 0)
     item.id = next_id++;
   else
     next_id = std::max(next_id, item.id + 1);
+}
+
+template <typename T>
+int insert_with_id(std::vector<T>& items, TimeIndex& times, T item, int& next_id,
+                   const char* what) {
+  admit(item, times, next_id, what);
   const int id = item.id;
+  times.emplace(id, item.time_s);
   insert_sorted(items, std::move(item));
   return id;
 }
 
+// Many at once: each admitted as by insert_with_id (into a copy of the index and counter, so a
+// failure changes nothing), then one sort and one merge with the items already there.
 template <typename T>
-bool set_time(std::vector<T>& items, int id, double time_s) {
+void insert_many(std::vector<T>& items, TimeIndex& times, std::vector<T> added, int& next_id,
+                 const char* what) {
+  TimeIndex new_times = times;
+  int new_next = next_id;
+  new_times.reserve(times.size() + added.size());
+  for (T& item : added) {
+    admit(item, new_times, new_next, what);
+    new_times.emplace(item.id, item.time_s);
+  }
+  std::sort(added.begin(), added.end(), earlier<T>);
+  const std::size_t old_size = items.size();
+  items.insert(items.end(), std::make_move_iterator(added.begin()),
+               std::make_move_iterator(added.end()));
+  std::inplace_merge(items.begin(), items.begin() + long(old_size), items.end(), earlier<T>);
+  times = std::move(new_times);
+  next_id = new_next;
+}
+
+template <typename T>
+bool set_time(std::vector<T>& items, TimeIndex& times, int id, double time_s) {
   check_time(time_s);
-  const int i = index_of(items, id);
+  const int i = index_of(items, times, id);
   if (i < 0) return false;
   items[i].time_s = time_s;
+  times[id] = time_s;
   resort(items, i);
   return true;
 }
 
 template <typename T>
-bool replace_item(std::vector<T>& items, const T& item) {
+bool replace_item(std::vector<T>& items, TimeIndex& times, const T& item) {
   check_time(item.time_s);
-  const int i = index_of(items, item.id);
+  const int i = index_of(items, times, item.id);
   if (i < 0) return false;
   items[i] = item;
+  times[item.id] = item.time_s;
   resort(items, i);
   return true;
 }
@@ -109,23 +147,28 @@ std::optional<KeyPoseStatus> key_pose_status_from_key(std::string_view key) {
 // ---- key poses ----
 
 const KeyPose* AnnotationDocument::key_pose(int id) const {
-  return find_by_id(key_poses_, id);
+  return find_by_id(key_poses_, key_pose_times_, id);
 }
 
 int AnnotationDocument::key_pose_index(int id) const {
-  return index_of(key_poses_, id);
+  return index_of(key_poses_, key_pose_times_, id);
 }
 
 int AnnotationDocument::insert_key_pose(KeyPose key_pose) {
-  return insert_with_id(key_poses_, std::move(key_pose), next_key_pose_id_, "key pose");
+  return insert_with_id(key_poses_, key_pose_times_, std::move(key_pose), next_key_pose_id_,
+                        "key pose");
+}
+
+void AnnotationDocument::insert_key_poses(std::vector<KeyPose> key_poses) {
+  insert_many(key_poses_, key_pose_times_, std::move(key_poses), next_key_pose_id_, "key pose");
 }
 
 std::optional<KeyPose> AnnotationDocument::remove_key_pose(int id) {
-  return remove_by_id(key_poses_, id);
+  return remove_by_id(key_poses_, key_pose_times_, id);
 }
 
 bool AnnotationDocument::set_key_pose_time(int id, double time_s) {
-  return set_time(key_poses_, id, time_s);
+  return set_time(key_poses_, key_pose_times_, id, time_s);
 }
 
 bool AnnotationDocument::set_key_pose_status(int id, KeyPoseStatus status) {
@@ -143,7 +186,7 @@ bool AnnotationDocument::set_key_pose_note(int id, std::string note) {
 }
 
 bool AnnotationDocument::replace_key_pose(const KeyPose& key_pose) {
-  return replace_item(key_poses_, key_pose);
+  return replace_item(key_poses_, key_pose_times_, key_pose);
 }
 
 void AnnotationDocument::add_deleted_key_pose(DeletedKeyPose tombstone) {
@@ -183,27 +226,31 @@ std::vector<double> AnnotationDocument::active_key_pose_times() const {
 // ---- beats ----
 
 const Beat* AnnotationDocument::beat(int id) const {
-  return find_by_id(beats_, id);
+  return find_by_id(beats_, beat_times_, id);
 }
 
 int AnnotationDocument::beat_index(int id) const {
-  return index_of(beats_, id);
+  return index_of(beats_, beat_times_, id);
 }
 
 int AnnotationDocument::insert_beat(Beat beat) {
-  return insert_with_id(beats_, std::move(beat), next_beat_id_, "beat");
+  return insert_with_id(beats_, beat_times_, std::move(beat), next_beat_id_, "beat");
+}
+
+void AnnotationDocument::insert_beats(std::vector<Beat> beats) {
+  insert_many(beats_, beat_times_, std::move(beats), next_beat_id_, "beat");
 }
 
 std::optional<Beat> AnnotationDocument::remove_beat(int id) {
-  return remove_by_id(beats_, id);
+  return remove_by_id(beats_, beat_times_, id);
 }
 
 bool AnnotationDocument::set_beat_time(int id, double time_s) {
-  return set_time(beats_, id, time_s);
+  return set_time(beats_, beat_times_, id, time_s);
 }
 
 bool AnnotationDocument::replace_beat(const Beat& beat) {
-  return replace_item(beats_, beat);
+  return replace_item(beats_, beat_times_, beat);
 }
 
 std::vector<double> AnnotationDocument::beat_times() const {
@@ -216,19 +263,23 @@ std::vector<double> AnnotationDocument::beat_times() const {
 // ---- notes ----
 
 const TimelineNote* AnnotationDocument::note(int id) const {
-  return find_by_id(notes_, id);
+  return find_by_id(notes_, note_times_, id);
 }
 
 int AnnotationDocument::insert_note(TimelineNote note) {
-  return insert_with_id(notes_, std::move(note), next_note_id_, "note");
+  return insert_with_id(notes_, note_times_, std::move(note), next_note_id_, "note");
+}
+
+void AnnotationDocument::insert_notes(std::vector<TimelineNote> notes) {
+  insert_many(notes_, note_times_, std::move(notes), next_note_id_, "note");
 }
 
 std::optional<TimelineNote> AnnotationDocument::remove_note(int id) {
-  return remove_by_id(notes_, id);
+  return remove_by_id(notes_, note_times_, id);
 }
 
 bool AnnotationDocument::set_note_text(int id, std::string text) {
-  const int i = index_of(notes_, id);
+  const int i = index_of(notes_, note_times_, id);
   if (i < 0) return false;
   notes_[i].text = std::move(text);
   return true;

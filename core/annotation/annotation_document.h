@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -91,11 +92,18 @@ public:
   // Inserts (id 0 gets a fresh id; an id already present throws std::invalid_argument).
   // Returns the id.
   int insert_key_pose(KeyPose key_pose);
+  // Inserts many at once in O(N log N) whatever their order (a reader of a 200k session): the
+  // same checks as insert_key_pose, the document unchanged when one fails.
+  void insert_key_poses(std::vector<KeyPose> key_poses);
   std::optional<KeyPose> remove_key_pose(int id);
   // Removes every key pose for which drop(k) is true, in one pass (a re-run drops thousands).
   template <typename Predicate>
   void remove_key_poses_if(Predicate drop) {
-    std::erase_if(key_poses_, drop);
+    std::erase_if(key_poses_, [&](const KeyPose& k) {
+      if (!drop(k)) return false;
+      key_pose_times_.erase(k.id);
+      return true;
+    });
   }
   // Each returns false when the id is absent.
   bool set_key_pose_time(int id, double time_s);
@@ -125,10 +133,15 @@ public:
   const Beat* beat(int id) const;
   int beat_index(int id) const;
   int insert_beat(Beat beat);
+  void insert_beats(std::vector<Beat> beats);  // as insert_key_poses
   std::optional<Beat> remove_beat(int id);
   template <typename Predicate>
   void remove_beats_if(Predicate drop) {
-    std::erase_if(beats_, drop);
+    std::erase_if(beats_, [&](const Beat& b) {
+      if (!drop(b)) return false;
+      beat_times_.erase(b.id);
+      return true;
+    });
   }
   bool set_beat_time(int id, double time_s);
   bool replace_beat(const Beat& beat);
@@ -142,6 +155,7 @@ public:
   const std::vector<TimelineNote>& notes() const { return notes_; }
   const TimelineNote* note(int id) const;
   int insert_note(TimelineNote note);
+  void insert_notes(std::vector<TimelineNote> notes);  // as insert_key_poses
   std::optional<TimelineNote> remove_note(int id);
   bool set_note_text(int id, std::string text);
 
@@ -164,6 +178,9 @@ private:
   std::vector<TimelineNote> notes_;
   std::vector<double> deleted_detected_beats_;
   std::vector<DeletedKeyPose> deleted_key_poses_;
+  // id -> time of every item: with the items sorted by (time, id), finding an id is a binary
+  // search and a duplicate id is one lookup, never a scan (reading N items was O(N^2)).
+  std::unordered_map<int, double> key_pose_times_, beat_times_, note_times_;
   int next_key_pose_id_ = 1;
   int next_beat_id_ = 1;
   int next_note_id_ = 1;

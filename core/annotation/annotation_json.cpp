@@ -1,4 +1,6 @@
 // The "annotations" object of a session file (docs/export-formats.md describes the fields).
+#include <unordered_set>
+
 #include "annotation/annotation_document.h"
 #include "annotation/json_fields.h"
 #include "common/path_json.h"
@@ -31,15 +33,33 @@ std::vector<std::string> read_strings(const json& j, const std::string& key,
   return out;
 }
 
-// Inserting with a duplicate id throws std::invalid_argument; name the element.
-template <typename F>
-void insert_at(const std::string& path, F&& insert) {
-  try {
-    insert();
-  } catch (const std::invalid_argument& e) {
-    jf::fail(path, e.what());
+// Items read from the array at `path`, inserted in one go (linear in the file, whatever its
+// order); a duplicate id is reported at the element that repeats it.
+template <typename T>
+class ItemBatch {
+public:
+  ItemBatch(std::string path, const char* what) : path_(std::move(path)), what_(what) {}
+  void add(T item, std::size_t index) {
+    if (item.id != 0 && !ids_.insert(item.id).second)
+      jf::fail(jf::item(path_, index),
+               std::string(what_) + " id " + std::to_string(item.id) + " already exists");
+    items_.push_back(std::move(item));
   }
-}
+  template <typename Insert>
+  void insert_into(Insert insert) {
+    try {
+      insert(std::move(items_));
+    } catch (const std::invalid_argument& e) {
+      jf::fail(path_, e.what());
+    }
+  }
+
+private:
+  std::string path_;
+  const char* what_;
+  std::unordered_set<int> ids_;
+  std::vector<T> items_;
+};
 
 }  // namespace
 
@@ -116,6 +136,7 @@ AnnotationDocument annotation_from_json(const json& j) {
     jf::fail(root, "negative beat period, frame rate or duration");
 
   const json& key_poses = jf::optional_array(j, "key_poses", root);
+  ItemBatch<KeyPose> key_pose_batch(root + ".key_poses", "key pose");
   for (std::size_t i = 0; i < key_poses.size(); ++i) {
     const std::string path = jf::item(root + ".key_poses", i);
     const json& e = jf::require_object(key_poses[i], path);
@@ -129,9 +150,11 @@ AnnotationDocument annotation_from_json(const json& j) {
     k.note = jf::optional_string(e, "note", path);
     k.parts = read_strings(e, "parts", path);
     k.detected_time_s = read_optional_time(e, "detected_time_s", path);
-    insert_at(path, [&] { d.insert_key_pose(std::move(k)); });
+    key_pose_batch.add(std::move(k), i);
   }
+  key_pose_batch.insert_into([&](std::vector<KeyPose> all) { d.insert_key_poses(std::move(all)); });
   const json& beats = jf::optional_array(j, "beats", root);
+  ItemBatch<Beat> beat_batch(root + ".beats", "beat");
   for (std::size_t i = 0; i < beats.size(); ++i) {
     const std::string path = jf::item(root + ".beats", i);
     Beat b;
@@ -145,8 +168,9 @@ AnnotationDocument annotation_from_json(const json& j) {
       b.edited = jf::optional_bool(e, "edited", path, false);
       b.detected_time_s = read_optional_time(e, "detected_time_s", path);
     }
-    insert_at(path, [&] { d.insert_beat(std::move(b)); });
+    beat_batch.add(std::move(b), i);
   }
+  beat_batch.insert_into([&](std::vector<Beat> all) { d.insert_beats(std::move(all)); });
   const json& deleted = jf::optional_array(j, "deleted_detected_beats", root);
   for (std::size_t i = 0; i < deleted.size(); ++i)
     d.deleted_detected_beats().push_back(
@@ -164,6 +188,7 @@ AnnotationDocument annotation_from_json(const json& j) {
     d.add_deleted_key_pose(std::move(t));
   }
   const json& notes = jf::optional_array(j, "notes", root);
+  ItemBatch<TimelineNote> note_batch(root + ".notes", "note");
   for (std::size_t i = 0; i < notes.size(); ++i) {
     const std::string path = jf::item(root + ".notes", i);
     const json& e = jf::require_object(notes[i], path);
@@ -171,8 +196,9 @@ AnnotationDocument annotation_from_json(const json& j) {
     n.id = jf::optional_int(e, "id", path, 0);
     n.time_s = jf::require_number(e, "time_s", path);
     n.text = jf::optional_string(e, "text", path);
-    insert_at(path, [&] { d.insert_note(std::move(n)); });
+    note_batch.add(std::move(n), i);
   }
+  note_batch.insert_into([&](std::vector<TimelineNote> all) { d.insert_notes(std::move(all)); });
   if (const json* r = jf::find(j, "reference")) {
     const std::string path = root + ".reference";
     jf::require_object(*r, path);
