@@ -8,6 +8,7 @@
 //     stage re-run alone (best of 20), and the whole analysis from the files (best of 3).
 // Usage: bench_analysis [--accuracy [COUNT [DURATION_S]]] [--speed] [--verbose]
 //                       [--first-seed N] [--set KEY=VALUE]... [--no-music-only]
+//                       [--kind standard|harder-music|continuous] [--preset NAME]
 //        (default: both; COUNT 16, DURATION 45 s, seeds from 1000; --set changes a parameter
 //        of both rule variants, for development sweeps on other seeds; --no-music-only skips the
 //        music-aware analyses, for quick sweeps of the rhythm read from the motion; --verbose
@@ -25,11 +26,13 @@
 
 #include "analysis/pipeline.h"
 #include "audio/audio_file.h"
+#include "eval/beat_metrics.h"
 #include "eval/keypose_matching.h"
 #include "motion/body_model.h"
 #include "motion/motion_file.h"
 #include "motion/motion_processing.h"
 #include "synth/performance_synth.h"
+#include "synth/harder_sets.h"
 #include "synth/synthetic_set.h"
 
 namespace {
@@ -141,9 +144,27 @@ struct BeatMatch {
   }
 };
 
-void accuracy(int count, double duration, uint64_t first_seed, const kp::Parameters& params,
-              bool verbose, bool no_music_only) {
-  const auto set = kp::synth::measurement_set(count, first_seed, duration);
+// Which generated set --accuracy runs on (--kind): the measurement set, or one of the harder ones
+// (core/synth/harder_sets.h).
+enum class SetKind { Standard, HarderMusic, Continuous };
+
+std::vector<kp::synth::SynthSettings> make_set(SetKind kind, int count, uint64_t first_seed,
+                                               double duration) {
+  switch (kind) {
+    case SetKind::HarderMusic:
+      return kp::synth::harder_music_set(count, first_seed, duration);
+    case SetKind::Continuous:
+      return kp::synth::continuous_dance_set(count, first_seed, duration);
+    case SetKind::Standard:
+      break;
+  }
+  return kp::synth::measurement_set(count, first_seed, duration);
+}
+
+void accuracy(SetKind kind, int count, double duration, uint64_t first_seed,
+              const kp::Parameters& params, bool verbose, bool no_music_only) {
+  const auto set = make_set(kind, count, first_seed, duration);
+  double beat_f_sum = 0.0;
   // One folder per process: two sweeps running at once must not delete each other's files.
   const fs::path root =
       fs::temp_directory_path() / ("kp_bench_analysis_" + std::to_string(getpid()));
@@ -200,6 +221,8 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
       continue;
     }
     const kp::AnalysisResult robust = kp::analyze(c.inputs, params);
+    const double beat_f = kp::evaluate_beats(c.truth.beats_s, robust.beats.times_s).f_measure;
+    beat_f_sum += beat_f;
     kp::Parameters paper_params = params;
     paper_params.set_variant("paper");
     const kp::AnalysisResult paper = kp::analyze(c.inputs, paper_params);
@@ -213,11 +236,11 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     total_baseline.add(sb, decoy_detections(b, sb, decoys, tol));
     std::printf(
         "seed %llu  %5.1f%s BPM %3.0f fps  noise %.1f mm  gaps %d  decoys %zu: "
-        "F1 default %.3f  paper %.3f  baseline %.3f  no music %.3f (beats %.1f BPM%s, "
+        "F1 default %.3f  paper %.3f  baseline %.3f  no music %.3f (beats %.1f BPM%s F %.3f, "
         "from motion %.1f BPM%s, %s)\n",
         (unsigned long long)settings.seed, settings.bpm, settings.accelerate_to_bpm ? "->" : "  ",
         settings.fps, settings.noise_mm, settings.gaps, decoys.size(), sd.f1, sp.f1, sb.f1, snm.f1,
-        robust.beats.bpm, robust.tempo_doubled ? " doubled" : "", no_music.beats.bpm,
+        robust.beats.bpm, robust.tempo_doubled ? " doubled" : "", beat_f, no_music.beats.bpm,
         no_music.tempo_doubled ? " doubled" : "", level_name[int(level)]);
     std::fputs(nm_detail.c_str(), stdout);
     if (verbose) {
@@ -244,6 +267,8 @@ void accuracy(int count, double duration, uint64_t first_seed, const kp::Paramet
     print_tally("music-aware, default", total_default);
     print_tally("music-aware, paper rules", total_paper);
     print_tally("motion only (baseline [8])", total_baseline);
+    std::printf("  beats of the music (mir_eval F, +-70 ms): mean F %.4f over %d\n",
+                beat_f_sum / double(count), count);
   }
   print_tally("no music (rhythm of motion)", total_no_music);
   std::printf(
@@ -335,10 +360,27 @@ int main(int argc, char** argv) {
   int count = 16;
   double duration = 45.0;
   uint64_t first_seed = kp::synth::kMeasurementFirstSeed;
+  bool seed_given = false;
+  SetKind kind = SetKind::Standard;
   kp::Parameters params;
   for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--kind") && i + 1 < argc) {  // standard, harder-music, continuous
+      const std::string k = argv[++i];
+      if (k == "harder-music")
+        kind = SetKind::HarderMusic;
+      else if (k == "continuous")
+        kind = SetKind::Continuous;
+      else if (k != "standard")
+        return 2;
+      continue;
+    }
+    if (!std::strcmp(argv[i], "--preset") && i + 1 < argc) {  // before any --set
+      params = kp::Parameters::preset(argv[++i]);
+      continue;
+    }
     if (!std::strcmp(argv[i], "--first-seed") && i + 1 < argc) {
       first_seed = std::strtoull(argv[++i], nullptr, 10);
+      seed_given = true;
       continue;
     }
     if (!std::strcmp(argv[i], "--set") && i + 1 < argc) {  // --set key=value
@@ -361,13 +403,17 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(
           stderr,
-          "usage: bench_analysis [--accuracy [COUNT [DURATION_S]]] [--speed] [--verbose]\n");
+          "usage: bench_analysis [--accuracy [COUNT [DURATION_S]]] [--speed] [--verbose]\n"
+          "       [--first-seed N] [--kind standard|harder-music|continuous] [--preset NAME]\n"
+          "       [--set KEY=VALUE]... [--no-music-only]\n");
       return 2;
     }
   }
   if (!do_accuracy && !do_speed) do_accuracy = do_speed = true;
+  if (!seed_given && kind == SetKind::HarderMusic) first_seed = kp::synth::kHarderMusicHeldOutSeed;
+  if (!seed_given && kind == SetKind::Continuous) first_seed = kp::synth::kContinuousHeldOutSeed;
   try {
-    if (do_accuracy) accuracy(count, duration, first_seed, params, verbose, no_music_only);
+    if (do_accuracy) accuracy(kind, count, duration, first_seed, params, verbose, no_music_only);
     if (do_speed) speed();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_analysis: %s\n", e.what());

@@ -5,8 +5,11 @@
 //     beat F-measure (mir_eval: +-70 ms, first 5 s trimmed) and tempo error per file;
 //  2. speed: a 10-minute 44.1 kHz stereo WAV read and analysed end to end (best of 5), and
 //     `aubio beat` on the same file.
-//  3. (--set DIR) the same scores on a set made by `keypose synth --set N --out DIR`.
-// Usage: bench_audio [--quality] [--speed] [--set DIR] [--analyze FILE.wav]  (default: 1 and 2)
+//  3. (--set DIR) the same scores on a set made by `keypose synth --set N --out DIR`;
+//     (--harder [COUNT] [--first-seed N]) on the harder music set of core/synth/harder_sets.h
+//     (seeds from 20000, held out; 21000 for development), written to a temporary folder.
+// Usage: bench_audio [--quality] [--speed] [--set DIR] [--harder [COUNT] [--first-seed N] [--keep]]
+//                    [--analyze FILE.wav]  (default: 1 and 2)
 // `--analyze FILE` runs one end-to-end analysis and nothing else, for /usr/bin/time -v.
 #include <sndfile.h>
 #include <sys/resource.h>
@@ -23,6 +26,9 @@
 #include "audio/audio_analysis.h"
 #include "audio/audio_file.h"
 #include "eval/beat_metrics.h"
+#include "synth/harder_sets.h"
+#include "synth/performance_synth.h"
+#include "synth/truth_file.h"
 
 #include <algorithm>
 #include <fstream>
@@ -159,8 +165,8 @@ bool run_set(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_directory() && fs::exists(e.path() / "truth.json")) folders.push_back(e.path());
   std::sort(folders.begin(), folders.end());
-  std::printf("%-10s %6s %6s %6s %7s %7s %8s %7s\n", "piece", "bpm", "accel", "drums", "F",
-              "F_paper", "F_aubio", "err_ms");
+  std::printf("%-10s %6s %6s %6s %7s %7s %8s %7s  %s\n", "piece", "bpm", "accel", "drums", "F",
+              "F_paper", "F_aubio", "err_ms", "kind");
   double sum = 0.0, sum_paper = 0.0, sum_aubio = 0.0;
   int n = 0, below_aubio = 0;
   for (const fs::path& folder : folders) {
@@ -174,10 +180,15 @@ bool run_set(const fs::path& dir) {
     const double f_paper = kp::evaluate_beats(beats, paper.beats.times_s).f_measure;
     const double f_aubio = kp::evaluate_beats(beats, aubio_beats(wav, nullptr)).f_measure;
     const auto& g = truth.at("generator");
-    std::printf("%-10s %6.1f %6s %6s %7.4f %7.4f %8.4f %7.2f\n", folder.filename().c_str(),
+    std::string kind;  // the harder material's settings, as truth.json names them
+    for (const char* key : {"style", "meter", "swing", "syncopation", "rubato"})
+      if (g.contains(key)) kind += std::string(kind.empty() ? "" : " ") + key + "=" + g.at(key).dump();
+    if (g.at("offbeat_level").get<double>() > 1.0)
+      kind += std::string(kind.empty() ? "" : " ") + "offbeat_level=" + g.at("offbeat_level").dump();
+    std::printf("%-10s %6.1f %6s %6s %7.4f %7.4f %8.4f %7.2f  %s\n", folder.filename().c_str(),
                 g.at("bpm").get<double>(), g.at("accelerate_to_bpm").is_null() ? "-" : "yes",
                 g.at("drums").get<bool>() ? "yes" : "no", f, f_paper, f_aubio,
-                mean_timing_error_ms(beats, ours.beats.times_s));
+                mean_timing_error_ms(beats, ours.beats.times_s), kind.c_str());
     sum += f, sum_paper += f_paper, sum_aubio += f_aubio, ++n;
     if (f < f_aubio) ++below_aubio;
   }
@@ -185,6 +196,19 @@ bool run_set(const fs::path& dir) {
   std::printf("mean F %.4f (paper %.4f, aubio %.4f) over %d pieces; below aubio on %d\n", sum / n,
               sum_paper / n, sum_aubio / n, n, below_aubio);
   return sum / n >= 0.95 && below_aubio == 0;
+}
+
+// The harder music set (core/synth/harder_sets.h) written into dir/perf-NN, as `keypose synth
+// --set` writes the measurement set.
+void write_harder_set(const fs::path& dir, int count, uint64_t first_seed) {
+  fs::remove_all(dir);
+  const auto set = kp::synth::harder_music_set(count, first_seed);
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "perf-%02zu", i + 1);
+    const auto p = kp::synth::synthesize_performance(set[i]);
+    kp::synth::write_performance(p, (dir / name).string(), kp::synth::MotionFormat::C3d);
+  }
 }
 
 // 10 minutes of 44.1 kHz stereo, 16-bit: the synthetic piece in both channels with the right
@@ -256,13 +280,29 @@ int main(int argc, char** argv) {
       speed = true;
     else if (arg == "--set" && i + 1 < argc) {
       return run_set(argv[++i]) ? 0 : 1;
+    } else if (arg == "--harder") {
+      int count = 16;
+      uint64_t seed = kp::synth::kHarderMusicHeldOutSeed;
+      if (i + 1 < argc && argv[i + 1][0] != '-') count = std::max(1, std::atoi(argv[++i]));
+      if (i + 2 < argc && std::string(argv[i + 1]) == "--first-seed")
+        seed = std::strtoull(argv[i + 2], nullptr, 10), i += 2;
+      const bool keep = i + 1 < argc && std::string(argv[i + 1]) == "--keep";
+      const fs::path dir = fs::temp_directory_path() / ("kp_bench_audio_harder_" + std::to_string(seed));
+      write_harder_set(dir, count, seed);
+      const bool ok = run_set(dir);
+      if (keep)
+        std::printf("files kept in %s\n", dir.c_str());
+      else
+        fs::remove_all(dir);
+      return ok ? 0 : 1;
     } else if (arg == "--analyze" && i + 1 < argc) {
       const double s = end_to_end(argv[++i]);
       std::printf("analysed in %.3f s\n", s);
       return 0;
     } else {
       std::fprintf(stderr,
-                   "usage: bench_audio [--quality] [--speed] [--set DIR] [--analyze FILE.wav]\n");
+                   "usage: bench_audio [--quality] [--speed] [--set DIR] [--harder [COUNT] "
+                   "[--first-seed N] [--keep]] [--analyze FILE.wav]\n");
       return 2;
     }
   }

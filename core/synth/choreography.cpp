@@ -141,6 +141,7 @@ const char* segment_kind_key(SegmentKind kind) {
 RigPose Choreography::pose_at(double t) const {
   RigPose p;
   p.pelvis = pelvis.at(t);
+  if (!bounce.strokes().empty()) p.pelvis += bounce.at(t);
   p.heading = heading.at(t).x();
   for (int s = 0; s < 2; ++s) {
     p.wrist[s] = wrist[s].at(t);

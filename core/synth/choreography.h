@@ -22,6 +22,13 @@ struct DanceSettings {
   double pause_probability = 0.3;   // chance per segment that one hand pauses on an off-beat
   int phrase_min_beats = 2;         // beats from one key pose to the next (walks take 4)
   int phrase_max_beats = 4;
+  // A dancer who rarely stops (synth/continuous_dance.h) instead of one who stops at every key
+  // pose; the fields below are for that dancer only.
+  bool continuous = false;
+  int stop_every_beats = 8;  // a phrase: the whole body stops at its end
+  double bounce_m = 0.03;    // the pelvis dips by this much on every beat
+  double dip_min = 0.15;     // at a boundary each part slows to this fraction of its mean speed
+  double dip_max = 0.35;     // ... drawn up to this
 };
 
 // The candidate groups of the method's rule: "left_hand", "right_hand", "feet", "com".
@@ -52,6 +59,7 @@ struct DanceSegment {
 
 struct Choreography {
   Trajectory pelvis;                       // world
+  Trajectory bounce;                       // added to the pelvis (continuous dancer)
   Trajectory heading;                      // x = heading in radians
   std::array<Trajectory, 2> wrist;         // body frame, relative to the Hips joint
   std::array<Trajectory, 2> ankle;         // world

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "synth/instruments.h"
+#include "synth/styled_music.h"
 
 namespace kp::synth {
 namespace {
@@ -25,10 +26,9 @@ AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s
                              std::vector<float>* stereo) {
   if (!(settings.sample_rate >= 8000.0 && settings.sample_rate <= 192000.0))
     throw std::invalid_argument("sample rate must lie between 8000 and 192000 Hz");
+  if (uses_styled_score(settings))
+    return synthesize_styled_music(beats, duration_s, settings, random, score, stereo);
   const double rate = settings.sample_rate;
-  AudioBuffer audio;
-  audio.sample_rate = rate;
-  audio.source_channels = 1;
   const std::size_t length = std::size_t(std::max(0.0, std::round(duration_s * rate)));
   // Two stems, strings (with the drone) and drums, mixed at the end.
   std::vector<float> out(length, 0.0f), drums(length, 0.0f);
@@ -75,6 +75,15 @@ AudioBuffer synthesize_music(const std::vector<double>& beats, double duration_s
     add_kick(drums, rate, sample_of(t), 1.0);
     add_snare(drums, rate, sample_of(t), 0.6, random);
   }
+  return mix_stems(out, drums, rate, stereo);
+}
+
+AudioBuffer mix_stems(const std::vector<float>& out, const std::vector<float>& drums,
+                      double sample_rate, std::vector<float>* stereo) {
+  AudioBuffer audio;
+  audio.sample_rate = sample_rate;
+  audio.source_channels = 1;
+  const std::size_t length = out.size();
   constexpr float kNear = 1.0f, kFar = 0.75f;
   float peak = 0.0f;
   for (std::size_t i = 0; i < length; ++i)

@@ -11,6 +11,9 @@
 namespace kp::synth {
 
 enum class IntroKind { Silence, Drone };
+// Plucked: the original score (strings on the beats, off-beat notes, drums or none). FolkVoice: a
+// sung line over a shamisen (synth/styled_music.h).
+enum class MusicStyle { Plucked, FolkVoice };
 
 struct MusicSettings {
   double sample_rate = 44100.0;
@@ -22,6 +25,11 @@ struct MusicSettings {
   // Extra hits (a deep drum and a clap, as a taiko marks a folk dance's stops), ascending seconds;
   // empty for none. Rendered after everything else, so a piece without them is unchanged.
   std::vector<double> accents = {};
+  // Harder material (synth/styled_music.h); these defaults give the original score.
+  MusicStyle style = MusicStyle::Plucked;
+  int subdivision = 2;       // notes per beat: 2 (simple metre) or 3 (compound, as 6/8)
+  double swing = 0.5;        // where the off-beat falls in the beat: 0.5 straight, 2/3 triplet swing
+  double syncopation = 0.0;  // chance that a weak beat's note is anticipated by the off-beat
 };
 
 struct MusicScore {

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "synth/continuous_dance.h"
+#include "synth/rubato.h"
 #include "synth/skeleton_rig.h"
 #include "synth/synth_random.h"
 
@@ -19,7 +21,8 @@ enum Stream : uint64_t {
   kGapStream = 4,
   kTimingStream = 5,
   kSecondNoiseStream = 6,  // the second dancer's capture has noise and gaps of its own
-  kSecondGapStream = 7
+  kSecondGapStream = 7,
+  kRubatoStream = 8
 };
 
 void require(bool ok, const std::string& what) {
@@ -86,6 +89,18 @@ void validate(const SynthSettings& s) {
     require(s.second_dancer->timing_error_s >= 0.0 && s.second_dancer->timing_error_s <= 0.1,
             "the second dancer's timing error must lie between 0 and 0.1 s");
   }
+  require(s.beats_per_bar >= 2 && s.beats_per_bar <= 4, "beats per bar must be 2, 3 or 4");
+  require(s.subdivision == 2 || s.subdivision == 3, "notes per beat must be 2 or 3");
+  require(s.swing >= 0.5 && s.swing <= 0.75, "swing must lie between 0.5 (straight) and 0.75");
+  require(s.syncopation >= 0.0 && s.syncopation <= 1.0,
+          "syncopation must lie between 0 and 1");
+  require(s.rubato >= 0.0 && s.rubato <= 0.3, "rubato must lie between 0 and 0.3");
+  require(s.dance.stop_every_beats >= 2 && s.dance.stop_every_beats <= 64,
+          "beats between stops must lie between 2 and 64");
+  require(s.dance.bounce_m >= 0.0 && s.dance.bounce_m <= 0.1,
+          "bounce must lie between 0 and 0.1 m");
+  require(s.dance.dip_min > 0.0 && s.dance.dip_max >= s.dance.dip_min && s.dance.dip_max <= 1.0,
+          "the speed at a boundary needs 0 < min <= max <= 1");
   tempo_map_of(s);  // throws for a malformed map
 }
 
@@ -103,6 +118,11 @@ Performance synthesize_performance(const SynthSettings& settings) {
   p.tempo = tempo_map_of(settings);
   // The music ends on a beat half a second before the end, so that every beat has music.
   p.beats_audio_s = p.tempo.beat_times(settings.intro_s, settings.duration_s - 0.5);
+  if (settings.rubato > 0.0) {
+    RandomSource rubato_random = RandomSource::stream(settings.seed, kRubatoStream);
+    p.beats_audio_s = apply_rubato(p.beats_audio_s, settings.rubato, 4 * settings.beats_per_bar,
+                                   settings.duration_s - 0.5, rubato_random);
+  }
   for (double b : p.beats_audio_s) p.beats_s.push_back(p.motion_time(b));
 
   // The dance is planned first (its random stream is its own, so the order changes nothing), so
@@ -112,6 +132,9 @@ Performance synthesize_performance(const SynthSettings& settings) {
   if (settings.phrases)
     p.dance = plan_phrase_choreography(p.beats_audio_s, settings.dance, *settings.phrases,
                                        planned_rig, dance_random, p.primitives);
+  else if (settings.dance.continuous)
+    p.dance = plan_continuous_dance(p.beats_audio_s, settings.duration_s, settings.dance,
+                                    planned_rig, dance_random);
   else
     p.dance = plan_choreography(p.beats_audio_s, settings.duration_s, settings.dance, planned_rig,
                                 dance_random);
@@ -137,6 +160,11 @@ Performance synthesize_performance(const SynthSettings& settings) {
   music.offbeat_notes = settings.offbeat_notes;
   music.offbeat_level = settings.offbeat_level;
   music.intro = settings.intro;
+  music.style = settings.style;
+  music.beats_per_bar = settings.beats_per_bar;
+  music.subdivision = settings.subdivision;
+  music.swing = settings.swing;
+  music.syncopation = settings.syncopation;
   if (settings.accent_key_poses)
     for (const TruthKeyPose& k : p.dance.key_poses) music.accents.push_back(k.time_s);
   p.music = synthesize_music(p.beats_audio_s, settings.duration_s, music, music_random, &p.score,

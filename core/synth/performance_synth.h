@@ -40,7 +40,15 @@ struct SynthSettings {
   // The music accents the beats of the key poses (music_synth.h, MusicSettings::accents): the
   // dancer's stops then tell one beat from the next, as in a folk dance whose drum marks them.
   bool accent_key_poses = false;
-  DanceSettings dance;
+  // Harder material (synth/styled_music.h, synth/rubato.h; bench/README.md "Harder sets"); these
+  // defaults change nothing.
+  MusicStyle style = MusicStyle::Plucked;
+  int beats_per_bar = 4;     // 2, 3 or 4
+  int subdivision = 2;       // notes per beat; 3 is compound time (6/8 = 2 beats of 3)
+  double swing = 0.5;        // where the off-beat falls in the beat (2/3: triplet swing)
+  double syncopation = 0.0;  // chance that a weak beat's note is anticipated
+  double rubato = 0.0;       // size of the tempo's expressive wandering (0.08: about 8 %)
+  DanceSettings dance;  // dance.continuous: a dancer who rarely stops
   // A choreography of repeated phrases instead (truth: each primitive's movement class).
   std::optional<PhraseSettings> phrases;
   // The same choreography danced by another body with known timing errors at the key poses.

@@ -94,6 +94,19 @@ json settings_to_json(const SynthSettings& s) {
                           {"arms", s.second_dancer->body.arms},
                           {"torso", s.second_dancer->body.torso},
                           {"timing_error_s", s.second_dancer->timing_error_s}};
+  // The harder material's settings, only where they differ from the original generator (so
+  // that the files of the original settings stay as they were).
+  const SynthSettings plain;
+  if (s.style != plain.style) j["style"] = s.style == MusicStyle::FolkVoice ? "folk" : "plucked";
+  if (s.beats_per_bar != plain.beats_per_bar || s.subdivision != plain.subdivision)
+    j["meter"] = {{"beats_per_bar", s.beats_per_bar}, {"subdivision", s.subdivision}};
+  if (s.swing != plain.swing) j["swing"] = s.swing;
+  if (s.syncopation != plain.syncopation) j["syncopation"] = s.syncopation;
+  if (s.rubato != plain.rubato) j["rubato"] = s.rubato;
+  if (s.dance.continuous)
+    j["continuous_dancer"] = {{"stop_every_beats", s.dance.stop_every_beats},
+                              {"bounce_m", s.dance.bounce_m},
+                              {"dip", {s.dance.dip_min, s.dance.dip_max}}};
   return j;
 }
 
@@ -120,6 +133,16 @@ json truth_to_json(const Performance& p, const WrittenFiles& files) {
   j["beats"] = p.beats_s;
   j["beats_audio"] = p.beats_audio_s;
   j["offbeat_notes_audio"] = p.score.offbeat_onsets_s;
+  if (p.settings.beats_per_bar != 4 || p.settings.subdivision != 2 ||
+      p.settings.style != MusicStyle::Plucked || p.settings.swing != 0.5 ||
+      p.settings.syncopation > 0.0 || p.settings.rubato > 0.0) {
+    // Bars start on beat 0 (the score's accent); only for the harder material, see above.
+    json downbeats = json::array();
+    for (std::size_t i = 0; i < p.beats_s.size(); i += std::size_t(p.settings.beats_per_bar))
+      downbeats.push_back(p.beats_s[i]);
+    j["meter"] = p.settings.beats_per_bar;
+    j["downbeats"] = downbeats;
+  }
   json keys = json::array();
   for (std::size_t i = 0; i < p.dance.key_poses.size(); ++i) {
     const TruthKeyPose& k = p.dance.key_poses[i];
