@@ -61,6 +61,15 @@ namespace {
         "kp::ParameterSpec",
         "Default variant: when the dancer stops halfway between the beats about as often as on "
         "them, the beat tracker has halved the tempo and the grid is doubled."),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec", "Body slows on the beat"),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec",
+                      "For dances that rarely stop: a key pose also where the whole body slows "
+                      "down on a beat without coming to rest (a boundary between two movements)."),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec", "Slowing depth"),
+    QT_TRANSLATE_NOOP("kp::ParameterSpec",
+                      "With the rule above: the body's lowest speed in the beat's window must be "
+                      "at most this percentage of its highest speed within a beat before and "
+                      "after."),
     QT_TRANSLATE_NOOP("kp::ParameterSpec", "Hand stop speed"),
     QT_TRANSLATE_NOOP("kp::ParameterSpec",
                       "A hand is stopped while slower than this fraction of its reference speed."),

@@ -52,6 +52,9 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
   j["beat_source"] =
       r.beat_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.beat_source);
   j["beats"] = r.beats.times_s;
+  // Bars from the music (core/audio/meter.h): null when the beats did not come from the music.
+  j["meter"] = r.beats.meter > 0 ? nlohmann::json(r.beats.meter) : nlohmann::json(nullptr);
+  j["downbeats"] = r.beats.downbeats_s;
   nlohmann::json candidates = nlohmann::json::object();
   for (int g = 0; g < kCandidateGroupCount; ++g) {
     nlohmann::json list = nlohmann::json::array();
@@ -61,7 +64,8 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
   j["candidates"] = std::move(candidates);
   nlohmann::json keyposes = nlohmann::json::array();
   for (const auto& k : r.keyposes)
-    keyposes.push_back({{"time_s", k.time_s}, {"frame", k.frame}, {"parts", k.parts}});
+    keyposes.push_back(
+        {{"time_s", k.time_s}, {"frame", k.frame}, {"parts", k.parts}, {"rule", k.rule}});
   j["keyposes"] = std::move(keyposes);
   nlohmann::json segments = nlohmann::json::array();
   for (const auto& s : r.segments) segments.push_back({{"start_s", s.start_s}, {"end_s", s.end_s}});

@@ -37,6 +37,9 @@ struct KeyPoseDetection {
   int frame = 0;                   // nearest motion frame
   std::vector<std::string> parts;  // candidate group keys that supported it
   double beat_time_s = 0.0;        // the beat it was snapped to (== time_s for Music)
+  // Which rule found it: "stop" (the paper's rule: limbs and CoM stop on the beat), "dip" (the
+  // whole body slows on the beat without stopping, rule.body_dips), "baseline" (motion only).
+  std::string rule = "stop";
   bool operator==(const KeyPoseDetection&) const = default;
 };
 

@@ -1,5 +1,7 @@
 #include "analysis/keypose_rules.h"
 
+#include "analysis/body_dips.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -27,6 +29,53 @@ void mark_frames(const SpeedCurves& speeds, const std::vector<Candidate>& spans,
     const int a = nearest_frame(speeds, c.start_s), b = nearest_frame(speeds, c.end_s);
     for (int i = a; i <= b; ++i) mask[i] |= bit;
   }
+}
+
+// The rarely-stopping dance's rule (analysis/body_dips.h): a key pose on every beat where the
+// whole body dips and the stop rule found none. Its parts: the groups whose own speed dips there
+// too, or that have a candidate at the beat.
+void add_body_dips(const SpeedCurves& speeds, const SpeedScale& scale, const BeatTrack& beats,
+                   const std::vector<double>& w, double depth,
+                   const std::array<std::vector<uint8_t>, kCandidateGroupCount>& support,
+                   std::vector<KeyPoseDetection>& keyposes) {
+  const std::vector<uint8_t> dips =
+      beats_with_body_dip(whole_body_speed(speeds, scale), speeds, beats, w, depth);
+  std::array<std::vector<uint8_t>, kCandidateGroupCount> part_dips;
+  const std::array<Part, kCandidateGroupCount> curve = {Part::LeftHand, Part::RightHand,
+                                                        Part::LeftFoot, Part::Com};
+  for (int g = 0; g < kCandidateGroupCount; ++g) {
+    if (g == int(CandidateGroup::Feet)) continue;  // feet: their candidates (steps) say it
+    const double r = scale.reference[int(curve[std::size_t(g)])];
+    std::vector<float> one(std::size_t(std::max(0, speeds.frame_count)), 0.0f);
+    const auto& v = speeds[curve[std::size_t(g)]].speed;
+    for (std::size_t i = 0; i < one.size() && i < v.size(); ++i)
+      one[i] = r > 0 ? float(v[i] / r) : 0.0f;
+    part_dips[std::size_t(g)] = beats_with_body_dip(one, speeds, beats, w, 0.8);
+  }
+  std::vector<uint8_t> taken(beats.times_s.size(), 0);
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < beats.times_s.size(); ++i) {
+    while (j < keyposes.size() && keyposes[j].beat_time_s < beats.times_s[i] - 1e-9) ++j;
+    if (j < keyposes.size() && std::fabs(keyposes[j].beat_time_s - beats.times_s[i]) < 1e-9)
+      taken[i] = 1;
+  }
+  std::vector<KeyPoseDetection> added;
+  for (std::size_t i = 0; i < dips.size(); ++i) {
+    if (!dips[i] || taken[i]) continue;
+    const double t = beats.times_s[i];
+    KeyPoseDetection k{t, nearest_frame(speeds, t), {}, t, "dip"};
+    for (int g = 0; g < kCandidateGroupCount; ++g)
+      if (support[std::size_t(g)][i] ||
+          (!part_dips[std::size_t(g)].empty() && part_dips[std::size_t(g)][i]))
+        k.parts.emplace_back(kCandidateGroupKeys[std::size_t(g)]);
+    added.push_back(std::move(k));
+  }
+  if (added.empty()) return;
+  keyposes.insert(keyposes.end(), added.begin(), added.end());
+  std::stable_sort(keyposes.begin(), keyposes.end(),
+                   [](const KeyPoseDetection& a, const KeyPoseDetection& b) {
+                     return a.time_s < b.time_s;
+                   });
 }
 
 }  // namespace
@@ -106,7 +155,7 @@ std::vector<KeyPoseDetection> baseline_keyposes(const SpeedCurves& speeds,
       if (s < best_value) best_value = s, best = i;
     }
     const double t = speeds.time(best);
-    out.push_back({t, best, {"left_hand", "right_hand", "feet"}, t});
+    out.push_back({t, best, {"left_hand", "right_hand", "feet"}, t, "baseline"});
   }
   return out;
 }
@@ -181,11 +230,14 @@ void run_rules(const SpeedCurves& speeds, const SpeedScale& scale, const BeatTra
       const int limbs = support[0][i] + support[1][i] + support[2][i];
       if (limbs < min_limbs || !support[int(CandidateGroup::Com)][i] || !arrived[i]) continue;
       const double t = beats->times_s[i];
-      KeyPoseDetection k{t, nearest_frame(speeds, t), {}, t};
+      KeyPoseDetection k{t, nearest_frame(speeds, t), {}, t, "stop"};
       for (int g = 0; g < kCandidateGroupCount; ++g)
         if (support[g][i]) k.parts.emplace_back(kCandidateGroupKeys[g]);
       result.keyposes_by_method[0].push_back(std::move(k));
     }
+    if (robust && p.get("rule.body_dips") > 0.5)
+      add_body_dips(speeds, scale, *beats, w, p.get("rule.dip_depth") / 100.0, support,
+                    result.keyposes_by_method[0]);
   }
   result.keyposes_by_method[1] = baseline_keyposes(speeds, lh_still, rh_still, feet_still, scale);
   result.keyposes = result.keyposes_by_method[method == Method::Music ? 0 : 1];

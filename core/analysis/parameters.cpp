@@ -69,6 +69,14 @@ std::vector<ParameterSpec> make_specs() {
       "Default variant: when the dancer stops halfway between the beats about as often as on "
       "them, the beat tracker has halved the tempo and the grid is doubled.",
       Stage::Rules, 0, 1, 1, 1, 0);
+  add("rule.body_dips", "rule", "Body slows on the beat", "on/off",
+      "For dances that rarely stop: a key pose also where the whole body slows down on a beat "
+      "without coming to rest (a boundary between two movements).",
+      Stage::Rules, 0, 1, 1, 0, 0);
+  add("rule.dip_depth", "rule", "Slowing depth", "%",
+      "With the rule above: the body's lowest speed in the beat's window must be at most this "
+      "percentage of its highest speed within a beat before and after.",
+      Stage::Rules, 5, 95, 1, 30, 30);
   // Hands (body frame) and the centre of mass: stops.
   add("hands.stop_ratio", "hands", "Hand stop speed", "×reference",
       "A hand is stopped while slower than this fraction of its reference speed.", Stage::Rules,
@@ -138,7 +146,7 @@ Parameters::Parameters() {
 }
 
 std::vector<std::string> Parameters::preset_names() {
-  return {"default", "paper", "slow", "fast"};
+  return {"default", "paper", "slow", "fast", "continuous"};
 }
 
 Parameters Parameters::preset(const std::string& name) {
@@ -166,8 +174,14 @@ Parameters Parameters::preset(const std::string& name) {
     p.set("rule.beat_window", 0.12);
     return p;
   }
+  // Dances that rarely stop (bench/README.md, "Harder sets"): the primitive boundaries where the
+  // body only slows on a beat count as key poses too.
+  if (name == "continuous") {
+    p.set("rule.body_dips", 1);
+    return p;
+  }
   throw std::invalid_argument("unknown parameter preset '" + name +
-                              "' (expected default, paper, slow or fast)");
+                              "' (expected default, paper, slow, fast or continuous)");
 }
 
 double Parameters::get(const std::string& key) const {

@@ -32,7 +32,8 @@ const ParameterSpec* find_parameter_spec(const std::string& key);
 class Parameters {
 public:
   Parameters();                                       // the defaults
-  static Parameters preset(const std::string& name);  // "default", "paper", "slow", "fast"
+  static Parameters preset(const std::string& name);  // "default", "paper", "slow", "fast",
+                                                      // "continuous"
   static std::vector<std::string> preset_names();
 
   double get(const std::string& key) const;

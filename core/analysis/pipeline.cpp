@@ -166,6 +166,7 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
   } else if (music) {
     out->beats = music->beats;
     for (double& t : out->beats.times_s) t -= inputs_.offset_s;  // audio clock -> motion clock
+    for (double& t : out->beats.downbeats_s) t -= inputs_.offset_s;
     out->source = "music";
   } else if (s) {
     out->beats = beats_from_motion(*s, motion_->scale, parameters_.get("beats.min_bpm"),

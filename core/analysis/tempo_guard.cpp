@@ -41,6 +41,8 @@ BeatTrack guard_half_tempo(const SpeedCurves& speeds, const SpeedScale& scale,
   if (doubled) *doubled = false;
   const std::size_t n = beats.times_s.size();
   if (n < 4 || !(beats.period_s > 0)) return beats;
+  // Never beyond the tempo range the user set: a grid doubled past it is not a tempo they allow.
+  if (120.0 / beats.period_s > parameters.get("beats.max_bpm") + 1e-9) return beats;
   std::vector<double> mid(n - 1), mid_local(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     mid[i] = 0.5 * (beats.times_s[i] + beats.times_s[i + 1]);
@@ -50,6 +52,7 @@ BeatTrack guard_half_tempo(const SpeedCurves& speeds, const SpeedScale& scale,
   // CoM stay still (common in arm passages) must not pass for a skipped beat.
   Parameters strict = parameters;
   strict.set("rule.min_limbs", 3);
+  strict.set("rule.body_dips", 0);  // stops only: a bouncing dancer slows between the beats too
   const BeatTrack on = halved_periods(beats.times_s, beats.local_period_s, beats.period_s);
   const BeatTrack between = halved_periods(mid, mid_local, beats.period_s);
   const std::size_t k_on = keypose_count(speeds, scale, on, strict);
@@ -66,6 +69,11 @@ BeatTrack guard_half_tempo(const SpeedCurves& speeds, const SpeedScale& scale,
   }
   BeatTrack out = halved_periods(std::move(all), local, beats.period_s);
   out.confidence = std::move(confidence);
+  // The bars stay where they were; a bar of two music beats is one of four dance beats.
+  if (beats.meter == 2) {
+    out.meter = 4;
+    out.downbeats_s = beats.downbeats_s;
+  }
   if (doubled) *doubled = true;
   return out;
 }

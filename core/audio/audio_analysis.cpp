@@ -5,7 +5,11 @@
 #include <stdexcept>
 
 #include "audio/attack_refinement.h"
+#include "audio/beat_period_refinement.h"
 #include "audio/beat_tracker.h"
+#include "audio/low_band.h"
+#include "audio/meter.h"
+#include "audio/metrical_guard.h"
 #include "audio/spectrogram.h"
 #include "audio/tempo_estimator.h"
 
@@ -86,11 +90,25 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
   // The tempo comes from the onsets alone; the bass only decides which of the pulses at that
   // tempo are the beats (a bass line's own rhythm would otherwise pull the tempo).
   const std::vector<float> onsets = novelty_curve(d, low, 0.0);
-  const std::vector<float> novelty = novelty_curve(d, low, p.bass_gain);
+  std::vector<float> novelty = novelty_curve(d, low, p.bass_gain);
   LocalTempoSettings tempo;
   tempo.frame_rate = d.frame_rate;
   tempo.min_bpm = p.min_bpm;
   tempo.max_bpm = p.max_bpm;
+  const bool prior = p.prior_bpm > 0.0;
+  if (prior) {
+    tempo.prior_bpm = std::clamp(p.prior_bpm, p.min_bpm, p.max_bpm);
+    tempo.prior_octaves = 0.07;  // about +-5 % at one standard deviation
+    if (p.prior_beat_s >= 0.0) {
+      // The marked beat: the strongest onset within 60 ms of it becomes a peak no path skips.
+      const long c = std::lround((p.prior_beat_s - d.first_time_s) * d.frame_rate);
+      const long r = std::max(1L, std::lround(0.06 * d.frame_rate));
+      long arg = -1;
+      for (long t = std::max(0L, c - r); t <= std::min(long(novelty.size()) - 1, c + r); ++t)
+        if (arg < 0 || novelty[std::size_t(t)] > novelty[std::size_t(arg)]) arg = t;
+      if (arg >= 0) novelty[std::size_t(arg)] += 20.0f;
+    }
+  }
   std::vector<double> period = local_period_frames(onsets, tempo);
   if (period.empty()) return track;
   std::vector<double> frames = dp_beat_frames(novelty, period, p.tightness);
@@ -99,16 +117,45 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
   const int radius = std::max(1, int(std::lround(0.03 * d.frame_rate)));
   AlternationRule rule;
   rule.frame_rate = d.frame_rate;
-  if (double_period_where_alternating(d.values, frames, radius, rule,
-                                      60.0 * d.frame_rate / p.min_bpm, period))
+  if (!prior && double_period_where_alternating(d.values, frames, radius, rule,
+                                                60.0 * d.frame_rate / p.min_bpm, period))
     frames = dp_beat_frames(novelty, period, p.tightness);
+  // Music in threes read two subdivisions at a time, and a grid on the off-beats
+  // (audio/metrical_guard.h).
+  const std::vector<float> bass = bass_rise(low, d.frame_rate);
+  MetricalGuardSettings guard;
+  guard.frame_rate = d.frame_rate;
+  guard.min_bpm = p.min_bpm;
+  guard.max_bpm = p.max_bpm;
+  guard.radius = radius;
+  if (!prior) {
+    const double factor = triple_grouping_factor(novelty, frames, period, guard);
+    if (factor != 1.0) {
+      for (double& x : period) x *= factor;
+      frames = dp_beat_frames(novelty, period, p.tightness);
+    }
+  }
+  // A second pass over the period the beats themselves show (rubato; beat_period_refinement.h).
+  period = period_from_beats(frames, period);
+  frames = dp_beat_frames(novelty, period, p.tightness);
+  // The phase from the lowest band (a bass line, the kick), below the melody's notes, whose
+  // low harmonics fill the bass band of `bass` too (audio/low_band.h).
+  const std::vector<float> sub = low_band_rise(audio, p.hop, d.values.size());
+  if (bass_between_beats(sub, frames, guard)) {
+    frames = shifted_by_half(frames);
+    while (!frames.empty() && frames.back() > double(novelty.size() - 1)) frames.pop_back();
+  }
   // The tracker works on whole frames; the beat is where D peaks, to a fraction of a frame.
   const int snap = std::max(1, int(std::lround(0.012 * d.frame_rate)));
   snap_to_peaks(d.values, snap, frames);
   const std::vector<double> confidence = beat_confidence(d.values, snap + 1, frames);
-  const std::vector<bool> keep = supported_beats(confidence, 0.1, 3);
+  // Before the music starts (a drone or silence) and after it ends, a beat needs a third of a
+  // typical beat's onset; inside the music a tenth (a quiet bar is still the music's).
+  const std::vector<bool> keep = supported_beats(confidence, 0.1, 3, 0.33);
+  std::vector<double> kept_frames;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     if (!keep[k]) continue;
+    kept_frames.push_back(frames[k]);
     track.times_s.push_back(d.first_time_s + frames[k] / d.frame_rate);
     track.confidence.push_back(confidence[k]);
     const std::size_t f =
@@ -139,6 +186,14 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
   }
   track.period_s = intervals.size() >= 2 ? median(intervals) : median(track.local_period_s);
   track.bpm = 60.0 / track.period_s;
+  // Bars: which beats carry the bass and the strongest onsets, every 2, 3 or 4 beats.
+  const MeterEstimate meter =
+      estimate_meter(beat_accents(kept_frames, d.values, bass, radius));
+  track.meter = meter.meter;
+  if (meter.meter > 0)
+    for (std::size_t k = std::size_t(meter.first_downbeat); k < track.times_s.size();
+         k += std::size_t(meter.meter))
+      track.downbeats_s.push_back(track.times_s[k]);
   return track;
 }
 

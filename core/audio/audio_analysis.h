@@ -42,6 +42,10 @@ struct BeatTrack {
   std::vector<double> confidence;  // one per beat, in [0, 1]
   // Local beat period at each beat (equals period_s for constant tempo).
   std::vector<double> local_period_s;
+  // Bars (default mode, from the music; audio/meter.h): beats to the bar (2, 3 or 4; 0 when not
+  // known) and the bars' first beats, a subset of times_s.
+  int meter = 0;
+  std::vector<double> downbeats_s;
 };
 
 struct BeatTrackerParams {
@@ -61,6 +65,14 @@ struct BeatTrackerParams {
   double tightness = 100.0;  // Default mode: how strongly beat intervals follow the local period
   double bass_gain =
       6.0;  // Default mode: weight of the bass band's rise (< 250 Hz) in beat placement
+  // Default mode: a tempo the user gave (typed, tapped or a x2 / x1/2 / x3/2 / x2/3 of the
+  // readout) guides the tracker instead of replacing it: the tempogram's prior is centred there
+  // and narrow (+-10 %), so the beats follow the music's own tempo changes at that metrical
+  // level. 0: none.
+  double prior_bpm = 0.0;
+  // With prior_bpm: a beat the user marked (audio clock, s; e.g. the first tap or a downbeat):
+  // the beats pass through the onset nearest it. Negative: none.
+  double prior_beat_s = -1.0;
 };
 
 struct AudioAnalysis {

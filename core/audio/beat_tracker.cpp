@@ -184,18 +184,21 @@ std::vector<double> beat_confidence(const std::vector<float>& d, int radius,
 }
 
 std::vector<bool> supported_beats(const std::vector<double>& confidence, double threshold,
-                                  int min_run) {
+                                  int min_run, double edge_threshold) {
   const std::size_t n = confidence.size();
   std::vector<bool> keep(n, true);
-  std::size_t k = 0;
-  while (k < n) {
+  std::size_t first = 0, last = n;
+  while (first < n && confidence[first] < edge_threshold) keep[first++] = false;
+  while (last > first && confidence[last - 1] < edge_threshold) keep[--last] = false;
+  std::size_t k = first;
+  while (k < last) {
     if (confidence[k] >= threshold) {
       ++k;
       continue;
     }
     std::size_t end = k;
-    while (end < n && confidence[end] < threshold) ++end;
-    if (k == 0 || end == n || end - k >= std::size_t(min_run))
+    while (end < last && confidence[end] < threshold) ++end;
+    if (end - k >= std::size_t(min_run))
       for (std::size_t i = k; i < end; ++i) keep[i] = false;
     k = end;
   }

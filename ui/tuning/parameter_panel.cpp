@@ -60,6 +60,7 @@ QString ParameterPanel::presetTitle(const std::string& name) {
   if (name == "paper") return tr("Paper's rules");
   if (name == "slow") return tr("Slow dance");
   if (name == "fast") return tr("Fast dance");
+  if (name == "continuous") return tr("Rarely stopping dance");
   return QString::fromStdString(name);
 }
 
