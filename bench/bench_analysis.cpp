@@ -31,8 +31,8 @@
 #include "motion/body_model.h"
 #include "motion/motion_file.h"
 #include "motion/motion_processing.h"
-#include "synth/performance_synth.h"
 #include "synth/harder_sets.h"
+#include "synth/performance_synth.h"
 #include "synth/synthetic_set.h"
 
 namespace {

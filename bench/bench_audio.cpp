@@ -182,9 +182,11 @@ bool run_set(const fs::path& dir) {
     const auto& g = truth.at("generator");
     std::string kind;  // the harder material's settings, as truth.json names them
     for (const char* key : {"style", "meter", "swing", "syncopation", "rubato"})
-      if (g.contains(key)) kind += std::string(kind.empty() ? "" : " ") + key + "=" + g.at(key).dump();
+      if (g.contains(key))
+        kind += std::string(kind.empty() ? "" : " ") + key + "=" + g.at(key).dump();
     if (g.at("offbeat_level").get<double>() > 1.0)
-      kind += std::string(kind.empty() ? "" : " ") + "offbeat_level=" + g.at("offbeat_level").dump();
+      kind +=
+          std::string(kind.empty() ? "" : " ") + "offbeat_level=" + g.at("offbeat_level").dump();
     std::printf("%-10s %6.1f %6s %6s %7.4f %7.4f %8.4f %7.2f  %s\n", folder.filename().c_str(),
                 g.at("bpm").get<double>(), g.at("accelerate_to_bpm").is_null() ? "-" : "yes",
                 g.at("drums").get<bool>() ? "yes" : "no", f, f_paper, f_aubio,
@@ -287,7 +289,8 @@ int main(int argc, char** argv) {
       if (i + 2 < argc && std::string(argv[i + 1]) == "--first-seed")
         seed = std::strtoull(argv[i + 2], nullptr, 10), i += 2;
       const bool keep = i + 1 < argc && std::string(argv[i + 1]) == "--keep";
-      const fs::path dir = fs::temp_directory_path() / ("kp_bench_audio_harder_" + std::to_string(seed));
+      const fs::path dir =
+          fs::temp_directory_path() / ("kp_bench_audio_harder_" + std::to_string(seed));
       write_harder_set(dir, count, seed);
       const bool ok = run_set(dir);
       if (keep)

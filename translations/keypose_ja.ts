@@ -104,6 +104,22 @@
         <translation>半分のテンポの防止</translation>
     </message>
     <message>
+        <source>Body slows on the beat</source>
+        <translation>拍で全身が減速</translation>
+    </message>
+    <message>
+        <source>For dances that rarely stop: a key pose also where the whole body slows down on a beat without coming to rest (a boundary between two movements).</source>
+        <translation>ほとんど止まらない踊りのために: 全身が静止はしないが拍で減速するところ(二つの動きの境目)もキーポーズとします。</translation>
+    </message>
+    <message>
+        <source>Slowing depth</source>
+        <translation>減速の深さ</translation>
+    </message>
+    <message>
+        <source>With the rule above: the body's lowest speed in the beat's window must be at most this percentage of its highest speed within a beat before and after.</source>
+        <translation>上の規則で: 拍の許容幅の中での全身の最低速度は、前後一拍以内の最高速度のこの割合以下でなければなりません。</translation>
+    </message>
+    <message>
         <source>Default variant: when the dancer stops halfway between the beats about as often as on them, the beat tracker has halved the tempo and the grid is doubled.</source>
         <translation>既定の方式: 踊り手が拍の上と同じくらい拍と拍の中間でも止まるなら、拍の追跡がテンポを半分にしたとみなし、拍の格子を倍にします。</translation>
     </message>
@@ -1158,6 +1174,10 @@
     <message>
         <source>Fast dance</source>
         <translation>速い踊り</translation>
+    </message>
+    <message>
+        <source>Rarely stopping dance</source>
+        <translation>ほとんど止まらない踊り</translation>
     </message>
     <message>
         <source>BPM</source>

@@ -14,7 +14,8 @@ std::vector<float> whole_body_speed(const SpeedCurves& speeds, const SpeedScale&
     if (!(r > 0)) continue;
     const float inv = float(1.0 / r);
     for (int i = 0; i < n && i < int(c.speed.size()); ++i)
-      if (c.valid.empty() || c.valid[std::size_t(i)]) body[std::size_t(i)] += c.speed[std::size_t(i)] * inv;
+      if (c.valid.empty() || c.valid[std::size_t(i)])
+        body[std::size_t(i)] += c.speed[std::size_t(i)] * inv;
   }
   return body;
 }
@@ -31,7 +32,8 @@ std::vector<uint8_t> beats_with_body_dip(const std::vector<float>& body, const S
   };
   const auto max_over = [&](int a, int b) {
     float m = 0.0f;
-    for (int i = std::max(0, a); i <= std::min(n - 1, b); ++i) m = std::max(m, body[std::size_t(i)]);
+    for (int i = std::max(0, a); i <= std::min(n - 1, b); ++i)
+      m = std::max(m, body[std::size_t(i)]);
     return m;
   };
   for (std::size_t k = 0; k < nb; ++k) {

@@ -72,10 +72,9 @@ void add_body_dips(const SpeedCurves& speeds, const SpeedScale& scale, const Bea
   }
   if (added.empty()) return;
   keyposes.insert(keyposes.end(), added.begin(), added.end());
-  std::stable_sort(keyposes.begin(), keyposes.end(),
-                   [](const KeyPoseDetection& a, const KeyPoseDetection& b) {
-                     return a.time_s < b.time_s;
-                   });
+  std::stable_sort(
+      keyposes.begin(), keyposes.end(),
+      [](const KeyPoseDetection& a, const KeyPoseDetection& b) { return a.time_s < b.time_s; });
 }
 
 }  // namespace

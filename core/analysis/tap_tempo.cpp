@@ -73,7 +73,7 @@ std::vector<double> read_tap_times(const std::string& path) {
     std::istringstream words(line);
     std::string first;
     if (!(words >> first)) continue;  // an empty line
-    double t = 0.0;  // from_chars: the same in every locale
+    double t = 0.0;                   // from_chars: the same in every locale
     const auto [end, error] = std::from_chars(first.data(), first.data() + first.size(), t);
     if (error != std::errc() || end != first.data() + first.size() || !std::isfinite(t) || t < 0)
       throw FileError(path, "line " + std::to_string(number),

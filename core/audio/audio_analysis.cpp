@@ -187,8 +187,7 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
   track.period_s = intervals.size() >= 2 ? median(intervals) : median(track.local_period_s);
   track.bpm = 60.0 / track.period_s;
   // Bars: which beats carry the bass and the strongest onsets, every 2, 3 or 4 beats.
-  const MeterEstimate meter =
-      estimate_meter(beat_accents(kept_frames, d.values, bass, radius));
+  const MeterEstimate meter = estimate_meter(beat_accents(kept_frames, d.values, bass, radius));
   track.meter = meter.meter;
   if (meter.meter > 0)
     for (std::size_t k = std::size_t(meter.first_downbeat); k < track.times_s.size();

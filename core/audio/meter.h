@@ -8,9 +8,9 @@
 namespace kp {
 
 struct MeterEstimate {
-  int meter = 0;                 // 2, 3 or 4; 0 when there are too few beats to tell
-  int first_downbeat = 0;        // index of the first beat that starts a bar
-  double confidence = 0.0;       // in [0, 1]: how much better the chosen meter explains the accents
+  int meter = 0;            // 2, 3 or 4; 0 when there are too few beats to tell
+  int first_downbeat = 0;   // index of the first beat that starts a bar
+  double confidence = 0.0;  // in [0, 1]: how much better the chosen meter explains the accents
   std::vector<double> periodicity;  // accent autocorrelation at lags 2, 3, 4 (for reports)
 };
 

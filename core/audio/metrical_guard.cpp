@@ -68,7 +68,8 @@ bool bass_between_beats(const std::vector<float>& bass, const std::vector<double
 std::vector<double> shifted_by_half(const std::vector<double>& beats) {
   std::vector<double> out;
   for (std::size_t k = 0; k + 1 < beats.size(); ++k) out.push_back(0.5 * (beats[k] + beats[k + 1]));
-  if (beats.size() >= 2) out.push_back(beats.back() + 0.5 * (beats.back() - beats[beats.size() - 2]));
+  if (beats.size() >= 2)
+    out.push_back(beats.back() + 0.5 * (beats.back() - beats[beats.size() - 2]));
   return out;
 }
 

@@ -17,10 +17,10 @@ namespace kp {
 struct MetricalGuardSettings {
   double frame_rate = 0.0;
   double min_bpm = 60.0, max_bpm = 200.0;
-  int radius = 1;                  // frames either side of a position searched for its strength
-  double fast_beat_bpm = 160.0;    // a simple beat faster than this is less likely than its group
-  double grouping_margin = 0.15;   // lag-3 accent correlation must beat lag 2 by this much
-  double bass_ratio = 2.0;         // midpoints' bass / beats' bass that means "off by half"
+  int radius = 1;                 // frames either side of a position searched for its strength
+  double fast_beat_bpm = 160.0;   // a simple beat faster than this is less likely than its group
+  double grouping_margin = 0.15;  // lag-3 accent correlation must beat lag 2 by this much
+  double bass_ratio = 2.0;        // midpoints' bass / beats' bass that means "off by half"
 };
 
 // The factor (1, 0.5 or 1.5) to multiply the beat period by. `strength` is the curve accents

@@ -182,7 +182,8 @@ Choreography plan_continuous_dance(const std::vector<double>& beats, double dura
   for (std::size_t j = 0; j < bounds.size(); ++j) {
     const Boundary& b = bounds[j];
     const double t1 = part_time(b, kCom) - b.hold / 2;
-    const double t0 = j == 0 ? pickup_start : part_time(bounds[j - 1], kCom) + bounds[j - 1].hold / 2;
+    const double t0 =
+        j == 0 ? pickup_start : part_time(bounds[j - 1], kCom) + bounds[j - 1].hold / 2;
     Vector3d v = Vector3d::Zero();
     if (!b.stop && j + 1 < bounds.size())
       v = via_velocity(pelvis_at(bounds[j - 1]), pelvis_at(b), pelvis_at(bounds[j + 1]), t1 - t0,
@@ -202,7 +203,8 @@ Choreography plan_continuous_dance(const std::vector<double>& beats, double dura
     for (std::size_t j = 0; j < bounds.size(); ++j) {
       const Boundary& b = bounds[j];
       const double t1 = part_time(b, s) - b.hold / 2;
-      const double t0 = j == 0 ? pickup_start : part_time(bounds[j - 1], s) + bounds[j - 1].hold / 2;
+      const double t0 =
+          j == 0 ? pickup_start : part_time(bounds[j - 1], s) + bounds[j - 1].hold / 2;
       Vector3d v = Vector3d::Zero();
       if (!b.stop && j + 1 < bounds.size())
         v = via_velocity(bounds[j - 1].wrist[s], b.wrist[s], bounds[j + 1].wrist[s], t1 - t0,
@@ -277,14 +279,16 @@ Choreography plan_continuous_dance(const std::vector<double>& beats, double dura
     double down = 0.5 * (beats[std::size_t(m) - 1] + beats[std::size_t(m)]);
     double up = 0.5 * (beats[std::size_t(m)] + beats[std::size_t(m) + 1]);
     if (const int j = stop_of[std::size_t(m) - 1]; j >= 0)
-      down = std::max(down, part_time(bounds[std::size_t(j)], kCom) + bounds[std::size_t(j)].hold / 2);
+      down =
+          std::max(down, part_time(bounds[std::size_t(j)], kCom) + bounds[std::size_t(j)].hold / 2);
     if (const int j = stop_of[std::size_t(m) + 1]; j >= 0)
       up = std::min(up, part_time(bounds[std::size_t(j)], kCom) - bounds[std::size_t(j)].hold / 2);
     const double t = beats[std::size_t(m)];
     if (!(down < t - 0.02 && up > t + 0.02)) continue;
     const double depth = settings.bounce_m * random.uniform(0.8, 1.2);
-    c.bounce.move_to(std::max(down, c.bounce.strokes().empty() ? down : c.bounce.strokes().back().t1),
-                     t, Vector3d(0, 0, -depth));
+    c.bounce.move_to(
+        std::max(down, c.bounce.strokes().empty() ? down : c.bounce.strokes().back().t1), t,
+        Vector3d(0, 0, -depth));
     c.bounce.move_to(t, up, Vector3d::Zero());
   }
 

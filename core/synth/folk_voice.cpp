@@ -40,7 +40,8 @@ void add_voice(std::vector<float>& out, double sample_rate, const std::vector<Vo
       if (k > first && t - notes[k].start_s < kGlide_s) {
         const double u = (t - notes[k].start_s) / kGlide_s;
         const double s = u * u * (3.0 - 2.0 * u);
-        f = notes[k - 1].frequency_hz * std::pow(notes[k].frequency_hz / notes[k - 1].frequency_hz, s);
+        f = notes[k - 1].frequency_hz *
+            std::pow(notes[k].frequency_hz / notes[k - 1].frequency_hz, s);
       }
       // Vibrato after the note has settled.
       const double since = t - notes[k].start_s;
@@ -49,7 +50,8 @@ void add_voice(std::vector<float>& out, double sample_rate, const std::vector<Vo
       phase += kTwoPi * f / sample_rate;
       if (phase > 1e4) phase = std::fmod(phase, kTwoPi);
       // A breath swells in over 150 ms and fades over 200 ms.
-      const double env = std::clamp((t - t0) / 0.15, 0.0, 1.0) * std::clamp((t1 - t) / 0.2, 0.0, 1.0);
+      const double env =
+          std::clamp((t - t0) / 0.15, 0.0, 1.0) * std::clamp((t1 - t) / 0.2, 0.0, 1.0);
       double v = 0.0;
       for (int h = 0; h < 8; ++h)
         if ((h + 1) * f < 0.45 * sample_rate) v += kHarmonics[h] * std::sin((h + 1) * phase);

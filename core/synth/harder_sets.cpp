@@ -35,8 +35,8 @@ SynthSettings common(int i, int count, uint64_t first_seed, double duration_s) {
 
 const char* harder_music_kind(int index) {
   static constexpr std::array<const char*, 8> kKinds = {
-      "loud off-beats", "loud off-beats, no drums", "syncopated", "swing",
-      "3/4",            "6/8, no drums",            "folk voice", "folk voice, rubato"};
+      "loud off-beats", "loud off-beats, no drums", "syncopated", "swing", "3/4", "6/8, no drums",
+      "folk voice",     "folk voice, rubato"};
   return kKinds[std::size_t(index) % kKinds.size()];
 }
 
@@ -83,8 +83,7 @@ std::vector<SynthSettings> harder_music_set(int count, uint64_t first_seed, doub
   return set;
 }
 
-std::vector<SynthSettings> continuous_dance_set(int count, uint64_t first_seed,
-                                                double duration_s) {
+std::vector<SynthSettings> continuous_dance_set(int count, uint64_t first_seed, double duration_s) {
   std::vector<SynthSettings> set;
   for (int i = 0; i < count; ++i) {
     SynthSettings s = common(i, count, first_seed, duration_s);

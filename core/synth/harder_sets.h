@@ -23,7 +23,8 @@ inline constexpr uint64_t kContinuousDevSeed = 23000;
 // "syncopated", "swing", "3/4", "6/8, no drums", "folk voice", "folk voice, rubato".
 const char* harder_music_kind(int index);
 
-std::vector<SynthSettings> harder_music_set(int count, uint64_t first_seed = kHarderMusicHeldOutSeed,
+std::vector<SynthSettings> harder_music_set(int count,
+                                            uint64_t first_seed = kHarderMusicHeldOutSeed,
                                             double duration_s = 45.0);
 std::vector<SynthSettings> continuous_dance_set(int count,
                                                 uint64_t first_seed = kContinuousHeldOutSeed,

@@ -27,8 +27,8 @@ struct MusicSettings {
   std::vector<double> accents = {};
   // Harder material (synth/styled_music.h); these defaults give the original score.
   MusicStyle style = MusicStyle::Plucked;
-  int subdivision = 2;       // notes per beat: 2 (simple metre) or 3 (compound, as 6/8)
-  double swing = 0.5;        // where the off-beat falls in the beat: 0.5 straight, 2/3 triplet swing
+  int subdivision = 2;  // notes per beat: 2 (simple metre) or 3 (compound, as 6/8)
+  double swing = 0.5;   // where the off-beat falls in the beat: 0.5 straight, 2/3 triplet swing
   double syncopation = 0.0;  // chance that a weak beat's note is anticipated by the off-beat
 };
 

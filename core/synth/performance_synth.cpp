@@ -92,8 +92,7 @@ void validate(const SynthSettings& s) {
   require(s.beats_per_bar >= 2 && s.beats_per_bar <= 4, "beats per bar must be 2, 3 or 4");
   require(s.subdivision == 2 || s.subdivision == 3, "notes per beat must be 2 or 3");
   require(s.swing >= 0.5 && s.swing <= 0.75, "swing must lie between 0.5 (straight) and 0.75");
-  require(s.syncopation >= 0.0 && s.syncopation <= 1.0,
-          "syncopation must lie between 0 and 1");
+  require(s.syncopation >= 0.0 && s.syncopation <= 1.0, "syncopation must lie between 0 and 1");
   require(s.rubato >= 0.0 && s.rubato <= 0.3, "rubato must lie between 0 and 0.3");
   require(s.dance.stop_every_beats >= 2 && s.dance.stop_every_beats <= 64,
           "beats between stops must lie between 2 and 64");

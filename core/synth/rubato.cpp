@@ -15,7 +15,8 @@ std::vector<double> apply_rubato(const std::vector<double>& beats, double amount
   const int phrase = phrase_beats > 1 ? phrase_beats : 8;
   for (std::size_t i = 1; i < beats.size(); ++i) {
     const double t = beats[i - 1];
-    const double wave = 0.75 * std::sin(kTwoPi * t / p1 + f1) + 0.35 * std::sin(kTwoPi * t / p2 + f2);
+    const double wave =
+        0.75 * std::sin(kTwoPi * t / p1 + f1) + 0.35 * std::sin(kTwoPi * t / p2 + f2);
     double stretch = std::exp(amount * wave);
     const int in_phrase = int(i % std::size_t(phrase));
     if (in_phrase == 0 || in_phrase == phrase - 1) stretch *= 1.0 + 1.5 * amount;

@@ -55,7 +55,8 @@ AudioBuffer synthesize_styled_music(const std::vector<double>& beats, double dur
   // Syncopation: a weak beat's note moves to the last note before it, accented.
   std::vector<char> anticipated(n, 0);
   for (std::size_t i = 1; i < n; ++i)
-    if (i % std::size_t(bar) != 0 && settings.syncopation > 0 && random.chance(settings.syncopation))
+    if (i % std::size_t(bar) != 0 && settings.syncopation > 0 &&
+        random.chance(settings.syncopation))
       anticipated[i] = 1;
   // Folk: the shamisen rests on some weak beats.
   std::vector<char> rest(n, 0);
@@ -111,7 +112,8 @@ AudioBuffer synthesize_styled_music(const std::vector<double>& beats, double dur
       const std::size_t j = std::min(n - 1, i + beats_long);
       sung = std::clamp(sung + random.integer(-2, 2), 0, int(kScale.size()) - 1);
       // Some notes start late, off the beat, as a singer does.
-      const double start = beats[i] + (random.chance(0.3) ? random.uniform(0.1, 0.4) * period(i) : 0.0);
+      const double start =
+          beats[i] + (random.chance(0.3) ? random.uniform(0.1, 0.4) * period(i) : 0.0);
       const bool breath = (i / std::size_t(2 * bar)) != (j / std::size_t(2 * bar));
       const double end = beats[j] - (breath ? 0.25 * period(j) : 0.0);
       if (end > start + 0.1) voice.push_back({start, end, note_hz(sung, 0)});

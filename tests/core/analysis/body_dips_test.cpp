@@ -45,9 +45,9 @@ TEST(BodyDips, WholeBodySpeedDipsOnlyAtTheBoundaries) {
   const auto dip = beats_with_body_dip(whole_body_speed(s, scale), s, beats, w, 0.5);
   for (std::size_t i = 0; i < beats.times_s.size(); ++i) {
     const double t = beats.times_s[i];
-    const bool boundary =
-        std::find_if(kBoundaries.begin(), kBoundaries.end(),
-                     [&](double b) { return std::abs(b - t) < 1e-6; }) != kBoundaries.end();
+    const bool boundary = std::find_if(kBoundaries.begin(), kBoundaries.end(), [&](double b) {
+                            return std::abs(b - t) < 1e-6;
+                          }) != kBoundaries.end();
     EXPECT_EQ(bool(dip[i]), boundary) << "beat " << t;
   }
 }

@@ -29,7 +29,7 @@ TEST(TapTempo, SloppyTapsWithASkippedAndAnExtraOneGiveTheGrid) {
 TEST(TapTempo, TooFewOrAbsurdTapsGiveNothing) {
   EXPECT_FALSE(tempo_from_taps({1.0, 1.5}));
   EXPECT_FALSE(tempo_from_taps({1.0, 1.01, 1.02, 1.03}));  // a key held down
-  EXPECT_FALSE(tempo_from_taps({1.0, 4.0, 7.0, 10.0}));     // 20 BPM
+  EXPECT_FALSE(tempo_from_taps({1.0, 4.0, 7.0, 10.0}));    // 20 BPM
 }
 
 TEST(TapTempo, TapFileReadsTimesAndAudacityLabelsAndNamesABadLine) {

@@ -79,10 +79,11 @@ TEST(ContinuousDancer, ThePelvisDipsOnTheBeatAndAFootLandsOnEachBeat) {
     const int f = test::frame_at(p.joints, t), g = test::frame_at(p.joints, 0.5 * (t + next));
     ++checked;
     lower += point(p.joints, f, "Hips").z() < point(p.joints, g, "Hips").z() - 0.005;
-    const double feet = test::world_speed(p.joints, t, "LeftFoot") +
-                        test::world_speed(p.joints, t, "RightFoot");
-    const double mid = test::world_speed(p.joints, 0.5 * (t + next) + 0.1 * (next - t), "LeftFoot") +
-                       test::world_speed(p.joints, 0.5 * (t + next) + 0.1 * (next - t), "RightFoot");
+    const double feet =
+        test::world_speed(p.joints, t, "LeftFoot") + test::world_speed(p.joints, t, "RightFoot");
+    const double mid =
+        test::world_speed(p.joints, 0.5 * (t + next) + 0.1 * (next - t), "LeftFoot") +
+        test::world_speed(p.joints, 0.5 * (t + next) + 0.1 * (next - t), "RightFoot");
     landed += feet < 0.3 * mid;
   }
   EXPECT_GT(checked, 10);

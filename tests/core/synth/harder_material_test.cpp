@@ -28,7 +28,8 @@ double level_after(const AudioBuffer& a, double t) {
   const std::size_t i0 = std::size_t(t * a.sample_rate);
   float peak = 0.0f, all = 0.0f;
   for (float v : a.samples) all = std::max(all, std::abs(v));
-  for (std::size_t i = i0; i < std::min(a.samples.size(), i0 + std::size_t(0.03 * a.sample_rate)); ++i)
+  for (std::size_t i = i0; i < std::min(a.samples.size(), i0 + std::size_t(0.03 * a.sample_rate));
+       ++i)
     peak = std::max(peak, std::abs(a.samples[i]));
   return peak / all;
 }
@@ -45,7 +46,8 @@ TEST(StyledMusic, SwingPutsTheOffBeatsLateInTheBeat) {
   s.swing = 2.0 / 3.0;
   const Performance p = synthesize_performance(s);
   ASSERT_GT(p.score.offbeat_onsets_s.size(), 10u);
-  for (std::size_t i = 0; i + 1 < p.beats_audio_s.size() && i < p.score.offbeat_onsets_s.size(); ++i) {
+  for (std::size_t i = 0; i + 1 < p.beats_audio_s.size() && i < p.score.offbeat_onsets_s.size();
+       ++i) {
     const double b = p.beats_audio_s[i], period = p.beats_audio_s[i + 1] - b;
     EXPECT_NEAR((p.score.offbeat_onsets_s[i] - b) / period, 2.0 / 3.0, 1e-3);
   }
