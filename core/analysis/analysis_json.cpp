@@ -55,6 +55,11 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
   // Bars from the music (core/audio/meter.h): null when the beats did not come from the music.
   j["meter"] = r.beats.meter > 0 ? nlohmann::json(r.beats.meter) : nlohmann::json(nullptr);
   j["downbeats"] = r.beats.downbeats_s;
+  // The tempi the motion supports (a rhythm read from the motion): what the UI can offer.
+  nlohmann::json candidates_json = nlohmann::json::array();
+  for (const TempoCandidate& c : r.beats.tempo_candidates)
+    candidates_json.push_back({{"bpm", c.bpm}, {"support", c.support}});
+  j["tempo_candidates"] = std::move(candidates_json);
   nlohmann::json candidates = nlohmann::json::object();
   for (int g = 0; g < kCandidateGroupCount; ++g) {
     nlohmann::json list = nlohmann::json::array();

@@ -50,7 +50,8 @@ BeatTrack beats_from_motion(const SpeedCurves& speeds, const SpeedScale& scale, 
   const StillnessCurve c = stillness_curve(speeds, scale);
   if (c.values.size() < 8 || !(max_bpm > min_bpm) || !(min_bpm > 0)) return track;
   const std::vector<float> pulse = stop_pulse(c);
-  std::vector<double> period = motion_local_period_frames(pulse, c.rate, min_bpm, max_bpm);
+  std::vector<double> period =
+      motion_local_period_frames(pulse, c.rate, min_bpm, max_bpm, &track.tempo_candidates);
   if (period.empty()) return track;
   // Beats by dynamic programming over the local tempo, as the music's default tracker does: the
   // stops pull the beats to them, the tempo carries the beats through the moves between stops.

@@ -85,7 +85,8 @@ void StopComb::operator()(const double* r, int lags, double* obs) const {
 }
 
 std::vector<double> motion_local_period_frames(const std::vector<float>& pulse, double rate,
-                                               double min_bpm, double max_bpm) {
+                                               double min_bpm, double max_bpm,
+                                               std::vector<TempoCandidate>* candidates) {
   if (!(rate > 0) || !(min_bpm > 0) || !(max_bpm > min_bpm)) return {};
   // First the dance's metrical level, from the comb's scores summed over all windows, searched
   // down to a quarter of the slowest tempo (not below kSlowestStopBpm): the stops' own period is
@@ -142,10 +143,18 @@ std::vector<double> motion_local_period_frames(const std::vector<float>& pulse, 
   // the best-scoring tempo near the multiple (an accelerando smears each level over ±7 %).
   const int step = peak_near(3.0 * winner_bpm).first > peak_near(2.0 * winner_bpm).first ? 3 : 2;
   std::vector<double> levels = {winner_bpm};
+  std::vector<double> level_scores = {pooled[winner]};
   for (;;) {
     const auto [score, bpm] = peak_near(step * levels.back());
     if (score < kFinerLevelShare * top) break;
     levels.push_back(bpm);
+    level_scores.push_back(score);
+  }
+  if (candidates) {
+    candidates->clear();
+    for (std::size_t i = 0; i < levels.size(); ++i)
+      if (levels[i] >= min_bpm && levels[i] <= max_bpm)
+        candidates->push_back({levels[i], std::clamp(level_scores[i] / top, 0.0, 1.0)});
   }
   double level_bpm = 0.0;
   for (double bpm : levels) {

@@ -45,7 +45,10 @@ private:
 // The local beat period (frames of `pulse`) at every frame, from the stop comb's tempogram and a
 // path through it that favours slow tempo changes (local_period_frames). Empty when the pulse
 // holds no periodicity in [min_bpm, max_bpm].
+// When `candidates` is given, it receives the nested metrical levels the stops support within
+// [min_bpm, max_bpm], each with its summed comb score relative to the best.
 std::vector<double> motion_local_period_frames(const std::vector<float>& pulse, double rate,
-                                               double min_bpm, double max_bpm);
+                                               double min_bpm, double max_bpm,
+                                               std::vector<TempoCandidate>* candidates = nullptr);
 
 }  // namespace kp

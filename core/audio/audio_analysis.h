@@ -35,6 +35,12 @@ struct OnsetFunction {
   double time(int i) const { return first_time_s + i / frame_rate; }
 };
 
+// A tempo the evidence supports, and how well (1: the best supported), for the UI to offer.
+struct TempoCandidate {
+  double bpm = 0.0;
+  double support = 0.0;
+};
+
 struct BeatTrack {
   double period_s = 0.0;           // the (median) beat period t_rhythm
   double bpm = 0.0;                // 60 / period_s
@@ -46,6 +52,9 @@ struct BeatTrack {
   // known) and the bars' first beats, a subset of times_s.
   int meter = 0;
   std::vector<double> downbeats_s;
+  // The metrical levels the evidence supports (from the motion: analysis/motion_tempo.h), the
+  // chosen one among them; empty when not computed.
+  std::vector<TempoCandidate> tempo_candidates;
 };
 
 struct BeatTrackerParams {

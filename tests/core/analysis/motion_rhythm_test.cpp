@@ -43,6 +43,17 @@ TEST(MotionRhythm, PeriodAndBeatsFromTheStops) {
     }
     EXPECT_GE(on_stop, int(beats.times_s.size()) - 2) << fps;
     EXPECT_EQ(beats.local_period_s.size(), beats.times_s.size());
+    // The candidates the UI can offer: 100 BPM among them, every one within the range.
+    ASSERT_FALSE(beats.tempo_candidates.empty()) << fps;
+    bool found = false;
+    for (const TempoCandidate& c : beats.tempo_candidates) {
+      EXPECT_GE(c.bpm, 60.0);
+      EXPECT_LE(c.bpm, 200.0);
+      EXPECT_GT(c.support, 0.0);
+      EXPECT_LE(c.support, 1.0);
+      found = found || std::fabs(c.bpm - 100.0) < 2.0;
+    }
+    EXPECT_TRUE(found) << fps;
   }
 }
 
