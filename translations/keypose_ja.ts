@@ -116,7 +116,7 @@
         <translation>減速の深さ</translation>
     </message>
     <message>
-        <source>With the rule above: the body's lowest speed in the beat's window must be at most this percentage of its highest speed within a beat before and after.</source>
+        <source>With the rule above: the body&apos;s lowest speed in the beat&apos;s window must be at most this percentage of its highest speed within a beat before and after.</source>
         <translation>上の規則で: 拍の許容幅の中での全身の最低速度は、前後一拍以内の最高速度のこの割合以下でなければなりません。</translation>
     </message>
     <message>
