@@ -149,8 +149,8 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
   const int snap = std::max(1, int(std::lround(0.012 * d.frame_rate)));
   snap_to_peaks(d.values, snap, frames);
   const std::vector<double> confidence = beat_confidence(d.values, snap + 1, frames);
-  // Before the music starts (a drone or silence) and after it ends, a beat needs a third of a
-  // typical beat's onset; inside the music a tenth (a quiet bar is still the music's).
+  // Before the music starts (a drone or silence) a beat needs a third of a typical beat's onset;
+  // from there on a tenth (a quiet bar, or a soft last beat, is still the music's).
   const std::vector<bool> keep = supported_beats(confidence, 0.1, 3, 0.33);
   std::vector<double> kept_frames;
   for (std::size_t k = 0; k < frames.size(); ++k) {

@@ -189,7 +189,7 @@ std::vector<bool> supported_beats(const std::vector<double>& confidence, double 
   std::vector<bool> keep(n, true);
   std::size_t first = 0, last = n;
   while (first < n && confidence[first] < edge_threshold) keep[first++] = false;
-  while (last > first && confidence[last - 1] < edge_threshold) keep[--last] = false;
+  while (last > first && confidence[last - 1] < threshold) keep[--last] = false;
   std::size_t k = first;
   while (k < last) {
     if (confidence[k] >= threshold) {

@@ -54,10 +54,10 @@ void snap_to_peaks(const std::vector<float>& d, int radius, std::vector<double>&
 std::vector<double> beat_confidence(const std::vector<float>& d, int radius,
                                     const std::vector<double>& beats);
 
-// Which beats have music under them: false for the leading and trailing beats whose confidence
-// is below `edge_threshold` (an intro or an ending: a drone swelling in has no onsets as strong
-// as the music's), and for inner runs of at least `min_run` consecutive beats whose confidence
-// is below `threshold`.
+// Which beats have music under them: false for the leading beats whose confidence is below
+// `edge_threshold` (an intro: a drone swelling in has no onsets as strong as the music's), the
+// trailing ones below `threshold` (a piece may end on a soft beat), and inner runs of at least
+// `min_run` consecutive beats below `threshold`.
 std::vector<bool> supported_beats(const std::vector<double>& confidence, double threshold,
                                   int min_run, double edge_threshold);
 

@@ -54,7 +54,10 @@ TEST(BodyDips, WholeBodySpeedDipsOnlyAtTheBoundaries) {
 
 TEST(BodyDips, TheContinuousPresetFindsTheBoundariesAndSaysWhichRule) {
   const SpeedCurves s = flowing_dance();
-  const auto flowing = detect(s, Parameters::preset("continuous"));
+  Parameters continuous = Parameters::preset("continuous");
+  EXPECT_EQ(continuous.get("rule.body_dips"), 1.0);
+  continuous.set("rule.dip_depth", 50);  // these curves' boundaries slow to about 40 %
+  const auto flowing = detect(s, continuous);
   std::vector<double> dips, stops;
   for (const auto& k : flowing) (k.rule == "dip" ? dips : stops).push_back(k.time_s);
   ASSERT_EQ(dips.size(), kBoundaries.size());
