@@ -151,7 +151,12 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
   const std::vector<double> confidence = beat_confidence(d.values, snap + 1, frames);
   // Before the music starts (a drone or silence) a beat needs a third of a typical beat's onset;
   // from there on a tenth (a quiet bar, or a soft last beat, is still the music's).
-  const std::vector<bool> keep = supported_beats(confidence, 0.1, 3, 0.33);
+  std::vector<bool> keep = supported_beats(confidence, 0.1, 3, 0.33);
+  // A beat on the very first samples is the music's start, not an intro: its frame sees half a
+  // window of the signal, so its onset reads weaker.
+  if (!frames.empty() && !keep[0] && confidence[0] >= 0.1 &&
+      d.first_time_s + frames[0] / d.frame_rate < 0.05)
+    keep[0] = true;
   std::vector<double> kept_frames;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     if (!keep[k]) continue;
