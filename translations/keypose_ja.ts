@@ -948,6 +948,26 @@
         <source>%1 has edits that were not saved, autosaved at %2. Recover them?</source>
         <translation>%1 には保存されていない編集があります（%2 に自動保存）。復元しますか？</translation>
     </message>
+    <message>
+        <source>The markers are shown as they are, but the motion cannot be analysed: %1. Map the markers to the body.</source>
+        <translation>マーカーはそのまま表示していますが、モーションを解析できません: %1。マーカーを身体に割り当ててください。</translation>
+    </message>
+    <message>
+        <source>Part of the body is missing, so some speed curves are not measured: %1. Key poses need two of the hands and feet and the centre of mass.</source>
+        <translation>身体の一部がないため、一部の速度曲線は計測されません: %1。キーポーズには手と足のうち二つと重心が必要です。</translation>
+    </message>
+    <message>
+        <source>&amp;Body mapping...</source>
+        <translation>身体マッピング(&amp;B)...</translation>
+    </message>
+    <message>
+        <source>Say which markers are the hands, feet, waist, shoulders and head</source>
+        <translation>どのマーカーが手・足・腰・肩・頭かを指定します</translation>
+    </message>
+    <message>
+        <source>Open a motion file first: the mapping is made on its markers.</source>
+        <translation>先にモーションファイルを開いてください。マッピングはそのマーカーに対して行います。</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MessageBanner</name>
@@ -1013,6 +1033,14 @@
     <message>
         <source>Frame rate:</source>
         <translation>フレームレート:</translation>
+    </message>
+    <message>
+        <source>Body mapping...</source>
+        <translation>身体マッピング...</translation>
+    </message>
+    <message>
+        <source>Say which markers are the hands, feet, waist, shoulders and head</source>
+        <translation>どのマーカーが手・足・腰・肩・頭かを指定します</translation>
     </message>
 </context>
 <context>
@@ -1416,6 +1444,14 @@
     <message>
         <source>The 3D view is off: %1</source>
         <translation>3D 表示は停止中です: %1</translation>
+    </message>
+    <message>
+        <source>Labels</source>
+        <translation>ラベル</translation>
+    </message>
+    <message>
+        <source>Write every marker&apos;s label beside it (L); otherwise only the label of the marker under the mouse</source>
+        <translation>すべてのマーカーの横にラベルを表示します (L)。オフのときはマウスの下のマーカーのラベルだけを表示します</translation>
     </message>
 </context>
 <context>
@@ -1917,6 +1953,144 @@
     <message>
         <source>Move the key pose at the cursor one motion frame on</source>
         <translation>カーソル位置のキーポーズを1フレーム後へ移動</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::BodyMappingDialog</name>
+    <message>
+        <source>Left hand</source>
+        <translation>左手</translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation>右手</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>左足</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>右足</translation>
+    </message>
+    <message>
+        <source>Waist</source>
+        <translation>腰</translation>
+    </message>
+    <message>
+        <source>Left shoulder</source>
+        <translation>左肩</translation>
+    </message>
+    <message>
+        <source>Right shoulder</source>
+        <translation>右肩</translation>
+    </message>
+    <message>
+        <source>Head</source>
+        <translation>頭</translation>
+    </message>
+    <message>
+        <source>Labels without a prefix (%1 markers)</source>
+        <translation>接頭辞のないラベル（マーカー %1 個）</translation>
+    </message>
+    <message>
+        <source>%1 (%2 markers)</source>
+        <translation>%1（マーカー %2 個）</translation>
+    </message>
+    <message>
+        <source>Body mapping</source>
+        <translation>身体マッピング</translation>
+    </message>
+    <message>
+        <source>Subject</source>
+        <translation>被験者</translation>
+    </message>
+    <message>
+        <source>The person to analyse; other subjects and objects are ignored</source>
+        <translation>解析する人物。ほかの被験者や物体は無視されます</translation>
+    </message>
+    <message>
+        <source>Landmarks</source>
+        <translation>ランドマーク</translation>
+    </message>
+    <message>
+        <source>Markers of the landmark</source>
+        <translation>ランドマークのマーカー</translation>
+    </message>
+    <message>
+        <source>Tick one marker, or several whose centre is the landmark</source>
+        <translation>マーカーを一つ、または中心がランドマークになる複数のマーカーをチェックします</translation>
+    </message>
+    <message>
+        <source>What is still missing</source>
+        <translation>まだ足りないもの</translation>
+    </message>
+    <message>
+        <source>Suggest</source>
+        <translation>提案</translation>
+    </message>
+    <message>
+        <source>Fill in what the marker names and the body&apos;s geometry suggest</source>
+        <translation>マーカー名と身体の形から提案される割り当てで埋めます</translation>
+    </message>
+    <message>
+        <source>Load…</source>
+        <translation>読み込み…</translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation>保存…</translation>
+    </message>
+    <message>
+        <source>Load a body mapping</source>
+        <translation>身体マッピングを読み込む</translation>
+    </message>
+    <message>
+        <source>Body mappings (*.json)</source>
+        <translation>身体マッピング (*.json)</translation>
+    </message>
+    <message>
+        <source>Save the body mapping</source>
+        <translation>身体マッピングを保存</translation>
+    </message>
+    <message>
+        <source>Subject:</source>
+        <translation>被験者:</translation>
+    </message>
+    <message>
+        <source>%1: not mapped</source>
+        <translation>%1: 未割り当て</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Every landmark is mapped: the whole method can run.</source>
+        <translation>すべてのランドマークが割り当てられています。手法全体を実行できます。</translation>
+    </message>
+    <message>
+        <source>Partial body: these speed curves cannot be measured: %1</source>
+        <translation>身体の一部のみ: 次の速度曲線は計測できません: %1</translation>
+    </message>
+    <message>
+        <source>Not enough to analyse: %1</source>
+        <translation>解析するには足りません: %1</translation>
+    </message>
+    <message>
+        <source>The mapping cannot be saved: %1</source>
+        <translation>マッピングを保存できません: %1</translation>
+    </message>
+    <message>
+        <source>The mapping cannot be loaded: %1</source>
+        <translation>マッピングを読み込めません: %1</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::MarkerOverlay</name>
+    <message>
+        <source>%1 of %2 markers in a gap: %3</source>
+        <translation>%2 個中 %1 個のマーカーが欠落中: %3</translation>
     </message>
 </context>
 </TS>

@@ -9,6 +9,7 @@
 #include "analysis/analysis_result.h"
 #include "analysis/stage_results.h"
 #include "audio/audio_analysis.h"
+#include "motion/body_model.h"
 #include "motion/motion_clip.h"
 #include "motion/motion_file.h"
 #include "motion/speed_curves.h"
@@ -25,7 +26,11 @@ struct AnalysisSnapshot {
   std::shared_ptr<const SpectrogramPyramid> spectrogram;  // null without music
   std::shared_ptr<const MotionClip> motion;               // the clip as loaded; null without motion
   std::shared_ptr<const MotionFileInfo> motion_info;  // what the motion file stated; null without
-  std::shared_ptr<const SpeedCurves> speeds;          // null without motion
+  // The body the motion was analysed with; null when no speed curve could be measured (the
+  // markers are then shown raw and `body_problem` says which landmarks are missing).
+  std::shared_ptr<const BodyModel> body;
+  std::string body_problem;
+  std::shared_ptr<const SpeedCurves> speeds;  // null without motion
   // The long curves ready for the timeline's graphs (built in the worker; see plot_curves.h).
   std::shared_ptr<const SpeedPlotData> speed_plot;  // null without motion
   std::shared_ptr<const OnsetPlotData> onset_plot;  // null without music

@@ -22,6 +22,7 @@
 #include "annotation/reference_import.h"
 #include "key_reference_dialog.h"
 #include "motion/body_model.h"
+#include "motion/rule_inputs.h"
 #include "playback/playback_clock.h"
 #include "playback/transport.h"
 #include "review/key_pose_model.h"
@@ -35,12 +36,14 @@
 #include "timeline/timeline_viewport.h"
 #include "timeline/timeline_widget.h"
 #include "tuning/parameter_panel.h"
+#include "workspace/body_mapping_dialog.h"
 #include "workspace/file_kinds.h"
 #include "workspace/key_pose_panel.h"
 #include "workspace/message_banner.h"
 #include "workspace/motion_import_dialog.h"
 #include "workspace/offset_control.h"
 #include "workspace/recent_files.h"
+#include "workspace/remembered_mappings.h"
 #include "workspace/session_recovery.h"
 #include "workspace/shortcut_focus_guard.h"
 #include "workspace/status_summary.h"
@@ -102,6 +105,7 @@ struct MainWindow::Menus {
   QMenu* help = nullptr;
   QAction* open_music = nullptr;
   QAction* open_motion = nullptr;
+  QAction* body_mapping = nullptr;
   QAction* open_session = nullptr;
   QAction* save = nullptr;
   QAction* save_as = nullptr;
@@ -239,6 +243,7 @@ void MainWindow::buildMenus() {
   m.file = menuBar()->addMenu(QString());
   m.open_music = m.file->addAction(QString(), this, &MainWindow::openMusicDialog);
   m.open_motion = m.file->addAction(QString(), this, &MainWindow::openMotionDialog);
+  m.body_mapping = m.file->addAction(QString(), this, &MainWindow::openBodyMappingDialog);
   m.open_session = m.file->addAction(QString(), this, &MainWindow::openSessionDialog);
   m.open_session->setShortcut(QKeySequence::Open);
   recent_ = new RecentFiles(this);
@@ -326,6 +331,9 @@ void MainWindow::retranslate() {
   m.file->setTitle(tr("&File"));
   m.open_music->setText(tr("Open &music..."));
   m.open_motion->setText(tr("Open m&otion..."));
+  m.body_mapping->setText(tr("&Body mapping..."));
+  m.body_mapping->setStatusTip(
+      tr("Say which markers are the hands, feet, waist, shoulders and head"));
   m.open_session->setText(tr("&Open session..."));
   m.save->setText(tr("&Save session"));
   m.save_as->setText(tr("Save session &as..."));
@@ -456,14 +464,32 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
   }
   timeline_->setSnapshot(snapshot);
   actions_->setSnapshot(snapshot);
-  if (snapshot->motion != shown_clip_) {
+  if (snapshot->motion != shown_clip_ || snapshot->body != shown_body_) {
     shown_clip_ = snapshot->motion;
-    try {
-      if (shown_clip_) skeleton_->setClip(shown_clip_, BodyModel::detect(*shown_clip_));
-    } catch (const std::exception& e) {
-      showError(tr("The skeleton cannot be drawn: %1").arg(QString::fromStdString(e.what())));
+    shown_body_ = snapshot->body;
+    // Without a body the markers are drawn as they are (the raw view), labelled and playing.
+    if (shown_clip_) skeleton_->setClip(shown_clip_, shown_body_ ? *shown_body_ : BodyModel());
+  }
+  bool remapped = false;
+  if (shown_clip_ && !session_->mapping() && remembered_for_ != shown_clip_) {
+    // The mapping accepted before for this marker set (another take, another subject name): the
+    // motion is analysed again with it.
+    remembered_for_ = shown_clip_;
+    if (const auto remembered = RememberedMappings().find(*shown_clip_)) {
+      session_->setMapping(remembered);
+      remapped = true;
     }
   }
+  if (remapped)
+    banner_->hide();
+  else if (!snapshot->body_problem.empty())
+    banner_->show(MessageBanner::Kind::Error,
+                  tr("The markers are shown as they are, but the motion cannot be analysed: %1. "
+                     "Map the markers to the body.")
+                      .arg(QString::fromStdString(snapshot->body_problem)),
+                  menus_->body_mapping);
+  else if (snapshot->result && snapshot->body)
+    showMissingRuleInputs(*snapshot->result);
   if (snapshot->result) {
     const BeatTrack& beats = snapshot->result->beats;
     status_->setTempo(beats.bpm, beats.period_s);
@@ -492,7 +518,33 @@ void MainWindow::askMotionImport(const AnalysisSnapshot& snapshot) {
   connect(dialog, &QDialog::accepted, this, [this, dialog] {
     session_->setMotionImport(dialog->options(), session_->bodyMapping());
   });
+  connect(dialog, &MotionImportDialog::bodyMappingRequested, this,
+          &MainWindow::openBodyMappingDialog);
   dialog->open();  // window-modal but asynchronous: the analysis already shown stays usable
+}
+
+void MainWindow::openBodyMappingDialog() {
+  const auto clip = snapshot_ ? snapshot_->motion : nullptr;
+  if (!clip) {
+    showError(tr("Open a motion file first: the mapping is made on its markers."));
+    return;
+  }
+  auto* dialog = new BodyMappingDialog(clip, session_->mapping(), this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this, [this, dialog, clip] {
+    RememberedMappings().remember(*clip, dialog->mapping());
+    session_->setMapping(dialog->mapping());
+  });
+  dialog->open();
+}
+
+void MainWindow::showMissingRuleInputs(const AnalysisResult& result) {
+  const std::string missing = missing_rule_inputs_text(result.missing_rule_inputs);
+  if (missing.empty()) return;
+  banner_->show(MessageBanner::Kind::Notice,
+                tr("Part of the body is missing, so some speed curves are not measured: %1. "
+                   "Key poses need two of the hands and feet and the centre of mass.")
+                    .arg(QString::fromStdString(missing)));
 }
 
 void MainWindow::showError(const QString& text) {

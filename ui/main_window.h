@@ -73,6 +73,7 @@ public:
   ReviewSession* session() const { return session_; }
   ParameterPanel* parameterPanel() const { return parameters_; }
   KeyPosePanel* keyPosePanel() const { return key_poses_; }
+  SkeletonView* skeletonView() const { return skeleton_; }
   std::shared_ptr<const AnalysisSnapshot> snapshot() const { return snapshot_; }
 
 signals:
@@ -93,6 +94,8 @@ private:
   void requestAnalysis();
   void showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot);
   void showError(const QString& text);
+  void showMissingRuleInputs(const AnalysisResult& result);
+  void openBodyMappingDialog();
   void openMusicDialog();
   void openMotionDialog();
   void openSessionDialog();
@@ -134,6 +137,8 @@ private:
   QDockWidget* key_poses_dock_;
   std::shared_ptr<const AnalysisSnapshot> snapshot_;
   std::shared_ptr<const MotionClip> shown_clip_;
+  std::shared_ptr<const BodyModel> shown_body_;
+  std::shared_ptr<const MotionClip> remembered_for_;  // the clip a remembered mapping was sought for
   QString import_asked_for_;   // the motion file the import dialog was shown for
   bool view_pending_ = false;  // a session's view state waits for its first analysis
   struct Menus;

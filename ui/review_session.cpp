@@ -64,6 +64,7 @@ AnalysisJob ReviewSession::job() const {
   job.tempo_bpm = inputs_.tempo_bpm;
   job.first_beat_s = inputs_.first_beat_s;
   job.parameters = inputs_.parameters;
+  job.body_mapping = mapping();
   return job;
 }
 
@@ -208,6 +209,16 @@ void ReviewSession::setMotionImport(const MotionLoadOptions& options,
   after.motion_options = options;
   after.body_mapping = body_mapping;
   pushInputs(std::move(after), tr("Change motion import"));
+}
+
+std::optional<BodyMapping> ReviewSession::mapping() const {
+  if (inputs_.body_mapping.is_null()) return std::nullopt;
+  return body_mapping_from_json(inputs_.body_mapping);
+}
+
+void ReviewSession::setMapping(const std::optional<BodyMapping>& mapping) {
+  setMotionImport(inputs_.motion_options,
+                  mapping ? body_mapping_to_json(*mapping) : nlohmann::json());
 }
 
 void ReviewSession::setView(const nlohmann::json& view) {

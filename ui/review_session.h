@@ -46,6 +46,9 @@ public:
   QString preset() const { return QString::fromStdString(inputs_.preset); }
   const MotionLoadOptions& motionOptions() const { return inputs_.motion_options; }
   const nlohmann::json& bodyMapping() const { return inputs_.body_mapping; }
+  // The body mapping dialog's answer (docs/body-mapping.md); none: the name tables' automatic
+  // mapping. The session reader checked it, so this never throws.
+  std::optional<BodyMapping> mapping() const;
   const nlohmann::json& view() const { return inputs_.view; }
   bool empty() const { return inputs_.music_path.empty() && inputs_.motion_path.empty(); }
   // Unsaved changes: an edit since the last save or open, or a recovery not yet saved.
@@ -74,6 +77,8 @@ public:
   // `preset`: the preset chooser's key the values came from or were edited away from.
   void setParameters(const Parameters& parameters, const QString& preset);
   void setMotionImport(const MotionLoadOptions& options, const nlohmann::json& body_mapping);
+  // The same with the import options kept; none: back to the automatic mapping.
+  void setMapping(const std::optional<BodyMapping>& mapping);
 
   // ---- view state: saved, not undoable, not dirtying ----
   void setView(const nlohmann::json& view);

@@ -9,6 +9,7 @@
 #include "common/file_error.h"
 #include "common/path_json.h"
 #include "common/version.h"
+#include "motion/body_mapping.h"
 
 namespace kp {
 namespace fs = std::filesystem;
@@ -95,8 +96,15 @@ void read_motion_import(const json& j, const std::string& base, Session& s) {
     jf::fail(path, "units and frame rate must be positive");
   o.skeleton_path = path_resolved_from(optional_path(j, "skeleton_path", path), base);
   if (const json* m = jf::find(j, "body_mapping")) {
-    if (!m->is_object()) jf::fail(path + ".body_mapping", "expected an object");
-    s.body_mapping = *m;
+    if (!m->is_null()) {
+      if (!m->is_object()) jf::fail(path + ".body_mapping", "expected an object");
+      try {
+        body_mapping_from_json(*m);  // checks every key (docs/body-mapping.md)
+      } catch (const std::invalid_argument& e) {
+        jf::fail(path + ".body_mapping", e.what());
+      }
+      s.body_mapping = *m;
+    }
   }
 }
 

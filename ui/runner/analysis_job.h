@@ -7,6 +7,7 @@
 
 #include "analysis/analysis_result.h"
 #include "analysis/parameters.h"
+#include "motion/body_mapping.h"
 #include "motion/motion_file.h"
 
 namespace kp::ui {
@@ -15,7 +16,9 @@ struct AnalysisJob {
   QString audio_path;                // empty: no music
   QString motion_path;               // empty: no motion
   MotionLoadOptions motion_options;  // the import dialog's answers (up axis, units, rate)
-  double offset_s = 0.0;             // audio time = motion time + offset
+  // The user's body mapping (the mapping dialog); none: the name tables' automatic one.
+  std::optional<BodyMapping> body_mapping;
+  double offset_s = 0.0;  // audio time = motion time + offset
   Method method = Method::Music;
   std::optional<double> tempo_bpm;
   std::optional<double> first_beat_s;

@@ -27,6 +27,22 @@ AudioSource AnalysisWorkState::audio_source(const QString& path) const {
   return source;
 }
 
+void AnalysisWorkState::updateBody(const std::shared_ptr<const MotionClip>& clip,
+                                   const std::optional<BodyMapping>& mapping) {
+  if (clip == body_clip_ && mapping == body_mapping_) return;
+  body_clip_ = clip;
+  body_mapping_ = mapping;
+  body_.reset();
+  body_problem_.clear();
+  if (!clip) return;
+  try {
+    body_ =
+        std::make_shared<const BodyModel>(body_for_analysis(*clip, mapping ? &*mapping : nullptr));
+  } catch (const std::exception& e) {
+    body_problem_ = e.what();
+  }
+}
+
 std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
     const AnalysisJob& job, int generation, const std::function<void(double)>& progress,
     const std::atomic<bool>* cancel) {
@@ -36,8 +52,12 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   report(0.0);
   AnalysisInputs inputs;
   inputs.audio_source = audio_source(job.audio_path);
-  inputs.motion = files_.motion(job.motion_path, job.motion_options);
+  const std::shared_ptr<const MotionClip> clip = files_.motion(job.motion_path, job.motion_options);
   if (stopped(cancel)) return nullptr;
+  // A motion without a usable body is shown (raw markers) but not analysed: the music still is.
+  updateBody(clip, job.body_mapping);
+  inputs.motion = body_ ? clip : nullptr;
+  inputs.body = body_;
   inputs.offset_s = job.offset_s;
   inputs.method = job.method;
   inputs.tempo_bpm = job.tempo_bpm;
@@ -87,8 +107,10 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   snapshot->generation = generation;
   snapshot->result = rules->result;
   snapshot->result_generation = rules->generation;
-  snapshot->motion = inputs.motion;
-  snapshot->motion_info = files_.motionInfo();
+  snapshot->motion = clip;
+  snapshot->motion_info = clip ? files_.motionInfo() : nullptr;
+  snapshot->body = body_;
+  snapshot->body_problem = body_problem_;
   snapshot->audio_generation = audio->generation;
   snapshot->motion_generation = motion->generation;
   if (music) {
@@ -104,8 +126,7 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
 
   double duration = 0.0;
   if (music) duration = std::max(duration, audio->duration_s - job.offset_s);
-  if (inputs.motion)
-    duration = std::max(duration, inputs.motion->start_time_s + inputs.motion->duration_s());
+  if (clip) duration = std::max(duration, clip->start_time_s + clip->duration_s());
   snapshot->duration_s = duration;
   report(1.0);
   return snapshot;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "analysis/pipeline.h"
 #include "analysis_snapshot.h"
@@ -33,8 +34,17 @@ private:
 
   AudioSource audio_source(const QString& path) const;
 
+  // The body for a clip and mapping, kept while both stay the same (a new body would make the
+  // pipeline run its motion stage again).
+  void updateBody(const std::shared_ptr<const MotionClip>& clip,
+                  const std::optional<BodyMapping>& mapping);
+
   InputFiles files_;
   AnalysisPipeline pipeline_;
+  std::shared_ptr<const MotionClip> body_clip_;
+  std::optional<BodyMapping> body_mapping_;
+  std::shared_ptr<const BodyModel> body_;
+  std::string body_problem_;
   Built<SpectrogramPyramid> pyramid_;  // from the audio stage
   Built<SpeedPlotData> speed_plot_;    // from the motion stage
   Built<OnsetPlotData> onset_plot_;    // from the audio stage, at onset_plot_.value->offset_s

@@ -25,6 +25,7 @@ SkeletonGlWidget::SkeletonGlWidget(SkeletonScene* scene, OrbitCamera* camera,
       samples_(samples) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(160, 120);
+  setMouseTracking(true);  // a marker's label while the mouse is over it
   // Every pixel comes from the frame: nothing to erase first.
   setAttribute(Qt::WA_OpaquePaintEvent);
   initializeGl();
@@ -186,6 +187,7 @@ void SkeletonGlWidget::paintEvent(QPaintEvent*) {
     painter.fillRect(rect(), QColor::fromRgbF(bg.r, bg.g, bg.b));
   if (image_.isNull()) return;
   painter.drawImage(QPoint(0, 0), image_);
+  overlay().paint(painter);
   if (image_.cacheKey() != painted_frame_) {
     painted_frame_ = image_.cacheKey();
     ++frames_drawn_;
@@ -203,8 +205,39 @@ void SkeletonGlWidget::mousePressEvent(QMouseEvent* event) {
   event->accept();
 }
 
+void SkeletonGlWidget::setLabelsShown(bool shown) {
+  labels_shown_ = shown;
+  update();
+}
+
+void SkeletonGlWidget::setHighlighted(std::vector<int> points) {
+  highlighted_ = std::move(points);
+  update();
+}
+
+MarkerOverlay SkeletonGlWidget::overlay() {
+  return marker_overlay(*scene_, *camera_, time_s_, width(), height(), labels_shown_, hovered_,
+                        highlighted_);
+}
+
+void SkeletonGlWidget::leaveEvent(QEvent* event) {
+  if (hovered_) {
+    hovered_.reset();
+    update();
+  }
+  QWidget::leaveEvent(event);
+}
+
 void SkeletonGlWidget::mouseMoveEvent(QMouseEvent* event) {
-  if (drag_ == Drag::None) return;
+  if (drag_ == Drag::None) {
+    // Hovering: the label of the marker under the mouse.
+    const auto at = marker_at(*scene_, *camera_, time_s_, event->position(), width(), height());
+    if (at != hovered_) {
+      hovered_ = at;
+      update();
+    }
+    return;
+  }
   const QPoint now = event->position().toPoint();
   const QPoint delta = now - last_mouse_;
   last_mouse_ = now;

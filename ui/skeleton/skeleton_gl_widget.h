@@ -10,11 +10,14 @@
 // Here the window stays raster and OpenGL runs only when the 3D picture itself changes; the price
 // is one read-back of the view's pixels per 3D frame.
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include <QImage>
 #include <QPoint>
 #include <QWidget>
 
+#include "skeleton/marker_labels.h"
 #include "skeleton/orbit_camera.h"
 #include "skeleton/skeleton_renderer.h"
 #include "skeleton/skeleton_scene.h"
@@ -45,8 +48,18 @@ public:
   // Frames that reached the widget: rendered and then painted (a frame rendered and replaced
   // before any paint showed it does not count; nor does one only grabbed).
   long long framesDrawn() const { return frames_drawn_; }
-  // The frame as the widget shows it, rendered now when out of date; null without OpenGL.
+  // The frame as the widget shows it, rendered now when out of date; null without OpenGL. Without
+  // the labels written over it (marker_labels.h), which grab() includes.
   QImage grabFramebuffer();
+
+  // Every marker's label (true) or only the hovered one's; rings round `points` (clip points).
+  void setLabelsShown(bool shown);
+  bool labelsShown() const { return labels_shown_; }
+  void setHighlighted(std::vector<int> points);
+  // The marker under the mouse, if any.
+  std::optional<int> hoveredMarker() const { return hovered_; }
+  // What is written over the frame now.
+  MarkerOverlay overlay();
 
 signals:
   // OpenGL turned out unusable (no context, older than 3.3, or the shaders did not build).
@@ -60,6 +73,7 @@ protected:
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void leaveEvent(QEvent* event) override;
 
 private:
   // The context's offscreen surface and the renderer; false when OpenGL fails.
@@ -89,6 +103,9 @@ private:
   long long frames_drawn_ = 0;
   qint64 painted_frame_ = 0;  // cacheKey() of the image last painted
   enum class Drag { None, Orbit, Pan } drag_ = Drag::None;
+  bool labels_shown_ = false;
+  std::optional<int> hovered_;
+  std::vector<int> highlighted_;
   QPoint last_mouse_;
 };
 

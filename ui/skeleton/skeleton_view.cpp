@@ -50,6 +50,18 @@ SkeletonView::SkeletonView(QWidget* parent) : QWidget(parent) {
               addCameraAction(tr("Frame all"), tr("Fit the whole dance into the view"),
                               QKeySequence(Qt::Key_F), &SkeletonView::frameAll)};
   bar->addActions(actions_);
+  labels_action_ = new QAction(tr("Labels"), this);
+  labels_action_->setCheckable(true);
+  labels_action_->setShortcut(QKeySequence(Qt::Key_L));
+  labels_action_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  labels_action_->setToolTip(
+      tr("Write every marker's label beside it (L); otherwise only the "
+         "label of the marker under the mouse"));
+  connect(labels_action_, &QAction::toggled, this, [this](bool on) {
+    if (gl_) gl_->setLabelsShown(on);
+  });
+  addAction(labels_action_);
+  bar->addAction(labels_action_);
 
   stack_ = new QStackedLayout;
   layout->addLayout(stack_, 1);
@@ -127,6 +139,7 @@ void SkeletonView::fallBack(const QString& reason) {
     gl_ = nullptr;
   }
   for (QAction* action : actions_) action->setEnabled(false);
+  if (labels_action_) labels_action_->setEnabled(false);
 }
 
 void SkeletonView::setClip(std::shared_ptr<const MotionClip> clip, const BodyModel& body) {
@@ -178,6 +191,14 @@ void SkeletonView::frameAll() {
   const QSize s = gl_ ? gl_->size() : size();
   camera_.frame(scene_.bounds(), float(s.width()) / float(std::max(1, s.height())));
   if (gl_) gl_->redraw();
+}
+
+void SkeletonView::setHighlighted(std::vector<int> points) {
+  if (gl_) gl_->setHighlighted(std::move(points));
+}
+
+MarkerOverlay SkeletonView::overlay() const {
+  return gl_ ? gl_->overlay() : MarkerOverlay{};
 }
 
 QImage SkeletonView::grabView() {

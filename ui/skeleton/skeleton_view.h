@@ -17,6 +17,7 @@
 
 #include "motion/body_model.h"
 #include "motion/motion_clip.h"
+#include "skeleton/marker_labels.h"
 #include "skeleton/orbit_camera.h"
 #include "skeleton/skeleton_scene.h"
 
@@ -46,6 +47,12 @@ public:
   OrbitCamera& camera() { return camera_; }
   // Front, side, top, frame all: for the workspace's View menu as well.
   QList<QAction*> cameraActions() const { return actions_; }
+  // Marker labels on (every marker) or off (only the one under the mouse); checkable.
+  QAction* labelsAction() const { return labels_action_; }
+  // Rings round these clip points (the mapping dialog's selection); empty = none.
+  void setHighlighted(std::vector<int> points);
+  // What is written over the 3D picture now (labels, rings, markers in a gap).
+  MarkerOverlay overlay() const;
 
   // Empty while the 3D surface works; else the reason shown in its place.
   QString openGLProblem() const { return problem_; }
@@ -80,6 +87,7 @@ private:
   double time_s_ = 0.0;
   QPointer<TimeCursor> cursor_;
   QList<QAction*> actions_;
+  QAction* labels_action_ = nullptr;
   QStackedLayout* stack_ = nullptr;
   SkeletonGlWidget* gl_ = nullptr;  // null when OpenGL is unavailable
   QLabel* message_ = nullptr;

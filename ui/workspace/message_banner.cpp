@@ -1,5 +1,6 @@
 #include "workspace/message_banner.h"
 
+#include <QAction>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QToolButton>
@@ -7,11 +8,16 @@
 namespace kp::ui {
 
 MessageBanner::MessageBanner(QWidget* parent)
-    : QWidget(parent), label_(new QLabel(this)), close_(new QToolButton(this)) {
+    : QWidget(parent),
+      label_(new QLabel(this)),
+      action_(new QToolButton(this)),
+      close_(new QToolButton(this)) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(8, 4, 8, 4);
   layout->addWidget(label_, 1);
+  layout->addWidget(action_);
   layout->addWidget(close_);
+  action_->hide();
   label_->setWordWrap(true);
   label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   close_->setText(QStringLiteral("×"));
@@ -23,6 +29,12 @@ MessageBanner::MessageBanner(QWidget* parent)
 }
 
 void MessageBanner::show(Kind kind, const QString& text) {
+  show(kind, text, nullptr);
+}
+
+void MessageBanner::show(Kind kind, const QString& text, QAction* action) {
+  action_->setDefaultAction(action);
+  action_->setVisible(action != nullptr);
   kind_ = kind;
   label_->setText(text);
   QPalette p = palette();

@@ -3,6 +3,7 @@
 // crash): a coloured strip above the timeline with the message and a close button.
 #include <QWidget>
 
+class QAction;
 class QLabel;
 class QToolButton;
 
@@ -15,11 +16,14 @@ public:
   explicit MessageBanner(QWidget* parent = nullptr);
 
   void show(Kind kind, const QString& text);
+  // With a button for the action that deals with it (e.g. "Map markers…"); null = none.
+  void show(Kind kind, const QString& text, QAction* action);
   QString text() const;
   Kind kind() const { return kind_; }
 
 private:
   QLabel* label_;
+  QToolButton* action_;
   QToolButton* close_;
   Kind kind_ = Kind::Notice;
 };

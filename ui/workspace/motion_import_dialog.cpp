@@ -8,6 +8,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 #include "workspace/motion_preview.h"
@@ -72,6 +73,9 @@ MotionImportDialog::MotionImportDialog(std::shared_ptr<const MotionClip> clip,
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  QPushButton* mapping = buttons->addButton(tr("Body mapping..."), QDialogButtonBox::ActionRole);
+  mapping->setToolTip(tr("Say which markers are the hands, feet, waist, shoulders and head"));
+  connect(mapping, &QPushButton::clicked, this, &MotionImportDialog::bodyMappingRequested);
   auto* side = new QVBoxLayout;
   side->addWidget(found_);
   side->addLayout(form);

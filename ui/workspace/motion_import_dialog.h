@@ -29,6 +29,10 @@ public:
   // Whether a MotionFileInfo leaves anything unclear enough to ask.
   static bool needsAsking(const MotionFileInfo& info);
 
+signals:
+  // The "Body mapping..." button: which markers are the hands, feet, waist, shoulders, head.
+  void bodyMappingRequested();
+
 private:
   void updatePreview();
 
