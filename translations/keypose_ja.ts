@@ -217,7 +217,7 @@
     </message>
     <message>
         <source>A movement danced with left and right swapped joins the class it mirrors (written A&apos;).</source>
-        <translation>左右を入れ替えて踊られた動作を、元の動作のクラスに含めます（A&apos; と表記）。</translation>
+        <translation>左右を入れ替えて踊られた動作を、元の動作のクラスに含めます（A′ と表記）。</translation>
     </message>
     <message>
         <source>Mirror evidence</source>
@@ -967,6 +967,10 @@
     <message>
         <source>Open a motion file first: the mapping is made on its markers.</source>
         <translation>先にモーションファイルを開いてください。マッピングはそのマーカーに対して行います。</translation>
+    </message>
+    <message>
+        <source>Primitives</source>
+        <translation>動作プリミティブ</translation>
     </message>
 </context>
 <context>
@@ -2091,6 +2095,64 @@
     <message>
         <source>%1 of %2 markers in a gap: %3</source>
         <translation>%2 個中 %1 個のマーカーが欠落中: %3</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::StructureLane</name>
+    <message>
+        <source>Structure</source>
+        <translation>構成</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::PrimitivesPanel</name>
+    <message>
+        <source>Primitives</source>
+        <translation>動作プリミティブ</translation>
+    </message>
+    <message>
+        <source>Movement classes</source>
+        <translation>動作クラス</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>クラス</translation>
+    </message>
+    <message>
+        <source>Count</source>
+        <translation>回数</translation>
+    </message>
+    <message>
+        <source>Spread</source>
+        <translation>ばらつき</translation>
+    </message>
+    <message>
+        <source>No primitives yet: the structure appears once key poses are found.</source>
+        <translation>まだプリミティブはありません。キーポーズが見つかると構成が表示されます。</translation>
+    </message>
+    <message>
+        <source>Structure: %1</source>
+        <translation>構成: %1</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>Class %1: click to go to its typical example</source>
+        <translation>クラス %1: クリックで代表例へ移動します</translation>
+    </message>
+    <message>
+        <source>%1 – %2</source>
+        <translation>%1 – %2</translation>
+    </message>
+    <message>
+        <source>(mirrored)</source>
+        <translation>（左右反転）</translation>
+    </message>
+    <message>
+        <source>(typical)</source>
+        <translation>（代表例）</translation>
     </message>
 </context>
 </TS>

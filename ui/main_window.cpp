@@ -29,6 +29,7 @@
 #include "review_session.h"
 #include "runner/analysis_runner.h"
 #include "skeleton/skeleton_view.h"
+#include "structure/primitives_panel.h"
 #include "time_cursor.h"
 #include "timeline/beat_edit_binding.h"
 #include "timeline/keypose_review_binding.h"
@@ -182,6 +183,13 @@ MainWindow::MainWindow(QWidget* parent)
   splitDockWidget(skeleton_dock_, key_poses_dock_, Qt::Horizontal);
   resizeDocks({skeleton_dock_, key_poses_dock_}, {420, 980}, Qt::Horizontal);
   resizeDocks({skeleton_dock_}, {290}, Qt::Vertical);  // two rows of thumbnails fit beside it
+  // The movement classes of the structure, beside the thresholds (out of the way until asked).
+  primitives_ = new PrimitivesPanel(cursor_, this);
+  primitives_dock_ = new QDockWidget(this);
+  primitives_dock_->setObjectName(QStringLiteral("primitives"));
+  primitives_dock_->setWidget(primitives_);
+  addDockWidget(Qt::RightDockWidgetArea, primitives_dock_);
+  primitives_dock_->hide();
   connect(this, &MainWindow::analysisFinished, key_poses_,
           [this] { key_poses_->setClip(snapshot_ ? snapshot_->motion : nullptr); });
   recovery_ = new SessionRecovery(session_, this);
@@ -279,6 +287,7 @@ void MainWindow::buildMenus() {
   m.view->addAction(parameters_dock_->toggleViewAction());
   m.view->addAction(key_poses_dock_->toggleViewAction());
   m.view->addAction(skeleton_dock_->toggleViewAction());
+  m.view->addAction(primitives_dock_->toggleViewAction());
   key_poses_dock_->toggleViewAction()->setShortcut(Qt::CTRL | Qt::Key_G);
   parameters_dock_->toggleViewAction()->setShortcut(Qt::CTRL | Qt::Key_T);
   m.view->addSeparator();
@@ -365,6 +374,7 @@ void MainWindow::retranslate() {
   parameters_dock_->setWindowTitle(tr("Thresholds"));
   key_poses_dock_->setWindowTitle(tr("Key poses"));
   skeleton_dock_->setWindowTitle(tr("3D view"));
+  primitives_dock_->setWindowTitle(tr("Primitives"));
 }
 
 void MainWindow::importReferenceDialog() {
@@ -464,6 +474,7 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
   }
   timeline_->setSnapshot(snapshot);
   actions_->setSnapshot(snapshot);
+  primitives_->setResult(snapshot->result);
   if (snapshot->motion != shown_clip_ || snapshot->body != shown_body_) {
     shown_clip_ = snapshot->motion;
     shown_body_ = snapshot->body;

@@ -25,6 +25,7 @@ class KeyPoseReviewBinding;
 class MessageBanner;
 class OffsetControl;
 class ParameterPanel;
+class PrimitivesPanel;
 class RecentFiles;
 class ReviewSession;
 class ShortcutFocusGuard;
@@ -74,6 +75,7 @@ public:
   ParameterPanel* parameterPanel() const { return parameters_; }
   KeyPosePanel* keyPosePanel() const { return key_poses_; }
   SkeletonView* skeletonView() const { return skeleton_; }
+  PrimitivesPanel* primitivesPanel() const { return primitives_; }
   std::shared_ptr<const AnalysisSnapshot> snapshot() const { return snapshot_; }
 
 signals:
@@ -135,6 +137,8 @@ private:
   QDockWidget* skeleton_dock_;
   KeyPosePanel* key_poses_;
   QDockWidget* key_poses_dock_;
+  PrimitivesPanel* primitives_;
+  QDockWidget* primitives_dock_;
   std::shared_ptr<const AnalysisSnapshot> snapshot_;
   std::shared_ptr<const MotionClip> shown_clip_;
   std::shared_ptr<const BodyModel> shown_body_;

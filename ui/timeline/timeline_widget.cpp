@@ -10,6 +10,7 @@
 #include "timeline/onset_lane.h"
 #include "timeline/spectrogram_lane.h"
 #include "timeline/speed_lane.h"
+#include "timeline/structure_lane.h"
 #include "timeline/threshold_drag.h"
 #include "timeline/timeline_mouse.h"
 #include "timeline/timeline_viewport.h"
@@ -74,6 +75,8 @@ TimelineWidget::TimelineWidget(TimeCursor* cursor, TimelineViewport* viewport, Q
   }
   threshold_drag_ = new ThresholdDrag(plot_, speed_lanes_, this);
   connect(threshold_drag_, &ThresholdDrag::valueDragged, this, &TimelineWidget::thresholdDragged);
+  structure_lane_ = new StructureLane(plot_, new_rect());
+  addLane(structure_lane_);
   key_pose_lane_ = new KeyPoseLane(plot_, new_rect());
   addLane(key_pose_lane_);
   // Only the bottom lane labels the time axis.

@@ -27,6 +27,7 @@ class KeyPoseLane;
 class OnsetLane;
 class SpectrogramLane;
 class SpeedLane;
+class StructureLane;
 class ThresholdDrag;
 class TimeCursor;
 class TimelineLane;
@@ -45,6 +46,7 @@ public:
 
   QCustomPlot* plot() const { return plot_; }
   KeyPoseLane* keyPoseLane() const { return key_pose_lane_; }
+  StructureLane* structureLane() const { return structure_lane_; }
   TimeCursor* cursor() const { return cursor_; }
   TimelineViewport* viewport() const { return viewport_; }
   TimelineMouse* mouse() const { return mouse_; }
@@ -101,6 +103,7 @@ private:
   OnsetLane* onset_lane_ = nullptr;
   std::vector<SpeedLane*> speed_lanes_;
   KeyPoseLane* key_pose_lane_ = nullptr;
+  StructureLane* structure_lane_ = nullptr;
   ThresholdDrag* threshold_drag_ = nullptr;
   std::vector<QCPItemStraightLine*> cursor_lines_;  // one per lane, on the cursor layer
   std::vector<QCPItemRect*> selection_rects_;

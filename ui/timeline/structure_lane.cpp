@@ -1,0 +1,75 @@
+#include "timeline/structure_lane.h"
+
+#include <array>
+
+#include <qcustomplot.h>
+
+namespace kp::ui {
+
+QColor structureClassColour(int class_index) {
+  // Light, distinct hues without pure red or green (left and right); letters carry the class too.
+  static constexpr std::array<QRgb, 10> kColours = {0xf6c85f, 0x6f9fd8, 0xc39bd3, 0x9fd8d6,
+                                                    0xf4a582, 0xb8b8e0, 0xe6d690, 0x92c5de,
+                                                    0xd7b5a6, 0xd9a0c8};
+  if (class_index < 0) return QColor(220, 220, 220);
+  return QColor::fromRgb(kColours[std::size_t(class_index) % kColours.size()]);
+}
+
+StructureLane::StructureLane(QCustomPlot* plot, QCPAxisRect* rect)
+    : TimelineLane(rect), plot_(plot) {
+  QCPAxis* y = rect->axis(QCPAxis::atLeft);
+  y->setRange(0, 1);
+  y->setTicks(false);
+  y->setTickLabels(false);
+  retranslate();
+}
+
+void StructureLane::retranslate() {
+  rect()->axis(QCPAxis::atLeft)->setLabel(tr("Structure"));
+}
+
+void StructureLane::setSnapshot(const AnalysisSnapshot& snapshot) {
+  for (QCPItemRect* r : bars_) plot_->removeItem(r);
+  for (QCPItemText* t : labels_) plot_->removeItem(t);
+  bars_.clear();
+  labels_.clear();
+  spans_.clear();
+  if (!snapshot.result) return;
+  const DanceStructure& s = snapshot.result->structure;
+  QCPAxis* x = rect()->axis(QCPAxis::atBottom);
+  QCPAxis* y = rect()->axis(QCPAxis::atLeft);
+  for (std::size_t i = 0; i < s.occurrences.size(); ++i) {
+    const PrimitiveOccurrence& o = s.occurrences[i];
+    auto* bar = new QCPItemRect(plot_);
+    bar->setClipAxisRect(rect());
+    for (QCPItemPosition* p : {bar->topLeft, bar->bottomRight}) p->setAxes(x, y);
+    bar->topLeft->setCoords(o.start_s, 0.92);
+    bar->bottomRight->setCoords(o.end_s, 0.08);
+    const QColor colour = structureClassColour(o.class_index);
+    bar->setBrush(colour);
+    bar->setPen(QPen(colour.darker(160), 1));
+    auto* label = new QCPItemText(plot_);
+    label->setClipAxisRect(rect());
+    label->position->setAxes(x, y);
+    label->position->setCoords(0.5 * (o.start_s + o.end_s), 0.5);
+    label->setText(QString::fromStdString(s.classes[std::size_t(o.class_index)].label) +
+                   (o.mirrored ? QStringLiteral("'") : QString()));
+    label->setColor(Qt::black);
+    bars_.push_back(bar);
+    labels_.push_back(label);
+    spans_.push_back({o.start_s, o.end_s});
+  }
+}
+
+QString StructureLane::labelAt(int occurrence) const {
+  if (occurrence < 0 || std::size_t(occurrence) >= labels_.size()) return {};
+  return labels_[std::size_t(occurrence)]->text();
+}
+
+int StructureLane::occurrenceAt(double time_s) const {
+  for (std::size_t i = 0; i < spans_.size(); ++i)
+    if (time_s >= spans_[i].first && time_s < spans_[i].second) return int(i);
+  return -1;
+}
+
+}  // namespace kp::ui

@@ -1,0 +1,43 @@
+#pragma once
+// The Structure lane: each motion primitive between two key poses as a bar coloured by its
+// movement class, its label drawn on it ("A", "B'" for a mirrored repeat). The colours come from
+// one table (structureClassColour) that the Primitives dock shares; they stay clear of the red
+// and green that mean left and right on this timeline.
+#include <vector>
+
+#include <QColor>
+#include <QCoreApplication>
+
+#include "timeline/timeline_lane.h"
+
+class QCPItemRect;
+class QCPItemText;
+class QCustomPlot;
+
+namespace kp::ui {
+
+QColor structureClassColour(int class_index);
+
+class StructureLane : public TimelineLane {
+  Q_DECLARE_TR_FUNCTIONS(kp::ui::StructureLane)
+public:
+  StructureLane(QCustomPlot* plot, QCPAxisRect* rect);
+
+  int stretch() const override { return 5; }
+  double minimumTextLines() const override { return 1.8; }
+  void setSnapshot(const AnalysisSnapshot& snapshot) override;
+  void retranslate() override;
+
+  // The primitive under `time_s`, or -1 (index into the snapshot's structure occurrences).
+  int occurrenceAt(double time_s) const;
+  int barCount() const { return int(bars_.size()); }
+  QString labelAt(int occurrence) const;
+
+private:
+  QCustomPlot* plot_;
+  std::vector<QCPItemRect*> bars_;
+  std::vector<QCPItemText*> labels_;
+  std::vector<std::pair<double, double>> spans_;
+};
+
+}  // namespace kp::ui
