@@ -1,8 +1,10 @@
 // `keypose analyze` (README.md, "Command line"): music and/or motion in, the
 // keypose.analysis/1 JSON out (stdout, or atomically to --out).
+#include <filesystem>
 #include <future>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -14,8 +16,10 @@
 #include "common/atomic_file.h"
 #include "common/file_error.h"
 #include "common/path_json.h"
+#include "motion/body_mapping.h"
 #include "motion/body_model.h"
 #include "motion/motion_file.h"
+#include "motion/rule_inputs.h"
 
 namespace kp::cli {
 namespace {
@@ -23,15 +27,6 @@ namespace {
 constexpr const char* kName = "keypose analyze";
 // Inputs longer than this report their progress on stderr.
 constexpr double kProgressAfterSeconds = 60.0;
-
-Parameters read_parameters(const std::string& path) {
-  const nlohmann::json j = read_json_file(path);
-  try {
-    return Parameters::from_json(j);
-  } catch (const std::invalid_argument& e) {
-    throw FileError(path, "", e.what());
-  }
-}
 
 // Prints "keypose analyze: 40%" lines as the work passes each tenth.
 ProgressCallback stderr_progress() {
@@ -45,11 +40,34 @@ ProgressCallback stderr_progress() {
   };
 }
 
+// The --params file: the thresholds, and optionally "mapping", a body mapping file's path
+// relative to the --params file (what --mapping gives, which wins).
+Parameters read_parameters(const std::string& path, std::string& mapping_path) {
+  nlohmann::json j = read_json_file(path);
+  if (j.is_object() && j.contains("mapping")) {
+    const nlohmann::json m = j["mapping"];
+    j.erase("mapping");
+    if (!m.is_string()) throw FileError(path, "mapping", "expected the path of a mapping file");
+    if (mapping_path.empty()) {
+      const std::filesystem::path given(m.get<std::string>());
+      mapping_path = given.is_absolute()
+                         ? given.string()
+                         : (std::filesystem::path(path).parent_path() / given).string();
+    }
+  }
+  try {
+    return Parameters::from_json(j);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(path, "", e.what());
+  }
+}
+
 struct Request {
   AnalysisInputs inputs;
   AnalysisSources sources;
   Parameters parameters;
   std::string skeleton;
+  std::string mapping_path;  // a body mapping file (docs/body-mapping.md)
   std::string params_path;
   std::string out;
   std::string method = "music";
@@ -64,6 +82,8 @@ void check(Request& r) {
     throw UsageError("give --audio FILE, --motion FILE or both");
   if (!r.skeleton.empty() && r.sources.motion_path.empty())
     throw UsageError("--skeleton needs --motion");
+  if (!r.mapping_path.empty() && r.sources.motion_path.empty())
+    throw UsageError("--mapping needs --motion");
   r.inputs.offset_s = r.offset_s;
   r.inputs.method = r.method == "music" ? Method::Music : Method::Motion;
   if (r.inputs.method == Method::Motion && r.sources.motion_path.empty())
@@ -73,6 +93,27 @@ void check(Request& r) {
   if (r.inputs.first_beat_s && !r.inputs.tempo_bpm) throw UsageError("--first-beat needs --tempo");
 }
 
+// The body the analysis measures: the mapping file's, else the name tables' best match. A partial
+// body is analysed (the result lists the curves it cannot measure); FileError when nothing can be.
+BodyModel body_of(const MotionClip& clip, const Request& r) {
+  std::optional<BodyMapping> mapping;
+  if (!r.mapping_path.empty()) mapping = read_body_mapping(r.mapping_path);
+  try {
+    return body_for_analysis(clip, mapping ? &*mapping : nullptr);
+  } catch (const BodyModelError& e) {
+    if (mapping)
+      throw FileError(r.mapping_path, "",
+                      "leaves " + landmark_list(e.missing()) +
+                          " unmapped, so no speed curve of the method can be measured");
+    throw FileError(r.sources.motion_path, "",
+                    "cannot find " + landmark_list(e.missing()) +
+                        " among its marker labels: give --mapping MAP.json (keypose mapping "
+                        "--motion FILE suggests one)");
+  } catch (const std::invalid_argument& e) {  // a label the capture does not have
+    throw FileError(r.mapping_path, "", e.what());
+  }
+}
+
 int run_analyze(Request& r) {
   try {
     check(r);
@@ -80,7 +121,7 @@ int run_analyze(Request& r) {
     return usage_failure(kName, e.what());
   }
   try {
-    if (!r.params_path.empty()) r.parameters = read_parameters(r.params_path);
+    if (!r.params_path.empty()) r.parameters = read_parameters(r.params_path, r.mapping_path);
     // The two files load at the same time (they are independent, and both are large).
     std::future<std::shared_ptr<MotionClip>> motion;
     if (!r.sources.motion_path.empty()) {
@@ -100,26 +141,24 @@ int run_analyze(Request& r) {
       auto clip = motion.get();
       if (clip->frame_count < 2)
         throw FileError(r.sources.motion_path, "", "has fewer than two frames");
-      try {
-        r.inputs.body = std::make_shared<BodyModel>(BodyModel::detect(*clip));
-      } catch (const BodyModelError& e) {
-        throw FileError(r.sources.motion_path, "", e.what());
-      }
+      r.inputs.body = std::make_shared<BodyModel>(body_of(*clip, r));
       duration = std::max(duration, clip->duration_s());
       r.inputs.motion = std::move(clip);
     }
     const ProgressCallback progress =
         duration > kProgressAfterSeconds ? stderr_progress() : ProgressCallback{};
     const AnalysisResult result = analyze(r.inputs, r.parameters, progress);
+    if (const std::string missing = missing_rule_inputs_text(result.missing_rule_inputs);
+        !missing.empty())
+      std::cerr << kName << ": warning: part of the body is missing, so these speed curves are "
+                << "not measured: " << missing << "\n";
     const std::string text = json_text(analysis_to_json(result, r.sources)) + "\n";
     if (r.out.empty())
       std::cout << text << std::flush;
     else
       write_text_atomically(r.out, text);
-  } catch (const std::exception& e) {  // FileError names file, position and reason
-    std::cerr << kName << ": " << one_line(e.what()) << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {  // e.g. a motion too degenerate for the body frame
+  } catch (const std::exception& e) {  // FileError names file, position and reason; or e.g. a
+                                       // motion too degenerate for the body frame
     std::cerr << kName << ": " << one_line(e.what()) << "\n";
     return kExitBadInput;
   }
@@ -145,6 +184,10 @@ Command add_analyze_command(CLI::App& keypose) {
       ->type_name("FILE");
   cmd->add_option("--skeleton", r->skeleton, "The ASF skeleton of an AMC motion")
       ->type_name("FILE.asf");
+  cmd->add_option("--mapping", r->mapping_path,
+                  "Which markers are the hands, feet, waist, shoulders and head "
+                  "(docs/body-mapping.md; keypose mapping suggests one)")
+      ->type_name("MAP.json");
   cmd->add_option("--offset", r->offset_s,
                   "Seconds to add to motion times to get music times (-3600 to 3600, default 0)")
       ->type_name("S")

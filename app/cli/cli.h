@@ -34,5 +34,7 @@ Command add_analyze_command(CLI::App& keypose);
 Command add_evaluate_command(CLI::App& keypose);
 Command add_export_command(CLI::App& keypose);
 Command add_synth_command(CLI::App& keypose);
+Command add_mapping_command(CLI::App& keypose);
+Command add_compare_command(CLI::App& keypose);
 
 }  // namespace kp::cli

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "analysis/analysis_json.h"
@@ -17,6 +18,7 @@
 #include "audio/audio_file.h"
 #include "cli/cli.h"
 #include "cli/compare_command.h"
+#include "common/path_json.h"
 #include "common/atomic_file.h"
 #include "common/file_error.h"
 #include "motion/body_model.h"
@@ -130,29 +132,49 @@ int run_compare(const CompareRequest& r) {
     const LoadedPerformance b = b_loading.get();
     const PerformanceComparison c = compare_performances(a.view(), b.view());
     nlohmann::json j = comparison_to_json(c);
-    j["a"] = fs::absolute(r.a).string();
-    j["b"] = fs::absolute(r.b).string();
+    j["a"] = path_to_json(fs::absolute(r.a).string());
+    j["b"] = path_to_json(fs::absolute(r.b).string());
     if (!r.differences_csv.empty())
       write_text_atomically(r.differences_csv, limb_differences_csv(c));
     if (r.out.empty()) {
-      std::cout << j.dump(2) << "\n" << std::flush;
+      std::cout << json_text(j) << "\n" << std::flush;
     } else if (ends_with(r.out, ".csv")) {
       write_text_atomically(r.out, key_pose_matches_csv(c));
     } else {
-      write_text_atomically(r.out, j.dump(2) + "\n");
+      write_text_atomically(r.out, json_text(j) + "\n");
     }
     if (!r.out.empty())
       std::cout << "compared: " << c.hits << " of " << c.key_poses.size()
                 << " key poses of A hit by B (aligned by " << c.alignment.method << "), mean |lag| "
                 << int(std::lround(c.mean_abs_lag_s * 1000.0)) << " ms\n";
-  } catch (const FileError& e) {
-    std::cerr << kName << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << kName << ": " << e.what() << "\n";
+  } catch (const std::exception& e) {  // FileError names file, position and reason
+    std::cerr << kName << ": " << one_line(e.what()) << "\n";
     return kExitBadInput;
   }
   return kExitOk;
+}
+
+Command add_compare_command(CLI::App& keypose) {
+  CLI::App* cmd = keypose.add_subcommand(
+      "compare",
+      "Compare two performances of the same dance beat by beat: each key pose of A with B's, "
+      "the lag between them and how each limb differs (docs/structure.md).");
+  cmd->footer(
+      "Each side is a session or an analysis; its reviewed key poses are used when it has them, "
+      "else the detection. --out F.csv writes the key pose table, any other --out the JSON.");
+  auto r = std::make_shared<CompareRequest>();
+  cmd->add_option("--a", r->a, "The first performance (required)")
+      ->type_name("S1.json")
+      ->required();
+  cmd->add_option("--b", r->b, "The second performance (required)")
+      ->type_name("S2.json")
+      ->required();
+  cmd->add_option("--out", r->out, "Where to write the comparison (default: JSON on stdout)")
+      ->type_name("C.json|C.csv");
+  cmd->add_option("--differences", r->differences_csv,
+                  "Also write the per-limb differences over time as CSV")
+      ->type_name("D.csv");
+  return {cmd, [r] { return run_compare(*r); }};
 }
 
 }  // namespace kp::cli

@@ -23,7 +23,8 @@ protected:
   }
 };
 
-const std::vector<std::string> kCommands = {"analyze", "evaluate", "export", "synth"};
+const std::vector<std::string> kCommands = {"analyze", "evaluate", "export",
+                                            "synth",   "mapping",  "compare"};
 
 TEST_F(Help, TopLevelListsEveryCommand) {
   for (const char* flag : {"--help", "-h"}) {
@@ -44,7 +45,9 @@ TEST_F(Help, EveryCommandDescribesItsOptions) {
   const std::map<std::string, std::vector<std::string>> options = {
       {"analyze",
        {"--audio", "--motion", "--skeleton", "--offset", "--method", "--tempo", "--first-beat",
-        "--params", "--out"}},
+        "--params", "--out", "--mapping"}},
+      {"mapping", {"--motion", "--skeleton", "--subject", "--out"}},
+      {"compare", {"--a", "--b", "--out", "--differences"}},
       {"evaluate", {"--analysis", "--reference", "--tolerance", "--json"}},
       {"export", {"--session", "--analysis", "--format", "--out", "--lang", "c3d-events"}},
       {"synth", {"--out", "--seed", "--duration", "--bpm", "--fps", "--drift", "--set"}}};
@@ -78,7 +81,7 @@ TEST_F(Help, TheManualPageDescribesEveryOptionOfTheHelp) {
 }
 
 TEST_F(Help, ParseErrorsExitTwoWithOneLineNamingTheCommand) {
-  expect_failure({}, 2, "keypose: give a command: analyze, evaluate, export or synth");
+  expect_failure({}, 2, "keypose: give a command: analyze, evaluate, export, synth, mapping or compare");
   expect_failure({"frobnicate"}, 2, "unknown command 'frobnicate'");
   expect_failure({"--frobnicate"}, 2, "--frobnicate");
   for (const std::string& c : kCommands) {
