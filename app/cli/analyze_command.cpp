@@ -1,5 +1,7 @@
 // `keypose analyze` (README.md, "Command line"): music and/or motion in, the
 // keypose.analysis/1 JSON out (stdout, or atomically to --out).
+#include <charconv>
+#include <cstdio>
 #include <filesystem>
 #include <future>
 #include <iostream>
@@ -71,7 +73,8 @@ struct Request {
   std::string params_path;
   std::string out;
   std::string method = "music";
-  double offset_s = 0.0, tempo_bpm = 0.0, first_beat_s = 0.0;
+  std::string offset = "0";  // seconds, or "auto": estimated from the stops and the music
+  double drift_ppm = 0.0, tempo_bpm = 0.0, first_beat_s = 0.0;
   const CLI::Option* tempo = nullptr;
   const CLI::Option* first_beat = nullptr;
 };
@@ -84,13 +87,40 @@ void check(Request& r) {
     throw UsageError("--skeleton needs --motion");
   if (!r.mapping_path.empty() && r.sources.motion_path.empty())
     throw UsageError("--mapping needs --motion");
-  r.inputs.offset_s = r.offset_s;
+  if (r.offset == "auto") {
+    if (r.sources.audio_path.empty() || r.sources.motion_path.empty())
+      throw UsageError("--offset auto needs --audio and --motion (it lines up the one with the other)");
+    // The estimate is used for this analysis and written under "offset_estimate".
+    r.inputs.estimate_offset = true;
+    r.inputs.apply_estimated_offset = true;
+  } else {
+    std::from_chars(r.offset.data(), r.offset.data() + r.offset.size(), r.inputs.offset_s);
+    // (CLI11's validator checked that it is a finite number in range)
+  }
+  r.inputs.drift_ppm = r.drift_ppm;
   r.inputs.method = r.method == "music" ? Method::Music : Method::Motion;
   if (r.inputs.method == Method::Motion && r.sources.motion_path.empty())
     throw UsageError("--method motion needs --motion");
   r.inputs.tempo_bpm = given(r.tempo, r.tempo_bpm);
   r.inputs.first_beat_s = given(r.first_beat, r.first_beat_s);
   if (r.inputs.first_beat_s && !r.inputs.tempo_bpm) throw UsageError("--first-beat needs --tempo");
+}
+
+// One line on stderr for --offset auto: what was found and how sure it is, or that nothing was.
+void report_offset_estimate(const OffsetEstimate& e) {
+  char line[256];
+  if (!e.found) {
+    std::cerr << kName << ": warning: the offset could not be estimated (too few stops or beats); "
+              << "the analysis used offset 0\n";
+    return;
+  }
+  std::snprintf(line, sizeof line,
+                "offset estimated: %.3f s, drift %.0f ppm, confidence %.2f (%d of %d stops on "
+                "beats; runner-up %.3f s with %d)",
+                e.best.mapping.offset_s, e.best.mapping.drift_ppm, e.confidence,
+                e.best.stops_on_beats, e.stops, e.second.mapping.offset_s,
+                e.second.stops_on_beats);
+  std::cerr << kName << ": " << line << "\n";
 }
 
 // The body the analysis measures: the mapping file's, else the name tables' best match. A partial
@@ -148,6 +178,7 @@ int run_analyze(Request& r) {
     const ProgressCallback progress =
         duration > kProgressAfterSeconds ? stderr_progress() : ProgressCallback{};
     const AnalysisResult result = analyze(r.inputs, r.parameters, progress);
+    if (result.offset_estimate) report_offset_estimate(*result.offset_estimate);
     if (const std::string missing = missing_rule_inputs_text(result.missing_rule_inputs);
         !missing.empty())
       std::cerr << kName << ": warning: part of the body is missing, so these speed curves are "
@@ -188,10 +219,17 @@ Command add_analyze_command(CLI::App& keypose) {
                   "Which markers are the hands, feet, waist, shoulders and head "
                   "(docs/body-mapping.md; keypose mapping suggests one)")
       ->type_name("MAP.json");
-  cmd->add_option("--offset", r->offset_s,
-                  "Seconds to add to motion times to get music times (-3600 to 3600, default 0)")
-      ->type_name("S")
-      ->check(finite_in(-3600, 3600));
+  cmd->add_option("--offset", r->offset,
+                  "Seconds to add to motion times to get music times (-3600 to 3600, default 0), "
+                  "or auto: estimated from where the dancer stops on the music's beats, with its "
+                  "confidence in the analysis (offset_estimate)")
+      ->type_name("S|auto")
+      ->check(word_or_finite_in("auto", -3600, 3600));
+  cmd->add_option("--drift", r->drift_ppm,
+                  "How fast the capture's clock runs against the music's, in parts per million "
+                  "(-1000 to 1000, default 0): audio time = offset + motion time * (1 + PPM/1e6)")
+      ->type_name("PPM")
+      ->check(finite_in(-1000, 1000));
   cmd->add_option("--method", r->method,
                   "music: key poses on the music's beats (default); motion: the motion-only "
                   "baseline")

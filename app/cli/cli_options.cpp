@@ -35,6 +35,16 @@ CLI::Validator finite_in(double min, double max) {
   return CLI::Validator([min, max](std::string& text) { return check_number(text, min, max); }, "");
 }
 
+CLI::Validator word_or_finite_in(const std::string& word, double min, double max) {
+  return CLI::Validator(
+      [word, min, max](std::string& text) {
+        if (text == word) return std::string();
+        const std::string problem = check_number(text, min, max);
+        return problem.empty() ? problem : problem + " (or " + word + ")";
+      },
+      "");
+}
+
 CLI::Validator finite_number() {
   return CLI::Validator(
       [](std::string& text) {

@@ -21,6 +21,8 @@ public:
 // A finite number in [min, max]; any finite number.
 CLI::Validator finite_in(double min, double max);
 CLI::Validator finite_number();
+// `word` (e.g. "auto") or a finite number in [min, max].
+CLI::Validator word_or_finite_in(const std::string& word, double min, double max);
 // One of `choices`; the option's type name should list them ("music|motion").
 CLI::Validator one_of(const std::vector<std::string>& choices);
 

@@ -42,7 +42,26 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
   j["inputs"] = {{"audio", nullable_path(sources.audio_path)},
                  {"motion", nullable_path(sources.motion_path)},
                  {"offset_s", r.offset_s},
+                 {"drift_ppm", r.drift_ppm},
                  {"method", r.method == Method::Music ? "music" : "motion"}};
+  if (r.offset_estimate) {
+    // What the stops and the music suggest (`keypose analyze --offset auto`); the inputs' offset
+    // and drift are the ones the analysis used.
+    const OffsetEstimate& e = *r.offset_estimate;
+    auto candidate = [&](const OffsetCandidate& c) {
+      return nlohmann::json{{"offset_s", c.mapping.offset_s},
+                            {"drift_ppm", c.mapping.drift_ppm},
+                            {"score", c.score},
+                            {"stops_on_beats", c.stops_on_beats}};
+    };
+    j["offset_estimate"] = {{"found", e.found},
+                            {"offset_s", e.best.mapping.offset_s},
+                            {"drift_ppm", e.best.mapping.drift_ppm},
+                            {"confidence", e.confidence},
+                            {"stops", e.stops},
+                            {"best", candidate(e.best)},
+                            {"second", candidate(e.second)}};
+  }
   if (r.beats.period_s > 0)
     j["tempo"] = {{"period_s", r.beats.period_s},
                   {"bpm", 60.0 / r.beats.period_s},

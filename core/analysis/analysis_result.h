@@ -2,14 +2,16 @@
 // What one analysis produces (docs/export-formats.md: the analysis JSON is its serialisation).
 // Every time is seconds on the MOTION clock.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/primitive_classes.h"
+#include "analysis/offset_estimate.h"
+#include "analysis/time_mapping.h"
 #include "audio/audio_analysis.h"
-#include "motion/body_model.h"
 #include "motion/speed_curves.h"
 
 namespace kp {
@@ -56,7 +58,10 @@ struct PartThresholds {
 
 struct AnalysisResult {
   Method method = Method::Music;
-  double offset_s = 0.0;       // audio time = motion time + offset
+  double offset_s = 0.0;       // the clocks as analysed (analysis/time_mapping.h): audio time =
+  double drift_ppm = 0.0;      //   offset + motion time * (1 + drift_ppm / 1e6)
+  // When asked for: the mapping the stops and the music suggest, and how sure that is.
+  std::optional<OffsetEstimate> offset_estimate;
   std::string beat_source;     // "music", "motion" (rhythm from the motion), "tempo" (typed in)
   BeatTrack beats;             // motion clock
   bool tempo_doubled = false;  // the half-tempo guard doubled the tracker's beats
@@ -73,6 +78,8 @@ struct AnalysisResult {
   // model lacks (motion/rule_inputs.h); that curve has no candidates. All empty for a whole body.
   std::array<std::vector<Landmark>, kPartCount> missing_rule_inputs;
   DanceStructure structure;  // classes of the primitives `segments` (analysis/primitive_classes.h)
+
+  TimeMapping clocks() const { return {offset_s, drift_ppm}; }
 };
 
 }  // namespace kp

@@ -6,6 +6,7 @@
 
 #include "analysis/keypose_rules.h"
 #include "analysis/motion_rhythm.h"
+#include "analysis/offset_estimation.h"
 #include "analysis/tempo_guard.h"
 #include "common/version.h"
 #include "motion/rule_inputs.h"
@@ -72,14 +73,29 @@ bool AnalysisPipeline::motion_stale() const {
          motion_->parameters != motion_parameters();
 }
 
+bool AnalysisPipeline::offset_stale() const {
+  return inputs_.estimate_offset &&
+         (!offset_ || offset_->audio != audio_->generation ||
+          offset_->motion != motion_->generation || !(offset_->search == inputs_.offset_search));
+}
+
+TimeMapping AnalysisPipeline::clocks_for_beats() const {
+  if (inputs_.estimate_offset && inputs_.apply_estimated_offset && offset_ &&
+      offset_->estimate.found)
+    return offset_->estimate.best.mapping;
+  return inputs_.clocks();
+}
+
 bool AnalysisPipeline::beats_stale() const {
   return !beats_ || beats_->audio != audio_->generation || beats_->motion != motion_->generation ||
-         beats_->offset_s != inputs_.offset_s || beats_->tempo_bpm != inputs_.tempo_bpm ||
+         !(beats_->clocks == clocks_for_beats()) || beats_->tempo_bpm != inputs_.tempo_bpm ||
          beats_->first_beat_s != inputs_.first_beat_s || beats_->parameters != audio_parameters();
 }
 
 bool AnalysisPipeline::rules_stale() const {
+  const Generation offset = inputs_.estimate_offset && offset_ ? offset_->generation : 0;
   return !rules_ || rules_->beats != beats_->generation || rules_->motion != motion_->generation ||
+         rules_->offset != offset ||
          rules_->method != inputs_.method || rules_->parameters != parameters_of(parameters_, {});
 }
 
@@ -142,11 +158,23 @@ std::shared_ptr<MotionStageResult> AnalysisPipeline::run_motion() const {
   return out;
 }
 
+std::shared_ptr<OffsetStageResult> AnalysisPipeline::run_offset() const {
+  auto out = std::make_shared<OffsetStageResult>();
+  out->audio = audio_->generation;
+  out->motion = motion_->generation;
+  out->search = inputs_.offset_search;
+  const AudioAnalysis* music = audio_analysis();
+  if (music && speeds())
+    out->estimate = estimate_offset(*music, *speeds(), motion_->scale, inputs_.offset_search);
+  return out;
+}
+
 std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
   auto out = std::make_shared<BeatStageResult>();
   out->audio = audio_->generation;
   out->motion = motion_->generation;
-  out->offset_s = inputs_.offset_s;
+  const TimeMapping clocks = clocks_for_beats();
+  out->clocks = clocks;
   out->tempo_bpm = inputs_.tempo_bpm;
   out->first_beat_s = inputs_.first_beat_s;
   out->parameters = audio_parameters();
@@ -157,7 +185,7 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
     if (s && s->frame_count > 0)
       start = s->time(0), end = s->time(s->frame_count - 1);
     else if (music)
-      end = audio_->duration_s - inputs_.offset_s;
+      end = clocks.motion_time(audio_->duration_s);
     std::optional<StillnessCurve> still;
     if (s) still = stillness_curve(*s, motion_->scale);
     out->beats = beats_from_tempo(*inputs_.tempo_bpm, inputs_.first_beat_s, start, end,
@@ -165,8 +193,12 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
     out->source = "tempo";
   } else if (music) {
     out->beats = music->beats;
-    for (double& t : out->beats.times_s) t -= inputs_.offset_s;  // audio clock -> motion clock
-    for (double& t : out->beats.downbeats_s) t -= inputs_.offset_s;
+    for (double& t : out->beats.times_s) t = clocks.motion_time(t);  // audio -> motion clock
+    for (double& t : out->beats.downbeats_s) t = clocks.motion_time(t);
+    // Periods are durations: a motion second is rate() audio seconds.
+    out->beats.period_s /= clocks.rate();
+    for (double& p : out->beats.local_period_s) p /= clocks.rate();
+    if (out->beats.period_s > 0) out->beats.bpm = 60.0 / out->beats.period_s;
     out->source = "music";
   } else if (s) {
     out->beats = beats_from_motion(*s, motion_->scale, parameters_.get("beats.min_bpm"),
@@ -182,16 +214,19 @@ std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
   out->motion = motion_->generation;
   out->method = inputs_.method;
   out->parameters = parameters_of(parameters_, {});
+  out->offset = inputs_.estimate_offset && offset_ ? offset_->generation : 0;
   auto result = std::make_shared<AnalysisResult>();
   result->method = inputs_.method;
-  result->offset_s = inputs_.offset_s;
+  result->offset_s = beats_->clocks.offset_s;
+  result->drift_ppm = beats_->clocks.drift_ppm;
+  if (out->offset) result->offset_estimate = offset_->estimate;
   result->beat_source = beats_->source;
   result->beats = beats_->beats;
   const SpeedCurves* s = speeds();
   if (s && rule_variant(parameters_) == RuleVariant::Default &&
       parameters_.get("rule.tempo_guard") > 0.5 && beats_->source != "tempo")
-    result->beats =
-        guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_, &result->tempo_doubled);
+    result->beats = guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_,
+                                     &result->tempo_doubled);
   result->parameters = parameters_.to_json();
   result->program_version = kProgramVersion;
   // A partial body (given by the caller; the name tables' own is always whole) lacks curves.
@@ -243,6 +278,12 @@ const AnalysisResult& AnalysisPipeline::run(const ProgressCallback& progress,
   }
   if (progress) progress(0.9);
   if (cancelled(cancel)) return result();
+  if (offset_stale()) {
+    auto made = run_offset();
+    made->generation = ++last_generation_;
+    offset_ = std::move(made);
+    ++offset_runs_;
+  }
   if (beats_stale()) {
     auto made = run_beats();
     made->generation = ++last_generation_;

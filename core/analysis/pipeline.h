@@ -11,6 +11,7 @@
 #include <string>
 
 #include "analysis/analysis_result.h"
+#include "analysis/offset_estimate.h"
 #include "analysis/parameters.h"
 #include "analysis/stage_results.h"
 #include "audio/audio_analysis.h"
@@ -30,11 +31,21 @@ struct AnalysisInputs {
   AudioSource audio_source = {};
   std::shared_ptr<const MotionClip> motion;  // may be null (beats only)
   std::shared_ptr<const BodyModel> body;     // null: BodyModel::detect(*motion)
-  double offset_s = 0.0;                     // audio time = motion time + offset
+  // The clocks (analysis/time_mapping.h): audio time = offset + motion time * (1 + drift / 1e6).
+  double offset_s = 0.0;
+  double drift_ppm = 0.0;
+  // Find the clocks' mapping from the stops and the music (analysis/offset_estimation.h): the
+  // estimate is published (AnalysisResult::offset_estimate) and, with apply_estimated_offset and
+  // when one was found, maps the clocks instead of offset_s and drift_ppm.
+  bool estimate_offset = false;
+  bool apply_estimated_offset = false;
+  OffsetSearch offset_search;
   Method method = Method::Music;
   std::optional<double> tempo_bpm;     // typed-in tempo when there is no music
   std::optional<double> first_beat_s;  // with tempo_bpm, motion clock
   // A typed-in tempo wins over the music's; without either, the rhythm comes from the motion.
+
+  TimeMapping clocks() const { return {offset_s, drift_ppm}; }
 };
 
 // The pure entry point: everything from scratch.
@@ -72,6 +83,7 @@ public:
   // valid, unchanged, for as long as its holder keeps it.
   std::shared_ptr<const AudioStageResult> audio_stage() const { return audio_; }
   std::shared_ptr<const MotionStageResult> motion_stage() const { return motion_; }
+  std::shared_ptr<const OffsetStageResult> offset_stage() const { return offset_; }
   std::shared_ptr<const BeatStageResult> beat_stage() const { return beats_; }
   std::shared_ptr<const RuleStageResult> rule_stage() const { return rules_; }
 
@@ -81,6 +93,7 @@ public:
   const ProcessedMotion* processed_motion() const;
   const AnalysisResult& result() const;
   const StageRunCounts& stage_runs() const { return runs_; }
+  int offset_runs() const { return offset_runs_; }  // offset estimates made
 
 private:
   // What each stage would be made from now.
@@ -89,6 +102,8 @@ private:
   StageParameters motion_parameters() const;
   bool audio_stale() const;
   bool motion_stale() const;
+  bool offset_stale() const;
+  TimeMapping clocks_for_beats() const;
   bool beats_stale() const;
   bool rules_stale() const;
 
@@ -97,6 +112,7 @@ private:
   std::shared_ptr<AudioStageResult> run_audio(const ProgressCallback& progress,
                                               const std::atomic<bool>* cancel) const;
   std::shared_ptr<MotionStageResult> run_motion() const;
+  std::shared_ptr<OffsetStageResult> run_offset() const;
   std::shared_ptr<BeatStageResult> run_beats() const;
   std::shared_ptr<RuleStageResult> run_rules() const;
 
@@ -107,9 +123,11 @@ private:
   Generation last_generation_ = 0;
   std::shared_ptr<const AudioStageResult> audio_;
   std::shared_ptr<const MotionStageResult> motion_;
+  std::shared_ptr<const OffsetStageResult> offset_;  // null until an estimate is asked for
   std::shared_ptr<const BeatStageResult> beats_;
   std::shared_ptr<const RuleStageResult> rules_;
   StageRunCounts runs_;
+  int offset_runs_ = 0;
 };
 
 }  // namespace kp

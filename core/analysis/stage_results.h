@@ -12,6 +12,7 @@
 #include <string>
 
 #include "analysis/analysis_result.h"
+#include "analysis/offset_estimate.h"
 #include "analysis/part_candidates.h"
 #include "audio/audio_analysis.h"
 #include "motion/body_model.h"
@@ -45,12 +46,20 @@ struct MotionStageResult {
   SpeedScale scale;  // the reference speeds (motion.reference_percentile)
 };
 
-// The beats on the motion clock: the music's moved by the offset, a typed-in tempo's grid, or a
-// rhythm read from the motion.
+// Where the motion's stops line up with the music (analysis/offset_estimation.h).
+struct OffsetStageResult {
+  Generation generation = 0;
+  Generation audio = 0, motion = 0;
+  OffsetSearch search;
+  OffsetEstimate estimate;  // not found without music or motion
+};
+
+// The beats on the motion clock: the music's mapped through the clocks, a typed-in tempo's grid,
+// or a rhythm read from the motion.
 struct BeatStageResult {
   Generation generation = 0;
   Generation audio = 0, motion = 0;  // the stage results it was made from (0: none)
-  double offset_s = 0.0;
+  TimeMapping clocks;                // the mapping used (given, or the estimate applied)
   std::optional<double> tempo_bpm, first_beat_s;
   StageParameters parameters;  // beats.*
   BeatTrack beats;
@@ -60,6 +69,7 @@ struct BeatStageResult {
 struct RuleStageResult {
   Generation generation = 0;
   Generation beats = 0, motion = 0;
+  Generation offset = 0;  // the offset estimate it reports (0: none asked for)
   Method method = Method::Music;
   StageParameters parameters;  // every parameter (the result records them all)
   std::shared_ptr<const AnalysisResult> result;
