@@ -43,6 +43,7 @@
 #include "workspace/message_banner.h"
 #include "workspace/motion_import_dialog.h"
 #include "workspace/offset_control.h"
+#include "workspace/offset_estimate_dialog.h"
 #include "workspace/recent_files.h"
 #include "workspace/remembered_mappings.h"
 #include "workspace/session_recovery.h"
@@ -118,6 +119,7 @@ struct MainWindow::Menus {
   QAction* quit = nullptr;
   QAction* rerun = nullptr;
   QAction* cancel = nullptr;
+  QAction* estimate_offset = nullptr;
   QAction* motion_only = nullptr;
   QAction* keys = nullptr;
   QAction* about = nullptr;
@@ -208,7 +210,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(status_, &StatusSummary::cancelRequested, runner_, &AnalysisRunner::cancel);
   connect(session_, &ReviewSession::analysisNeeded, this, &MainWindow::requestAnalysis);
   connect(session_, &ReviewSession::musicChanged, transport_, &Transport::setMusic);
-  connect(session_, &ReviewSession::offsetChanged, transport_, &Transport::setOffset);
+  connect(session_, &ReviewSession::clocksChanged, transport_, &Transport::setClocks);
   connect(session_, &ReviewSession::offsetChanged, offset_, &OffsetControl::setOffset);
   connect(offset_, &OffsetControl::offsetEdited, session_, &ReviewSession::setOffset);
   connect(session_, &ReviewSession::reset, this, [this] {
@@ -304,6 +306,8 @@ void MainWindow::buildMenus() {
   m.rerun->setShortcut(Qt::Key_F5);
   m.cancel = m.analysis->addAction(QString(), runner_, &AnalysisRunner::cancel);
   m.cancel->setShortcut(Qt::Key_Escape);
+  m.estimate_offset = m.analysis->addAction(QString(), this, &MainWindow::estimateOffset);
+  m.estimate_offset->setObjectName(QStringLiteral("estimateOffset"));
   m.motion_only = m.analysis->addAction(QString());
   m.motion_only->setCheckable(true);
   connect(m.motion_only, &QAction::toggled, session_,
@@ -366,6 +370,9 @@ void MainWindow::retranslate() {
   m.analysis->setTitle(tr("&Analysis"));
   m.rerun->setText(tr("&Run analysis again"));
   m.cancel->setText(tr("&Cancel analysis"));
+  m.estimate_offset->setText(tr("&Estimate offset..."));
+  m.estimate_offset->setToolTip(
+      tr("Find the offset and drift that line the dancer's stops up with the music's beats"));
   m.motion_only->setText(tr("&Motion only (baseline)"));
   m.help->setTitle(tr("&Help"));
   m.keys->setText(tr("&Keyboard reference"));
@@ -457,7 +464,30 @@ bool MainWindow::exportReview(ReviewExport format, const QString& path,
 void MainWindow::requestAnalysis() {
   if (session_->empty()) return;
   banner_->hide();
+  offset_estimate_pending_ = false;  // an edit since: the estimate would be of other inputs
   runner_->request(session_->job());
+}
+
+void MainWindow::estimateOffset() {
+  if (session_->musicPath().isEmpty() || session_->motionPath().isEmpty()) {
+    showError(tr("The offset is estimated from the music and the motion: open both first."));
+    return;
+  }
+  AnalysisJob job = session_->job();
+  job.estimate_offset = true;  // the clocks in use stay until the master applies the estimate
+  offset_estimate_pending_ = true;
+  runner_->request(job);
+}
+
+void MainWindow::showOffsetEstimate(const OffsetEstimate& estimate) {
+  if (!estimate.found) {
+    banner_->show(MessageBanner::Kind::Notice,
+                  tr("The offset cannot be estimated: too few stops, or no beats in the music."));
+    return;
+  }
+  if (property("noDialogs").toBool()) return;
+  if (const auto chosen = ask_offset_estimate(this, estimate, session_->clocks()))
+    session_->setClocks(*chosen);
 }
 
 void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) {
@@ -512,6 +542,10 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
     restoreViewState();
   }
   emit analysisFinished();
+  if (offset_estimate_pending_ && snapshot->result && snapshot->result->offset_estimate) {
+    offset_estimate_pending_ = false;
+    showOffsetEstimate(*snapshot->result->offset_estimate);
+  }
   askMotionImport(*snapshot);
 }
 

@@ -94,6 +94,9 @@ private:
   void buildMenus();
   void retranslate();
   void requestAnalysis();
+  // Analysis > Estimate offset: one run that also estimates the clocks; the answer is asked.
+  void estimateOffset();
+  void showOffsetEstimate(const OffsetEstimate& estimate);
   void showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot);
   void showError(const QString& text);
   void showMissingRuleInputs(const AnalysisResult& result);
@@ -145,6 +148,7 @@ private:
   std::shared_ptr<const MotionClip> remembered_for_;  // the clip a remembered mapping was sought for
   QString import_asked_for_;   // the motion file the import dialog was shown for
   bool view_pending_ = false;  // a session's view state waits for its first analysis
+  bool offset_estimate_pending_ = false;  // the next result's estimate is shown
   struct Menus;
   std::unique_ptr<Menus> menus_;
 };

@@ -18,7 +18,7 @@ QString absolute(const QString& path) {
 bool same_job_inputs(const Session& a, const Session& b) {
   const MotionLoadOptions &x = a.motion_options, &y = b.motion_options;
   return a.music_path == b.music_path && a.motion_path == b.motion_path &&
-         a.offset_s == b.offset_s && a.method == b.method && a.tempo_bpm == b.tempo_bpm &&
+         a.offset_s == b.offset_s && a.drift_ppm == b.drift_ppm && a.method == b.method && a.tempo_bpm == b.tempo_bpm &&
          a.first_beat_s == b.first_beat_s && a.parameters == b.parameters &&
          x.up_axis == y.up_axis && x.units_to_metres == y.units_to_metres &&
          x.frame_rate == y.frame_rate && x.skeleton_path == y.skeleton_path &&
@@ -60,6 +60,7 @@ AnalysisJob ReviewSession::job() const {
   job.motion_path = motionPath();
   job.motion_options = inputs_.motion_options;
   job.offset_s = inputs_.offset_s;
+  job.drift_ppm = inputs_.drift_ppm;
   job.method = method();
   job.tempo_bpm = inputs_.tempo_bpm;
   job.first_beat_s = inputs_.first_beat_s;
@@ -98,6 +99,7 @@ void ReviewSession::resetTo(Session session, const QString& path) {
   emit reset();
   emit musicChanged(musicPath());
   emit offsetChanged(inputs_.offset_s);
+  emit clocksChanged(clocks());
   emit methodChanged(method());
   emit parametersChanged(inputs_.parameters, preset());
   emit motionImportChanged();
@@ -142,6 +144,8 @@ void ReviewSession::commandSetInputs(const Session& inputs) {
   inputs_.recovery_of.reset();
   if (before.music_path != inputs_.music_path) emit musicChanged(musicPath());
   if (before.offset_s != inputs_.offset_s) emit offsetChanged(inputs_.offset_s);
+  if (before.offset_s != inputs_.offset_s || before.drift_ppm != inputs_.drift_ppm)
+    emit clocksChanged(clocks());
   if (before.method != inputs_.method) emit methodChanged(method());
   if (before.parameters != inputs_.parameters || before.preset != inputs_.preset)
     emit parametersChanged(inputs_.parameters, preset());
@@ -176,6 +180,14 @@ void ReviewSession::setOffset(double seconds) {
   Session after = inputs_;
   after.offset_s = seconds;
   pushInputs(std::move(after), tr("Change offset"), QStringLiteral("offset"));
+}
+
+void ReviewSession::setClocks(const TimeMapping& clocks) {
+  if (!std::isfinite(clocks.offset_s) || !std::isfinite(clocks.drift_ppm)) return;
+  Session after = inputs_;
+  after.offset_s = clocks.offset_s;
+  after.drift_ppm = clocks.drift_ppm;
+  pushInputs(std::move(after), tr("Apply estimated offset"));
 }
 
 void ReviewSession::setMethod(Method method) {

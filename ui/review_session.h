@@ -41,6 +41,8 @@ public:
   QString musicPath() const { return QString::fromStdString(inputs_.music_path); }
   QString motionPath() const { return QString::fromStdString(inputs_.motion_path); }
   double offset() const { return inputs_.offset_s; }
+  // The clocks: audio time = offset + motion time * (1 + drift) (analysis/time_mapping.h).
+  TimeMapping clocks() const { return {inputs_.offset_s, inputs_.drift_ppm}; }
   Method method() const;
   const Parameters& parameters() const { return inputs_.parameters; }
   QString preset() const { return QString::fromStdString(inputs_.preset); }
@@ -72,6 +74,8 @@ public:
   void setMusic(const QString& path);
   void setMotion(const QString& path);  // a new motion file: its import answers start afresh
   void setOffset(double seconds);
+  // Offset and drift together (an estimate applied): one undo step.
+  void setClocks(const TimeMapping& clocks);
   void setMethod(Method method);
   void setTempoPrior(std::optional<double> bpm, std::optional<double> first_beat_s);
   // `preset`: the preset chooser's key the values came from or were edited away from.
@@ -94,6 +98,7 @@ signals:
   void analysisNeeded();  // job() changed
   void musicChanged(const QString& path);
   void offsetChanged(double seconds);
+  void clocksChanged(const kp::TimeMapping& clocks);  // offset or drift
   void methodChanged(kp::Method method);
   void parametersChanged(const kp::Parameters& parameters, const QString& preset);
   void motionImportChanged();

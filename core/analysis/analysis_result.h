@@ -8,10 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/primitive_classes.h"
 #include "analysis/offset_estimate.h"
+#include "analysis/primitive_classes.h"
 #include "analysis/time_mapping.h"
 #include "audio/audio_analysis.h"
+#include "motion/body_model.h"
 #include "motion/speed_curves.h"
 
 namespace kp {

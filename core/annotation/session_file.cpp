@@ -1,5 +1,6 @@
 #include "annotation/session_file.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "annotation/json_document.h"
@@ -133,6 +134,7 @@ std::string session_to_text(const Session& s, const std::string& session_path) {
   j["inputs"] = {{"music", path_to_json(path_relative_to(s.music_path, base))},
                  {"motion", path_to_json(path_relative_to(s.motion_path, base))},
                  {"offset_s", s.offset_s},
+                 {"drift_ppm", s.drift_ppm},
                  {"method", s.method},
                  {"tempo_bpm", optional_number_json(s.tempo_bpm)},
                  {"first_beat_s", optional_number_json(s.first_beat_s)}};
@@ -161,6 +163,9 @@ Session session_from_text(const std::string& text, const std::string& session_pa
       s.music_path = path_resolved_from(optional_path(*inputs, "music", "inputs"), base);
       s.motion_path = path_resolved_from(optional_path(*inputs, "motion", "inputs"), base);
       s.offset_s = jf::optional_number(*inputs, "offset_s", "inputs", 0.0);
+      s.drift_ppm = jf::optional_number(*inputs, "drift_ppm", "inputs", 0.0);
+      if (std::abs(s.drift_ppm) > 1000.0)
+        jf::fail("inputs.drift_ppm", "a clock drift beyond 1000 ppm is not a recording's");
       s.method = jf::optional_string(*inputs, "method", "inputs", "music");
       if (s.method != "music" && s.method != "motion")
         jf::fail("inputs.method", "expected \"music\" or \"motion\", not \"" + s.method + "\"");

@@ -18,13 +18,15 @@
 
 namespace kp {
 
-inline constexpr const char* kSessionSchema = "keypose.session/2";
-inline constexpr int kSessionSchemaVersion = 2;
+inline constexpr const char* kSessionSchema = "keypose.session/3";
+inline constexpr int kSessionSchemaVersion = 3;
 
 struct Session {
   std::string music_path;  // absolute in memory ("" = none); relative to the file on disk
   std::string motion_path;
-  double offset_s = 0.0;            // audio time = motion time + offset
+  // The clocks (core/analysis/time_mapping.h): audio time = offset + motion time * (1 + drift).
+  double offset_s = 0.0;
+  double drift_ppm = 0.0;           // the capture's clock against the music's, parts per million
   std::string method = "music";     // "music" or "motion"
   std::optional<double> tempo_bpm;  // typed-in tempo (no music)
   std::optional<double> first_beat_s;

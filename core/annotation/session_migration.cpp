@@ -24,6 +24,15 @@ json version_1_to_2(json j) {
   return j;
 }
 
+// /2 -> /3: the clocks' drift joined the offset (inputs.drift_ppm). A /2 session's clocks ran at
+// the same rate, which is what 0 says.
+json version_2_to_3(json j) {
+  j["schema"] = "keypose.session/3";
+  if (j.contains("inputs") && j["inputs"].is_object() && !j["inputs"].contains("drift_ppm"))
+    j["inputs"]["drift_ppm"] = 0.0;
+  return j;
+}
+
 }  // namespace
 
 json migrate_session_json(json j, int from_version) {
@@ -32,6 +41,7 @@ json migrate_session_json(json j, int from_version) {
                                 std::to_string(from_version));
   // One step per version, in order.
   if (from_version <= 1) j = version_1_to_2(std::move(j));
+  if (from_version <= 2) j = version_2_to_3(std::move(j));
   return j;
 }
 

@@ -122,7 +122,7 @@ private slots:
     BeatSnapGrid grid;
     grid.onset = &d;
     grid.onset_peak = largest_onset(d);
-    grid.offset_s = 0.5;  // motion = audio - 0.5: the peak is at 1.005 s on the motion clock
+    grid.clocks.offset_s = 0.5;  // motion = audio - 0.5: the peak is at 1.005 s on the motion clock
     QCOMPARE(grid.onset_peak, 1.0f);
     BeatSnapTarget t = snap_beat(grid, 1.021, 0.03, false);
     QCOMPARE(t.kind, BeatSnapKind::OnsetPeak);

@@ -25,16 +25,16 @@ void Transport::setMusic(const QString& audio_path) {
   clock_->setSource(audio_path);
 }
 
-void Transport::setOffset(double offset_s) {
-  offset_s_ = offset_s;
-  if (playing()) clock_->seek(cursor_->time() + offset_s_);
+void Transport::setClocks(const TimeMapping& clocks) {
+  clocks_ = clocks;
+  if (playing()) clock_->seek(clocks_.audio_time(cursor_->time()));
 }
 
 void Transport::play() {
   if (playing()) return;
   // At the end, play from the start again, as media players do.
   if (cursor_->duration() > 0 && cursor_->time() >= cursor_->duration() - 1e-3) cursor_->setTime(0);
-  clock_->play(cursor_->time() + offset_s_);
+  clock_->play(clocks_.audio_time(cursor_->time()));
   ticker_.start();
   emit playingChanged(true);
 }
@@ -57,7 +57,7 @@ void Transport::setRate(double rate) {
 }
 
 void Transport::tick() {
-  const double t = clock_->position() - offset_s_;
+  const double t = clocks_.motion_time(clock_->position());
   setting_cursor_ = true;
   cursor_->setTime(t);
   setting_cursor_ = false;
@@ -66,7 +66,7 @@ void Transport::tick() {
 
 void Transport::cursorMoved(double motion_time_s) {
   // Someone else (a click, a key) moved the cursor while playing: the music jumps there too.
-  if (!setting_cursor_ && playing()) clock_->seek(motion_time_s + offset_s_);
+  if (!setting_cursor_ && playing()) clock_->seek(clocks_.audio_time(motion_time_s));
 }
 
 }  // namespace kp::ui

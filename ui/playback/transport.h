@@ -5,6 +5,8 @@
 #include <QObject>
 #include <QTimer>
 
+#include "analysis/time_mapping.h"
+
 namespace kp::ui {
 
 class PlaybackClock;
@@ -18,11 +20,11 @@ public:
   PlaybackClock* clock() const { return clock_; }
   bool playing() const;
   double rate() const;
-  double offset() const { return offset_s_; }
+  const TimeMapping& clocks() const { return clocks_; }
 
 public slots:
   void setMusic(const QString& audio_path);
-  void setOffset(double offset_s);  // audio time = motion time + offset
+  void setClocks(const kp::TimeMapping& clocks);  // motion clock -> the music's clock
   void play();
   void pause();
   void togglePlay();
@@ -39,7 +41,7 @@ private:
   TimeCursor* cursor_;
   PlaybackClock* clock_;
   QTimer ticker_;
-  double offset_s_ = 0.0;
+  TimeMapping clocks_;
   bool setting_cursor_ = false;  // true while the tick itself moves the cursor
 };
 

@@ -18,12 +18,18 @@ struct AnalysisJob {
   MotionLoadOptions motion_options;  // the import dialog's answers (up axis, units, rate)
   // The user's body mapping (the mapping dialog); none: the name tables' automatic one.
   std::optional<BodyMapping> body_mapping;
-  double offset_s = 0.0;  // audio time = motion time + offset
+  // The clocks (analysis/time_mapping.h): audio time = offset + motion time * (1 + drift).
+  double offset_s = 0.0;
+  double drift_ppm = 0.0;
+  // Also estimate the clocks from the stops and the music (Analysis > Estimate offset): the
+  // result's offset_estimate; the analysis itself still uses the clocks above.
+  bool estimate_offset = false;
   Method method = Method::Music;
   std::optional<double> tempo_bpm;
   std::optional<double> first_beat_s;
   Parameters parameters;
 
+  TimeMapping clocks() const { return {offset_s, drift_ppm}; }
   bool empty() const { return audio_path.isEmpty() && motion_path.isEmpty(); }
 };
 

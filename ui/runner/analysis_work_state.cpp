@@ -59,6 +59,8 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   inputs.motion = body_ ? clip : nullptr;
   inputs.body = body_;
   inputs.offset_s = job.offset_s;
+  inputs.drift_ppm = job.drift_ppm;
+  inputs.estimate_offset = job.estimate_offset && clip && body_;
   inputs.method = job.method;
   inputs.tempo_bpm = job.tempo_bpm;
   inputs.first_beat_s = job.first_beat_s;
@@ -92,9 +94,9 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   const bool music = !audio->music.empty();
   if (!music) {
     onset_plot_ = {};
-  } else if (onset_plot_.from != audio->generation || onset_plot_.value->offset_s != job.offset_s) {
+  } else if (onset_plot_.from != audio->generation || !(onset_plot_.value->clocks == job.clocks())) {
     onset_plot_ = {
-        std::make_shared<const OnsetPlotData>(onset_plot_data(audio->analysis.onset, job.offset_s)),
+        std::make_shared<const OnsetPlotData>(onset_plot_data(audio->analysis.onset, job.clocks())),
         audio->generation};
   }
   if (speed_plot_.from != motion->generation)
@@ -125,7 +127,7 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   }
 
   double duration = 0.0;
-  if (music) duration = std::max(duration, audio->duration_s - job.offset_s);
+  if (music) duration = std::max(duration, job.clocks().motion_time(audio->duration_s));
   if (clip) duration = std::max(duration, clip->start_time_s + clip->duration_s());
   snapshot->duration_s = duration;
   report(1.0);

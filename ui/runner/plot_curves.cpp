@@ -43,16 +43,16 @@ SpeedPlotData speed_plot_data(const SpeedCurves& speeds) {
   return plot;
 }
 
-OnsetPlotData onset_plot_data(const OnsetFunction& onset, double offset_s) {
+OnsetPlotData onset_plot_data(const OnsetFunction& onset, const TimeMapping& clocks) {
   OnsetPlotData plot;
-  plot.offset_s = offset_s;
+  plot.clocks = clocks;
   const qsizetype n = qsizetype(onset.values.size());
   float peak = 0.0f;
   for (float v : onset.values) peak = std::max(peak, v);
   const double scale = peak > 0 ? 1.0 / peak : 1.0;
   QVector<QCPGraphData> points(n);
   for (qsizetype i = 0; i < n; ++i)
-    points[i] = QCPGraphData(onset.time(int(i)) - offset_s, onset.values[std::size_t(i)] * scale);
+    points[i] = QCPGraphData(clocks.motion_time(onset.time(int(i))), onset.values[std::size_t(i)] * scale);
   plot.curve = container_of(points);
   return plot;
 }

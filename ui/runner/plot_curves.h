@@ -8,6 +8,7 @@
 
 #include <QSharedPointer>
 
+#include "analysis/time_mapping.h"
 #include "audio/audio_analysis.h"
 #include "motion/speed_curves.h"
 
@@ -29,12 +30,12 @@ struct SpeedPlotData {
 
 struct OnsetPlotData {
   // D(t) scaled so that its loudest onset is 1 (it has no physical unit worth an axis), keyed by
-  // motion time: audio time - offset_s.
+  // motion time (clocks.motion_time of its audio time).
   QSharedPointer<QCPGraphDataContainer> curve;
-  double offset_s = 0.0;
+  TimeMapping clocks;
 };
 
 SpeedPlotData speed_plot_data(const SpeedCurves& speeds);
-OnsetPlotData onset_plot_data(const OnsetFunction& onset, double offset_s);
+OnsetPlotData onset_plot_data(const OnsetFunction& onset, const TimeMapping& clocks);
 
 }  // namespace kp::ui

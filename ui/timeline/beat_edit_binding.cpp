@@ -62,7 +62,7 @@ bool BeatEditBinding::beginDrag(int id) {
       grid_.onset = &grid_snapshot_->audio->onset;
       grid_.onset_peak = largest_onset(grid_snapshot_->audio->onset);
     }
-    if (grid_snapshot_->result) grid_.offset_s = grid_snapshot_->result->offset_s;
+    if (grid_snapshot_->result) grid_.clocks = grid_snapshot_->result->clocks();
   }
   grid_.motion_rate = model_->document().frame_rate;
   grid_.motion_start_s = model_->document().motion_start_s;

@@ -25,7 +25,9 @@ BeatSnapTarget snap_beat(const BeatSnapGrid& grid, double time_s, double toleran
   if (d && d->frame_rate > 0 && !d->values.empty()) {
     const int n = int(d->values.size());
     // Frame index of a motion-clock time on the onset function's audio-clock grid.
-    auto frame_of = [&](double t) { return (t + grid.offset_s - d->first_time_s) * d->frame_rate; };
+    auto frame_of = [&](double t) {
+      return (grid.clocks.audio_time(t) - d->first_time_s) * d->frame_rate;
+    };
     const int lo = std::max(1, int(std::ceil(frame_of(time_s - tolerance_s))));
     const int hi = std::min(n - 2, int(std::floor(frame_of(time_s + tolerance_s))));
     int best = -1;
@@ -37,10 +39,10 @@ BeatSnapTarget snap_beat(const BeatSnapGrid& grid, double time_s, double toleran
           (best < 0 || v > d->values[std::size_t(best)]))
         best = i;
     }
-    if (best >= 0) return {d->time(best) - grid.offset_s, BeatSnapKind::OnsetPeak};
+    if (best >= 0) return {grid.clocks.motion_time(d->time(best)), BeatSnapKind::OnsetPeak};
     const long nearest = std::lround(frame_of(time_s));
     if (nearest >= 0 && nearest < n)
-      return {d->time(int(nearest)) - grid.offset_s, BeatSnapKind::Frame};
+      return {grid.clocks.motion_time(d->time(int(nearest))), BeatSnapKind::Frame};
   }
   if (grid.motion_rate > 0) {
     const double f = std::round((time_s - grid.motion_start_s) * grid.motion_rate);

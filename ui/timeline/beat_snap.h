@@ -3,6 +3,7 @@
 // the strongest onset peak (a local maximum of D(t)) within the pointer's reach wins; otherwise
 // the beat lands on the nearest analysis frame, the resolution the beats were found at (the
 // onset function's frames with music, the motion frames without). Shift moves freely.
+#include "analysis/time_mapping.h"
 #include "audio/audio_analysis.h"
 
 namespace kp::ui {
@@ -16,7 +17,7 @@ struct BeatSnapTarget {
 
 struct BeatSnapGrid {
   const OnsetFunction* onset = nullptr;  // null or empty without music
-  double offset_s = 0.0;                 // audio time = motion time + offset
+  TimeMapping clocks;                    // motion clock -> audio clock (the onsets' clock)
   float onset_peak = 0.0f;               // the largest value of D (peaks below a tenth are noise)
   double motion_rate = 0.0;              // motion frames per second (0: unknown)
   double motion_start_s = 0.0;

@@ -36,7 +36,7 @@ void SpectrogramLane::retranslate() {
 
 void SpectrogramLane::setSnapshot(const AnalysisSnapshot& snapshot) {
   pyramid_ = snapshot.spectrogram;
-  offset_s_ = snapshot.result ? snapshot.result->offset_s : 0.0;
+  clocks_ = snapshot.result ? snapshot.result->clocks() : TimeMapping{};
   beats_.setSnapshotBeats(snapshot.result ? snapshot.result->beats.times_s : std::vector<double>{});
   visibleRangeChanged(start_, end_);
 }
@@ -65,8 +65,8 @@ void SpectrogramLane::visibleRangeChanged(double start, double end) {
   const int wanted_rows = std::clamp(r.height(), 16, 512);
   const int rows = log_frequency_ ? wanted_rows : std::min(wanted_rows, pyramid_->bins());
   const auto bins = pyramid_->rows(rows, log_frequency_, kMinimumLogHz);
-  // The pyramid is on the audio clock: audio time = motion time + offset.
-  pyramid_->sample(start + offset_s_, end + offset_s_, columns, bins, cells_);
+  // The pyramid is on the audio clock (analysis/time_mapping.h).
+  pyramid_->sample(clocks_.audio_time(start), clocks_.audio_time(end), columns, bins, cells_);
 
   data->setSize(columns, rows);
   const double column_s = (end - start) / columns;

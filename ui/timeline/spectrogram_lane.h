@@ -10,6 +10,7 @@
 #include <QCoreApplication>
 #include <QSize>
 
+#include "analysis/time_mapping.h"
 #include "timeline/beat_lines.h"
 #include "timeline/timeline_lane.h"
 
@@ -40,7 +41,7 @@ private:
   QCPColorMap* map_;
   BeatLines beats_;
   std::shared_ptr<const SpectrogramPyramid> pyramid_;
-  double offset_s_ = 0.0;
+  TimeMapping clocks_;  // the pyramid is on the audio clock
   bool log_frequency_ = true;
   double start_ = 0.0, end_ = 10.0;
   std::vector<std::uint8_t> cells_;  // reused between redraws

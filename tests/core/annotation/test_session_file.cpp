@@ -63,7 +63,7 @@ TEST(SessionFile, RoundTripWithRelativePathsAndJapaneseNames) {
   const Session s = sample(dir);
   write_session(file.string(), s);
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(file));
-  EXPECT_EQ(j["schema"], "keypose.session/2");
+  EXPECT_EQ(j["schema"], "keypose.session/3");
   EXPECT_EQ(j["inputs"]["music"], "../audio/会津磐梯山.wav");
   EXPECT_EQ(j["inputs"]["motion"], "../mocap/female.c3d");
   const Session back = read_session(file.string());
@@ -108,10 +108,10 @@ TEST(SessionFile, WritesAtomicallyLeavingNoTemporaryFiles) {
 TEST(SessionFile, OtherVersionsAndMalformedFilesGiveOneClearError) {
   const fs::path dir = fresh_dir("errors");
   const fs::path f = dir / "bad.json";
-  write(f, R"({"schema": "keypose.session/3", "inputs": {}})");
+  write(f, R"({"schema": "keypose.session/4", "inputs": {}})");
   EXPECT_EQ(load_error(f), f.string() +
                                " (schema): written by a newer Keypose Studio (schema "
-                               "\"keypose.session/3\"); this version reads \"keypose.session/2\"");
+                               "\"keypose.session/4\"); this version reads \"keypose.session/3\"");
   write(f, R"({"schema": "keypose.session/0"})");
   EXPECT_EQ(load_error(f), f.string() +
                                " (schema): an older session format "
@@ -163,9 +163,10 @@ TEST(SessionFile, VersionOneFilesAreMigratedWithEveryDecisionKept) {
   EXPECT_EQ(s.preset, "");
   EXPECT_FALSE(s.motion_options.up_axis);
   EXPECT_TRUE(s.body_mapping.is_null());
-  // Written back, it is a /2 file that reads the same.
+  EXPECT_EQ(s.drift_ppm, 0.0);
+  // Written back, it is a current file that reads the same.
   write_session(f.string(), s);
-  EXPECT_EQ(nlohmann::json::parse(std::ifstream(f))["schema"], "keypose.session/2");
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(f))["schema"], "keypose.session/3");
   EXPECT_EQ(read_session(f.string()).annotations, s.annotations);
 }
 
@@ -186,6 +187,29 @@ TEST(SessionFile, TombstonesAndMotionImportAreChecked) {
       R"({"schema": "keypose.session/2", "annotations": {"deleted_key_poses": [{"id": 9, "time_s": 2}]}})");
   Session s = read_session(f.string());
   EXPECT_EQ(s.annotations.insert_key_pose({}), 10);
+}
+
+TEST(SessionFile, VersionTwoFilesKeepTheirOffsetAndGainADriftOfZero) {
+  const fs::path dir = fresh_dir("migrate2");
+  const fs::path f = dir / "two.json";
+  write(f, R"({"schema": "keypose.session/2", "inputs": {"offset_s": -1.5},
+               "preset": "builtin:default", "motion_import": {"up_axis": "z"},
+               "annotations": {"key_poses": [{"id": 2, "time_s": 1, "status": "accepted"}],
+                               "deleted_key_poses": [{"id": 7, "time_s": 3}]}})");
+  Session s = read_session(f.string());
+  EXPECT_DOUBLE_EQ(s.offset_s, -1.5);
+  EXPECT_EQ(s.drift_ppm, 0.0);
+  EXPECT_EQ(s.preset, "builtin:default");
+  EXPECT_EQ(s.motion_options.up_axis, "z");
+  EXPECT_EQ(s.annotations.key_pose(2)->status, KeyPoseStatus::Accepted);
+  ASSERT_EQ(s.annotations.deleted_key_poses().size(), 1u);
+  // A drift set and saved comes back; one beyond any recording's is refused.
+  s.drift_ppm = -312.5;
+  write_session(f.string(), s);
+  EXPECT_DOUBLE_EQ(read_session(f.string()).drift_ppm, -312.5);
+  write(f, R"({"schema": "keypose.session/3", "inputs": {"drift_ppm": 5000}})");
+  EXPECT_EQ(load_error(f), f.string() + " (inputs.drift_ppm): a clock drift beyond 1000 ppm is "
+                                        "not a recording's");
 }
 
 TEST(SessionFile, RecoveryMarkerRoundTrips) {
