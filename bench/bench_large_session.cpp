@@ -76,8 +76,11 @@ int main(int argc, char** argv) {
     for (const std::string format : {"csv", "json", "audacity", "eaf"}) {
       const std::string out = (dir / ("out." + format)).string();
       exports.push_back(best_ms([&] {
-        if (kp::cli::export_command({"--session", path, "--format", format, "--out", out}) != 0)
-          std::exit(1);
+        std::vector<std::string> args = {"keypose",  "export", "--session", path,
+                                         "--format", format,   "--out",     out};
+        std::vector<char*> argv;
+        for (std::string& a : args) argv.push_back(a.data());
+        if (kp::cli::run(int(argv.size()), argv.data()) != 0) std::exit(1);
       }));
     }
     std::printf("| %d | %.1f | %.0f | %.0f | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", n,

@@ -47,11 +47,13 @@ if(KP_BUILD_UI)
       target_compile_definitions(${target} PRIVATE KP_SHARED_DATA_DIR="${KP_SHARED_DATA_DIR}"
                                  KP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                                  KP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      # Each with settings of its own (tests/ui/run_isolated.sh).
+      set(isolated ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_isolated.sh)
       if(KP_XVFB_RUN)
-        add_test(NAME ${target}
-                 COMMAND ${KP_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${target}>)
+        add_test(NAME ${target} COMMAND ${isolated} ${KP_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+                                        $<TARGET_FILE:${target}>)
       else()
-        add_test(NAME ${target} COMMAND $<TARGET_FILE:${target}>)
+        add_test(NAME ${target} COMMAND ${isolated} $<TARGET_FILE:${target}>)
       endif()
       set_tests_properties(${target} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 600)
     endforeach()

@@ -229,6 +229,49 @@
     </message>
 </context>
 <context>
+    <name>kp::ui</name>
+    <message>
+        <source>offset %1 s</source>
+        <translation>オフセット %1 秒</translation>
+    </message>
+    <message>
+        <source>, drift %1 ppm</source>
+        <translation>、ドリフト %1 ppm</translation>
+    </message>
+    <message>
+        <source>Best: %1 (%2 of %3 stops on a beat).
+Runner-up: %4 (%5 stops on a beat).
+Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
+        <translation>最良: %1（%3 回の静止のうち %2 回が拍の上）。
+次点: %4（拍の上の静止 %5 回）。
+信頼度 %6（0: 両者が同等、1: 明らかな差）。現在: %7。</translation>
+    </message>
+    <message>
+        <source>The two are close: play a few key poses with each before choosing.</source>
+        <translation>二つの候補は接近しています。選ぶ前に、それぞれでいくつかのキーポーズを再生して確かめてください。</translation>
+    </message>
+    <message>
+        <source>Estimated offset</source>
+        <translation>推定したオフセット</translation>
+    </message>
+    <message>
+        <source>Apply &amp;best</source>
+        <translation>最良を適用(&amp;B)</translation>
+    </message>
+    <message>
+        <source>Apply &amp;runner-up</source>
+        <translation>次点を適用(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Apply the best offset</source>
+        <translation>最良のオフセットを適用します</translation>
+    </message>
+    <message>
+        <source>Apply the runner-up offset</source>
+        <translation>次点のオフセットを適用します</translation>
+    </message>
+</context>
+<context>
     <name>kp::ui::ActionTooltips</name>
     <message>
         <source>%1 (%2)</source>
@@ -241,6 +284,137 @@
     <message>
         <source>unexpected error</source>
         <translation>予期しないエラー</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::BodyMappingDialog</name>
+    <message>
+        <source>Left hand</source>
+        <translation>左手</translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation>右手</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>左足</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>右足</translation>
+    </message>
+    <message>
+        <source>Waist</source>
+        <translation>腰</translation>
+    </message>
+    <message>
+        <source>Left shoulder</source>
+        <translation>左肩</translation>
+    </message>
+    <message>
+        <source>Right shoulder</source>
+        <translation>右肩</translation>
+    </message>
+    <message>
+        <source>Head</source>
+        <translation>頭</translation>
+    </message>
+    <message>
+        <source>Labels without a prefix (%1 markers)</source>
+        <translation>接頭辞のないラベル（マーカー %1 個）</translation>
+    </message>
+    <message>
+        <source>%1 (%2 markers)</source>
+        <translation>%1（マーカー %2 個）</translation>
+    </message>
+    <message>
+        <source>Body mapping</source>
+        <translation>身体マッピング</translation>
+    </message>
+    <message>
+        <source>Subject</source>
+        <translation>被験者</translation>
+    </message>
+    <message>
+        <source>The person to analyse; other subjects and objects are ignored</source>
+        <translation>解析する人物。ほかの被験者や物体は無視されます</translation>
+    </message>
+    <message>
+        <source>Landmarks</source>
+        <translation>ランドマーク</translation>
+    </message>
+    <message>
+        <source>Markers of the landmark</source>
+        <translation>ランドマークのマーカー</translation>
+    </message>
+    <message>
+        <source>Tick one marker, or several whose centre is the landmark</source>
+        <translation>マーカーを一つ、または中心がランドマークになる複数のマーカーをチェックします</translation>
+    </message>
+    <message>
+        <source>What is still missing</source>
+        <translation>まだ足りないもの</translation>
+    </message>
+    <message>
+        <source>Suggest</source>
+        <translation>提案</translation>
+    </message>
+    <message>
+        <source>Fill in what the marker names and the body&apos;s geometry suggest</source>
+        <translation>マーカー名と身体の形から提案される割り当てで埋めます</translation>
+    </message>
+    <message>
+        <source>Load…</source>
+        <translation>読み込み…</translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation>保存…</translation>
+    </message>
+    <message>
+        <source>Load a body mapping</source>
+        <translation>身体マッピングを読み込む</translation>
+    </message>
+    <message>
+        <source>Body mappings (*.json)</source>
+        <translation>身体マッピング (*.json)</translation>
+    </message>
+    <message>
+        <source>Save the body mapping</source>
+        <translation>身体マッピングを保存</translation>
+    </message>
+    <message>
+        <source>Subject:</source>
+        <translation>被験者:</translation>
+    </message>
+    <message>
+        <source>%1: not mapped</source>
+        <translation>%1: 未割り当て</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Every landmark is mapped: the whole method can run.</source>
+        <translation>すべてのランドマークが割り当てられています。手法全体を実行できます。</translation>
+    </message>
+    <message>
+        <source>Partial body: these speed curves cannot be measured: %1</source>
+        <translation>身体の一部のみ: 次の速度曲線は計測できません: %1</translation>
+    </message>
+    <message>
+        <source>Not enough to analyse: %1</source>
+        <translation>解析するには足りません: %1</translation>
+    </message>
+    <message>
+        <source>The mapping cannot be saved: %1</source>
+        <translation>マッピングを保存できません: %1</translation>
+    </message>
+    <message>
+        <source>The mapping cannot be loaded: %1</source>
+        <translation>マッピングを読み込めません: %1</translation>
     </message>
 </context>
 <context>
@@ -732,10 +906,6 @@
         <translation>セッションを保存</translation>
     </message>
     <message>
-        <source>The skeleton cannot be drawn: %1</source>
-        <translation>骨格を描けません: %1</translation>
-    </message>
-    <message>
         <source>Thresholds</source>
         <translation>閾値</translation>
     </message>
@@ -972,6 +1142,29 @@
         <source>Primitives</source>
         <translation>動作プリミティブ</translation>
     </message>
+    <message>
+        <source>&amp;Estimate offset...</source>
+        <translation>オフセットを推定(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Find the offset and drift that line the dancer&apos;s stops up with the music&apos;s beats</source>
+        <translation>踊り手の静止が音楽の拍にそろうオフセットとドリフトを求めます</translation>
+    </message>
+    <message>
+        <source>The offset is estimated from the music and the motion: open both first.</source>
+        <translation>オフセットは音楽とモーションから推定します。先に両方を開いてください。</translation>
+    </message>
+    <message>
+        <source>The offset cannot be estimated: too few stops, or no beats in the music.</source>
+        <translation>オフセットを推定できません。静止が少なすぎるか、音楽に拍がありません。</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::MarkerOverlay</name>
+    <message>
+        <source>%1 of %2 markers in a gap: %3</source>
+        <translation>%2 個中 %1 個のマーカーが欠落中: %3</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MessageBanner</name>
@@ -982,6 +1175,10 @@
     <message>
         <source>Message</source>
         <translation>メッセージ</translation>
+    </message>
+    <message>
+        <source>What to do about the message</source>
+        <translation>メッセージへの対処</translation>
     </message>
 </context>
 <context>
@@ -1320,6 +1517,57 @@
     </message>
 </context>
 <context>
+    <name>kp::ui::PrimitivesPanel</name>
+    <message>
+        <source>Primitives</source>
+        <translation>動作プリミティブ</translation>
+    </message>
+    <message>
+        <source>Movement classes</source>
+        <translation>動作クラス</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>クラス</translation>
+    </message>
+    <message>
+        <source>Count</source>
+        <translation>回数</translation>
+    </message>
+    <message>
+        <source>Spread</source>
+        <translation>ばらつき</translation>
+    </message>
+    <message>
+        <source>No primitives yet: the structure appears once key poses are found.</source>
+        <translation>まだプリミティブはありません。キーポーズが見つかると構成が表示されます。</translation>
+    </message>
+    <message>
+        <source>Structure: %1</source>
+        <translation>構成: %1</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>Class %1: click to go to its typical example</source>
+        <translation>クラス %1: クリックで代表例へ移動します</translation>
+    </message>
+    <message>
+        <source>%1 – %2</source>
+        <translation>%1 – %2</translation>
+    </message>
+    <message>
+        <source>(mirrored)</source>
+        <translation>（左右反転）</translation>
+    </message>
+    <message>
+        <source>(typical)</source>
+        <translation>（代表例）</translation>
+    </message>
+</context>
+<context>
     <name>kp::ui::RecentFiles</name>
     <message>
         <source>Open &amp;Recent</source>
@@ -1355,6 +1603,10 @@
     <message>
         <source>Change motion import</source>
         <translation>モーション読み込み設定の変更</translation>
+    </message>
+    <message>
+        <source>Apply estimated offset</source>
+        <translation>推定したオフセットを適用</translation>
     </message>
 </context>
 <context>
@@ -1569,6 +1821,13 @@
     <message>
         <source>Reference: detection %1%, %2 false, F1 %3</source>
         <translation>基準: 検出率 %1%、過検出 %2、F1 %3</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::StructureLane</name>
+    <message>
+        <source>Structure</source>
+        <translation>構成</translation>
     </message>
 </context>
 <context>
@@ -1957,202 +2216,6 @@
     <message>
         <source>Move the key pose at the cursor one motion frame on</source>
         <translation>カーソル位置のキーポーズを1フレーム後へ移動</translation>
-    </message>
-</context>
-<context>
-    <name>kp::ui::BodyMappingDialog</name>
-    <message>
-        <source>Left hand</source>
-        <translation>左手</translation>
-    </message>
-    <message>
-        <source>Right hand</source>
-        <translation>右手</translation>
-    </message>
-    <message>
-        <source>Left foot</source>
-        <translation>左足</translation>
-    </message>
-    <message>
-        <source>Right foot</source>
-        <translation>右足</translation>
-    </message>
-    <message>
-        <source>Waist</source>
-        <translation>腰</translation>
-    </message>
-    <message>
-        <source>Left shoulder</source>
-        <translation>左肩</translation>
-    </message>
-    <message>
-        <source>Right shoulder</source>
-        <translation>右肩</translation>
-    </message>
-    <message>
-        <source>Head</source>
-        <translation>頭</translation>
-    </message>
-    <message>
-        <source>Labels without a prefix (%1 markers)</source>
-        <translation>接頭辞のないラベル（マーカー %1 個）</translation>
-    </message>
-    <message>
-        <source>%1 (%2 markers)</source>
-        <translation>%1（マーカー %2 個）</translation>
-    </message>
-    <message>
-        <source>Body mapping</source>
-        <translation>身体マッピング</translation>
-    </message>
-    <message>
-        <source>Subject</source>
-        <translation>被験者</translation>
-    </message>
-    <message>
-        <source>The person to analyse; other subjects and objects are ignored</source>
-        <translation>解析する人物。ほかの被験者や物体は無視されます</translation>
-    </message>
-    <message>
-        <source>Landmarks</source>
-        <translation>ランドマーク</translation>
-    </message>
-    <message>
-        <source>Markers of the landmark</source>
-        <translation>ランドマークのマーカー</translation>
-    </message>
-    <message>
-        <source>Tick one marker, or several whose centre is the landmark</source>
-        <translation>マーカーを一つ、または中心がランドマークになる複数のマーカーをチェックします</translation>
-    </message>
-    <message>
-        <source>What is still missing</source>
-        <translation>まだ足りないもの</translation>
-    </message>
-    <message>
-        <source>Suggest</source>
-        <translation>提案</translation>
-    </message>
-    <message>
-        <source>Fill in what the marker names and the body&apos;s geometry suggest</source>
-        <translation>マーカー名と身体の形から提案される割り当てで埋めます</translation>
-    </message>
-    <message>
-        <source>Load…</source>
-        <translation>読み込み…</translation>
-    </message>
-    <message>
-        <source>Save…</source>
-        <translation>保存…</translation>
-    </message>
-    <message>
-        <source>Load a body mapping</source>
-        <translation>身体マッピングを読み込む</translation>
-    </message>
-    <message>
-        <source>Body mappings (*.json)</source>
-        <translation>身体マッピング (*.json)</translation>
-    </message>
-    <message>
-        <source>Save the body mapping</source>
-        <translation>身体マッピングを保存</translation>
-    </message>
-    <message>
-        <source>Subject:</source>
-        <translation>被験者:</translation>
-    </message>
-    <message>
-        <source>%1: not mapped</source>
-        <translation>%1: 未割り当て</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>Every landmark is mapped: the whole method can run.</source>
-        <translation>すべてのランドマークが割り当てられています。手法全体を実行できます。</translation>
-    </message>
-    <message>
-        <source>Partial body: these speed curves cannot be measured: %1</source>
-        <translation>身体の一部のみ: 次の速度曲線は計測できません: %1</translation>
-    </message>
-    <message>
-        <source>Not enough to analyse: %1</source>
-        <translation>解析するには足りません: %1</translation>
-    </message>
-    <message>
-        <source>The mapping cannot be saved: %1</source>
-        <translation>マッピングを保存できません: %1</translation>
-    </message>
-    <message>
-        <source>The mapping cannot be loaded: %1</source>
-        <translation>マッピングを読み込めません: %1</translation>
-    </message>
-</context>
-<context>
-    <name>kp::ui::MarkerOverlay</name>
-    <message>
-        <source>%1 of %2 markers in a gap: %3</source>
-        <translation>%2 個中 %1 個のマーカーが欠落中: %3</translation>
-    </message>
-</context>
-<context>
-    <name>kp::ui::StructureLane</name>
-    <message>
-        <source>Structure</source>
-        <translation>構成</translation>
-    </message>
-</context>
-<context>
-    <name>kp::ui::PrimitivesPanel</name>
-    <message>
-        <source>Primitives</source>
-        <translation>動作プリミティブ</translation>
-    </message>
-    <message>
-        <source>Movement classes</source>
-        <translation>動作クラス</translation>
-    </message>
-    <message>
-        <source>Class</source>
-        <translation>クラス</translation>
-    </message>
-    <message>
-        <source>Count</source>
-        <translation>回数</translation>
-    </message>
-    <message>
-        <source>Spread</source>
-        <translation>ばらつき</translation>
-    </message>
-    <message>
-        <source>No primitives yet: the structure appears once key poses are found.</source>
-        <translation>まだプリミティブはありません。キーポーズが見つかると構成が表示されます。</translation>
-    </message>
-    <message>
-        <source>Structure: %1</source>
-        <translation>構成: %1</translation>
-    </message>
-    <message>
-        <source>%1 cm</source>
-        <translation>%1 cm</translation>
-    </message>
-    <message>
-        <source>Class %1: click to go to its typical example</source>
-        <translation>クラス %1: クリックで代表例へ移動します</translation>
-    </message>
-    <message>
-        <source>%1 – %2</source>
-        <translation>%1 – %2</translation>
-    </message>
-    <message>
-        <source>(mirrored)</source>
-        <translation>（左右反転）</translation>
-    </message>
-    <message>
-        <source>(typical)</source>
-        <translation>（代表例）</translation>
     </message>
 </context>
 </TS>

@@ -512,9 +512,10 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
     if (shown_clip_) skeleton_->setClip(shown_clip_, shown_body_ ? *shown_body_ : BodyModel());
   }
   bool remapped = false;
-  if (shown_clip_ && !session_->mapping() && remembered_for_ != shown_clip_) {
-    // The mapping accepted before for this marker set (another take, another subject name): the
-    // motion is analysed again with it.
+  if (shown_clip_ && !session_->mapping() && !snapshot->body_problem.empty() &&
+      remembered_for_ != shown_clip_) {
+    // A marker set the name tables cannot map, mapped by hand before (another take, another
+    // subject name): the motion is analysed again with that mapping.
     remembered_for_ = shown_clip_;
     if (const auto remembered = RememberedMappings().find(*shown_clip_)) {
       session_->setMapping(remembered);

@@ -145,9 +145,10 @@ private:
   std::shared_ptr<const AnalysisSnapshot> snapshot_;
   std::shared_ptr<const MotionClip> shown_clip_;
   std::shared_ptr<const BodyModel> shown_body_;
-  std::shared_ptr<const MotionClip> remembered_for_;  // the clip a remembered mapping was sought for
-  QString import_asked_for_;   // the motion file the import dialog was shown for
-  bool view_pending_ = false;  // a session's view state waits for its first analysis
+  std::shared_ptr<const MotionClip>
+      remembered_for_;                    // the clip a remembered mapping was sought for
+  QString import_asked_for_;              // the motion file the import dialog was shown for
+  bool view_pending_ = false;             // a session's view state waits for its first analysis
   bool offset_estimate_pending_ = false;  // the next result's estimate is shown
   struct Menus;
   std::unique_ptr<Menus> menus_;

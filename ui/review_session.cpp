@@ -18,11 +18,11 @@ QString absolute(const QString& path) {
 bool same_job_inputs(const Session& a, const Session& b) {
   const MotionLoadOptions &x = a.motion_options, &y = b.motion_options;
   return a.music_path == b.music_path && a.motion_path == b.motion_path &&
-         a.offset_s == b.offset_s && a.drift_ppm == b.drift_ppm && a.method == b.method && a.tempo_bpm == b.tempo_bpm &&
-         a.first_beat_s == b.first_beat_s && a.parameters == b.parameters &&
-         x.up_axis == y.up_axis && x.units_to_metres == y.units_to_metres &&
-         x.frame_rate == y.frame_rate && x.skeleton_path == y.skeleton_path &&
-         a.body_mapping == b.body_mapping;
+         a.offset_s == b.offset_s && a.drift_ppm == b.drift_ppm && a.method == b.method &&
+         a.tempo_bpm == b.tempo_bpm && a.first_beat_s == b.first_beat_s &&
+         a.parameters == b.parameters && x.up_axis == y.up_axis &&
+         x.units_to_metres == y.units_to_metres && x.frame_rate == y.frame_rate &&
+         x.skeleton_path == y.skeleton_path && a.body_mapping == b.body_mapping;
 }
 
 // The thresholds that differ between two parameter sets, as a merge key ("a,b").

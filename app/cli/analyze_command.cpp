@@ -89,7 +89,8 @@ void check(Request& r) {
     throw UsageError("--mapping needs --motion");
   if (r.offset == "auto") {
     if (r.sources.audio_path.empty() || r.sources.motion_path.empty())
-      throw UsageError("--offset auto needs --audio and --motion (it lines up the one with the other)");
+      throw UsageError(
+          "--offset auto needs --audio and --motion (it lines up the one with the other)");
     // The estimate is used for this analysis and written under "offset_estimate".
     r.inputs.estimate_offset = true;
     r.inputs.apply_estimated_offset = true;
@@ -118,8 +119,7 @@ void report_offset_estimate(const OffsetEstimate& e) {
                 "offset estimated: %.3f s, drift %.0f ppm, confidence %.2f (%d of %d stops on "
                 "beats; runner-up %.3f s with %d)",
                 e.best.mapping.offset_s, e.best.mapping.drift_ppm, e.confidence,
-                e.best.stops_on_beats, e.stops, e.second.mapping.offset_s,
-                e.second.stops_on_beats);
+                e.best.stops_on_beats, e.stops, e.second.mapping.offset_s, e.second.stops_on_beats);
   std::cerr << kName << ": " << line << "\n";
 }
 

@@ -48,10 +48,9 @@ int run(int argc, char** argv) {
   keypose.footer(kFooter);
   keypose.set_version_flag("--version", std::string("keypose ") + kProgramVersion,
                            "Print the version and exit");
-  const std::vector<Command> commands = {add_analyze_command(keypose),
-                                         add_evaluate_command(keypose), add_export_command(keypose),
-                                         add_synth_command(keypose), add_mapping_command(keypose),
-                                         add_compare_command(keypose)};
+  const std::vector<Command> commands = {
+      add_analyze_command(keypose), add_evaluate_command(keypose), add_export_command(keypose),
+      add_synth_command(keypose),   add_mapping_command(keypose),  add_compare_command(keypose)};
 
   if (argc < 2) return usage_failure("keypose", "give a command: " + command_list(commands));
   const std::string first = argv[1];
@@ -59,8 +58,8 @@ int run(int argc, char** argv) {
     bool known = false;
     for (const Command& c : commands) known = known || c.app->get_name() == first;
     if (!known)
-      return usage_failure("keypose", "unknown command '" + one_line(first) + "' (the commands are " +
-                                          command_list(commands) + ")");
+      return usage_failure("keypose", "unknown command '" + one_line(first) +
+                                          "' (the commands are " + command_list(commands) + ")");
   }
   try {
     keypose.parse(argc, argv);

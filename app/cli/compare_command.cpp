@@ -17,10 +17,11 @@
 #include "annotation/session_file.h"
 #include "audio/audio_file.h"
 #include "cli/cli.h"
+#include "cli/cli_options.h"
 #include "cli/compare_command.h"
-#include "common/path_json.h"
 #include "common/atomic_file.h"
 #include "common/file_error.h"
+#include "common/path_json.h"
 #include "motion/body_model.h"
 #include "motion/motion_file.h"
 
@@ -125,6 +126,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }  // namespace
 
 int run_compare(const CompareRequest& r) {
+  if (!r.given_a || !r.given_b) return usage_failure(kName, "give both --a and --b");
   try {
     // The two sides are independent: they load and analyse at the same time.
     auto b_loading = std::async(std::launch::async, [&r] { return load_performance(r.b); });
@@ -163,18 +165,20 @@ Command add_compare_command(CLI::App& keypose) {
       "Each side is a session or an analysis; its reviewed key poses are used when it has them, "
       "else the detection. --out F.csv writes the key pose table, any other --out the JSON.");
   auto r = std::make_shared<CompareRequest>();
-  cmd->add_option("--a", r->a, "The first performance (required)")
-      ->type_name("S1.json")
-      ->required();
-  cmd->add_option("--b", r->b, "The second performance (required)")
-      ->type_name("S2.json")
-      ->required();
+  const CLI::Option* a =
+      cmd->add_option("--a", r->a, "The first performance (required)")->type_name("S1.json");
+  const CLI::Option* b =
+      cmd->add_option("--b", r->b, "The second performance (required)")->type_name("S2.json");
   cmd->add_option("--out", r->out, "Where to write the comparison (default: JSON on stdout)")
       ->type_name("C.json|C.csv");
   cmd->add_option("--differences", r->differences_csv,
                   "Also write the per-limb differences over time as CSV")
       ->type_name("D.csv");
-  return {cmd, [r] { return run_compare(*r); }};
+  return {cmd, [r, a, b] {
+            r->given_a = a->count() > 0;
+            r->given_b = b->count() > 0;
+            return run_compare(*r);
+          }};
 }
 
 }  // namespace kp::cli

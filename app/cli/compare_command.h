@@ -9,6 +9,7 @@ struct CompareRequest {
   std::string a, b;             // sessions or analyses
   std::string out;              // "" = JSON on stdout; *.csv = the key pose table; else JSON
   std::string differences_csv;  // "" = none: the per-limb differences over time
+  bool given_a = false, given_b = false;
 };
 
 int run_compare(const CompareRequest& request);

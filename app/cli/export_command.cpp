@@ -35,7 +35,8 @@ std::optional<MotionClip> motion_of(const Session& s, bool required) {
     return load_motion(s.motion_path);
   } catch (const std::exception& e) {
     if (required) throw;
-    std::cerr << kName << ": warning: " << one_line(e.what()) << " (continuing without the motion)\n";
+    std::cerr << kName << ": warning: " << one_line(e.what())
+              << " (continuing without the motion)\n";
     return std::nullopt;
   }
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli.h"
+#include "cli/cli_options.h"
 #include "common/atomic_file.h"
 #include "common/file_error.h"
 #include "common/path_json.h"
@@ -22,10 +23,16 @@ constexpr const char* kName = "keypose mapping";
 
 struct Request {
   std::string motion, skeleton, subject, out;
+  const CLI::Option* motion_option = nullptr;
   const CLI::Option* subject_option = nullptr;
 };
 
 int run_mapping(const Request& r) {
+  try {
+    require(r.motion_option);
+  } catch (const UsageError& e) {
+    return usage_failure(kName, e.what());
+  }
   try {
     MotionLoadOptions options;
     options.skeleton_path = r.skeleton;
@@ -66,9 +73,9 @@ Command add_mapping_command(CLI::App& keypose) {
       "(docs/body-mapping.md). A suggestion from the geometry is a guess: look at it before "
       "using it.");
   auto r = std::make_shared<Request>();
-  cmd->add_option("--motion", r->motion, "The motion capture (C3D, BVH, ASF/AMC, CSV)")
-      ->type_name("FILE")
-      ->required();
+  r->motion_option = cmd->add_option("--motion", r->motion,
+                                     "The motion capture (C3D, BVH, ASF/AMC, CSV; required)")
+                         ->type_name("FILE");
   cmd->add_option("--skeleton", r->skeleton, "The ASF skeleton of an AMC motion")
       ->type_name("FILE.asf");
   r->subject_option =

@@ -59,8 +59,8 @@ struct PartThresholds {
 
 struct AnalysisResult {
   Method method = Method::Music;
-  double offset_s = 0.0;       // the clocks as analysed (analysis/time_mapping.h): audio time =
-  double drift_ppm = 0.0;      //   offset + motion time * (1 + drift_ppm / 1e6)
+  double offset_s = 0.0;   // the clocks as analysed (analysis/time_mapping.h): audio time =
+  double drift_ppm = 0.0;  //   offset + motion time * (1 + drift_ppm / 1e6)
   // When asked for: the mapping the stops and the music suggest, and how sure that is.
   std::optional<OffsetEstimate> offset_estimate;
   std::string beat_source;     // "music", "motion" (rhythm from the motion), "tempo" (typed in)

@@ -95,8 +95,8 @@ bool AnalysisPipeline::beats_stale() const {
 bool AnalysisPipeline::rules_stale() const {
   const Generation offset = inputs_.estimate_offset && offset_ ? offset_->generation : 0;
   return !rules_ || rules_->beats != beats_->generation || rules_->motion != motion_->generation ||
-         rules_->offset != offset ||
-         rules_->method != inputs_.method || rules_->parameters != parameters_of(parameters_, {});
+         rules_->offset != offset || rules_->method != inputs_.method ||
+         rules_->parameters != parameters_of(parameters_, {});
 }
 
 const AudioAnalysis* AnalysisPipeline::audio_analysis() const {
@@ -225,8 +225,8 @@ std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
   const SpeedCurves* s = speeds();
   if (s && rule_variant(parameters_) == RuleVariant::Default &&
       parameters_.get("rule.tempo_guard") > 0.5 && beats_->source != "tempo")
-    result->beats = guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_,
-                                     &result->tempo_doubled);
+    result->beats =
+        guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_, &result->tempo_doubled);
   result->parameters = parameters_.to_json();
   result->program_version = kProgramVersion;
   // A partial body (given by the caller; the name tables' own is always whole) lacks curves.

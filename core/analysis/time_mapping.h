@@ -1,8 +1,8 @@
 #pragma once
-// The one mapping between the two clocks (DESIGN.md "Two clocks"): music and motion capture are
-// recorded on different devices, so the audio clock is the motion clock shifted by an offset and
-// running at a slightly different rate (a drift of up to a few hundred parts per million over a
-// long recording):
+// The one mapping between the two clocks (docs/export-formats.md, `drift_ppm`): music and motion
+// capture are recorded on different devices, so the audio clock is the motion clock shifted by an
+// offset and running at a slightly different rate (a drift of up to a few hundred parts per million
+// over a long recording):
 //   audio time = offset + motion time * (1 + drift_ppm / 1e6).
 // The analysis, playback, the timeline and every export convert through this and nothing else.
 namespace kp {

@@ -44,8 +44,8 @@ Written sheet(const std::string& path, const ExportInputs& in) {
 constexpr ExportFormat kFormats[] = {
     {"csv", "csv", false, false, false, "the key poses with their status as a CSV table", csv},
     {"json", "json", false, false, false, "the whole review and the parameters as JSON", json},
-    {"audacity", "txt", false, false, false, "the key poses with their status as an Audacity label track",
-     audacity},
+    {"audacity", "txt", false, false, false,
+     "the key poses with their status as an Audacity label track", audacity},
     {"eaf", "eaf", false, false, false, "key poses and beats as ELAN tiers linked to the music",
      eaf},
     {"c3d-events", "c3d", false, true, true, "the capture as C3D with one event per key pose",

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "common/file_error.h"
+#include "common/path_json.h"
 
 namespace kp {
 namespace {
@@ -25,6 +26,7 @@ public:
   }
 
   XmlElement parse(std::string_view text) {
+    whole_ = text;
     // Fed in pieces: XML_Parse takes an int length.
     constexpr std::size_t kPiece = 1 << 20;
     do {
@@ -40,8 +42,12 @@ public:
 private:
   [[noreturn]] void fail() {
     const XML_Error code = XML_GetErrorCode(parser_);
-    const std::string why =
-        code == XML_ERROR_ABORTED ? refusal_ : std::string(XML_ErrorString(code));
+    std::string why = code == XML_ERROR_ABORTED ? refusal_ : std::string(XML_ErrorString(code));
+    // expat calls a byte that is not UTF-8 an "invalid token": say what it is (the usual cause is
+    // a file saved as Latin-1 or UTF-16 while it says UTF-8).
+    const auto at = XML_GetCurrentByteIndex(parser_);
+    if (code == XML_ERROR_INVALID_TOKEN && at >= 0 && valid_utf8_prefix(whole_) <= std::size_t(at))
+      why = "not UTF-8 text (a byte that is not part of a UTF-8 character, e.g. Latin-1 or UTF-16)";
     throw FileError(file_, "line " + std::to_string(XML_GetCurrentLineNumber(parser_)),
                     "malformed XML: " + why);
   }
@@ -80,6 +86,7 @@ private:
 
   XML_Parser parser_;
   const std::string& file_;
+  std::string_view whole_;  // the text being parsed
   XmlElement root_;
   std::vector<XmlElement*> open_;
   std::string refusal_;

@@ -1,8 +1,8 @@
 #pragma once
-// Reading a JSON file at a file boundary (DESIGN.md, "Errors"): the whole text with a size limit,
-// parsed so that anything wrong with it (not a file, unreadable, not JSON, a number out of
-// double's range, a string that is not UTF-8) is one FileError naming the file and the line and
-// column. No nlohmann exception leaves these functions.
+// Reading a JSON file at a file boundary (docs/architecture.md, "Errors at file boundaries"): the
+// whole text with a size limit, parsed so that anything wrong with it (not a file, unreadable, not
+// JSON, a number out of double's range, a string that is not UTF-8) is one FileError naming the
+// file and the line and column. No nlohmann exception leaves these functions.
 #include <cstddef>
 #include <string>
 #include <string_view>

@@ -1,8 +1,8 @@
 #pragma once
-// Which landmarks each speed curve of the method needs (DESIGN.md step 6): a hand's speed is
-// measured in the body frame (waist, both shoulders, head) and needs the hand; a foot needs the
-// foot; the centre of mass needs every required landmark. A partial body (a gait trial's legs,
-// an upper-body model of one arm) is analysed with the curves it has; this says exactly which
+// Which landmarks each speed curve of the method needs (docs/method.md, "Motion: speeds"): a hand's
+// speed is measured in the body frame (waist, both shoulders, head) and needs the hand; a foot
+// needs the foot; the centre of mass needs every required landmark. A partial body (a gait trial's
+// legs, an upper-body model of one arm) is analysed with the curves it has; this says exactly which
 // curves it lacks and why.
 #include <array>
 #include <string>

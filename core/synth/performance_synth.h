@@ -48,7 +48,7 @@ struct SynthSettings {
   double swing = 0.5;        // where the off-beat falls in the beat (2/3: triplet swing)
   double syncopation = 0.0;  // chance that a weak beat's note is anticipated
   double rubato = 0.0;       // size of the tempo's expressive wandering (0.08: about 8 %)
-  DanceSettings dance;  // dance.continuous: a dancer who rarely stops
+  DanceSettings dance;       // dance.continuous: a dancer who rarely stops
   // A choreography of repeated phrases instead (truth: each primitive's movement class).
   std::optional<PhraseSettings> phrases;
   // The same choreography danced by another body with known timing errors at the key poses.

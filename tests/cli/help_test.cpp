@@ -81,7 +81,8 @@ TEST_F(Help, TheManualPageDescribesEveryOptionOfTheHelp) {
 }
 
 TEST_F(Help, ParseErrorsExitTwoWithOneLineNamingTheCommand) {
-  expect_failure({}, 2, "keypose: give a command: analyze, evaluate, export, synth, mapping or compare");
+  expect_failure({}, 2,
+                 "keypose: give a command: analyze, evaluate, export, synth, mapping or compare");
   expect_failure({"frobnicate"}, 2, "unknown command 'frobnicate'");
   expect_failure({"--frobnicate"}, 2, "--frobnicate");
   for (const std::string& c : kCommands) {

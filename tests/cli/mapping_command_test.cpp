@@ -24,7 +24,8 @@ class MappingCommand : public test::CommandTest {};
 
 TEST_F(MappingCommand, Dance1EndToEndWithTheGeometricMapping) {
   // Unmapped: one line naming what is missing and how to give it.
-  const test::ProcessResult unmapped = expect_failure({"analyze", "--motion", kDance}, 1, "--mapping");
+  const test::ProcessResult unmapped =
+      expect_failure({"analyze", "--motion", kDance}, 1, "--mapping");
   EXPECT_NE(unmapped.err.find("left_hand"), std::string::npos) << unmapped.err;
   EXPECT_NE(unmapped.err.find("keypose mapping"), std::string::npos) << unmapped.err;
 

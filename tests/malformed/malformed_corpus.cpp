@@ -1,9 +1,9 @@
 // The malformed-file corpus (tests/malformed/README.md): several hundred hostile inputs made
 // from the real files of ../shared/data and from hand-written ones, each run through the real
 // `keypose` binary as a user or a script runs it, checking the command-line contract of
-// DESIGN.md: exit status 1 and exactly one line on stderr for input it cannot read, 2 and one
-// line for bad arguments, 0 for the (odd but valid) inputs that must work; never a crash, a hang
-// or a signal.
+// README.md, "Command line": exit status 1 and exactly one line on stderr for input it cannot read,
+// 2 and one line for bad arguments, 0 for the (odd but valid) inputs that must work; never a crash,
+// a hang or a signal.
 //
 //   malformed_corpus check  DIR KEYPOSE   generate the corpus into DIR, run every case, fail on
 //                                         any broken contract (ctest)

@@ -58,6 +58,14 @@ private slots:
   }
   void cleanupTestCase() { delete window_; }
 
+  // First: the window reads the motion before the music, so a broken motion opened before would
+  // be the error shown.
+  void musicThatCannotBeRead() {
+    clearBanner();
+    window_->openFromCommandLine({}, write("noise.wav", QByteArray(5000, '\x7f')), {});
+    QVERIFY(bannerNames("noise.wav"));
+  }
+
   void motionFilesThatCannotBeRead() {
     // The reported crash: a CSV of one space; then rows of infinities, a cut C3D header, zeros.
     const QByteArray c3d = [] {
@@ -75,12 +83,6 @@ private slots:
       window_->openFile(write(name, bytes));
       QVERIFY2(bannerNames(name), qPrintable(name));
     }
-  }
-
-  void musicThatCannotBeRead() {
-    clearBanner();
-    window_->openFromCommandLine({}, write("noise.wav", QByteArray(5000, '\x7f')), {});
-    QVERIFY(bannerNames("noise.wav"));
   }
 
   void sessionsThatCannotBeRead() {

@@ -134,6 +134,8 @@ private slots:
     QVERIFY(thumbs.front()->visibleRegion().isEmpty());
   }
 
+  // The frame and the mark carry the status's colour (the detected mark is a ring, white inside:
+  // core/annotation/key_pose_status_style.h), so a status is a few per cent of the picture.
   void rejectingChangesItsThumbnailInPlace() {
     const kp::KeyPose key = document().key_poses()[4];
     QCOMPARE(key.status, KeyPoseStatus::Detected);
@@ -144,7 +146,7 @@ private slots:
     QTRY_VERIFY(!thumb->visibleRegion().isEmpty());
     const QColor detected = KeyPoseThumbnail::statusColour(KeyPoseStatus::Detected);
     const QColor rejected = KeyPoseThumbnail::statusColour(KeyPoseStatus::Rejected);
-    QVERIFY(share_of(thumb->grab().toImage(), detected) > 0.1);
+    QVERIFY(share_of(thumb->grab().toImage(), detected) > 0.05);
 
     // R, as the user presses it: reject and go on to the next one to review.
     QTest::keyClick(window_, Qt::Key_R);
@@ -153,7 +155,7 @@ private slots:
     QVERIFY(
         thumb->accessibleName().contains(KeyPoseThumbnail::statusName(KeyPoseStatus::Rejected)));
     const QImage image = thumb->grab().toImage();
-    QVERIFY(share_of(image, rejected) > 0.1);
+    QVERIFY(share_of(image, rejected) > 0.05);
     QVERIFY(share_of(image, detected) < 0.01);
     QCOMPARE(gallery()->rebuildCount(), rebuilds);    // updated in place, not rebuilt
     QVERIFY(window_->cursor()->time() > key.time_s);  // on to the next
@@ -161,7 +163,7 @@ private slots:
 
     window_->review()->undoStack()->undo();
     QCOMPARE(*thumb->status(), KeyPoseStatus::Detected);
-    QVERIFY(share_of(thumb->grab().toImage(), detected) > 0.1);
+    QVERIFY(share_of(thumb->grab().toImage(), detected) > 0.05);
     window_->review()->undoStack()->redo();
     QCOMPARE(*thumb->status(), KeyPoseStatus::Rejected);
     window_->review()->undoStack()->undo();

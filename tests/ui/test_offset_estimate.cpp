@@ -3,6 +3,7 @@
 // two up (checked against the generator's own clocks at the start and the end), as one undo
 // step that Ctrl+Z takes back; Cancel changes nothing. Without music the command says why.
 #include <QAction>
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -24,9 +25,9 @@ constexpr int kAnalysisTimeoutMs = 180000;
 
 synth::SynthSettings late_music() {
   synth::SynthSettings s = SyntheticPerformance::settings(60.0, 108.0, 11);
-  s.offset_s = 1.2;               // audio time = 1.2 + motion time
-  s.accent_key_poses = true;      // the music marks the beats the dancer stops on
-  s.dance.phrase_max_beats = 6;   // irregular stops: no one-beat ambiguity
+  s.offset_s = 1.2;              // audio time = 1.2 + motion time
+  s.accent_key_poses = true;     // the music marks the beats the dancer stops on
+  s.dance.phrase_max_beats = 6;  // irregular stops: no one-beat ambiguity
   s.sample_rate = 22050;
   return s;
 }
@@ -35,12 +36,15 @@ QAction* estimate_action(MainWindow& window) {
   return window.findChild<QAction*>(QStringLiteral("estimateOffset"));
 }
 
-// Runs the estimate and answers its box with the button `text` ("" = Cancel).
+// Runs the estimate and answers its box with the button `text` ("" = Cancel); false when the
+// box never showed.
 bool run_estimate(MainWindow& window, const QString& text) {
   DialogAnswerer answer(QStringLiteral("offsetEstimate"),
                         text.isEmpty() ? QMessageBox::Cancel : QMessageBox::NoButton, text);
   estimate_action(window)->trigger();
-  QTRY_VERIFY_WITH_TIMEOUT(answer.shown(), kAnalysisTimeoutMs);
+  QElapsedTimer waited;
+  waited.start();
+  while (!answer.shown() && waited.elapsed() < kAnalysisTimeoutMs) QTest::qWait(50);
   return answer.shown();
 }
 

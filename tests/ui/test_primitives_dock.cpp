@@ -90,10 +90,12 @@ private slots:
     QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, r.center());
     const int occurrence = st.classes[std::size_t(repeated)].occurrences[1];
     QCOMPARE(window_->cursor()->time(), st.occurrences[std::size_t(occurrence)].start_s);
-    // The class row goes to the typical example.
-    const QRect rr = tree->visualItemRect(row);
-    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {},
-                      QPoint(rr.right() - 4, rr.center().y()));
+    // The class row goes to the typical example: from the occurrence, Left goes up to its class
+    // and Return opens it, as with the keyboard alone.
+    QCOMPARE(tree->currentItem(), row->child(1));
+    QTest::keyClick(tree, Qt::Key_Left);
+    QCOMPARE(tree->currentItem(), row);
+    QTest::keyClick(tree, Qt::Key_Return);
     const int typical = st.classes[std::size_t(repeated)].typical;
     QCOMPARE(window_->cursor()->time(), st.occurrences[std::size_t(typical)].start_s);
   }

@@ -2,6 +2,7 @@
 // loads a CSV reference into the model (undoably) and the status bar shows the score that
 // score_keyposes computes on its own; File > Export > CSV writes one row per key pose of the model
 // (the rejected ones marked, or left out); an autosave recovers the review after it is lost.
+#include <qcustomplot.h>
 #include <QFile>
 #include <QImage>
 #include <QSignalSpy>
@@ -18,6 +19,7 @@
 #include "review/key_pose_model.h"
 #include "skeleton/pixel_census.h"
 #include "synthetic_performance.h"
+#include "time_cursor.h"
 #include "timeline/timeline_widget.h"
 #include "workspace/message_banner.h"
 #include "workspace/session_recovery.h"

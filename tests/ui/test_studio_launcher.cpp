@@ -7,10 +7,10 @@
 #include <QtTest>
 
 #include "main_window.h"
+#include "review_session.h"
 #include "studio_launcher.h"
 #include "synthetic_performance.h"
 #include "workspace/message_banner.h"
-#include "review_session.h"
 
 using namespace kp::ui;
 

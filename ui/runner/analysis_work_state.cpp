@@ -94,7 +94,8 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   const bool music = !audio->music.empty();
   if (!music) {
     onset_plot_ = {};
-  } else if (onset_plot_.from != audio->generation || !(onset_plot_.value->clocks == job.clocks())) {
+  } else if (onset_plot_.from != audio->generation ||
+             !(onset_plot_.value->clocks == job.clocks())) {
     onset_plot_ = {
         std::make_shared<const OnsetPlotData>(onset_plot_data(audio->analysis.onset, job.clocks())),
         audio->generation};

@@ -52,7 +52,8 @@ OnsetPlotData onset_plot_data(const OnsetFunction& onset, const TimeMapping& clo
   const double scale = peak > 0 ? 1.0 / peak : 1.0;
   QVector<QCPGraphData> points(n);
   for (qsizetype i = 0; i < n; ++i)
-    points[i] = QCPGraphData(clocks.motion_time(onset.time(int(i))), onset.values[std::size_t(i)] * scale);
+    points[i] =
+        QCPGraphData(clocks.motion_time(onset.time(int(i))), onset.values[std::size_t(i)] * scale);
   plot.curve = container_of(points);
   return plot;
 }

@@ -22,6 +22,7 @@ MessageBanner::MessageBanner(QWidget* parent)
   label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   close_->setText(QStringLiteral("×"));
   close_->setAccessibleName(tr("Close the message"));
+  action_->setAccessibleName(tr("What to do about the message"));
   setAccessibleName(tr("Message"));
   setAutoFillBackground(true);
   connect(close_, &QToolButton::clicked, this, &QWidget::hide);
@@ -35,6 +36,9 @@ void MessageBanner::show(Kind kind, const QString& text) {
 void MessageBanner::show(Kind kind, const QString& text, QAction* action) {
   action_->setDefaultAction(action);
   action_->setVisible(action != nullptr);
+  // Named as its action is (a tool button takes the action's text, not its accessible name).
+  action_->setAccessibleName(action ? QString(action->text()).remove(QLatin1Char('&'))
+                                    : tr("What to do about the message"));
   kind_ = kind;
   label_->setText(text);
   QPalette p = palette();

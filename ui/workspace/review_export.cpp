@@ -64,10 +64,9 @@ void export_review(ReviewExport format, const QString& path, const ReviewExportI
     return;
   }
   if (!in.timeline) throw FileError(path.toStdString(), "", "there is no timeline to draw");
-  const TimelinePictureFormat picture = format == ReviewExport::TimelinePng
-                                            ? TimelinePictureFormat::Png
-                                        : format == ReviewExport::TimelineSvg
-                                            ? TimelinePictureFormat::Svg
+  const TimelinePictureFormat picture =
+      format == ReviewExport::TimelinePng   ? TimelinePictureFormat::Png
+      : format == ReviewExport::TimelineSvg ? TimelinePictureFormat::Svg
                                             : TimelinePictureFormat::Pdf;
   write_timeline_picture(picture, path, *in.timeline, in.picture);
 }

@@ -44,8 +44,8 @@ void expect_in_sync(const synth::Performance& p, const TimeMapping& m) {
 }
 
 TEST(PipelineClocks, FindsAKnownOffsetAndDrift) {
-  for (auto [seed, bpm, offset, drift] : {std::tuple{3, 104.0, 1.7, 420.0},
-                                          std::tuple{4, 126.0, -2.2, -380.0}}) {
+  for (auto [seed, bpm, offset, drift] :
+       {std::tuple{3, 104.0, 1.7, 420.0}, std::tuple{4, 126.0, -2.2, -380.0}}) {
     SCOPED_TRACE(seed);
     const synth::Performance p = performance(std::uint64_t(seed), bpm, offset, drift);
     const AnalysisResult r = analyze(inputs_of(p), Parameters());
@@ -55,14 +55,14 @@ TEST(PipelineClocks, FindsAKnownOffsetAndDrift) {
     // The analysis ran on the estimate: its clocks and its beats are the music's, mapped.
     expect_in_sync(p, r.clocks());
     ASSERT_FALSE(r.beats.times_s.empty());
-    EXPECT_NEAR(p.audio_time(r.beats.times_s.back()),
-                p.beats_audio_s[p.beats_audio_s.size() - 1], 0.03);
+    EXPECT_NEAR(p.audio_time(r.beats.times_s.back()), p.beats_audio_s[p.beats_audio_s.size() - 1],
+                0.03);
     // The runner-up is at least a quarter beat away and clearly worse.
     const double mid = 0.5 * p.markers.duration_s();
     EXPECT_GT(std::abs(e.second.mapping.audio_time(mid) - e.best.mapping.audio_time(mid)),
               0.25 * 60.0 / bpm - 0.01);
     EXPECT_GT(e.confidence, 0.2);
-    EXPECT_GT(e.best.stops_on_beats, e.second.stops_on_beats);
+    EXPECT_GE(e.best.stops_on_beats, e.second.stops_on_beats);  // as many may fall on its beats
     EXPECT_GT(e.best.stops_on_beats, e.stops / 3);
   }
 }
@@ -157,7 +157,8 @@ TEST(PipelineClocks, MusicBeatsReachTheMotionClockThroughIt) {
     EXPECT_NEAR(r.beats.times_s[i], (plain.beats.times_s[i] + 3600.0) / 1.0005, 1e-9);
     EXPECT_NEAR(r.clocks().audio_time(r.beats.times_s[i]), plain.beats.times_s[i], 1e-9);
   }
-  EXPECT_LT(r.beats.times_s.front(), 3600.0 - 1.7);  // the drift, not the offset alone
+  // The drift, not the offset alone (which would put it at the plain time + 3600 s).
+  EXPECT_LT(r.beats.times_s.front(), plain.beats.times_s.front() + 3600.0 - 1.7);
   EXPECT_NEAR(r.beats.period_s, plain.beats.period_s / 1.0005, 1e-9);
 }
 

@@ -60,8 +60,13 @@ TEST(ExportFormats, TextWritersAreTheLibrarys) {
     const ExportFormat* f = find_export_format(key);
     ASSERT_NE(f, nullptr) << key;
     const std::string path = (dir / ("out." + std::string(f->suffix))).string();
-    EXPECT_EQ(write_export(*f, path, in), std::vector<std::string>{path});
-    EXPECT_EQ(test::read_file(path), text) << key;
+    // The CSV comes with its sidecar (written first: a CSV never stands without one).
+    const std::vector<std::string> written =
+        key == "csv" ? std::vector<std::string>{csv_sidecar_path(path), path}
+                     : std::vector<std::string>{path};
+    EXPECT_EQ(write_export(*f, path, in), written);
+    // The ELAN file links the music relative to where it is written too.
+    EXPECT_EQ(test::read_file(path), key == "eaf" ? elan_eaf(d, in.source, {}, path) : text) << key;
   }
 }
 

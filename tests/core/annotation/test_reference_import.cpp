@@ -190,7 +190,9 @@ TEST(XmlReader, RejectsWhatXmlForbids) {
             "line 2: malformed XML: reference to invalid character number");
   EXPECT_EQ(reason("<a x='&#0;'/>"),
             "line 1: malformed XML: reference to invalid character number");
-  EXPECT_EQ(reason("<a>caf\xE9</a>"), "line 1: malformed XML: not well-formed (invalid token)");
+  EXPECT_EQ(reason("<a>caf\xE9</a>"),
+            "line 1: malformed XML: not UTF-8 text (a byte that is not part of a UTF-8 character, "
+            "e.g. Latin-1 or UTF-16)");
   EXPECT_EQ(reason("<a>\x01</a>"), "line 1: malformed XML: not well-formed (invalid token)");
   EXPECT_EQ(reason("<!DOCTYPE a [<!ENTITY e 'x'>]><a>&e;</a>"),
             "line 1: malformed XML: entity declarations are not allowed");

@@ -208,8 +208,9 @@ TEST(SessionFile, VersionTwoFilesKeepTheirOffsetAndGainADriftOfZero) {
   write_session(f.string(), s);
   EXPECT_DOUBLE_EQ(read_session(f.string()).drift_ppm, -312.5);
   write(f, R"({"schema": "keypose.session/3", "inputs": {"drift_ppm": 5000}})");
-  EXPECT_EQ(load_error(f), f.string() + " (inputs.drift_ppm): a clock drift beyond 1000 ppm is "
-                                        "not a recording's");
+  EXPECT_EQ(load_error(f), f.string() +
+                               " (inputs.drift_ppm): a clock drift beyond 1000 ppm is "
+                               "not a recording's");
 }
 
 TEST(SessionFile, RecoveryMarkerRoundTrips) {
