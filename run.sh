@@ -11,7 +11,7 @@ kp_build build
 # A keypose sub-command (or --version/--help) runs the command-line tool; anything else opens
 # the application with those arguments.
 case "${1:-}" in
-  analyze|evaluate|export|synth|--version|--help|-h) exec build/bin/keypose "$@" ;;
+  analyze|evaluate|export|synth|mapping|compare|batch|--version|--help|-h) exec build/bin/keypose "$@" ;;
 esac
 
 demo=build/demo/demo-session.json

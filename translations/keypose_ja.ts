@@ -229,49 +229,6 @@
     </message>
 </context>
 <context>
-    <name>kp::ui</name>
-    <message>
-        <source>offset %1 s</source>
-        <translation>オフセット %1 秒</translation>
-    </message>
-    <message>
-        <source>, drift %1 ppm</source>
-        <translation>、ドリフト %1 ppm</translation>
-    </message>
-    <message>
-        <source>Best: %1 (%2 of %3 stops on a beat).
-Runner-up: %4 (%5 stops on a beat).
-Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
-        <translation>最良: %1（%3 回の静止のうち %2 回が拍の上）。
-次点: %4（拍の上の静止 %5 回）。
-信頼度 %6（0: 両者が同等、1: 明らかな差）。現在: %7。</translation>
-    </message>
-    <message>
-        <source>The two are close: play a few key poses with each before choosing.</source>
-        <translation>二つの候補は接近しています。選ぶ前に、それぞれでいくつかのキーポーズを再生して確かめてください。</translation>
-    </message>
-    <message>
-        <source>Estimated offset</source>
-        <translation>推定したオフセット</translation>
-    </message>
-    <message>
-        <source>Apply &amp;best</source>
-        <translation>最良を適用(&amp;B)</translation>
-    </message>
-    <message>
-        <source>Apply &amp;runner-up</source>
-        <translation>次点を適用(&amp;R)</translation>
-    </message>
-    <message>
-        <source>Apply the best offset</source>
-        <translation>最良のオフセットを適用します</translation>
-    </message>
-    <message>
-        <source>Apply the runner-up offset</source>
-        <translation>次点のオフセットを適用します</translation>
-    </message>
-</context>
-<context>
     <name>kp::ui::ActionTooltips</name>
     <message>
         <source>%1 (%2)</source>
@@ -798,10 +755,6 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <translation>音楽を開く(&amp;M)...</translation>
     </message>
     <message>
-        <source>Open m&amp;otion...</source>
-        <translation>モーションを開く(&amp;O)...</translation>
-    </message>
-    <message>
         <source>&amp;Open session...</source>
         <translation>セッションを開く(&amp;O)...</translation>
     </message>
@@ -1158,6 +1111,34 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <source>The offset cannot be estimated: too few stops, or no beats in the music.</source>
         <translation>オフセットを推定できません。静止が少なすぎるか、音楽に拍がありません。</translation>
     </message>
+    <message>
+        <source>&amp;Tap tempo</source>
+        <translation>テンポをタップ(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Tap along with the beat while the music plays (T): after a pause of two seconds the beats are laid out at the tapped tempo</source>
+        <translation>音楽の再生中に拍に合わせてタップします (T)。2 秒止めると、タップしたテンポで拍を並べ直します</translation>
+    </message>
+    <message>
+        <source>Tap along while the music plays (Space plays).</source>
+        <translation>音楽の再生中にタップしてください(Space で再生)。</translation>
+    </message>
+    <message>
+        <source>Tap %1</source>
+        <translation>タップ %1</translation>
+    </message>
+    <message>
+        <source>Tap at least four beats, evenly, to give a tempo.</source>
+        <translation>テンポを決めるには、少なくとも 4 拍を均等にタップしてください。</translation>
+    </message>
+    <message>
+        <source>Tapped tempo: %1 BPM from %2 taps</source>
+        <translation>タップしたテンポ: %1 BPM(%2 回のタップから)</translation>
+    </message>
+    <message>
+        <source>Open mo&amp;tion...</source>
+        <translation>モーションを開く(&amp;T)...</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MarkerOverlay</name>
@@ -1292,6 +1273,49 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
     <message>
         <source>Offset 10 ms more</source>
         <translation>ずれを 10 ミリ秒増やす</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::OffsetEstimateDialog</name>
+    <message>
+        <source>offset %1 s</source>
+        <translation>オフセット %1 秒</translation>
+    </message>
+    <message>
+        <source>, drift %1 ppm</source>
+        <translation>、ドリフト %1 ppm</translation>
+    </message>
+    <message>
+        <source>Best: %1 (%2 of %3 stops on a beat).
+Runner-up: %4 (%5 stops on a beat).
+Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
+        <translation>最良: %1（%3 回の静止のうち %2 回が拍の上）。
+次点: %4（拍の上の静止 %5 回）。
+信頼度 %6（0: 両者が同等、1: 明らかな差）。現在: %7。</translation>
+    </message>
+    <message>
+        <source>The two are close: play a few key poses with each before choosing.</source>
+        <translation>二つの候補は接近しています。選ぶ前に、それぞれでいくつかのキーポーズを再生して確かめてください。</translation>
+    </message>
+    <message>
+        <source>Estimated offset</source>
+        <translation>推定したオフセット</translation>
+    </message>
+    <message>
+        <source>Apply &amp;best</source>
+        <translation>最良を適用(&amp;B)</translation>
+    </message>
+    <message>
+        <source>Apply &amp;runner-up</source>
+        <translation>次点を適用(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Apply the best offset</source>
+        <translation>最良のオフセットを適用します</translation>
+    </message>
+    <message>
+        <source>Apply the runner-up offset</source>
+        <translation>次点のオフセットを適用します</translation>
     </message>
 </context>
 <context>
@@ -1821,6 +1845,58 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
     <message>
         <source>Reference: detection %1%, %2 false, F1 %3</source>
         <translation>基準: 検出率 %1%、過検出 %2、F1 %3</translation>
+    </message>
+    <message>
+        <source>Fix</source>
+        <translation>修正</translation>
+    </message>
+    <message>
+        <source>Fix the tempo</source>
+        <translation>テンポを修正</translation>
+    </message>
+    <message>
+        <source>Correct the tempo: twice or half as fast, 3:2 or 2:3 (the beats are laid out again from the first one), or back to the detected tempo. T taps the tempo while playing.</source>
+        <translation>テンポを修正します: 2 倍、半分、3:2、2:3(拍は最初の拍から並べ直します)、または検出したテンポに戻します。再生中は T でテンポをタップできます。</translation>
+    </message>
+    <message>
+        <source>Twice as fast (×2)</source>
+        <translation>2 倍の速さ(×2)</translation>
+    </message>
+    <message>
+        <source>Half as fast (×½)</source>
+        <translation>半分の速さ(×½)</translation>
+    </message>
+    <message>
+        <source>Three beats for two (×3/2)</source>
+        <translation>2 拍を 3 拍に(×3/2)</translation>
+    </message>
+    <message>
+        <source>Two beats for three (×2/3)</source>
+        <translation>3 拍を 2 拍に(×2/3)</translation>
+    </message>
+    <message>
+        <source>The detected tempo</source>
+        <translation>検出したテンポ</translation>
+    </message>
+    <message>
+        <source>from the music</source>
+        <translation>音楽から</translation>
+    </message>
+    <message>
+        <source>from the motion</source>
+        <translation>動きから</translation>
+    </message>
+    <message>
+        <source>tapped</source>
+        <translation>タップ</translation>
+    </message>
+    <message>
+        <source>typed in</source>
+        <translation>入力値</translation>
+    </message>
+    <message>
+        <source>Tempo: %1 BPM (beat %2 s, %3)</source>
+        <translation>テンポ: %1 BPM(1 拍 %2 秒、%3)</translation>
     </message>
 </context>
 <context>

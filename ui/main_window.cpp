@@ -12,13 +12,16 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
+#include <QScreen>
 #include <QSignalBlocker>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
 #include "action_tooltips.h"
+#include "analysis/tap_tempo.h"
 #include "annotation/reference_import.h"
 #include "key_reference_dialog.h"
 #include "motion/body_model.h"
@@ -120,6 +123,7 @@ struct MainWindow::Menus {
   QAction* rerun = nullptr;
   QAction* cancel = nullptr;
   QAction* estimate_offset = nullptr;
+  QAction* tap_tempo = nullptr;
   QAction* motion_only = nullptr;
   QAction* keys = nullptr;
   QAction* about = nullptr;
@@ -208,6 +212,15 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(runner_, &AnalysisRunner::cancelled, status_, &StatusSummary::hideProgress);
   connect(status_, &StatusSummary::cancelRequested, runner_, &AnalysisRunner::cancel);
+  connect(status_, &StatusSummary::tempoFactorRequested, this, &MainWindow::setTempoFactor);
+  connect(status_, &StatusSummary::detectedTempoRequested, this, [this] {
+    tempo_tapped_ = false;
+    session_->setTempoPrior(std::nullopt, std::nullopt);
+  });
+  tap_timer_ = new QTimer(this);
+  tap_timer_->setSingleShot(true);
+  tap_timer_->setInterval(2000);
+  connect(tap_timer_, &QTimer::timeout, this, &MainWindow::finishTaps);
   connect(session_, &ReviewSession::analysisNeeded, this, &MainWindow::requestAnalysis);
   connect(session_, &ReviewSession::musicChanged, transport_, &Transport::setMusic);
   connect(session_, &ReviewSession::clocksChanged, transport_, &Transport::setClocks);
@@ -243,7 +256,10 @@ MainWindow::MainWindow(QWidget* parent)
   focus_guard_ = new ShortcutFocusGuard(timeline_, this);
   retranslate();
   add_shortcuts_to_tooltips(this);
-  resize(1400, 900);
+  // 1400 x 900, or what the screen has room for (a large text or scale factor).
+  QSize size(1400, 900);
+  if (const QScreen* s = screen()) size = size.boundedTo(s->availableGeometry().size());
+  resize(size);
 }
 
 MainWindow::~MainWindow() = default;
@@ -298,6 +314,10 @@ void MainWindow::buildMenus() {
   m.playback->addActions(actions_->transportActions());
   m.playback->addSeparator();
   m.playback->addActions(actions_->offsetActions());
+  m.playback->addSeparator();
+  m.tap_tempo = m.playback->addAction(QString(), this, &MainWindow::tapTempo);
+  m.tap_tempo->setObjectName(QStringLiteral("tapTempo"));
+  m.tap_tempo->setShortcut(Qt::Key_T);
   m.review = menuBar()->addMenu(QString());
   m.review->addActions(actions_->reviewActions());
 
@@ -343,7 +363,7 @@ void MainWindow::retranslate() {
   showSessionTitle();
   m.file->setTitle(tr("&File"));
   m.open_music->setText(tr("Open &music..."));
-  m.open_motion->setText(tr("Open m&otion..."));
+  m.open_motion->setText(tr("Open mo&tion..."));
   m.body_mapping->setText(tr("&Body mapping..."));
   m.body_mapping->setStatusTip(
       tr("Say which markers are the hands, feet, waist, shoulders and head"));
@@ -371,6 +391,10 @@ void MainWindow::retranslate() {
   m.rerun->setText(tr("&Run analysis again"));
   m.cancel->setText(tr("&Cancel analysis"));
   m.estimate_offset->setText(tr("&Estimate offset..."));
+  m.tap_tempo->setText(tr("&Tap tempo"));
+  m.tap_tempo->setToolTip(
+      tr("Tap along with the beat while the music plays (T): after a pause of "
+         "two seconds the beats are laid out at the tapped tempo"));
   m.estimate_offset->setToolTip(
       tr("Find the offset and drift that line the dancer's stops up with the music's beats"));
   m.motion_only->setText(tr("&Motion only (baseline)"));
@@ -468,6 +492,42 @@ void MainWindow::requestAnalysis() {
   runner_->request(session_->job());
 }
 
+void MainWindow::setTempoFactor(double factor) {
+  if (!snapshot_ || !snapshot_->result || snapshot_->result->beats.bpm <= 0) return;
+  const BeatTrack& beats = snapshot_->result->beats;
+  // The grid keeps the beat nearest the cursor, the one the master is looking at.
+  const double now = cursor_->time();
+  double anchor = beats.times_s.empty() ? now : beats.times_s.front();
+  for (const double t : beats.times_s)
+    if (std::abs(t - now) < std::abs(anchor - now)) anchor = t;
+  tempo_tapped_ = false;
+  session_->setTempoPrior(beats.bpm * factor, anchor);
+}
+
+void MainWindow::tapTempo() {
+  if (!transport_->playing()) {
+    statusBar()->showMessage(tr("Tap along while the music plays (Space plays)."), 5000);
+    return;
+  }
+  taps_.push_back(cursor_->time());
+  statusBar()->showMessage(tr("Tap %1").arg(taps_.size()), 2500);
+  tap_timer_->start();  // the taps end with a pause
+}
+
+void MainWindow::finishTaps() {
+  std::vector<double> taps = std::exchange(taps_, {});
+  const std::optional<TapTempo> tempo = tempo_from_taps(std::move(taps));
+  if (!tempo) {
+    statusBar()->showMessage(tr("Tap at least four beats, evenly, to give a tempo."), 5000);
+    return;
+  }
+  tempo_tapped_ = true;
+  session_->setTempoPrior(tempo->bpm, tempo->first_beat_s);
+  statusBar()->showMessage(
+      tr("Tapped tempo: %1 BPM from %2 taps").arg(tempo->bpm, 0, 'f', 1).arg(tempo->taps_used),
+      5000);
+}
+
 void MainWindow::estimateOffset() {
   if (session_->musicPath().isEmpty() || session_->motionPath().isEmpty()) {
     showError(tr("The offset is estimated from the music and the motion: open both first."));
@@ -486,7 +546,7 @@ void MainWindow::showOffsetEstimate(const OffsetEstimate& estimate) {
     return;
   }
   if (property("noDialogs").toBool()) return;
-  if (const auto chosen = ask_offset_estimate(this, estimate, session_->clocks()))
+  if (const auto chosen = OffsetEstimateDialog::ask(this, estimate, session_->clocks()))
     session_->setClocks(*chosen);
 }
 
@@ -534,7 +594,9 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
     showMissingRuleInputs(*snapshot->result);
   if (snapshot->result) {
     const BeatTrack& beats = snapshot->result->beats;
-    status_->setTempo(beats.bpm, beats.period_s);
+    status_->setTempo(beats.bpm, beats.period_s,
+                      QString::fromStdString(snapshot->result->beat_source),
+                      tempo_tapped_ && session_->job().tempo_bpm.has_value());
     status_->setBeatCount(int(review_->document().beats().size()));
   }
   status_->setKeyPoseCounts(review_->keyPoseCount(), review_->reviewedCount());

@@ -6,6 +6,7 @@
 // no session state of its own. Its session-file flows (open, save, recovery) are in
 // main_window_session.cpp.
 #include <memory>
+#include <vector>
 
 #include <QMainWindow>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "workspace/review_export.h"
 
 class QDockWidget;
+class QTimer;
 class QMenu;
 
 namespace kp::ui {
@@ -96,6 +98,10 @@ private:
   void requestAnalysis();
   // Analysis > Estimate offset: one run that also estimates the clocks; the answer is asked.
   void estimateOffset();
+  // The tempo button's corrections and T (tap tempo): a tempo prior, one undo step each.
+  void setTempoFactor(double factor);
+  void tapTempo();
+  void finishTaps();
   void showOffsetEstimate(const OffsetEstimate& estimate);
   void showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot);
   void showError(const QString& text);
@@ -150,6 +156,9 @@ private:
   QString import_asked_for_;              // the motion file the import dialog was shown for
   bool view_pending_ = false;             // a session's view state waits for its first analysis
   bool offset_estimate_pending_ = false;  // the next result's estimate is shown
+  std::vector<double> taps_;              // motion times of the taps so far
+  QTimer* tap_timer_ = nullptr;           // the pause that ends the taps
+  bool tempo_tapped_ = false;             // the tempo prior came from taps
   struct Menus;
   std::unique_ptr<Menus> menus_;
 };

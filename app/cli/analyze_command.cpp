@@ -1,27 +1,18 @@
 // `keypose analyze` (README.md, "Command line"): music and/or motion in, the
 // keypose.analysis/1 JSON out (stdout, or atomically to --out).
 #include <charconv>
-#include <cstdio>
-#include <filesystem>
-#include <future>
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/analysis_json.h"
 #include "analysis/pipeline.h"
-#include "audio/audio_file.h"
+#include "cli/analysis_run.h"
 #include "cli/cli.h"
 #include "cli/cli_options.h"
 #include "common/atomic_file.h"
-#include "common/file_error.h"
 #include "common/path_json.h"
-#include "motion/body_mapping.h"
-#include "motion/body_model.h"
-#include "motion/motion_file.h"
-#include "motion/rule_inputs.h"
 
 namespace kp::cli {
 namespace {
@@ -40,28 +31,6 @@ ProgressCallback stderr_progress() {
       std::cerr << kName << ": " << tenth * 10 << "%\n";
     }
   };
-}
-
-// The --params file: the thresholds, and optionally "mapping", a body mapping file's path
-// relative to the --params file (what --mapping gives, which wins).
-Parameters read_parameters(const std::string& path, std::string& mapping_path) {
-  nlohmann::json j = read_json_file(path);
-  if (j.is_object() && j.contains("mapping")) {
-    const nlohmann::json m = j["mapping"];
-    j.erase("mapping");
-    if (!m.is_string()) throw FileError(path, "mapping", "expected the path of a mapping file");
-    if (mapping_path.empty()) {
-      const std::filesystem::path given(m.get<std::string>());
-      mapping_path = given.is_absolute()
-                         ? given.string()
-                         : (std::filesystem::path(path).parent_path() / given).string();
-    }
-  }
-  try {
-    return Parameters::from_json(j);
-  } catch (const std::invalid_argument& e) {
-    throw FileError(path, "", e.what());
-  }
 }
 
 struct Request {
@@ -107,43 +76,6 @@ void check(Request& r) {
   if (r.inputs.first_beat_s && !r.inputs.tempo_bpm) throw UsageError("--first-beat needs --tempo");
 }
 
-// One line on stderr for --offset auto: what was found and how sure it is, or that nothing was.
-void report_offset_estimate(const OffsetEstimate& e) {
-  char line[256];
-  if (!e.found) {
-    std::cerr << kName << ": warning: the offset could not be estimated (too few stops or beats); "
-              << "the analysis used offset 0\n";
-    return;
-  }
-  std::snprintf(line, sizeof line,
-                "offset estimated: %.3f s, drift %.0f ppm, confidence %.2f (%d of %d stops on "
-                "beats; runner-up %.3f s with %d)",
-                e.best.mapping.offset_s, e.best.mapping.drift_ppm, e.confidence,
-                e.best.stops_on_beats, e.stops, e.second.mapping.offset_s, e.second.stops_on_beats);
-  std::cerr << kName << ": " << line << "\n";
-}
-
-// The body the analysis measures: the mapping file's, else the name tables' best match. A partial
-// body is analysed (the result lists the curves it cannot measure); FileError when nothing can be.
-BodyModel body_of(const MotionClip& clip, const Request& r) {
-  std::optional<BodyMapping> mapping;
-  if (!r.mapping_path.empty()) mapping = read_body_mapping(r.mapping_path);
-  try {
-    return body_for_analysis(clip, mapping ? &*mapping : nullptr);
-  } catch (const BodyModelError& e) {
-    if (mapping)
-      throw FileError(r.mapping_path, "",
-                      "leaves " + landmark_list(e.missing()) +
-                          " unmapped, so no speed curve of the method can be measured");
-    throw FileError(r.sources.motion_path, "",
-                    "cannot find " + landmark_list(e.missing()) +
-                        " among its marker labels: give --mapping MAP.json (keypose mapping "
-                        "--motion FILE suggests one)");
-  } catch (const std::invalid_argument& e) {  // a label the capture does not have
-    throw FileError(r.mapping_path, "", e.what());
-  }
-}
-
 int run_analyze(Request& r) {
   try {
     check(r);
@@ -151,38 +83,14 @@ int run_analyze(Request& r) {
     return usage_failure(kName, e.what());
   }
   try {
-    if (!r.params_path.empty()) r.parameters = read_parameters(r.params_path, r.mapping_path);
-    // The two files load at the same time (they are independent, and both are large).
-    std::future<std::shared_ptr<MotionClip>> motion;
-    if (!r.sources.motion_path.empty()) {
-      motion = std::async(std::launch::async, [&r] {
-        MotionLoadOptions options;
-        options.skeleton_path = r.skeleton;
-        return std::make_shared<MotionClip>(load_motion(r.sources.motion_path, options));
-      });
-    }
-    double duration = 0.0;
-    if (!r.sources.audio_path.empty()) {
-      auto audio = std::make_shared<AudioBuffer>(load_audio(r.sources.audio_path));
-      duration = audio->duration_s();
-      r.inputs.audio = std::move(audio);
-    }
-    if (motion.valid()) {
-      auto clip = motion.get();
-      if (clip->frame_count < 2)
-        throw FileError(r.sources.motion_path, "", "has fewer than two frames");
-      r.inputs.body = std::make_shared<BodyModel>(body_of(*clip, r));
-      duration = std::max(duration, clip->duration_s());
-      r.inputs.motion = std::move(clip);
-    }
-    const ProgressCallback progress =
-        duration > kProgressAfterSeconds ? stderr_progress() : ProgressCallback{};
-    const AnalysisResult result = analyze(r.inputs, r.parameters, progress);
-    if (result.offset_estimate) report_offset_estimate(*result.offset_estimate);
-    if (const std::string missing = missing_rule_inputs_text(result.missing_rule_inputs);
-        !missing.empty())
-      std::cerr << kName << ": warning: part of the body is missing, so these speed curves are "
-                << "not measured: " << missing << "\n";
+    if (!r.params_path.empty()) r.parameters = read_parameters_file(r.params_path, r.mapping_path);
+    const AnalysisFiles files{r.sources.audio_path, r.sources.motion_path, r.skeleton,
+                              r.mapping_path};
+    const AnalysisRun run = analyse_files(files, r.inputs, r.parameters, [](double duration) {
+      return duration > kProgressAfterSeconds ? stderr_progress() : ProgressCallback{};
+    });
+    const AnalysisResult& result = run.result;
+    for (const std::string& note : run.notes) std::cerr << kName << ": " << note << "\n";
     const std::string text = json_text(analysis_to_json(result, r.sources)) + "\n";
     if (r.out.empty())
       std::cout << text << std::flush;

@@ -50,7 +50,8 @@ int run(int argc, char** argv) {
                            "Print the version and exit");
   const std::vector<Command> commands = {
       add_analyze_command(keypose), add_evaluate_command(keypose), add_export_command(keypose),
-      add_synth_command(keypose),   add_mapping_command(keypose),  add_compare_command(keypose)};
+      add_synth_command(keypose),   add_mapping_command(keypose),  add_compare_command(keypose),
+      add_batch_command(keypose)};
 
   if (argc < 2) return usage_failure("keypose", "give a command: " + command_list(commands));
   const std::string first = argv[1];

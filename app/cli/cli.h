@@ -36,5 +36,6 @@ Command add_export_command(CLI::App& keypose);
 Command add_synth_command(CLI::App& keypose);
 Command add_mapping_command(CLI::App& keypose);
 Command add_compare_command(CLI::App& keypose);
+Command add_batch_command(CLI::App& keypose);
 
 }  // namespace kp::cli

@@ -73,6 +73,9 @@ public:
   void set_spectrogram_consumer(SpectrogramConsumer consumer) {
     spectrogram_consumer_ = std::move(consumer);
   }
+  // Forgets the audio stage, so that the next run makes it again (and feeds the consumer): for a
+  // caller that lost what it was building from the spectrogram (cancelled half-way).
+  void discard_audio_stage() { audio_.reset(); }
 
   // Runs the stale stages and returns the result. Thread-compatible: one thread at a time. When
   // cancelled, or when a stage throws, the results published before stay as they were.

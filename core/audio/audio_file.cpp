@@ -109,4 +109,10 @@ void write_wav(const std::string& path, const AudioBuffer& audio) {
   });
 }
 
+const std::vector<std::string>& music_file_extensions() {
+  static const std::vector<std::string> extensions = {".wav", ".flac", ".ogg", ".oga", ".mp3",
+                                                      ".aif", ".aiff", ".au",  ".opus"};
+  return extensions;
+}
+
 }  // namespace kp

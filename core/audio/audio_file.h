@@ -2,6 +2,7 @@
 // Reading any format libsndfile decodes (WAV, FLAC, OGG/Vorbis, MP3, AIFF, ...), mixed to mono,
 // and writing 16-bit PCM WAV (the synthesizer and tests use it).
 #include <string>
+#include <vector>
 
 #include "audio/audio_buffer.h"
 
@@ -9,6 +10,10 @@ namespace kp {
 
 // Throws FileError when the file cannot be opened or decoded, is empty or has an absurd rate.
 AudioBuffer load_audio(const std::string& path);
+
+// The music file extensions libsndfile decodes (".wav", ".flac", ...), lower case: the file
+// dialogs, the studio's file routing and `keypose batch` read this one list.
+const std::vector<std::string>& music_file_extensions();
 
 // Writes atomically (temporary file, then rename). Throws FileError on failure.
 void write_wav(const std::string& path, const AudioBuffer& audio);

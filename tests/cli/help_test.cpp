@@ -23,8 +23,8 @@ protected:
   }
 };
 
-const std::vector<std::string> kCommands = {"analyze", "evaluate", "export",
-                                            "synth",   "mapping",  "compare"};
+const std::vector<std::string> kCommands = {"analyze", "evaluate", "export", "synth",
+                                            "mapping", "compare",  "batch"};
 
 TEST_F(Help, TopLevelListsEveryCommand) {
   for (const char* flag : {"--help", "-h"}) {
@@ -48,6 +48,9 @@ TEST_F(Help, EveryCommandDescribesItsOptions) {
         "--params", "--out", "--mapping"}},
       {"mapping", {"--motion", "--skeleton", "--subject", "--out"}},
       {"compare", {"--a", "--b", "--out", "--differences"}},
+      {"batch",
+       {"--in", "--manifest", "--out", "--jobs", "--params", "--offset", "--force", "--shard",
+        "--merge-summaries"}},
       {"evaluate", {"--analysis", "--reference", "--tolerance", "--json"}},
       {"export", {"--session", "--analysis", "--format", "--out", "--lang", "c3d-events"}},
       {"synth", {"--out", "--seed", "--duration", "--bpm", "--fps", "--drift", "--set"}}};
@@ -81,8 +84,9 @@ TEST_F(Help, TheManualPageDescribesEveryOptionOfTheHelp) {
 }
 
 TEST_F(Help, ParseErrorsExitTwoWithOneLineNamingTheCommand) {
-  expect_failure({}, 2,
-                 "keypose: give a command: analyze, evaluate, export, synth, mapping or compare");
+  expect_failure(
+      {}, 2,
+      "keypose: give a command: analyze, evaluate, export, synth, mapping, compare or batch");
   expect_failure({"frobnicate"}, 2, "unknown command 'frobnicate'");
   expect_failure({"--frobnicate"}, 2, "--frobnicate");
   for (const std::string& c : kCommands) {

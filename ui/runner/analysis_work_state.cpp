@@ -83,14 +83,27 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
     throw;
   }
   pipeline_.set_spectrogram_consumer({});
+  // The pyramid belongs to the audio stage just made, even when what followed was cancelled.
+  if (fresh_pyramid && pipeline_.audio_stage())
+    pyramid_ = {std::move(fresh_pyramid), pipeline_.audio_stage()->generation};
+  if (const auto made = pipeline_.audio_stage();
+      made && !made->music.empty() && pyramid_.from != made->generation && !remaking_pyramid_) {
+    // Its pyramid was cancelled half-way while the stage itself finished: without this, the
+    // spectrogram lane would stay empty for as long as the music is unchanged. Made again now
+    // (the new run feeds a fresh pyramid), unless this job is cancelled too.
+    pipeline_.discard_audio_stage();
+    if (stopped(cancel)) return nullptr;
+    remaking_pyramid_ = true;  // once: music too short for a spectrogram has no pyramid at all
+    auto snapshot = run(job, generation, progress, cancel);
+    remaking_pyramid_ = false;
+    return snapshot;
+  }
   if (stopped(cancel)) return nullptr;
 
   const auto audio = pipeline_.audio_stage();
   const auto motion = pipeline_.motion_stage();
   const auto rules = pipeline_.rule_stage();
   if (!audio || !motion || !rules) return nullptr;  // only when cancelled
-
-  if (pyramid_.from != audio->generation) pyramid_ = {std::move(fresh_pyramid), audio->generation};
   const bool music = !audio->music.empty();
   if (!music) {
     onset_plot_ = {};

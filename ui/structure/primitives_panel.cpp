@@ -91,7 +91,11 @@ PrimitivesPanel::PrimitivesPanel(TimeCursor* cursor, QWidget* parent)
   tree_->setColumnCount(3);
   tree_->setIconSize(kThumbnail);
   tree_->setRootIsDecorated(true);
-  tree_->header()->setStretchLastSection(true);
+  // The count and the spread always in view; the class and its occurrences take the rest.
+  tree_->header()->setStretchLastSection(false);
+  tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  tree_->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
   layout->addWidget(summary_);
   layout->addWidget(tree_, 1);
   connect(tree_, &QTreeWidget::itemClicked, this,
@@ -151,7 +155,6 @@ void PrimitivesPanel::rebuild() {
       child->setData(0, kOccurrenceRole, i);
     }
   }
-  tree_->resizeColumnToContents(0);
 }
 
 void PrimitivesPanel::activate(QTreeWidgetItem* item) {

@@ -18,6 +18,8 @@ public:
   SpeedLane(QCustomPlot* plot, QCPAxisRect* rect, Part part);
 
   int stretch() const override { return 9; }
+  // Four of them: at a large text size they give up height first (two ticks still fit).
+  double minimumTextLines() const override { return 2.6; }
   void setSnapshot(const AnalysisSnapshot& snapshot) override;
   void retranslate() override;
 

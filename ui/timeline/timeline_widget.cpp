@@ -3,6 +3,8 @@
 #include <qcustomplot.h>
 #include <QEvent>
 #include <QScrollArea>
+#include <QScrollBar>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "time_cursor.h"
@@ -246,6 +248,11 @@ void TimelineWidget::changeEvent(QEvent* event) {
 
 void TimelineWidget::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
+  // When the lanes scroll (a large text size in a low window), the review lanes at the bottom
+  // stay in view: the key poses, the reference and the time axis are what the master works on.
+  QTimer::singleShot(0, this, [this] {
+    scroll_->verticalScrollBar()->setValue(scroll_->verticalScrollBar()->maximum());
+  });
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 

@@ -107,8 +107,11 @@ BodyMappingDialog::BodyMappingDialog(std::shared_ptr<const MotionClip> clip,
   lists->addWidget(new QLabel(tr("Subject:"), this));
   lists->addWidget(subjects_);
   auto* pick = new QHBoxLayout;
-  pick->addWidget(landmarks_, 1);
-  pick->addWidget(markers_, 1);
+  // A landmark's line lists its markers ("Left foot: LHEE + LTOE + ..."): it wraps, never scrolls.
+  landmarks_->setWordWrap(true);
+  landmarks_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  pick->addWidget(landmarks_, 3);
+  pick->addWidget(markers_, 2);
   lists->addLayout(pick, 1);
   lists->addWidget(validation_);
   auto* row = new QHBoxLayout;
@@ -234,6 +237,7 @@ void BodyMappingDialog::validate() {
     item->setText(labels.empty()
                       ? tr("%1: not mapped").arg(landmark_text(l))
                       : tr("%1: %2").arg(landmark_text(l), names.join(QStringLiteral(" + "))));
+    item->setToolTip(item->text());
   }
   QString text;
   if (clip_) {

@@ -2,13 +2,16 @@
 
 #include <QFileInfo>
 
+#include "audio/audio_file.h"
 #include "motion/motion_file.h"
 
 namespace kp::ui {
 
 QStringList music_patterns() {
-  // What libsndfile decodes (audio/audio_file.h).
-  return {"*.wav", "*.flac", "*.ogg", "*.oga", "*.mp3", "*.aif", "*.aiff", "*.au", "*.opus"};
+  QStringList out;
+  for (const std::string& ext : kp::music_file_extensions())
+    out << QStringLiteral("*") + QString::fromStdString(ext);
+  return out;
 }
 
 QStringList motion_patterns() {

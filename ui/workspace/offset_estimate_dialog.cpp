@@ -1,43 +1,35 @@
 #include "workspace/offset_estimate_dialog.h"
 
-#include <QCoreApplication>
 #include <QMessageBox>
 #include <QPushButton>
 
 namespace kp::ui {
-namespace {
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("kp::ui::OffsetEstimateDialog", text);
-}
-
-QString mapping_text(const TimeMapping& m) {
+QString OffsetEstimateDialog::mappingText(const TimeMapping& m) {
   QString text = tr("offset %1 s").arg(m.offset_s, 0, 'f', 3);
   if (m.drift_ppm != 0.0) text += tr(", drift %1 ppm").arg(m.drift_ppm, 0, 'f', 0);
   return text;
 }
 
-}  // namespace
-
-QString offset_estimate_text(const OffsetEstimate& e, const TimeMapping& current) {
+QString OffsetEstimateDialog::text(const OffsetEstimate& e, const TimeMapping& current) {
   QString text = tr("Best: %1 (%2 of %3 stops on a beat).\nRunner-up: %4 (%5 stops on a beat).\n"
                     "Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.")
-                     .arg(mapping_text(e.best.mapping))
+                     .arg(mappingText(e.best.mapping))
                      .arg(e.best.stops_on_beats)
                      .arg(e.stops)
-                     .arg(mapping_text(e.second.mapping))
+                     .arg(mappingText(e.second.mapping))
                      .arg(e.second.stops_on_beats)
                      .arg(e.confidence, 0, 'f', 2)
-                     .arg(mapping_text(current));
+                     .arg(mappingText(current));
   // A dancer who stops on every beat at a steady tempo looks the same one beat later.
   if (e.confidence < 0.25)
     text += "\n" + tr("The two are close: play a few key poses with each before choosing.");
   return text;
 }
 
-std::optional<TimeMapping> ask_offset_estimate(QWidget* parent, const OffsetEstimate& e,
-                                               const TimeMapping& current) {
-  QMessageBox box(QMessageBox::Question, tr("Estimated offset"), offset_estimate_text(e, current),
+std::optional<TimeMapping> OffsetEstimateDialog::ask(QWidget* parent, const OffsetEstimate& e,
+                                                     const TimeMapping& current) {
+  QMessageBox box(QMessageBox::Question, tr("Estimated offset"), text(e, current),
                   QMessageBox::NoButton, parent);
   box.setObjectName(QStringLiteral("offsetEstimate"));
   QPushButton* best = box.addButton(tr("Apply &best"), QMessageBox::AcceptRole);

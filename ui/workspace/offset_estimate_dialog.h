@@ -5,6 +5,7 @@
 // clocks as they are. Applying is one undo step (ReviewSession::setClocks).
 #include <optional>
 
+#include <QCoreApplication>
 #include <QString>
 
 #include "analysis/offset_estimate.h"
@@ -13,11 +14,17 @@ class QWidget;
 
 namespace kp::ui {
 
-// The message for `estimate` (the box's text), given the clocks now in use.
-QString offset_estimate_text(const OffsetEstimate& estimate, const TimeMapping& current);
+class OffsetEstimateDialog {
+  Q_DECLARE_TR_FUNCTIONS(kp::ui::OffsetEstimateDialog)
+public:
+  // The message for `estimate` (the box's text), given the clocks now in use.
+  static QString text(const OffsetEstimate& estimate, const TimeMapping& current);
+  // Asks (a modal box, object name "offsetEstimate"); the mapping chosen, or none.
+  static std::optional<TimeMapping> ask(QWidget* parent, const OffsetEstimate& estimate,
+                                        const TimeMapping& current);
 
-// Asks (a modal box, object name "offsetEstimate"); the mapping chosen, or none.
-std::optional<TimeMapping> ask_offset_estimate(QWidget* parent, const OffsetEstimate& estimate,
-                                               const TimeMapping& current);
+private:
+  static QString mappingText(const TimeMapping& mapping);
+};
 
 }  // namespace kp::ui

@@ -3,6 +3,7 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QProgressBar>
 #include <QToolButton>
 
@@ -11,6 +12,7 @@ namespace kp::ui {
 StatusSummary::StatusSummary(QWidget* parent)
     : QWidget(parent),
       tempo_(new QLabel(this)),
+      fix_tempo_(new QToolButton(this)),
       beats_(new QLabel(this)),
       key_poses_(new QLabel(this)),
       score_(new QLabel(this)),
@@ -22,6 +24,18 @@ StatusSummary::StatusSummary(QWidget* parent)
   layout->addWidget(progress_);
   layout->addWidget(cancel_);
   layout->addWidget(tempo_);
+  layout->addWidget(fix_tempo_);
+  // The usual mistakes of a beat tracker, each one click away (the re-run is one undo step).
+  auto* menu = new QMenu(fix_tempo_);
+  for (const double factor : {2.0, 0.5, 1.5, 2.0 / 3.0})
+    connect(menu->addAction(QString()), &QAction::triggered, this,
+            [this, factor] { emit tempoFactorRequested(factor); });
+  menu->addSeparator();
+  connect(menu->addAction(QString()), &QAction::triggered, this,
+          &StatusSummary::detectedTempoRequested);
+  fix_tempo_->setMenu(menu);
+  fix_tempo_->setPopupMode(QToolButton::InstantPopup);
+  fix_tempo_->setEnabled(false);
   layout->addWidget(beats_);
   layout->addWidget(key_poses_);
   layout->addWidget(score_);
@@ -41,6 +55,18 @@ void StatusSummary::retranslate() {
   cancel_->setAccessibleName(tr("Cancel the analysis"));
   cancel_->setToolTip(tr("Stop the analysis that is running"));
   tempo_->setAccessibleName(tr("Tempo"));
+  fix_tempo_->setText(tr("Fix"));
+  fix_tempo_->setAccessibleName(tr("Fix the tempo"));
+  fix_tempo_->setToolTip(
+      tr("Correct the tempo: twice or half as fast, 3:2 or 2:3 (the beats are "
+         "laid out again from the first one), or back to the detected tempo. "
+         "T taps the tempo while playing."));
+  const QList<QAction*> fixes = fix_tempo_->menu()->actions();
+  fixes[0]->setText(tr("Twice as fast (×2)"));
+  fixes[1]->setText(tr("Half as fast (×½)"));
+  fixes[2]->setText(tr("Three beats for two (×3/2)"));
+  fixes[3]->setText(tr("Two beats for three (×2/3)"));
+  fixes[5]->setText(tr("The detected tempo"));
   beats_->setAccessibleName(tr("Beat count"));
   key_poses_->setAccessibleName(tr("Key poses reviewed"));
   tempo_->setText(tempoText());
@@ -55,7 +81,19 @@ void StatusSummary::retranslate() {
 
 QString StatusSummary::tempoText() const {
   if (bpm_ <= 0) return tr("Tempo: —");
-  return tr("Tempo: %1 BPM (beat %2 s)").arg(bpm_, 0, 'f', 1).arg(period_s_, 0, 'f', 3);
+  QString from;
+  if (source_ == QLatin1String("music"))
+    from = tr("from the music");
+  else if (source_ == QLatin1String("motion"))
+    from = tr("from the motion");
+  else if (source_ == QLatin1String("tempo"))
+    from = tapped_ ? tr("tapped") : tr("typed in");
+  if (from.isEmpty())
+    return tr("Tempo: %1 BPM (beat %2 s)").arg(bpm_, 0, 'f', 1).arg(period_s_, 0, 'f', 3);
+  return tr("Tempo: %1 BPM (beat %2 s, %3)")
+      .arg(bpm_, 0, 'f', 1)
+      .arg(period_s_, 0, 'f', 3)
+      .arg(from);
 }
 QString StatusSummary::beatText() const {
   return tr("%n beat(s)", "", beat_count_);
@@ -78,9 +116,12 @@ void StatusSummary::setReferenceScore(std::optional<KeyPoseScore> score) {
   score_->setVisible(score_value_.has_value());
 }
 
-void StatusSummary::setTempo(double bpm, double period_s) {
+void StatusSummary::setTempo(double bpm, double period_s, const QString& source, bool tapped) {
   bpm_ = bpm;
   period_s_ = period_s;
+  source_ = source;
+  tapped_ = tapped;
+  fix_tempo_->setEnabled(bpm > 0);
   tempo_->setText(tempoText());
 }
 

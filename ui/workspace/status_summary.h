@@ -18,7 +18,9 @@ class StatusSummary : public QWidget {
 public:
   explicit StatusSummary(QWidget* parent = nullptr);
 
-  void setTempo(double bpm, double period_s);  // bpm <= 0: unknown
+  // bpm <= 0: unknown. source: where the beats came from (AnalysisResult::beat_source: "music",
+  // "motion", "tempo"); `tapped` when the typed-in tempo came from taps.
+  void setTempo(double bpm, double period_s, const QString& source = {}, bool tapped = false);
   void setBeatCount(int beats);
   void setKeyPoseCounts(int key_poses, int reviewed);
   // The key poses against the loaded reference (nullopt: no reference, nothing shown).
@@ -34,6 +36,10 @@ public:
 
 signals:
   void cancelRequested();
+  // The tempo button's menu: the beat grid at `factor` times the tempo shown (2, 1/2, 3/2, 2/3),
+  // or back to the detected tempo.
+  void tempoFactorRequested(double factor);
+  void detectedTempoRequested();
 
 protected:
   void changeEvent(QEvent* event) override;
@@ -42,12 +48,15 @@ private:
   void retranslate();
 
   QLabel* tempo_;
+  QToolButton* fix_tempo_;  // the menu of tempo corrections
   QLabel* beats_;
   QLabel* key_poses_;
   QLabel* score_;
   QProgressBar* progress_;
   QToolButton* cancel_;
   double bpm_ = 0.0, period_s_ = 0.0;
+  QString source_;
+  bool tapped_ = false;
   int beat_count_ = 0, key_pose_count_ = 0, reviewed_ = 0;
   std::optional<KeyPoseScore> score_value_;
 };

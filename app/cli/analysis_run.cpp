@@ -1,0 +1,125 @@
+#include "cli/analysis_run.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <memory>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/analysis_json.h"
+#include "audio/audio_file.h"
+#include "common/file_error.h"
+#include "motion/body_mapping.h"
+#include "motion/body_model.h"
+#include "motion/motion_file.h"
+#include "motion/rule_inputs.h"
+
+namespace kp::cli {
+namespace {
+
+// The body the analysis measures: the mapping file's, else the name tables' best match. A partial
+// body is analysed (the result lists the curves it cannot measure); FileError when nothing can be.
+BodyModel body_of(const MotionClip& clip, const AnalysisFiles& files) {
+  std::optional<BodyMapping> mapping;
+  if (!files.mapping.empty()) mapping = read_body_mapping(files.mapping);
+  try {
+    return body_for_analysis(clip, mapping ? &*mapping : nullptr);
+  } catch (const BodyModelError& e) {
+    if (mapping)
+      throw FileError(files.mapping, "",
+                      "leaves " + landmark_list(e.missing()) +
+                          " unmapped, so no speed curve of the method can be measured");
+    throw FileError(files.motion, "",
+                    "cannot find " + landmark_list(e.missing()) +
+                        " among its marker labels: give --mapping MAP.json (keypose mapping "
+                        "--motion FILE suggests one)");
+  } catch (const std::invalid_argument& e) {  // a label the capture does not have
+    throw FileError(files.mapping, "", e.what());
+  }
+}
+
+}  // namespace
+
+AnalysisRun analyse_files(const AnalysisFiles& files, AnalysisInputs inputs,
+                          const Parameters& parameters,
+                          const std::function<ProgressCallback(double)>& progress_for) {
+  // The two files load at the same time (they are independent, and both are large).
+  std::future<std::shared_ptr<MotionClip>> motion;
+  MotionFileInfo info;
+  if (!files.motion.empty()) {
+    motion = std::async(std::launch::async, [&files, &info] {
+      MotionLoadOptions options;
+      options.skeleton_path = files.skeleton;
+      return std::make_shared<MotionClip>(load_motion(files.motion, options, &info));
+    });
+  }
+  double duration = 0.0;
+  try {
+    if (!files.audio.empty()) {
+      auto audio = std::make_shared<AudioBuffer>(load_audio(files.audio));
+      duration = audio->duration_s();
+      inputs.audio = std::move(audio);
+    }
+  } catch (...) {
+    if (motion.valid()) motion.wait();  // it reads `files`
+    throw;
+  }
+  if (motion.valid()) {
+    auto clip = motion.get();
+    if (clip->frame_count < 2) throw FileError(files.motion, "", "has fewer than two frames");
+    inputs.body = std::make_shared<BodyModel>(body_of(*clip, files));
+    duration = std::max(duration, clip->duration_s());
+    inputs.motion = std::move(clip);
+  }
+  const ProgressCallback progress = progress_for ? progress_for(duration) : ProgressCallback{};
+  AnalysisRun run;
+  run.result = analyze(inputs, parameters, progress);
+  for (const std::string& note : info.notes) run.notes.push_back("warning: " + note);
+  const AnalysisResult& r = run.result;
+  std::vector<std::string>& notes = run.notes;
+  if (r.offset_estimate) {
+    const OffsetEstimate& e = *r.offset_estimate;
+    if (!e.found) {
+      notes.push_back(
+          "warning: the offset could not be estimated (too few stops or beats); the analysis "
+          "used offset 0");
+    } else {
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "offset estimated: %.3f s, drift %.0f ppm, confidence %.2f (%d of %d stops on "
+                    "beats; runner-up %.3f s with %d)",
+                    e.best.mapping.offset_s, e.best.mapping.drift_ppm, e.confidence,
+                    e.best.stops_on_beats, e.stops, e.second.mapping.offset_s,
+                    e.second.stops_on_beats);
+      notes.push_back(line);
+    }
+  }
+  if (const std::string missing = missing_rule_inputs_text(r.missing_rule_inputs); !missing.empty())
+    notes.push_back(
+        "warning: part of the body is missing, so these speed curves are not measured: " + missing);
+  return run;
+}
+
+Parameters read_parameters_file(const std::string& path, std::string& mapping_path) {
+  nlohmann::json j = read_json_file(path);
+  if (j.is_object() && j.contains("mapping")) {
+    const nlohmann::json m = j["mapping"];
+    j.erase("mapping");
+    if (!m.is_string()) throw FileError(path, "mapping", "expected the path of a mapping file");
+    if (mapping_path.empty()) {
+      const std::filesystem::path given(m.get<std::string>());
+      mapping_path = given.is_absolute()
+                         ? given.string()
+                         : (std::filesystem::path(path).parent_path() / given).string();
+    }
+  }
+  try {
+    return Parameters::from_json(j);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(path, "", e.what());
+  }
+}
+
+}  // namespace kp::cli

@@ -1,0 +1,97 @@
+// Fixing the rhythm as a master does, on a generated performance at 100 BPM: the status bar says
+// where the beats came from; "Twice as fast" lays the beats out at 200 BPM (one undo step that
+// Ctrl+Z takes back to the music's tempo, saved in the session); T tapped along with the playing
+// music at 0.75 s gives 80 BPM; and "The detected tempo" goes back to the music's.
+#include <QAction>
+#include <QMenu>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "analysed_window.h"
+#include "main_window.h"
+#include "playback/transport.h"
+#include "review_session.h"
+#include "synthetic_performance.h"
+#include "time_cursor.h"
+#include "workspace/status_summary.h"
+
+using namespace kp;
+using namespace kp::ui;
+
+namespace {
+constexpr int kTimeoutMs = 180000;
+
+QAction* fix_action(MainWindow& window, int index) {
+  auto* button = window.statusSummary()->findChild<QToolButton*>();
+  for (QToolButton* b : window.statusSummary()->findChildren<QToolButton*>())
+    if (b->menu()) button = b;
+  return button && button->menu() ? button->menu()->actions().value(index) : nullptr;
+}
+
+double shown_bpm(MainWindow& window) {
+  return window.snapshot()->result->beats.bpm;
+}
+}  // namespace
+
+class TestTempoFix : public QObject {
+  Q_OBJECT
+private slots:
+  void factorTapAndBack() {
+    const SyntheticPerformance performance(30.0, 100.0, 5);
+    QTemporaryDir recovery;
+    MainWindow window;
+    window.show();
+    QVERIFY(open_analysed(window, performance, recovery.path(), kTimeoutMs));
+    QVERIFY(std::abs(shown_bpm(window) - 100.0) < 1.0);
+    QVERIFY2(window.statusSummary()->tempoText().contains(QStringLiteral("from the music")),
+             qPrintable(window.statusSummary()->tempoText()));
+    QUndoStack* undo = window.session()->undoStack();
+    const int steps = undo->count();
+
+    QSignalSpy finished(&window, &MainWindow::analysisFinished);
+    QAction* twice = fix_action(window, 0);
+    QVERIFY(twice);
+    twice->trigger();
+    QVERIFY(finished.wait(kTimeoutMs));
+    QVERIFY2(std::abs(shown_bpm(window) - 200.0) < 2.0,
+             qPrintable(QString::number(shown_bpm(window))));
+    QVERIFY(window.statusSummary()->tempoText().contains(QStringLiteral("typed in")));
+    QCOMPARE(undo->count(), steps + 1);
+    QVERIFY(window.session()->job().tempo_bpm.has_value());
+    undo->undo();
+    QVERIFY(finished.wait(kTimeoutMs));
+    QVERIFY(std::abs(shown_bpm(window) - 100.0) < 1.0);
+    QVERIFY(!window.session()->job().tempo_bpm);
+
+    // T along with the music (a silent clock here: no sound device), every 0.75 s of its time.
+    window.cursor()->setTime(2.0);
+    window.transport()->play();
+    QVERIFY(window.transport()->playing());
+    auto* tap = window.findChild<QAction*>(QStringLiteral("tapTempo"));
+    QVERIFY(tap);
+    double next = 3.0;
+    for (int i = 0; i < 6; ++i, next += 0.75) {
+      QTRY_VERIFY_WITH_TIMEOUT(window.cursor()->time() >= next, 5000);
+      tap->trigger();
+    }
+    window.transport()->pause();
+    QVERIFY(finished.wait(kTimeoutMs));  // after the pause that ends the taps
+    // Taps land on the 20 ms ticks of the clock: within 2 BPM.
+    QVERIFY2(std::abs(shown_bpm(window) - 80.0) < 2.0,
+             qPrintable(QString::number(shown_bpm(window))));
+    QVERIFY(window.statusSummary()->tempoText().contains(QStringLiteral("tapped")));
+
+    QAction* detected = fix_action(window, 5);
+    QVERIFY(detected);
+    detected->trigger();
+    QVERIFY(finished.wait(kTimeoutMs));
+    QVERIFY(std::abs(shown_bpm(window) - 100.0) < 1.0);
+    QVERIFY(window.statusSummary()->tempoText().contains(QStringLiteral("from the music")));
+  }
+};
+
+QTEST_MAIN(TestTempoFix)
+#include "test_tempo_fix.moc"
