@@ -114,6 +114,9 @@ void PreferencesDialog::choose_font_scale(int percent) {
 void PreferencesDialog::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslate();
   QDialog::changeEvent(event);
+  // A larger text size chosen here: the dialog grows with it (its controls are never clipped).
+  if (event->type() == QEvent::FontChange || event->type() == QEvent::LanguageChange)
+    resize(sizeHint().expandedTo(size()));
 }
 
 void PreferencesDialog::retranslate() {

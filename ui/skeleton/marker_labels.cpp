@@ -51,6 +51,10 @@ MarkerOverlay marker_overlay(SkeletonScene& scene, const OrbitCamera& camera, do
     if (const auto s = camera.project(pose[std::size_t(p)], width, height))
       o.labels.push_back({p, QPointF(s->x(), s->y()), label_of(*clip, p)});
   }
+  // The hovered marker's label first: it is drawn whatever it would cover (paint() skips labels
+  // that overlap one already drawn).
+  std::stable_partition(o.labels.begin(), o.labels.end(),
+                        [&](const MarkerLabel& l) { return hovered && l.point == *hovered; });
   for (int p : highlighted) {
     if (p < 0 || p >= int(pose.size()) || !pose[std::size_t(p)].allFinite()) continue;
     if (const auto s = camera.project(pose[std::size_t(p)], width, height))
@@ -69,9 +73,16 @@ void MarkerOverlay::paint(QPainter& painter) const {
   font.setPointSizeF(std::max(7.0, font.pointSizeF() * 0.85));
   painter.setFont(font);
   const QFontMetrics metrics(font);
+  // A label that would cover one already drawn is left out (markers close together on screen):
+  // the one under the mouse comes first in `labels`, so it always shows; turning the view or
+  // zooming in brings the others back.
+  std::vector<QRectF> drawn;
   for (const MarkerLabel& l : labels) {
     const QPointF at = l.position + QPointF(7, -5);
     const QRectF box = QRectF(metrics.boundingRect(l.text)).translated(at).adjusted(-2, -1, 2, 1);
+    if (std::any_of(drawn.begin(), drawn.end(), [&](const QRectF& d) { return d.intersects(box); }))
+      continue;
+    drawn.push_back(box);
     painter.fillRect(box, QColor(20, 20, 20, 170));
     painter.setPen(QColor(235, 235, 235));
     painter.drawText(at, l.text);

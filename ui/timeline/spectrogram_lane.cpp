@@ -56,6 +56,8 @@ void SpectrogramLane::visibleRangeChanged(double start, double end) {
     data->setSize(1, 1);
     data->setCell(0, 0, 0);
     map_->setVisible(false);
+    // No music: no frequency axis either (an empty text ticker shows no ticks).
+    rect()->axis(QCPAxis::atLeft)->setTicker(QSharedPointer<QCPAxisTickerText>::create());
     return;
   }
   map_->setVisible(true);
