@@ -1898,6 +1898,10 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <source>Tempo: %1 BPM (beat %2 s, %3)</source>
         <translation>テンポ: %1 BPM(1 拍 %2 秒、%3)</translation>
     </message>
+    <message>
+        <source>%1 BPM (the motion&apos;s support %2)</source>
+        <translation>%1 BPM(動きによる支持 %2)</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::StructureLane</name>

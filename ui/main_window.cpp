@@ -213,6 +213,10 @@ MainWindow::MainWindow(QWidget* parent)
   connect(runner_, &AnalysisRunner::cancelled, status_, &StatusSummary::hideProgress);
   connect(status_, &StatusSummary::cancelRequested, runner_, &AnalysisRunner::cancel);
   connect(status_, &StatusSummary::tempoFactorRequested, this, &MainWindow::setTempoFactor);
+  connect(status_, &StatusSummary::tempoRequested, this, [this](double bpm) {
+    if (snapshot_ && snapshot_->result && snapshot_->result->beats.bpm > 0)
+      setTempoFactor(bpm / snapshot_->result->beats.bpm);
+  });
   connect(status_, &StatusSummary::detectedTempoRequested, this, [this] {
     tempo_tapped_ = false;
     session_->setTempoPrior(std::nullopt, std::nullopt);
@@ -594,6 +598,7 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
     showMissingRuleInputs(*snapshot->result);
   if (snapshot->result) {
     const BeatTrack& beats = snapshot->result->beats;
+    status_->setTempoCandidates(beats.tempo_candidates);
     status_->setTempo(beats.bpm, beats.period_s,
                       QString::fromStdString(snapshot->result->beat_source),
                       tempo_tapped_ && session_->job().tempo_bpm.has_value());

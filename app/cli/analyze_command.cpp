@@ -3,15 +3,18 @@
 #include <charconv>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/analysis_json.h"
 #include "analysis/pipeline.h"
+#include "analysis/tap_tempo.h"
 #include "cli/analysis_run.h"
 #include "cli/cli.h"
 #include "cli/cli_options.h"
 #include "common/atomic_file.h"
+#include "common/file_error.h"
 #include "common/path_json.h"
 
 namespace kp::cli {
@@ -40,6 +43,7 @@ struct Request {
   std::string skeleton;
   std::string mapping_path;  // a body mapping file (docs/body-mapping.md)
   std::string params_path;
+  std::string tap_times;  // a file of tap times (motion clock): the tempo and a beat from them
   std::string out;
   std::string method = "music";
   std::string offset = "0";  // seconds, or "auto": estimated from the stops and the music
@@ -74,6 +78,8 @@ void check(Request& r) {
   r.inputs.tempo_bpm = given(r.tempo, r.tempo_bpm);
   r.inputs.first_beat_s = given(r.first_beat, r.first_beat_s);
   if (r.inputs.first_beat_s && !r.inputs.tempo_bpm) throw UsageError("--first-beat needs --tempo");
+  if (!r.tap_times.empty() && r.tempo && r.tempo->count() > 0)
+    throw UsageError("give --tempo or --tap-times, not both");
 }
 
 int run_analyze(Request& r) {
@@ -84,6 +90,16 @@ int run_analyze(Request& r) {
   }
   try {
     if (!r.params_path.empty()) r.parameters = read_parameters_file(r.params_path, r.mapping_path);
+    if (!r.tap_times.empty()) {
+      const std::optional<TapTempo> tapped = tempo_from_taps(read_tap_times(r.tap_times));
+      if (!tapped)
+        throw FileError(r.tap_times, "",
+                        "needs at least 3 taps about a beat apart (0.2 to 2 s) to give a tempo");
+      r.inputs.tempo_bpm = tapped->bpm;
+      r.inputs.first_beat_s = tapped->first_beat_s;
+      std::cerr << kName << ": tapped tempo " << tapped->bpm << " BPM from " << tapped->taps_used
+                << " taps\n";
+    }
     const AnalysisFiles files{r.sources.audio_path, r.sources.motion_path, r.skeleton,
                               r.mapping_path};
     const AnalysisRun run = analyse_files(files, r.inputs, r.parameters, [](double duration) {
@@ -151,6 +167,11 @@ Command add_analyze_command(CLI::App& keypose) {
       cmd->add_option("--first-beat", r->first_beat_s, "The time of a beat, with --tempo")
           ->type_name("S")
           ->check(finite_in(-3600, 36000));
+  cmd->add_option("--tap-times", r->tap_times,
+                  "Times tapped along with the beat, one per line (seconds, motion clock; an "
+                  "Audacity label track reads too): the tempo and a beat, as --tempo and "
+                  "--first-beat")
+      ->type_name("T.txt");
   cmd->add_option("--params", r->params_path, "Detection parameters (JSON) to use")
       ->type_name("P.json");
   cmd->add_option("--out", r->out, "Where to write the analysis (default: stdout)")

@@ -113,6 +113,31 @@ TEST_F(AnalyzeCommand, ParamsFileAndTypedTempo) {
   expect_failure({"analyze", "--motion", kMacarena, "--params", params}, 1, "hands.stop_ratio");
 }
 
+// Taps a little off a 0.6 s beat (one missed, one doubled) give 100 BPM and the grid through the
+// first tap, as --tempo 100 --first-beat would; an Audacity label track reads as taps too; too few
+// taps fail naming the file.
+TEST_F(AnalyzeCommand, TapTimesGiveTheTempoAndAPhase) {
+  const std::string taps = (dir_ / "taps.txt").string();
+  std::ofstream(taps) << "# tapped along\n1.004\n1.598\n2.203\n3.398\n3.41\n4.001\n4.597\n";
+  auto r = run({"analyze", "--motion", kMacarena, "--tap-times", taps});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["beat_source"], "tempo");
+  EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 100.0, 0.5);
+  bool near_first = false;
+  for (const auto& b : j["beats"])
+    near_first = near_first || std::abs(b.get<double>() - 1.0) < 0.02;
+  EXPECT_TRUE(near_first);
+  std::ofstream(taps) << "1.0\t1.0\ttap\n1.6\t1.6\ttap\n2.2\t2.2\ttap\n2.8\t2.8\ttap\n";
+  r = run({"analyze", "--motion", kMacarena, "--tap-times", taps});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["tempo"]["bpm"].get<double>(), 100.0, 0.5);
+  std::ofstream(taps) << "1.0\n";
+  expect_failure({"analyze", "--motion", kMacarena, "--tap-times", taps}, 1, "taps.txt");
+  expect_failure({"analyze", "--motion", kMacarena, "--tap-times", taps, "--tempo", "90"}, 2,
+                 "--tap-times");
+}
+
 // --tempo without --first-beat on a generated dance (truth known): the grid is exactly the typed
 // tempo and its phase is read from the stops, so it lands on the true beats and the key poses are
 // found; with --first-beat the grid goes through the given time. Without --tempo the rhythm is

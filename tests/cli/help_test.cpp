@@ -45,7 +45,7 @@ TEST_F(Help, EveryCommandDescribesItsOptions) {
   const std::map<std::string, std::vector<std::string>> options = {
       {"analyze",
        {"--audio", "--motion", "--skeleton", "--offset", "--method", "--tempo", "--first-beat",
-        "--params", "--out", "--mapping"}},
+        "--params", "--out", "--mapping", "--tap-times"}},
       {"mapping", {"--motion", "--skeleton", "--subject", "--out"}},
       {"compare", {"--a", "--b", "--out", "--differences"}},
       {"batch",

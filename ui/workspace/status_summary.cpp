@@ -116,6 +116,24 @@ void StatusSummary::setReferenceScore(std::optional<KeyPoseScore> score) {
   score_->setVisible(score_value_.has_value());
 }
 
+void StatusSummary::setTempoCandidates(const std::vector<TempoCandidate>& candidates) {
+  QMenu* menu = fix_tempo_->menu();
+  for (QAction* a : candidate_actions_) {
+    menu->removeAction(a);
+    a->deleteLater();
+  }
+  candidate_actions_.clear();
+  if (candidates.empty()) return;
+  candidate_actions_.push_back(menu->addSeparator());
+  for (const TempoCandidate& c : candidates) {
+    QAction* a = menu->addAction(
+        tr("%1 BPM (the motion's support %2)").arg(c.bpm, 0, 'f', 1).arg(c.support, 0, 'f', 2));
+    const double bpm = c.bpm;
+    connect(a, &QAction::triggered, this, [this, bpm] { emit tempoRequested(bpm); });
+    candidate_actions_.push_back(a);
+  }
+}
+
 void StatusSummary::setTempo(double bpm, double period_s, const QString& source, bool tapped) {
   bpm_ = bpm;
   period_s_ = period_s;

@@ -2,11 +2,14 @@
 // The permanent part of the status bar: tempo, beats, key poses and how many are reviewed, plus
 // the analysis progress bar with its cancel button while an analysis runs.
 #include <optional>
+#include <vector>
 
 #include <QWidget>
 
+#include "audio/audio_analysis.h"
 #include "eval/keypose_matching.h"
 
+class QAction;
 class QLabel;
 class QProgressBar;
 class QToolButton;
@@ -21,6 +24,9 @@ public:
   // bpm <= 0: unknown. source: where the beats came from (AnalysisResult::beat_source: "music",
   // "motion", "tempo"); `tapped` when the typed-in tempo came from taps.
   void setTempo(double bpm, double period_s, const QString& source = {}, bool tapped = false);
+  // The tempi a rhythm read from the motion supports (BeatTrack::tempo_candidates), offered in the
+  // tempo button's menu; none for music.
+  void setTempoCandidates(const std::vector<TempoCandidate>& candidates);
   void setBeatCount(int beats);
   void setKeyPoseCounts(int key_poses, int reviewed);
   // The key poses against the loaded reference (nullopt: no reference, nothing shown).
@@ -40,6 +46,7 @@ signals:
   // or back to the detected tempo.
   void tempoFactorRequested(double factor);
   void detectedTempoRequested();
+  void tempoRequested(double bpm);  // a candidate chosen
 
 protected:
   void changeEvent(QEvent* event) override;
@@ -56,6 +63,7 @@ private:
   QToolButton* cancel_;
   double bpm_ = 0.0, period_s_ = 0.0;
   QString source_;
+  std::vector<QAction*> candidate_actions_;
   bool tapped_ = false;
   int beat_count_ = 0, key_pose_count_ = 0, reviewed_ = 0;
   std::optional<KeyPoseScore> score_value_;
