@@ -15,7 +15,7 @@ if(KP_BUILD_UI)
   install(TARGETS keypose-studio RUNTIME DESTINATION bin)
 endif()
 
-# The manual pages of both programs (docs/man; tests/cli/help_test.cpp keeps them in step with
+# The manual pages of both programs (docs/man; tests/cli/test_help.cpp keeps them in step with
 # the --help texts).
 include(GNUInstallDirs)
 install(FILES ${CMAKE_SOURCE_DIR}/docs/man/keypose.1 ${CMAKE_SOURCE_DIR}/docs/man/keypose-studio.1

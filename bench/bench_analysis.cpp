@@ -27,7 +27,7 @@
 #include "analysis/pipeline.h"
 #include "audio/audio_file.h"
 #include "eval/beat_metrics.h"
-#include "eval/keypose_matching.h"
+#include "eval/key_pose_matching.h"
 #include "motion/body_model.h"
 #include "motion/motion_file.h"
 #include "motion/motion_processing.h"

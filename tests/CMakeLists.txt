@@ -13,7 +13,9 @@ function(kp_gtest_folder folder name)
   target_compile_definitions(${name} PRIVATE KP_SHARED_DATA_DIR="${KP_SHARED_DATA_DIR}"
                              KP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                              KP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # A test without ../shared/data skips (tests/shared_data.h) and ctest counts it as skipped.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 file(GLOB KP_CORE_TEST_FOLDERS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/*)
@@ -55,7 +57,8 @@ if(KP_BUILD_UI)
       else()
         add_test(NAME ${target} COMMAND ${isolated} $<TARGET_FILE:${target}>)
       endif()
-      set_tests_properties(${target} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 600)
+      set_tests_properties(${target} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 600
+                                                SKIP_REGULAR_EXPRESSION "needs the real files of")
     endforeach()
   endfunction()
   kp_ui_tests(${CMAKE_CURRENT_SOURCE_DIR}/ui/test_*.cpp keypose_ui)

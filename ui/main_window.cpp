@@ -35,7 +35,7 @@
 #include "structure/primitives_panel.h"
 #include "time_cursor.h"
 #include "timeline/beat_edit_binding.h"
-#include "timeline/keypose_review_binding.h"
+#include "timeline/key_pose_review_binding.h"
 #include "timeline/timeline_mouse.h"
 #include "timeline/timeline_viewport.h"
 #include "timeline/timeline_widget.h"

@@ -13,8 +13,8 @@
 #include "cli/cli_options.h"
 #include "common/file_error.h"
 #include "common/path_json.h"
-#include "eval/keypose_matching.h"
-#include "eval/keypose_reference.h"
+#include "eval/key_pose_matching.h"
+#include "eval/key_pose_reference.h"
 
 namespace kp::cli {
 namespace {

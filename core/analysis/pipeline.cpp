@@ -4,7 +4,7 @@
 #include <future>
 #include <stdexcept>
 
-#include "analysis/keypose_rules.h"
+#include "analysis/key_pose_rules.h"
 #include "analysis/motion_rhythm.h"
 #include "analysis/offset_estimation.h"
 #include "analysis/tempo_guard.h"

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "analysis/keypose_rules.h"
+#include "analysis/key_pose_rules.h"
 
 namespace kp {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 // How each key pose status looks, wherever a key pose is drawn: the PDF key pose sheet
 // (core/annotation/key_pose_sheet.cpp), the timeline's key pose lane
-// (ui/timeline/keypose_lane.cpp) and the gallery's thumbnails (ui/skeleton/key_pose_thumbnail.cpp)
+// (ui/timeline/key_pose_lane.cpp) and the gallery's thumbnails (ui/skeleton/key_pose_thumbnail.cpp)
 // all read this one table, so a status has the same colour and mark on paper and on screen.
 //
 // Every status has its own shape as well as its colour, so it reads in black and white and for

@@ -9,7 +9,7 @@
 #include "annotation/session_file.h"
 #include "annotation/xml_reader.h"
 #include "common/file_error.h"
-#include "eval/keypose_reference.h"
+#include "eval/key_pose_reference.h"
 
 namespace kp {
 namespace {
@@ -131,7 +131,7 @@ AnyReference read_any_reference(const std::string& path) {
   if (ext != ".json" && ext != ".csv" && ext != ".tsv" && ext != ".txt" && ext != ".labels")
     throw FileError(path, "",
                     "unknown reference format (expected .eaf, .json, .csv, .tsv, .txt or .labels)");
-  const KeyPoseReference read = read_keypose_reference(path);
+  const KeyPoseReference read = read_key_pose_reference(path);
   AnyReference any;
   any.beat_period_s = read.beat_period_s;
   ReferenceAnnotation& r = any.annotation;

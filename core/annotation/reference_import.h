@@ -1,15 +1,15 @@
 #pragma once
 // Importing a reference annotation (a master's manual key poses) and scoring the document
 // against it. ELAN .eaf and Keypose session files are read here; JSON (analysis files, the
-// reference format), CSV/TSV and Audacity labels by core/eval's read_keypose_reference. The
+// reference format), CSV/TSV and Audacity labels by core/eval's read_key_pose_reference. The
 // studio (import_reference) and `keypose evaluate` (read_reference_key_poses) both read through
 // read_any_reference below, so they take the same formats the same way. An interval (Audacity,
 // ELAN) stands for the key pose at its start, as in core/eval; rejected key poses are no truth.
 #include <string>
 
 #include "annotation/annotation_document.h"
-#include "eval/keypose_matching.h"
-#include "eval/keypose_reference.h"
+#include "eval/key_pose_matching.h"
+#include "eval/key_pose_reference.h"
 
 namespace kp {
 

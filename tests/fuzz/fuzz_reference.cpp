@@ -6,7 +6,7 @@
 
 #include "annotation/reference_import.h"
 #include "annotation/session_file.h"
-#include "eval/keypose_reference.h"
+#include "eval/key_pose_reference.h"
 #include "fuzz_input.h"
 
 #ifndef KP_FUZZ_REFERENCE_NAME

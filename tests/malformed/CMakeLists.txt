@@ -5,4 +5,4 @@ target_link_libraries(malformed_corpus PRIVATE keypose_common)
 add_dependencies(malformed_corpus keypose)
 add_test(NAME malformed_corpus
          COMMAND malformed_corpus check ${CMAKE_CURRENT_BINARY_DIR}/corpus $<TARGET_FILE:keypose>)
-set_tests_properties(malformed_corpus PROPERTIES TIMEOUT 1800)
+set_tests_properties(malformed_corpus PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77)

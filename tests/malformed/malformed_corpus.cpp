@@ -841,6 +841,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool report = std::string(argv[1]) == "report";
+  // Most cases are cut from the real files of ../shared/data: without them there is no corpus.
+  if (!fs::is_directory(KP_SHARED_DATA_DIR)) {
+    std::printf("needs the real files of %s, which is not there: skipped\n", KP_SHARED_DATA_DIR);
+    return 77;
+  }
   Corpus corpus{fs::path(argv[2])};
   const std::string keypose = fs::absolute(argv[3]).string();
   const std::vector<Case> cases = make_corpus(corpus);

@@ -8,6 +8,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QDir>
 #include <QtTest>
 
 #include "motion/body_mapping.h"
@@ -34,6 +35,11 @@ class BodyMappingDialogTest : public QObject {
   Q_OBJECT
 
 private slots:
+  void initTestCase() {
+    // The real files of ../shared/data: a clone standing on its own skips these (ctest counts it).
+    if (!QDir(QStringLiteral(KP_SHARED_DATA_DIR)).exists())
+      QSKIP("needs the real files of " KP_SHARED_DATA_DIR ", which is not there");
+  }
   void chooseSaveLoadRememberAndAnalyse() {
     QTemporaryDir dir;
     auto clip = std::make_shared<const kp::MotionClip>(kp::load_motion(kDance));

@@ -8,6 +8,7 @@
 #include <QFileInfo>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QDir>
 #include <QtTest>
 
 #include "analysed_window.h"
@@ -59,6 +60,11 @@ class MotionFilesInWindowTest : public QObject {
   Q_OBJECT
 
 private slots:
+  void initTestCase() {
+    // The real files of ../shared/data: a clone standing on its own skips these (ctest counts it).
+    if (!QDir(QStringLiteral(KP_SHARED_DATA_DIR)).exists())
+      QSKIP("needs the real files of " KP_SHARED_DATA_DIR ", which is not there");
+  }
   void everyFileOpensAndShowsItsMarkers_data() {
     QTest::addColumn<QString>("path");
     QTest::addColumn<bool>("whole");

@@ -13,7 +13,7 @@
 #include "analysed_window.h"
 #include "annotation/reference_import.h"
 #include "core/annotation/pdf_tools.h"
-#include "eval/keypose_matching.h"
+#include "eval/key_pose_matching.h"
 #include "main_window.h"
 #include "motion/motion_file.h"
 #include "review/key_pose_model.h"

@@ -21,7 +21,7 @@
 #include "time_cursor.h"
 #include "timeline/beat_lines.h"
 #include "timeline/beat_snap.h"
-#include "timeline/keypose_lane.h"
+#include "timeline/key_pose_lane.h"
 #include "timeline/lane_text_fit.h"
 #include "timeline/speed_lane.h"
 #include "timeline/threshold_drag.h"

@@ -17,7 +17,7 @@
 #include "review/key_pose_model.h"
 #include "synthetic_performance.h"
 #include "time_cursor.h"
-#include "timeline/keypose_lane.h"
+#include "timeline/key_pose_lane.h"
 #include "timeline/timeline_widget.h"
 #include "workspace/message_banner.h"
 #include "workspace/status_summary.h"

@@ -11,8 +11,8 @@
 
 #include "time_cursor.h"
 #include "timeline/beat_edit_binding.h"
-#include "timeline/keypose_lane.h"
-#include "timeline/keypose_review_binding.h"
+#include "timeline/key_pose_lane.h"
+#include "timeline/key_pose_review_binding.h"
 #include "timeline/lane_text_fit.h"
 #include "timeline/threshold_drag.h"
 #include "timeline/timeline_viewport.h"

@@ -8,7 +8,7 @@
 #include <QVBoxLayout>
 
 #include "time_cursor.h"
-#include "timeline/keypose_lane.h"
+#include "timeline/key_pose_lane.h"
 #include "timeline/onset_lane.h"
 #include "timeline/spectrogram_lane.h"
 #include "timeline/speed_lane.h"

@@ -1,7 +1,7 @@
 #pragma once
 // The tuning panel's results box: the music-aware method and the motion-only baseline
 // side by side - how many key poses each finds with the current thresholds and, once a reference
-// is loaded, each one's detection rate, false detections and F1 (core/eval/keypose_matching.h),
+// is loaded, each one's detection rate, false detections and F1 (core/eval/key_pose_matching.h),
 // refreshed on every re-run.
 #include <array>
 #include <optional>
@@ -10,7 +10,7 @@
 #include <QGroupBox>
 
 #include "analysis/analysis_result.h"
-#include "eval/keypose_matching.h"
+#include "eval/key_pose_matching.h"
 
 class QLabel;
 

@@ -2,7 +2,7 @@
 
 #include <QHBoxLayout>
 
-#include "eval/keypose_matching.h"
+#include "eval/key_pose_matching.h"
 #include "motion/body_model.h"
 #include "review/key_pose_model.h"
 #include "skeleton/key_pose_gallery.h"

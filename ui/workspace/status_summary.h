@@ -7,7 +7,7 @@
 #include <QWidget>
 
 #include "audio/audio_analysis.h"
-#include "eval/keypose_matching.h"
+#include "eval/key_pose_matching.h"
 
 class QAction;
 class QLabel;

@@ -10,6 +10,8 @@
 #include "motion/motion_file.h"
 #include "pdf_tools.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 namespace fs = std::filesystem;
@@ -81,6 +83,7 @@ TEST(KeyPoseSheet, TextInEnglishAndJapaneseWithEveryFontEmbedded) {
 // Japanese font is not embedded (as the former writer made them), renders differently, so the
 // comparison can tell.
 TEST(KeyPoseSheet, PrintsTheSameWithOnlyDejaVuInstalled) {
+  KP_REQUIRE_SHARED_DATA();
   REQUIRE_POPPLER();
   SheetOptions options;
   options.title = "会津磐梯山 (female)";
@@ -131,6 +134,7 @@ TEST(KeyPoseSheet, PrintsTheSameWithOnlyDejaVuInstalled) {
 }
 
 TEST(KeyPoseSheet, StickFiguresFromARealCaptureAndPagesForManyKeyPoses) {
+  KP_REQUIRE_SHARED_DATA();
   REQUIRE_POPPLER();
   const std::string bvh = std::string(KP_SHARED_DATA_DIR) +
                           "/bvh/bandai_namco_dataset1/dataset-1_dance-short_normal_001.bvh";

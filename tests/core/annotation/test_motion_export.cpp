@@ -6,6 +6,8 @@
 #include "export_fixture.h"
 #include "motion/motion_file.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -33,6 +35,7 @@ void expect_same_frames(const MotionClip& cut, const MotionClip& original, int f
 }
 
 TEST(MotionExport, C3dCarriesTheKeyPosesAsEvents) {
+  KP_REQUIRE_SHARED_DATA();
   const auto dir = test::fresh_directory("c3d_events");
   const MotionClip clip = generated_clip();
   const AnnotationDocument d = test::reviewed_document();
@@ -64,6 +67,7 @@ TEST(MotionExport, CutClipKeepsFramesAndEventsInside) {
 }
 
 TEST(MotionExport, PrimitivesOfARealBvhAreCutFromTheFile) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string bvh = std::string(KP_SHARED_DATA_DIR) +
                           "/bvh/bandai_namco_dataset1/dataset-1_dance-short_normal_001.bvh";
   MotionFileInfo info;
@@ -85,6 +89,7 @@ TEST(MotionExport, PrimitivesOfARealBvhAreCutFromTheFile) {
 }
 
 TEST(MotionExport, PrimitivesOfARealC3dAreC3dClips) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string c3d =
       std::string(KP_SHARED_DATA_DIR) + "/c3d/c3d_org_sample13_phoenix_dance/Dance1.c3d";
   const MotionClip clip = load_motion(c3d);

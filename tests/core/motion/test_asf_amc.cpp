@@ -10,12 +10,15 @@
 #include "motion/motion_file.h"
 #include "motion_test_data.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
 using test::shared;
 
 TEST(AsfAmc, FindsItsSkeletonByCmuNamingAndStandsUp) {
+  KP_REQUIRE_SHARED_DATA();
   MotionFileInfo info;
   const MotionClip clip = load_motion(shared("asf_amc/cmu_dance/143_35.amc"), {}, &info);
   EXPECT_EQ(info.skeleton_path, shared("asf_amc/cmu_dance/143.asf"));
@@ -35,6 +38,7 @@ TEST(AsfAmc, FindsItsSkeletonByCmuNamingAndStandsUp) {
 }
 
 TEST(AsfAmc, SkeletonOptionAndMissingSkeleton) {
+  KP_REQUIRE_SHARED_DATA();
   MotionLoadOptions options;
   options.skeleton_path = shared("asf_amc/cmu_dance/60.asf");
   MotionFileInfo info;
@@ -76,6 +80,7 @@ double spread(const std::vector<double>& a) {
 }
 
 TEST(AsfAmc, Salsa60_12MatchesTheBvhConversionUpToNamingUnitsAndRate) {
+  KP_REQUIRE_SHARED_DATA();
   const MotionClip amc = load_motion(shared("asf_amc/cmu_dance/60_12.amc"));
   const MotionClip bvh = load_motion(shared("bvh/cmu_salsa_pair_60_61_trial12/60_12_scaled.bvh"));
   ASSERT_EQ(amc.frame_count, bvh.frame_count);

@@ -12,6 +12,8 @@
 #include "motion/motion_file.h"
 #include "motion_test_data.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -50,6 +52,7 @@ void cut_at_many_points(const std::string& source, const std::string& extension,
 }
 
 TEST(BadInput, TruncatedRealFilesOfEveryFormat) {
+  KP_REQUIRE_SHARED_DATA();
   cut_at_many_points("c3d/cmu_08_01_excerpt_motionx/08_01.c3d", ".c3d", 60);
   cut_at_many_points("c3d/ezc3d_testfiles/Vicon.c3d", ".c3d", 30);
   cut_at_many_points("c3d/c3d_org_sample01_format_variants/Eb015vr.c3d", ".c3d", 30);
@@ -70,6 +73,7 @@ TEST(BadInput, TruncatedRealFilesOfEveryFormat) {
 }
 
 TEST(BadInput, DamagedC3dHeaderAndParameterBytes) {
+  KP_REQUIRE_SHARED_DATA();
   // The header, the parameters and the first frames of a real Vicon file.
   const std::string whole = read_file_bytes(shared("c3d/cmu_08_01_excerpt_motionx/08_01.c3d"));
   const std::size_t data =
@@ -89,6 +93,7 @@ TEST(BadInput, DamagedC3dHeaderAndParameterBytes) {
 }
 
 TEST(BadInput, C3dWithAbsurdCountsNanAndZeroFrames) {
+  KP_REQUIRE_SHARED_DATA();
   MotionClip clip;
   clip.frame_rate = 100;
   clip.frame_count = 20;
@@ -128,6 +133,7 @@ TEST(BadInput, C3dWithAbsurdCountsNanAndZeroFrames) {
 }
 
 TEST(BadInput, UnknownExtensionAndMissingFile) {
+  KP_REQUIRE_SHARED_DATA();
   EXPECT_THROW(load_motion(shared("markers_csv/License.txt.mp3")), FileError);
   EXPECT_THROW(load_motion("/nonexistent/take.c3d"), FileError);
   EXPECT_THROW(load_motion("/nonexistent/take.bvh"), FileError);

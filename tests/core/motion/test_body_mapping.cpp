@@ -14,6 +14,8 @@
 #include "motion/rule_inputs.h"
 #include "motion_test_data.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -39,6 +41,7 @@ std::string label_of(const MotionClip& clip, const BodyModel& body, Landmark l) 
 }
 
 TEST(BodyMapping, JsonRoundTripAndTheBareForm) {
+  KP_REQUIRE_SHARED_DATA();
   BodyMapping m;
   m.subject = "Daphnee";
   m.labels[std::size_t(L::LeftHand)] = {"LFIN"};
@@ -70,6 +73,7 @@ TEST(BodyMapping, JsonRoundTripAndTheBareForm) {
 }
 
 TEST(BodyMapping, SubjectsAndObjectsOfTheViconFile) {
+  KP_REQUIRE_SHARED_DATA();
   const MotionClip clip = load_motion(shared("c3d/ezc3d_testfiles/Vicon.c3d"));
   const std::vector<CaptureSubject> subjects = capture_subjects(clip);
   ASSERT_EQ(subjects.size(), 2u);
@@ -316,6 +320,7 @@ TEST(BodyMapping, PartialBodyIsAnalysedWithTheCurvesItHas) {
 }
 
 TEST(BodyMapping, EverySharedFileGetsASuggestion) {
+  KP_REQUIRE_SHARED_DATA();
   // Name tables where they apply; the one-armed Vicon model and the legs-only gait trial stay
   // partial, and say what is missing.
   struct Case {
@@ -344,6 +349,7 @@ TEST(BodyMapping, EverySharedFileGetsASuggestion) {
 }
 
 TEST(BodyMapping, GeometryAgreesWithTheNamesOfNamedFiles) {
+  KP_REQUIRE_SHARED_DATA();
   // The labels replaced by M0, M1, ...: the geometry alone must put every landmark on markers
   // whose real names say the same body part and side.
   struct Case {
@@ -399,6 +405,7 @@ TEST(BodyMapping, GeometryAgreesWithTheNamesOfNamedFiles) {
 }
 
 TEST(BodyMapping, PhoenixDanceFromItsGeometry) {
+  KP_REQUIRE_SHARED_DATA();
   // Dance1.c3d's 40 markers are named Channel101...: the mapping comes from the geometry alone.
   // Checked by hand on the positions: 101-104 are the four markers at the top (1.70-1.76 m);
   // 129-132 and 141-144 the two feet (0.05-0.14 m), each moving as one, and in each foot the

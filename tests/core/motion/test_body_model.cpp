@@ -9,6 +9,8 @@
 #include "motion/motion_file.h"
 #include "motion_test_data.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -20,6 +22,7 @@ std::string name_of(const MotionClip& clip, const BodyModel& body, Landmark l) {
 }
 
 TEST(BodyModel, DetectsEveryRealFileWithABody) {
+  KP_REQUIRE_SHARED_DATA();
   struct Case {
     const char* file;
     const char* convention;
@@ -91,6 +94,7 @@ TEST(BodyModel, PicksTheSubjectWhoseMarkersMapAndAveragesMarkerGroups) {
 }
 
 TEST(BodyModel, UnmappableFileListsWhatIsMissing) {
+  KP_REQUIRE_SHARED_DATA();
   const MotionClip clip = load_motion(shared("c3d/ezc3d_testfiles/Vicon.c3d"));  // one arm only
   try {
     BodyModel::detect(clip);
@@ -103,6 +107,7 @@ TEST(BodyModel, UnmappableFileListsWhatIsMissing) {
 }
 
 TEST(BodyModel, MappingFileForPhoenixChannels) {
+  KP_REQUIRE_SHARED_DATA();
   const MotionClip clip = load_motion(shared("c3d/c3d_org_sample13_phoenix_dance/Dance1.c3d"));
   EXPECT_THROW(BodyModel::detect(clip), BodyModelError);
   const std::string path = test::temp_path("phoenix.json");

@@ -9,6 +9,8 @@
 #include "motion/motion_file.h"
 #include "motion_test_data.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -17,6 +19,7 @@ const std::string kBandai = "bvh/bandai_namco_dataset1/dataset-1_dance-short_nor
 const std::string kSalsa = "bvh/cmu_salsa_pair_60_61_trial12/60_12_scaled.bvh";
 
 TEST(Bvh, ReadsHierarchyChannelsAndEndSites) {
+  KP_REQUIRE_SHARED_DATA();
   const BvhDocument doc = read_bvh_document(shared(kSalsa));
   ASSERT_EQ(doc.joints.size(), 43u);
   EXPECT_EQ(doc.frame_count, 1690);
@@ -72,6 +75,7 @@ TEST(Bvh, ForwardKinematicsOfAHandBuiltChain) {
 }
 
 TEST(Bvh, BandaiNamcoPositionChannelsAreLocalTranslations) {
+  KP_REQUIRE_SHARED_DATA();
   MotionFileInfo info;
   const MotionClip clip = load_motion(shared(kBandai), {}, &info);
   EXPECT_EQ(clip.point_count(), 22);
@@ -90,6 +94,7 @@ TEST(Bvh, BandaiNamcoPositionChannelsAreLocalTranslations) {
 }
 
 TEST(Bvh, WriteReadRoundTripIsExactAndFrameRangesCut) {
+  KP_REQUIRE_SHARED_DATA();
   const BvhDocument doc = read_bvh_document(shared(kSalsa));
   const std::string path = test::temp_path("roundtrip.bvh");
   write_bvh_document(path, doc);

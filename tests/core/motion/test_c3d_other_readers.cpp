@@ -15,6 +15,8 @@
 #include "motion/motion_file.h"
 #include "motion_test_data.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -44,6 +46,7 @@ std::string joined(const std::vector<std::string>& v) {
 }
 
 TEST(C3dOtherReaders, SyntheticClipPassesEveryCheck) {
+  KP_REQUIRE_SHARED_DATA();
   MotionClip clip = synthetic(50, 4);
   clip.xyz[(3 * 4 + 2) * 3] = NAN;  // a gap: an invalid point
   const std::string bytes = written(clip, "synthetic.c3d");
@@ -62,6 +65,7 @@ TEST(C3dOtherReaders, SyntheticClipPassesEveryCheck) {
 }
 
 TEST(C3dOtherReaders, TheChecksCatchTheOldAnalogRate) {
+  KP_REQUIRE_SHARED_DATA();
   // What the writer did before: ANALOG:RATE = the frame rate with no analog samples per frame.
   std::string bytes = written(synthetic(10, 2), "old.c3d");
   test::SpecC3d c = test::read_c3d_by_the_specification(bytes);
@@ -76,6 +80,7 @@ TEST(C3dOtherReaders, TheChecksCatchTheOldAnalogRate) {
 }
 
 TEST(C3dOtherReaders, EventsFilePassesEveryCheck) {
+  KP_REQUIRE_SHARED_DATA();
   MotionClip clip = synthetic(240, 3);
   clip.events = {
       {"Keypose", "General", 0.5}, {"Keypose", "General", 1.25}, {"Foot Strike", "Left", 1.5}};
@@ -88,6 +93,7 @@ TEST(C3dOtherReaders, EventsFilePassesEveryCheck) {
 }
 
 TEST(C3dOtherReaders, ClipsOfARealCaptureKeepItsFramesAndTrialGroups) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string source_path = test::shared("c3d/cmu_08_01_excerpt_motionx/08_01.c3d");
   const std::string source_bytes = read_file_bytes(source_path);
   const test::SpecC3d source = test::read_c3d_by_the_specification(source_bytes);
@@ -134,6 +140,7 @@ TEST(C3dOtherReaders, ClipsOfARealCaptureKeepItsFramesAndTrialGroups) {
 }
 
 TEST(C3dOtherReaders, LongClipPassesEveryCheck) {
+  KP_REQUIRE_SHARED_DATA();
   const MotionClip clip = synthetic(70000, 1);
   const std::string bytes = written(clip, "long.c3d");
   const test::SpecC3d c = test::read_c3d_by_the_specification(bytes);
@@ -144,6 +151,7 @@ TEST(C3dOtherReaders, LongClipPassesEveryCheck) {
 }
 
 TEST(C3dOtherReaders, TheIndependentReadingAcceptsRealIntelFiles) {
+  KP_REQUIRE_SHARED_DATA();
   // The checks themselves are right: files from Vicon Nexus and CMU's Vicon pass them.
   for (const char* file :
        {"c3d/ezc3d_testfiles/Vicon.c3d", "c3d/cmu_08_01_excerpt_motionx/08_01.c3d"}) {

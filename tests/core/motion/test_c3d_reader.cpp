@@ -7,6 +7,8 @@
 #include "motion/motion_file.h"
 #include "motion_test_data.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -20,6 +22,7 @@ MotionClip variant(const char* name, MotionFileInfo* info = nullptr) {
 }
 
 TEST(C3dReader, SixFormatVariantsDecodeToTheSamePoints) {
+  KP_REQUIRE_SHARED_DATA();
   MotionFileInfo info;
   const MotionClip reference = variant(kVariants[0], &info);
   EXPECT_EQ(reference.point_count(), 26);
@@ -47,6 +50,7 @@ TEST(C3dReader, SixFormatVariantsDecodeToTheSamePoints) {
 }
 
 TEST(C3dReader, PhoenixDanceGoodFileReadsAllMarkers) {
+  KP_REQUIRE_SHARED_DATA();
   MotionFileInfo info;
   const MotionClip clip =
       load_motion(shared("c3d/c3d_org_sample13_phoenix_dance/Dance1.c3d"), {}, &info);
@@ -67,6 +71,7 @@ TEST(C3dReader, PhoenixDanceGoodFileReadsAllMarkers) {
 }
 
 TEST(C3dReader, MalformedPhoenixDanceIsReadCarefullyWithNotes) {
+  KP_REQUIRE_SHARED_DATA();
   MotionFileInfo good_info, bad_info;
   const MotionClip good =
       load_motion(shared("c3d/c3d_org_sample13_phoenix_dance/Dance1.c3d"), {}, &good_info);
@@ -90,6 +95,7 @@ TEST(C3dReader, MalformedPhoenixDanceIsReadCarefullyWithNotes) {
 }
 
 TEST(C3dReader, CmuViconKeepsSubjectPrefixedLabelsAndMillimetres) {
+  KP_REQUIRE_SHARED_DATA();
   MotionFileInfo info;
   const MotionClip clip = load_motion(shared("c3d/cmu_08_01_excerpt_motionx/08_01.c3d"), {}, &info);
   EXPECT_EQ(clip.point_count(), 41);
@@ -104,6 +110,7 @@ TEST(C3dReader, CmuViconKeepsSubjectPrefixedLabelsAndMillimetres) {
 }
 
 TEST(C3dReader, ViconNexusAnalogChannelsAreSkipped) {
+  KP_REQUIRE_SHARED_DATA();
   MotionFileInfo info;
   const MotionClip clip = load_motion(shared("c3d/ezc3d_testfiles/Vicon.c3d"), {}, &info);
   EXPECT_EQ(clip.point_count(), 51);
@@ -122,6 +129,7 @@ TEST(C3dReader, ViconNexusAnalogChannelsAreSkipped) {
 }
 
 TEST(C3dReader, RejectsWhatIsNotC3d) {
+  KP_REQUIRE_SHARED_DATA();
   EXPECT_THROW(load_motion(shared("markers_csv/License.txt") + ".c3d"), FileError);
   EXPECT_THROW(
       load_motion(shared("c3d/c3d_org_sample01_format_variants/readme.txt").substr(0) + "x.c3d"),

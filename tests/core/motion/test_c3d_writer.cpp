@@ -12,6 +12,8 @@
 #include "motion/motion_file.h"
 #include "motion_test_data.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -97,6 +99,7 @@ TEST(C3dWriter, LayoutFollowsTheSpecification) {
 }
 
 TEST(C3dWriter, RealCaptureSurvivesAWriteReadCycle) {
+  KP_REQUIRE_SHARED_DATA();
   const MotionClip clip = load_motion(test::shared("c3d/cmu_08_01_excerpt_motionx/08_01.c3d"));
   const std::string path = test::temp_path("cmu.c3d");
   write_c3d(path, clip);

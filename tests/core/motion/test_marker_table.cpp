@@ -10,6 +10,8 @@
 #include "motion/motion_file.h"
 #include "motion_test_data.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -42,6 +44,7 @@ double head_vertical_period(const MotionClip& clip) {
 }
 
 TEST(MarkerTable, MocapToolboxDancesReadWithStatedRateAndUnits) {
+  KP_REQUIRE_SHARED_DATA();
   for (const char* name : {"dance1_markers_mm.csv", "dance2_markers_mm.csv"}) {
     SCOPED_TRACE(name);
     MotionFileInfo info;
@@ -111,6 +114,7 @@ TEST(MarkerTable, QualisysHeaderBlockAndViconTrajectoryBlock) {
 }
 
 TEST(MarkerTable, OverridesReplaceWhatWasDetected) {
+  KP_REQUIRE_SHARED_DATA();
   MotionLoadOptions options;
   options.frame_rate = 50.0;
   options.units_to_metres = 0.01;

@@ -12,6 +12,8 @@
 #include "motion/motion_processing.h"
 #include "motion_test_data.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -197,6 +199,7 @@ TEST(Processing, BodyFrameAndSpeedsInMetresPerSecond) {
 }
 
 TEST(Processing, CentreOfMassSegmentModelAndSparseFallbackAgreeOnRealDance) {
+  KP_REQUIRE_SHARED_DATA();
   const MotionClip clip = load_motion(test::shared("markers_csv/dance2_markers_mm.csv"));
   const BodyModel full = BodyModel::detect(clip);
   ASSERT_TRUE(has_segment_model(full));

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include <QMouseEvent>
+#include <QDir>
 #include <QtTest>
 
 #include "motion/body_mapping.h"
@@ -30,6 +31,11 @@ class RawMarkerViewTest : public QObject {
   Q_OBJECT
 
 private slots:
+  void initTestCase() {
+    // The real files of ../shared/data: a clone standing on its own skips these (ctest counts it).
+    if (!QDir(QStringLiteral(KP_SHARED_DATA_DIR)).exists())
+      QSKIP("needs the real files of " KP_SHARED_DATA_DIR ", which is not there");
+  }
   void markersPlayWithTheTime() {
     auto clip = dance();
     kp::ui::SkeletonView view;

@@ -4,6 +4,7 @@
 // beside the test for a person to look at.
 // Data: Bandai Namco Research Motion Dataset (CC BY-NC 4.0); c3d.org sample 13 (see SOURCE.md).
 #include <QApplication>
+#include <QDir>
 #include <QtTest>
 
 #include "motion/body_model.h"
@@ -87,6 +88,11 @@ class SkeletonRealFilesTest : public QObject {
   }
 
 private slots:
+  void initTestCase() {
+    // The real files of ../shared/data: a clone standing on its own skips these (ctest counts it).
+    if (!QDir(QStringLiteral(KP_SHARED_DATA_DIR)).exists())
+      QSKIP("needs the real files of " KP_SHARED_DATA_DIR ", which is not there");
+  }
   void bvhFromYUpStandsUpright() {
     kp::MotionFileInfo info;
     auto clip = std::make_shared<kp::MotionClip>(kp::load_motion(kBvh, {}, &info));

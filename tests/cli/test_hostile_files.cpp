@@ -11,6 +11,8 @@
 #include "common/path_json.h"
 #include "keypose_process.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 namespace fs = std::filesystem;
@@ -51,6 +53,7 @@ TEST_F(HostileFiles, AnalysisWithANumberBeyondDouble) {
 }
 
 TEST_F(HostileFiles, ParametersWithANumberBeyondDouble) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string p = write("p.json", "{\"values\": {\"stop_speed\": 1e400}}");
   expect_failure({"analyze", "--motion", kMacarena, "--params", p}, 1, p + " (line 1, column");
 }
@@ -75,6 +78,7 @@ TEST_F(HostileFiles, DirectoriesAsInputs) {
 }
 
 TEST_F(HostileFiles, ValidCaptureWithALatin1Name) {
+  KP_REQUIRE_SHARED_DATA();
   const fs::path latin1 = dir_ / "caf\xE9.c3d";
   fs::copy_file(kWalk, latin1);
   const std::string out = (dir_ / "a.json").string();

@@ -1,4 +1,4 @@
-#include "eval/keypose_matching.h"
+#include "eval/key_pose_matching.h"
 
 #include <algorithm>
 #include <numeric>

@@ -1,7 +1,7 @@
 // The clocks' mapping inside the analysis (analysis/pipeline.h): an estimate asked for is a stage
 // of its own that thresholds do not re-run; applied, it maps the music's beats to the motion clock
 // (offset and drift), as a given mapping does. The estimate itself is tested in
-// offset_estimation_test.cpp.
+// test_offset_estimation.cpp.
 #include <cmath>
 #include <tuple>
 

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "common/file_error.h"
-#include "eval/keypose_reference.h"
+#include "eval/key_pose_reference.h"
 
 namespace kp {
 namespace {
@@ -26,7 +26,7 @@ protected:
   }
   static FileError error_of(const std::string& path) {
     try {
-      read_keypose_reference(path);
+      read_key_pose_reference(path);
     } catch (const FileError& e) {
       return e;
     }

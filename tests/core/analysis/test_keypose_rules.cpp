@@ -1,4 +1,4 @@
-#include "analysis/keypose_rules.h"
+#include "analysis/key_pose_rules.h"
 
 #include <algorithm>
 

@@ -12,6 +12,8 @@
 
 #include "keypose_process.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -23,6 +25,7 @@ const std::string kGait =
 class MappingCommand : public test::CommandTest {};
 
 TEST_F(MappingCommand, Dance1EndToEndWithTheGeometricMapping) {
+  KP_REQUIRE_SHARED_DATA();
   // Unmapped: one line naming what is missing and how to give it.
   const test::ProcessResult unmapped =
       expect_failure({"analyze", "--motion", kDance}, 1, "--mapping");
@@ -64,6 +67,7 @@ TEST_F(MappingCommand, Dance1EndToEndWithTheGeometricMapping) {
 }
 
 TEST_F(MappingCommand, PartialBodyIsAnalysedAndSaysWhatIsMissing) {
+  KP_REQUIRE_SHARED_DATA();
   // The gait trial's legs: the suggestion has its feet only; analysed with them, the result says
   // which curves are missing and why instead of failing as a whole.
   const test::ProcessResult suggested = run({"mapping", "--motion", kGait});
@@ -83,6 +87,7 @@ TEST_F(MappingCommand, PartialBodyIsAnalysedAndSaysWhatIsMissing) {
 }
 
 TEST_F(MappingCommand, BadMappingsFailClearly) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string map = (dir_ / "bad.json").string();
   std::ofstream(map) << R"({"left_hand": "Nope"})";
   expect_failure({"analyze", "--motion", kDance, "--mapping", map}, 1, "Nope");

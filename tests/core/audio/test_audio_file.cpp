@@ -7,12 +7,15 @@
 #include "audio/audio_file.h"
 #include "common/file_error.h"
 
+#include "shared_data.h"
+
 namespace {
 
 const std::string kSample =
     std::string(KP_SHARED_DATA_DIR) + "/beat_audio/madmom_sample/sample.wav";
 
 TEST(AudioFile, ReadsTheMadmomSampleRateAndLength) {
+  KP_REQUIRE_SHARED_DATA();
   const kp::AudioBuffer audio = kp::load_audio(kSample);
   EXPECT_EQ(audio.sample_rate, 44100.0);
   EXPECT_EQ(audio.source_channels, 1);

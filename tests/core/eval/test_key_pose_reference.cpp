@@ -1,4 +1,4 @@
-#include "eval/keypose_reference.h"
+#include "eval/key_pose_reference.h"
 
 #include <filesystem>
 #include <fstream>
@@ -28,31 +28,31 @@ protected:
 };
 
 TEST_F(KeyPoseReferenceTest, JsonShapes) {
-  auto r = read_keypose_reference(write("a.json", R"({"tempo": {"period_s": 0.5},
+  auto r = read_key_pose_reference(write("a.json", R"({"tempo": {"period_s": 0.5},
       "keyposes": [{"time_s": 2.0}, {"time_s": 1.0, "parts": []}, {"time": 3.0, "status": "rejected"}]})"));
   EXPECT_EQ(r.times_s, (std::vector<double>{1.0, 2.0}));
   ASSERT_TRUE(r.beat_period_s);
   EXPECT_DOUBLE_EQ(*r.beat_period_s, 0.5);
-  r = read_keypose_reference(write("b.json", "[0.5, 1.5]"));
+  r = read_key_pose_reference(write("b.json", "[0.5, 1.5]"));
   EXPECT_EQ(r.times_s, (std::vector<double>{0.5, 1.5}));
-  r = read_keypose_reference(write("c.JSON", R"({"key_poses": [4, 3], "beat_period_s": 0.6})"));
+  r = read_key_pose_reference(write("c.JSON", R"({"key_poses": [4, 3], "beat_period_s": 0.6})"));
   EXPECT_EQ(r.times_s, (std::vector<double>{3.0, 4.0}));
   EXPECT_DOUBLE_EQ(*r.beat_period_s, 0.6);
 }
 
 TEST_F(KeyPoseReferenceTest, CsvWithAndWithoutHeader) {
-  EXPECT_EQ(read_keypose_reference(write("a.csv", "label,time_s\nk1,1.5\r\nk2,0.5\n")).times_s,
+  EXPECT_EQ(read_key_pose_reference(write("a.csv", "label,time_s\nk1,1.5\r\nk2,0.5\n")).times_s,
             (std::vector<double>{0.5, 1.5}));
-  EXPECT_EQ(read_keypose_reference(write("b.csv", "# truth\n2.25\n1.0\n")).times_s,
+  EXPECT_EQ(read_key_pose_reference(write("b.csv", "# truth\n2.25\n1.0\n")).times_s,
             (std::vector<double>{1.0, 2.25}));
-  EXPECT_EQ(read_keypose_reference(write("c.tsv", "time\tname\n3\ta\n")).times_s,
+  EXPECT_EQ(read_key_pose_reference(write("c.tsv", "time\tname\n3\ta\n")).times_s,
             (std::vector<double>{3.0}));
 }
 
 // A reviewed export: quoted notes (with the separator, quotes and a line break inside) and a
 // status column whose rejected rows are no truth.
 TEST_F(KeyPoseReferenceTest, CsvQuotedCellsAndRejectedRows) {
-  const auto r = read_keypose_reference(write("r.csv",
+  const auto r = read_key_pose_reference(write("r.csv",
                                               "id,time_s,status,note\n"
                                               "1,0.5,accepted,\"arms \"\"high\"\", then\ndown\"\n"
                                               "2,1.0,rejected,not a stop\n"
@@ -60,7 +60,7 @@ TEST_F(KeyPoseReferenceTest, CsvQuotedCellsAndRejectedRows) {
   EXPECT_EQ(r.times_s, (std::vector<double>{0.5, 1.5}));
   // The line numbers count the physical lines, a quoted line break included.
   try {
-    read_keypose_reference(write("s.csv", "time_s,note\n1,\"x\ny\"\nbad,z\n"));
+    read_key_pose_reference(write("s.csv", "time_s,note\n1,\"x\ny\"\nbad,z\n"));
     ADD_FAILURE();
   } catch (const FileError& e) {
     EXPECT_EQ(e.position(), "line 4");
@@ -68,7 +68,7 @@ TEST_F(KeyPoseReferenceTest, CsvQuotedCellsAndRejectedRows) {
 }
 
 TEST_F(KeyPoseReferenceTest, AudacityLabels) {
-  const auto r = read_keypose_reference(
+  const auto r = read_key_pose_reference(
       write("l.txt",
             "1.250000\t1.250000\tkeypose 1\n\\\t100\t2000\n0.5\t0.7\tkeypose 0\n"
             "2.0\t2.0\trejected: not a stop\n3.0\t3.0\trejected\n4.0\t4.0\trejectedness\n"));
@@ -87,7 +87,7 @@ TEST(RejectedLabel, OnlyTheStatusKeyAndItsNote) {
 TEST_F(KeyPoseReferenceTest, BadFilesNameFileAndPosition) {
   auto expect_error = [](const std::string& path, const std::string& position) {
     try {
-      read_keypose_reference(path);
+      read_key_pose_reference(path);
       ADD_FAILURE() << path;
     } catch (const FileError& e) {
       EXPECT_EQ(e.file(), path);

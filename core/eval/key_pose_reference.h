@@ -21,7 +21,7 @@ struct KeyPoseReference {
 // are skipped, so a reviewed export scores what the master kept: JSON objects with "status":
 // "rejected", CSV rows whose "status" column says so, Audacity labels that is_rejected_label().
 // Throws FileError naming file, position, reason.
-KeyPoseReference read_keypose_reference(const std::string& path);
+KeyPoseReference read_key_pose_reference(const std::string& path);
 
 // A label or status cell that marks a rejected key pose, as Keypose Studio's exports write it:
 // "rejected", or "rejected: note".

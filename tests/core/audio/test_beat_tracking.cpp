@@ -12,6 +12,8 @@
 #include "eval/beat_metrics.h"
 #include "synthetic_music.h"
 
+#include "shared_data.h"
+
 namespace {
 
 using kp::BeatTrackerParams;
@@ -142,6 +144,7 @@ TEST(BeatTracking, WorksAt8And192kHz) {
 }
 
 TEST(BeatTracking, MadmomSampleMatchesItsHandAnnotatedBeats) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string dir = std::string(KP_SHARED_DATA_DIR) + "/beat_audio/madmom_sample/";
   std::ifstream in(dir + "sample.beats");
   std::vector<double> truth;

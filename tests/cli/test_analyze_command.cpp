@@ -12,6 +12,8 @@
 #include "audio/audio_file.h"
 #include "keypose_process.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -43,6 +45,7 @@ protected:
 };
 
 TEST_F(AnalyzeCommand, MotionOnlyGivesTheContractJson) {
+  KP_REQUIRE_SHARED_DATA();
   const auto r = run({"analyze", "--motion", kMacarena});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // 10 s: no progress lines
@@ -74,6 +77,7 @@ TEST_F(AnalyzeCommand, MotionOnlyGivesTheContractJson) {
 }
 
 TEST_F(AnalyzeCommand, MethodMotionIsTheBaseline) {
+  KP_REQUIRE_SHARED_DATA();
   const auto r = run({"analyze", "--motion", kMacarena, "--method", "motion"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -84,6 +88,7 @@ TEST_F(AnalyzeCommand, MethodMotionIsTheBaseline) {
 }
 
 TEST_F(AnalyzeCommand, OutWritesTheFileAndNothingToStdout) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string out = (dir_ / "a.json").string();
   const auto r = run({"analyze", "--motion", kMacarena, "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -98,6 +103,7 @@ TEST_F(AnalyzeCommand, OutWritesTheFileAndNothingToStdout) {
 }
 
 TEST_F(AnalyzeCommand, ParamsFileAndTypedTempo) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string params = (dir_ / "p.json").string();
   std::ofstream(params) << R"({"preset": "paper", "values": {"hands.stop_ratio": 0.2}})";
   auto r = run({"analyze", "--motion", kMacarena, "--params", params, "--tempo", "103",
@@ -117,6 +123,7 @@ TEST_F(AnalyzeCommand, ParamsFileAndTypedTempo) {
 // first tap, as --tempo 100 --first-beat would; an Audacity label track reads as taps too; too few
 // taps fail naming the file.
 TEST_F(AnalyzeCommand, TapTimesGiveTheTempoAndAPhase) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string taps = (dir_ / "taps.txt").string();
   std::ofstream(taps) << "# tapped along\n1.004\n1.598\n2.203\n3.398\n3.41\n4.001\n4.597\n";
   auto r = run({"analyze", "--motion", kMacarena, "--tap-times", taps});
@@ -143,6 +150,7 @@ TEST_F(AnalyzeCommand, TapTimesGiveTheTempoAndAPhase) {
 // found; with --first-beat the grid goes through the given time. Without --tempo the rhythm is
 // read from the motion alone and finds the same tempo.
 TEST_F(AnalyzeCommand, TypedTempoOnAGeneratedDance) {
+  KP_REQUIRE_SHARED_DATA();
   const fs::path perf = dir_ / "perf";
   ASSERT_EQ(run({"synth", "--out", perf.string(), "--seed", "731", "--duration", "24", "--bpm",
                  "110", "--format", "c3d", "--quiet"})
@@ -198,6 +206,7 @@ TEST_F(AnalyzeCommand, TypedTempoOnAGeneratedDance) {
 }
 
 TEST_F(AnalyzeCommand, MusicGivesBeatsOnTheMotionClock) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string wav = clicks_wav(0.5, 0.3, 10.0);
   auto r = run({"analyze", "--audio", wav});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -219,6 +228,7 @@ TEST_F(AnalyzeCommand, MusicGivesBeatsOnTheMotionClock) {
 }
 
 TEST_F(AnalyzeCommand, LongInputsReportProgressOnStderr) {
+  KP_REQUIRE_SHARED_DATA();
   const auto r = run({"analyze", "--audio", clicks_wav(0.6, 0.2, 75.0)});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = r.err_lines();
@@ -229,6 +239,7 @@ TEST_F(AnalyzeCommand, LongInputsReportProgressOnStderr) {
 }
 
 TEST_F(AnalyzeCommand, BadArgumentsExitTwoWithOneLine) {
+  KP_REQUIRE_SHARED_DATA();
   expect_failure({"analyze"}, 2, "--motion");
   expect_failure({"analyze", "--motion"}, 2, "--motion");
   expect_failure({"analyze", "--motion", kMacarena, "--colour", "red"}, 2, "--colour");
@@ -242,6 +253,7 @@ TEST_F(AnalyzeCommand, BadArgumentsExitTwoWithOneLine) {
 }
 
 TEST_F(AnalyzeCommand, UnreadableInputExitsOneNamingTheFile) {
+  KP_REQUIRE_SHARED_DATA();
   expect_failure({"analyze", "--motion", (dir_ / "none.c3d").string()}, 1, "none.c3d");
   expect_failure({"analyze", "--audio", (dir_ / "none.wav").string()}, 1, "none.wav");
   const std::string junk = (dir_ / "junk.c3d").string();
@@ -257,6 +269,7 @@ TEST_F(AnalyzeCommand, UnreadableInputExitsOneNamingTheFile) {
 }
 
 TEST_F(AnalyzeCommand, DeliberatelyMalformedRealC3dNeverCrashes) {
+  KP_REQUIRE_SHARED_DATA();
   const auto r =
       run({"analyze", "--motion", kData + "/c3d/c3d_org_sample13_phoenix_dance/Dance.c3d"});
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.exit_code;

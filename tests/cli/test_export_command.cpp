@@ -10,6 +10,8 @@
 #include "keypose_process.h"
 #include "motion/motion_file.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 namespace fs = std::filesystem;
@@ -21,6 +23,7 @@ class ExportCommand : public test::CommandTest {
 protected:
   void SetUp() override {
     CommandTest::SetUp();
+    KP_REQUIRE_SHARED_DATA();  // the session's motion is a real capture
     dir_ /= "会津磐梯山";  // a Japanese folder name on the way to every file
     fs::create_directories(dir_);
     session_.motion_path = kBvh;
@@ -82,6 +85,7 @@ TEST_F(ExportCommand, MotionFormatsAndTheSheet) {
 }
 
 TEST_F(ExportCommand, FromAnAnalysisFile) {
+  KP_REQUIRE_SHARED_DATA();
   const fs::path analysis = dir_ / "analysis.json";
   std::ofstream(analysis) << nlohmann::json{
       {"schema", "keypose.analysis/1"},

@@ -1,10 +1,10 @@
-#include "timeline/keypose_review_binding.h"
+#include "timeline/key_pose_review_binding.h"
 
 #include <cmath>
 #include <limits>
 
 #include "review/key_pose_model.h"
-#include "timeline/keypose_lane.h"
+#include "timeline/key_pose_lane.h"
 
 namespace kp::ui {
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/keypose_rules.h"
+#include "analysis/key_pose_rules.h"
 #include "speed_curve_builder.h"
 
 namespace kp {

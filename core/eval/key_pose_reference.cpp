@@ -1,4 +1,4 @@
-#include "eval/keypose_reference.h"
+#include "eval/key_pose_reference.h"
 
 #include <algorithm>
 #include <cctype>
@@ -212,7 +212,7 @@ bool is_rejected_label(std::string_view label) {
   return label.empty() || label.front() == ':';
 }
 
-KeyPoseReference read_keypose_reference(const std::string& path) {
+KeyPoseReference read_key_pose_reference(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".json" && ext != ".csv" && ext != ".tsv" && ext != ".txt" && ext != ".labels")
     throw FileError(path, "",

@@ -1,4 +1,4 @@
-#include "timeline/keypose_lane.h"
+#include "timeline/key_pose_lane.h"
 
 #include <cmath>
 

@@ -10,6 +10,8 @@
 
 #include "eval/beat_metrics.h"
 
+#include "shared_data.h"
+
 namespace {
 
 const std::string kDir = std::string(KP_SHARED_DATA_DIR) + "/beat_annotations/mir_eval_beat/";
@@ -27,6 +29,7 @@ std::vector<double> read_times(const std::string& path) {
 class MirEvalGolden : public ::testing::TestWithParam<int> {};
 
 TEST_P(MirEvalGolden, AllScoresMatchToOneMillionth) {
+  KP_REQUIRE_SHARED_DATA();
   std::ostringstream id;
   id << std::setw(2) << std::setfill('0') << GetParam();
   const auto ref = read_times(kDir + "ref" + id.str() + ".txt");
@@ -63,6 +66,7 @@ TEST(BeatMetrics, PerfectEstimateScoresOneEverywhere) {
 }
 
 TEST(BeatMetrics, OffBeatEstimateIsWrongAtTheCorrectLevelButRightAtAnyLevel) {
+  KP_REQUIRE_SHARED_DATA();
   std::vector<double> ref, off;
   for (int k = 0; k < 40; ++k) ref.push_back(5.0 + 0.5 * k), off.push_back(5.25 + 0.5 * k);
   const kp::BeatScores s = kp::evaluate_beats(ref, off);

@@ -10,6 +10,8 @@
 
 #include "keypose_process.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -21,6 +23,7 @@ class EvaluateCommand : public test::CommandTest {
 protected:
   void SetUp() override {
     CommandTest::SetUp();
+    KP_REQUIRE_SHARED_DATA();  // every test reads the analysis of a real capture
     analysis_ = (dir_ / "a.json").string();
     const auto r = run({"analyze", "--motion", kMacarena, "--out", analysis_});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -36,6 +39,7 @@ protected:
 };
 
 TEST_F(EvaluateCommand, PerfectReferenceScoresTheMusicMethodFully) {
+  KP_REQUIRE_SHARED_DATA();
   const auto k = music();
   ASSERT_GT(k.size(), 2u);
   nlohmann::json ref = {{"keyposes", nlohmann::json::array()}};
@@ -61,6 +65,7 @@ TEST_F(EvaluateCommand, PerfectReferenceScoresTheMusicMethodFully) {
 }
 
 TEST_F(EvaluateCommand, ToleranceDecidesAndEveryFormatReads) {
+  KP_REQUIRE_SHARED_DATA();
   const auto k = music();
   std::ostringstream csv, labels;
   csv << "label,time_s\n";
@@ -96,6 +101,7 @@ TEST_F(EvaluateCommand, ToleranceDecidesAndEveryFormatReads) {
 }
 
 TEST_F(EvaluateCommand, ErrorsAreOneLineWithTheRightStatus) {
+  KP_REQUIRE_SHARED_DATA();
   const std::string ref = write("r.json", "[1.0]");
   auto expect = [&](const std::vector<std::string>& args, int status, const std::string& needle) {
     const auto r = run(args);

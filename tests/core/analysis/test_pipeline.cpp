@@ -6,6 +6,8 @@
 
 #include "motion/motion_file.h"
 
+#include "shared_data.h"
+
 namespace kp {
 namespace {
 
@@ -35,6 +37,7 @@ std::shared_ptr<const AudioBuffer> clicks(double period, double first, double du
 }
 
 TEST(AnalysisPipeline, ARuleThresholdReRunsOnlyTheRules) {
+  KP_REQUIRE_SHARED_DATA();
   AnalysisPipeline p;
   AnalysisInputs in;
   in.motion = macarena();
@@ -74,6 +77,7 @@ TEST(AnalysisPipeline, ARuleThresholdReRunsOnlyTheRules) {
 }
 
 TEST(AnalysisPipeline, PureAnalyzeEqualsTheStagedResult) {
+  KP_REQUIRE_SHARED_DATA();
   AnalysisInputs in;
   in.motion = macarena();
   Parameters params = Parameters::preset("paper");
@@ -90,6 +94,7 @@ TEST(AnalysisPipeline, PureAnalyzeEqualsTheStagedResult) {
 }
 
 TEST(AnalysisPipeline, TypedTempoGivesItsGridOnTheMotion) {
+  KP_REQUIRE_SHARED_DATA();
   AnalysisInputs in;
   in.motion = macarena();
   in.tempo_bpm = 100.0;
@@ -120,6 +125,7 @@ TEST(AnalysisPipeline, MusicBeatsMoveToTheMotionClockByTheOffset) {
 }
 
 TEST(AnalysisPipeline, CancelStopsBeforeTheRules) {
+  KP_REQUIRE_SHARED_DATA();
   AnalysisInputs in;
   in.motion = macarena();
   std::atomic<bool> cancel{true};
