@@ -6,7 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#define KP_REQUIRE_SHARED_DATA()                                              \
-  if (!std::filesystem::is_directory(KP_SHARED_DATA_DIR))                     \
-  GTEST_SKIP() << "needs the real files of " KP_SHARED_DATA_DIR ", which is " \
+#define KP_REQUIRE_SHARED_DATA()                                \
+  if (!std::filesystem::is_directory(KP_SHARED_DATA_DIR))       \
+  GTEST_SKIP() << "needs the real files of " KP_SHARED_DATA_DIR \
+                  ", which is "                                 \
                   "not there (see ../shared/data/README.md)"

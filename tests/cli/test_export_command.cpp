@@ -24,7 +24,7 @@ protected:
   void SetUp() override {
     CommandTest::SetUp();
     KP_REQUIRE_SHARED_DATA();  // the session's motion is a real capture
-    dir_ /= "会津磐梯山";  // a Japanese folder name on the way to every file
+    dir_ /= "会津磐梯山";      // a Japanese folder name on the way to every file
     fs::create_directories(dir_);
     session_.motion_path = kBvh;
     session_.music_path = (dir_ / "会津磐梯山.wav").string();

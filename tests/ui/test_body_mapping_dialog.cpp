@@ -4,11 +4,11 @@
 // while nothing could be analysed), the mapping saves to a JSON file and loads back, is
 // remembered for the marker set, and an analysis run with it measures every speed curve.
 // Data: c3d.org sample 13 (see its SOURCE.md).
+#include <QDir>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
-#include <QDir>
 #include <QtTest>
 
 #include "motion/body_mapping.h"

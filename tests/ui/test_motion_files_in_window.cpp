@@ -5,10 +5,10 @@
 // Data: see each folder's SOURCE.md under ../shared/data (c3d.org samples, CMU, ezc3d (GPL-3),
 // Bandai Namco (CC BY-NC 4.0), MoCap Toolbox (GPL-2)).
 #include <QApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QSignalSpy>
 #include <QTemporaryDir>
-#include <QDir>
 #include <QtTest>
 
 #include "analysed_window.h"

@@ -53,10 +53,10 @@ TEST_F(KeyPoseReferenceTest, CsvWithAndWithoutHeader) {
 // status column whose rejected rows are no truth.
 TEST_F(KeyPoseReferenceTest, CsvQuotedCellsAndRejectedRows) {
   const auto r = read_key_pose_reference(write("r.csv",
-                                              "id,time_s,status,note\n"
-                                              "1,0.5,accepted,\"arms \"\"high\"\", then\ndown\"\n"
-                                              "2,1.0,rejected,not a stop\n"
-                                              "3,1.5,added,\"a, b\"\n"));
+                                               "id,time_s,status,note\n"
+                                               "1,0.5,accepted,\"arms \"\"high\"\", then\ndown\"\n"
+                                               "2,1.0,rejected,not a stop\n"
+                                               "3,1.5,added,\"a, b\"\n"));
   EXPECT_EQ(r.times_s, (std::vector<double>{0.5, 1.5}));
   // The line numbers count the physical lines, a quoted line break included.
   try {

@@ -6,8 +6,8 @@
 #include <QApplication>
 #include <algorithm>
 
-#include <QMouseEvent>
 #include <QDir>
+#include <QMouseEvent>
 #include <QtTest>
 
 #include "motion/body_mapping.h"
