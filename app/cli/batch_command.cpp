@@ -298,7 +298,7 @@ int run_batch(Request& r) {
   const nlohmann::json parameters_json = parameters.to_json();
 
   std::vector<Outcome> outcomes(items.size());
-  std::vector<bool> ran(items.size(), false);
+  std::vector<char> ran(items.size(), 0);  // not vector<bool>: the workers write apart
   std::atomic<std::size_t> next{0};
   Progress progress(items.size());
   g_stop = false;
@@ -310,7 +310,7 @@ int run_batch(Request& r) {
     workers.emplace_back([&] {
       for (std::size_t i; !g_stop && (i = next++) < items.size();) {
         outcomes[i] = run_one(r, items[i], parameters, parameters_json);
-        ran[i] = true;
+        ran[i] = 1;
         progress.done(items[i], outcomes[i]);
       }
     });
