@@ -472,7 +472,7 @@ bool MainWindow::exportReview(ReviewExport format, const QString& path,
   const Session& session = session_->inputs();
   ReviewExportInputs inputs;
   inputs.document = &review_->document();
-  inputs.source = {session.music_path, session.motion_path, session.offset_s};
+  inputs.source = {session.music_path, session.motion_path, session.offset_s, session.drift_ppm};
   inputs.clip = snapshot_ ? snapshot_->motion.get() : nullptr;
   inputs.timeline = timeline_;
   inputs.picture = picture;

@@ -55,7 +55,7 @@ void run_export(const ExportArguments& a) {
   if (clip && s.annotations.duration_s <= 0) s.annotations.duration_s = clip->duration_s();
   ExportInputs inputs;
   inputs.document = &s.annotations;
-  inputs.source = {s.music_path, s.motion_path, s.offset_s};
+  inputs.source = {s.music_path, s.motion_path, s.offset_s, s.drift_ppm};
   inputs.clip = clip ? &*clip : nullptr;
   inputs.language = a.lang;
   inputs.title = std::filesystem::path(a.session.empty() ? a.analysis : a.session).stem().string();

@@ -109,6 +109,7 @@ std::string key_poses_json(const AnnotationDocument& d, const ExportSource& sour
                  {"motion", path_to_json<ordered>(source.motion_path)},
                  {"offset_s", source.offset_s},
                  {"method", d.provenance.method}};
+  if (source.drift_ppm != 0.0) j["inputs"]["drift_ppm"] = source.drift_ppm;
   j["provenance"] = {{"program_version", d.provenance.program_version},
                      {"date", d.provenance.date},
                      {"method", d.provenance.method},
@@ -153,8 +154,10 @@ std::string key_poses_csv_sidecar(const AnnotationDocument& d, const ExportSourc
   j["schema"] = "keypose.csv-sidecar/1";
   j["csv"] = csv_file_name;
   j["program_version"] = kProgramVersion;
-  j["inputs"] = {
-      {"audio", source.music_path}, {"motion", source.motion_path}, {"offset_s", source.offset_s}};
+  j["inputs"] = {{"audio", path_to_json<ordered>(source.music_path)},
+                 {"motion", path_to_json<ordered>(source.motion_path)},
+                 {"offset_s", source.offset_s}};
+  if (source.drift_ppm != 0.0) j["inputs"]["drift_ppm"] = source.drift_ppm;
   j["provenance"] = {{"program_version", d.provenance.program_version},
                      {"date", d.provenance.date},
                      {"method", d.provenance.method},

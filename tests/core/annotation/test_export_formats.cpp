@@ -6,6 +6,7 @@
 #include <set>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "annotation/export_formats.h"
 #include "common/file_error.h"
@@ -90,6 +91,32 @@ TEST(ExportFormats, MotionFormatsNeedTheCaptureAndClipsCreateTheirFolder) {
   for (const std::string& file : written) {
     EXPECT_TRUE(fs::is_regular_file(file)) << file;
     EXPECT_EQ(fs::path(file).parent_path(), folder);
+  }
+}
+
+}  // namespace
+}  // namespace kp
+
+namespace kp {
+namespace {
+
+// The clocks' drift goes with the key poses wherever the format can hold it (JSON and the CSV's
+// sidecar), and only when there is one, so files of sessions without drift stay as they were.
+TEST(ExportFormats, TheDriftIsWrittenWhereTheFormatHoldsIt) {
+  const AnnotationDocument d = test::reviewed_document();
+  ExportSource source = test::reviewed_source();
+  for (const double drift : {0.0, -312.5}) {
+    source.drift_ppm = drift;
+    const nlohmann::json json = nlohmann::json::parse(key_poses_json(d, source));
+    const nlohmann::json sidecar =
+        nlohmann::json::parse(key_poses_csv_sidecar(d, source, "keyposes.csv"));
+    for (const nlohmann::json* j : {&json, &sidecar}) {
+      EXPECT_EQ((*j)["inputs"]["offset_s"], source.offset_s);
+      if (drift == 0.0)
+        EXPECT_FALSE((*j)["inputs"].contains("drift_ppm"));
+      else
+        EXPECT_EQ((*j)["inputs"]["drift_ppm"], drift);
+    }
   }
 }
 
