@@ -1,5 +1,7 @@
 #include "main_window.h"
 
+#include <utility>
+
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -513,7 +515,8 @@ void MainWindow::tapTempo() {
     statusBar()->showMessage(tr("Tap along while the music plays (Space plays)."), 5000);
     return;
   }
-  taps_.push_back(cursor_->time());
+  // The playback clock's own time, not the cursor (which its ticker moves every few ms).
+  taps_.push_back(transport_->clocks().motion_time(transport_->clock()->position()));
   statusBar()->showMessage(tr("Tap %1").arg(taps_.size()), 2500);
   tap_timer_->start();  // the taps end with a pause
 }

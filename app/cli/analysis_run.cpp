@@ -1,5 +1,6 @@
 #include "cli/analysis_run.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <future>

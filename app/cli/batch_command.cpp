@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -106,9 +108,9 @@ AnalysisInputs inputs_for(const Request& r, const std::string& offset) {
   if (offset == "auto") {
     in.estimate_offset = true;
     in.apply_estimated_offset = true;
-  } else {
-    in.offset_s = std::stod(offset);
   }
+  if (offset != "auto")
+    std::from_chars(offset.data(), offset.data() + offset.size(), in.offset_s);  // checked
   return in;
 }
 
@@ -122,19 +124,24 @@ Outcome run_one(const Request& r, const BatchItem& item, const Parameters& commo
     const std::string offset = item.offset.value_or(r.offset);
     if (offset != "auto") {
       // A manifest's cell, checked as --offset is.
-      std::size_t used = 0;
-      const double v = std::stod(offset, &used);
-      if (used != offset.size() || !std::isfinite(v) || std::abs(v) > 3600)
+      double v = 0.0;
+      const auto parsed = std::from_chars(offset.data(), offset.data() + offset.size(), v);
+      if (parsed.ec != std::errc() || parsed.ptr != offset.data() + offset.size() ||
+          !std::isfinite(v) || std::abs(v) > 3600)
         throw FileError(r.manifest, item.name, "offset \"" + offset + "\" is not seconds or auto");
     }
     AnalysisFiles files = item.files;
     Parameters parameters = common_parameters;
     nlohmann::json parameters_json = common_parameters_json;
     if (!item.params.empty()) {
-      parameters = read_parameters_file(item.params, files.mapping);
+      // A row's own params file, with its own "mapping" (which wins over the command's).
+      std::string row_mapping;
+      parameters = read_parameters_file(item.params, row_mapping);
+      if (!row_mapping.empty()) files.mapping = row_mapping;
       parameters_json = parameters.to_json();
     }
-    const nlohmann::json fingerprint = input_fingerprint(item, parameters_json, offset);
+    const nlohmann::json fingerprint =
+        input_fingerprint(files, item.params, parameters_json, offset, r.method);
     if (!r.force && output_is_current(out, fingerprint)) {
       read_figures(read_json_file(out), o);
       o.status = "up to date";
@@ -237,13 +244,18 @@ int merge_summaries(const std::string& dir) {
       std::smatch m;
       const std::string file = entry.path().filename().string();
       if (!std::regex_match(file, m, form)) continue;
-      const int n = std::stoi(m[2]);
+      const int k = std::stoi(m[1]), n = std::stoi(m[2]);
+      if (n < 1 || k < 1 || k > n)
+        throw FileError(entry.path().string(), "",
+                        "is not the summary of a shard K of N, 1 <= K <= N");
+      if (parts.count(k))
+        throw FileError(entry.path().string(), "", "is a second summary of shard " + m[1].str());
       if (shards && n != shards)
         throw FileError(
             entry.path().string(), "",
             "is of another split (" + m[2].str() + " shards, not " + std::to_string(shards) + ")");
       shards = n;
-      parts[std::stoi(m[1])] = entry.path();
+      parts[k] = entry.path();
     }
     if (parts.empty()) throw FileError(dir, "", "holds no summary-K-of-N.csv");
     std::string merged = std::string(kSummaryHeader) + "\n";
@@ -284,7 +296,8 @@ int run_batch(Request& r) {
   Parameters parameters;
   std::string unused_mapping;
   try {
-    items = r.manifest.empty() ? plan_from_folders(r.folders) : plan_from_manifest(r.manifest);
+    items =
+        r.manifest.empty() ? plan_from_folders(r.folders, r.out) : plan_from_manifest(r.manifest);
     if (!r.params.empty()) parameters = read_parameters_file(r.params, unused_mapping);
     fs::create_directories(r.out);
   } catch (const std::exception& e) {

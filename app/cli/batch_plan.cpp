@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <system_error>
 
 #include "analysis/analysis_json.h"
@@ -87,20 +88,40 @@ nlohmann::json file_fingerprint(const std::string& path) {
 
 }  // namespace
 
-std::vector<BatchItem> plan_from_folders(const std::vector<std::string>& folders) {
+std::vector<BatchItem> plan_from_folders(const std::vector<std::string>& folders,
+                                         const std::string& skip) {
   std::map<std::string, Found> stems;
+  std::map<std::string, int> prefixes;
+  const fs::path skipped = skip.empty() ? fs::path() : fs::absolute(skip).lexically_normal();
   for (const std::string& folder : folders) {
     std::error_code ec;
     if (!fs::is_directory(folder, ec)) throw FileError(folder, "", "is not a folder");
-    // With several folders each name starts with its folder's own name, so two never collide.
-    const std::string prefix =
-        folders.size() > 1 ? fs::path(folder).lexically_normal().filename().string() + "/" : "";
+    // With several folders each name starts with its folder's own name ("a/", "a-2/" for a second
+    // folder of that name), so two never collide and files of two folders are never paired.
+    std::string prefix;
+    if (folders.size() > 1) {
+      fs::path whole = fs::absolute(folder).lexically_normal();
+      if (whole.filename().empty()) whole = whole.parent_path();
+      std::string base = whole.filename().string();
+      if (base.empty()) base = "root";
+      const int seen = prefixes[base]++;
+      prefix = (seen ? base + "-" + std::to_string(seen + 1) : base) + "/";
+    }
     fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec);
     if (ec) throw FileError(folder, "", "cannot be read: " + ec.message());
-    for (; it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    for (; it != fs::recursive_directory_iterator();) {
+      if (!it->is_regular_file(ec)) {
+        it.increment(ec);
+        if (ec) throw FileError(folder, "", "cannot be read: " + ec.message());
+        continue;
+      }
+      const fs::path p = it->path();
+      it.increment(ec);
       if (ec) throw FileError(folder, "", "cannot be read: " + ec.message());
-      if (!it->is_regular_file(ec)) continue;
-      const fs::path& p = it->path();
+      if (!skipped.empty()) {
+        const fs::path rel = fs::absolute(p).lexically_normal().lexically_relative(skipped);
+        if (!rel.empty() && *rel.begin() != "..") continue;  // inside --out
+      }
       const std::string ext = lower(p.extension().string());
       const bool music = rank_in(music_file_extensions(), ext) >= 0;
       const bool motion = rank_in(kMotionExtensions, ext) >= 0;
@@ -135,7 +156,9 @@ std::vector<BatchItem> plan_from_folders(const std::vector<std::string>& folders
 }
 
 std::vector<BatchItem> plan_from_manifest(const std::string& path) {
-  const std::string text = read_text_file(path, std::size_t(64) << 20, "a batch manifest");
+  std::string text = read_text_file(path, std::size_t(64) << 20, "a batch manifest");
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0)
+    text.erase(0, 3);  // the byte order mark spreadsheets write
   const fs::path base = fs::path(path).parent_path();
   std::vector<std::string> header;
   std::vector<BatchItem> items;
@@ -189,12 +212,23 @@ std::vector<BatchItem> plan_from_manifest(const std::string& path) {
       item.name = fs::path(item.files.motion.empty() ? item.files.audio : item.files.motion)
                       .stem()
                       .string();
+    // A name is a path under --out: never absolute, never climbing out of it.
+    const fs::path as_path(item.name);
+    if (as_path.is_absolute() ||
+        std::any_of(as_path.begin(), as_path.end(), [](const fs::path& c) { return c == ".."; }))
+      throw FileError(path, "line " + std::to_string(line_number),
+                      "the name \"" + item.name + "\" would be outside --out");
     items.push_back(std::move(item));
   }
-  // Two rows of one name would write one output: the later ones get the line's number.
-  std::map<std::string, int> seen;
-  for (BatchItem& item : items)
-    if (seen[item.name]++ > 0) item.name += "-" + std::to_string(seen[item.name]);
+  // Two rows of one name would write one output: a later one gets "-2", "-3"... (a name no row
+  // has).
+  std::set<std::string> taken;
+  for (BatchItem& item : items) {
+    std::string name = item.name;
+    for (int k = 2; taken.count(name); ++k) name = item.name + "-" + std::to_string(k);
+    item.name = name;
+    taken.insert(name);
+  }
   return items;
 }
 
@@ -205,15 +239,17 @@ std::vector<BatchItem> shard_of(const std::vector<BatchItem>& items, int k, int 
   return out;
 }
 
-nlohmann::json input_fingerprint(const BatchItem& item, const nlohmann::json& parameters,
-                                 const std::string& offset) {
-  return {{"music", file_fingerprint(item.files.audio)},
-          {"motion", file_fingerprint(item.files.motion)},
-          {"skeleton", file_fingerprint(item.files.skeleton)},
-          {"mapping", file_fingerprint(item.files.mapping)},
-          {"params_file", file_fingerprint(item.params)},
+nlohmann::json input_fingerprint(const AnalysisFiles& files, const std::string& params_file,
+                                 const nlohmann::json& parameters, const std::string& offset,
+                                 const std::string& method) {
+  return {{"music", file_fingerprint(files.audio)},
+          {"motion", file_fingerprint(files.motion)},
+          {"skeleton", file_fingerprint(files.skeleton)},
+          {"mapping", file_fingerprint(files.mapping)},
+          {"params_file", file_fingerprint(params_file)},
           {"parameters", parameters},
           {"offset", offset},
+          {"method", method},
           {"program_version", kProgramVersion}};
 }
 

@@ -25,7 +25,9 @@ struct BatchItem {
 // is usually notes or labels) of the same stem in the same folder. A stem with only one of them
 // is analysed alone, with a note. Sorted by name, so every shard of every machine sees the same
 // list. FileError for a folder that cannot be read.
-std::vector<BatchItem> plan_from_folders(const std::vector<std::string>& folders);
+// Files under `skip` (the batch's own --out, when it lies inside a folder) are never inputs.
+std::vector<BatchItem> plan_from_folders(const std::vector<std::string>& folders,
+                                         const std::string& skip = {});
 
 // A manifest CSV with a header naming its columns: music, motion, skeleton, offset, params and
 // name (all optional but one of music and motion per row). Relative paths are taken from the
@@ -35,10 +37,12 @@ std::vector<BatchItem> plan_from_manifest(const std::string& path);
 // The k-th (1-based) of n shards: every n-th item, starting at the k-th.
 std::vector<BatchItem> shard_of(const std::vector<BatchItem>& items, int k, int n);
 
-// What an output was made from: each input's absolute path, size and modification time, the
-// parameters, the offset asked for and the program version.
-nlohmann::json input_fingerprint(const BatchItem& item, const nlohmann::json& parameters,
-                                 const std::string& offset);
+// What an output was made from: each input's absolute path, size and modification time (the
+// files as analysed, a row's own mapping included, and its params file), the parameters, the
+// offset and method asked for and the program version.
+nlohmann::json input_fingerprint(const AnalysisFiles& files, const std::string& params_file,
+                                 const nlohmann::json& parameters, const std::string& offset,
+                                 const std::string& method);
 
 // The analysis written at `path` records `fingerprint` (a readable file of this program whose
 // "batch" member equals it).

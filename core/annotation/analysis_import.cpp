@@ -56,10 +56,12 @@ AnalysisResult result_from_json(const json& j, Session& session) {
     session.music_path = optional_path(*inputs, "audio");
     session.motion_path = optional_path(*inputs, "motion");
     session.offset_s = jf::optional_number(*inputs, "offset_s", "inputs", 0.0);
+    session.drift_ppm = jf::optional_number(*inputs, "drift_ppm", "inputs", 0.0);
     session.method = jf::optional_string(*inputs, "method", "inputs", "music");
   }
   r.method = session.method == "motion" ? Method::Motion : Method::Music;
   r.offset_s = session.offset_s;
+  r.drift_ppm = session.drift_ppm;
   if (const json* tempo = jf::find(j, "tempo")) {
     jf::require_object(*tempo, "tempo");
     r.beats.period_s = jf::optional_number(*tempo, "period_s", "tempo", 0.0);

@@ -20,7 +20,7 @@ namespace kp {
 struct ExportSource {
   std::string music_path;  // absolute or "" (ELAN links it as its media)
   std::string motion_path;
-  double offset_s = 0.0;  // audio time = offset + motion time * (1 + drift_ppm / 1e6)
+  double offset_s = 0.0;   // audio time = offset + motion time * (1 + drift_ppm / 1e6)
   double drift_ppm = 0.0;  // written (JSON, the CSV's sidecar) only when not 0
 };
 

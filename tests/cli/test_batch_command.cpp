@@ -136,6 +136,32 @@ TEST_F(BatchCommand, ARerunSkipsWhatIsUpToDateAndRedoesWhatChanged) {
   EXPECT_EQ(summary(out / "summary.csv").at("one").at("status"), "analysed");
 }
 
+TEST_F(BatchCommand, TwoFoldersOfOneNameAndTheOutputInsideTheInput) {
+  const fs::path a = dir_ / "x" / "data", b = dir_ / "y" / "data";
+  performance(a, "take", 7);
+  performance(b, "take", 8);
+  const fs::path out = a / "results";  // inside the first folder
+  ASSERT_EQ(
+      run({"batch", "--in", a.string() + "/", "--in", b.string(), "--out", out.string()}).exit_code,
+      0);
+  auto rows = summary(out / "summary.csv");
+  ASSERT_EQ(rows.size(), 2u);  // each folder's own pair, never paired across
+  EXPECT_EQ(rows.at("data/take").at("status"), "analysed");
+  EXPECT_EQ(rows.at("data-2/take").at("status"), "analysed");
+  // The summary and the analyses under --out are no inputs of the next run; the method is part of
+  // what an output was made from.
+  ASSERT_EQ(run({"batch", "--in", a.string(), "--in", b.string(), "--out", out.string()}).exit_code,
+            0);
+  rows = summary(out / "summary.csv");
+  EXPECT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows.at("data/take").at("status"), "up to date");
+  ASSERT_EQ(run({"batch", "--in", a.string(), "--in", b.string(), "--out", out.string(), "--method",
+                 "motion"})
+                .exit_code,
+            0);
+  EXPECT_EQ(summary(out / "summary.csv").at("data/take").at("status"), "analysed");
+}
+
 TEST_F(BatchCommand, AKilledBatchResumesWithNoHalfWrittenFile) {
   const fs::path in = dir_ / "archive", out = dir_ / "out";
   for (int i = 0; i < 5; ++i) performance(in, "take" + std::to_string(i), 20 + i, 45.0);
@@ -196,7 +222,7 @@ TEST_F(BatchCommand, ShardsWriteTheirOwnSummariesThatMergeIntoOne) {
 TEST_F(BatchCommand, AManifestNamesItsFilesRelativeToItself) {
   const fs::path in = dir_ / "archive", out = dir_ / "out";
   performance(in, "solo", 6);
-  std::ofstream(in / "list.csv") << "name,music,motion,offset\n"
+  std::ofstream(in / "list.csv") << "\xEF\xBB\xBFname,music,motion,offset\n"  // as Excel saves
                                     "first,solo.wav,solo.c3d,0\n"
                                     "\"second, late\",solo.wav,solo.c3d,0.25\n"
                                     "missing,,nothing.c3d,\n";
@@ -209,6 +235,14 @@ TEST_F(BatchCommand, AManifestNamesItsFilesRelativeToItself) {
   EXPECT_EQ(rows.at("second, late").at("offset_s"), "0.250");
   EXPECT_EQ(rows.at("missing").at("status"), "failed");
   EXPECT_NE(rows.at("missing").at("error").find("nothing.c3d"), std::string::npos);
+  std::ofstream(in / "late.csv") << "music,motion,offset\nsolo.wav,solo.c3d,soon\n";
+  ASSERT_EQ(
+      run({"batch", "--manifest", (in / "late.csv").string(), "--out", out.string()}).exit_code, 1);
+  EXPECT_NE(summary(out / "summary.csv").at("solo").at("error").find("\"soon\""),
+            std::string::npos);
+  std::ofstream(in / "up.csv") << "name,music\n../../escape,solo.wav\n";
+  expect_failure({"batch", "--manifest", (in / "up.csv").string(), "--out", out.string()}, 1,
+                 "outside --out");
   std::ofstream(in / "bad.csv") << "music,colour\nsolo.wav,red\n";
   expect_failure({"batch", "--manifest", (in / "bad.csv").string(), "--out", out.string()}, 1,
                  "colour");

@@ -61,6 +61,7 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   inputs.offset_s = job.offset_s;
   inputs.drift_ppm = job.drift_ppm;
   inputs.estimate_offset = job.estimate_offset && clip && body_;
+  inputs.offset_search.centre_s = job.offset_s;  // around the offset in use (a long intro)
   inputs.method = job.method;
   inputs.tempo_bpm = job.tempo_bpm;
   inputs.first_beat_s = job.first_beat_s;
@@ -68,11 +69,17 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
 
   // The pyramid is built from the power values while the audio stage runs; they go right after.
   std::shared_ptr<const SpectrogramPyramid> fresh_pyramid;
+  bool pyramid_made = false;  // the consumer ran to its end (music too short has no pyramid)
   pipeline_.set_spectrogram_consumer([&](const Spectrogram& spectrogram) {
-    if (spectrogram.power.empty()) return;
+    if (spectrogram.power.empty()) {
+      pyramid_made = true;
+      return;
+    }
     auto pyramid =
         std::make_shared<SpectrogramPyramid>(SpectrogramPyramid::build(spectrogram, cancel));
-    if (!stopped(cancel)) fresh_pyramid = std::move(pyramid);
+    if (stopped(cancel)) return;
+    fresh_pyramid = std::move(pyramid);
+    pyramid_made = true;
   });
   pipeline_.set_inputs(inputs);
   pipeline_.set_parameters(job.parameters);
@@ -84,19 +91,15 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   }
   pipeline_.set_spectrogram_consumer({});
   // The pyramid belongs to the audio stage just made, even when what followed was cancelled.
-  if (fresh_pyramid && pipeline_.audio_stage())
+  if (pyramid_made && pipeline_.audio_stage())
     pyramid_ = {std::move(fresh_pyramid), pipeline_.audio_stage()->generation};
   if (const auto made = pipeline_.audio_stage();
-      made && !made->music.empty() && pyramid_.from != made->generation && !remaking_pyramid_) {
-    // Its pyramid was cancelled half-way while the stage itself finished: without this, the
-    // spectrogram lane would stay empty for as long as the music is unchanged. Made again now
-    // (the new run feeds a fresh pyramid), unless this job is cancelled too.
+      made && !made->music.empty() && pyramid_.from != made->generation) {
+    // The job was cancelled while the pyramid was being built, after the stage itself had
+    // finished: the stage is forgotten so that the next job makes it again with its pyramid
+    // (else the spectrogram lane would stay empty for as long as the music is unchanged).
     pipeline_.discard_audio_stage();
-    if (stopped(cancel)) return nullptr;
-    remaking_pyramid_ = true;  // once: music too short for a spectrogram has no pyramid at all
-    auto snapshot = run(job, generation, progress, cancel);
-    remaking_pyramid_ = false;
-    return snapshot;
+    return nullptr;
   }
   if (stopped(cancel)) return nullptr;
 

@@ -48,7 +48,6 @@ private:
   Built<SpectrogramPyramid> pyramid_;  // from the audio stage
   Built<SpeedPlotData> speed_plot_;    // from the motion stage
   Built<OnsetPlotData> onset_plot_;    // from the audio stage, at onset_plot_.value->clocks
-  bool remaking_pyramid_ = false;      // run() is making the audio stage again for its pyramid
 };
 
 }  // namespace kp::ui

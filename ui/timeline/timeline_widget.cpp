@@ -250,8 +250,12 @@ void TimelineWidget::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
   // When the lanes scroll (a large text size in a low window), the review lanes at the bottom
   // stay in view: the key poses, the reference and the time axis are what the master works on.
-  QTimer::singleShot(0, this, [this] {
-    scroll_->verticalScrollBar()->setValue(scroll_->verticalScrollBar()->maximum());
+  QScrollBar* bar = scroll_->verticalScrollBar();
+  const bool at_bottom = bar->value() >= bar->maximum();
+  const int old_maximum = bar->maximum();
+  QTimer::singleShot(0, this, [bar, at_bottom, old_maximum] {
+    // Kept where the user scrolled to, unless the view was at its bottom or the room changed.
+    if (at_bottom || bar->maximum() != old_maximum) bar->setValue(bar->maximum());
   });
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }

@@ -34,6 +34,8 @@ std::optional<TimeMapping> OffsetEstimateDialog::ask(QWidget* parent, const Offs
   box.setObjectName(QStringLiteral("offsetEstimate"));
   QPushButton* best = box.addButton(tr("Apply &best"), QMessageBox::AcceptRole);
   QPushButton* second = box.addButton(tr("Apply &runner-up"), QMessageBox::AcceptRole);
+  // No candidate a quarter beat away from the best: nothing to offer.
+  second->setVisible(e.second.stops_on_beats > 0 || e.second.score > 0);
   box.addButton(QMessageBox::Cancel);
   best->setAccessibleName(tr("Apply the best offset"));
   second->setAccessibleName(tr("Apply the runner-up offset"));
