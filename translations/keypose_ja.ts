@@ -1906,7 +1906,7 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
 <context>
     <name>kp::ui::StructureLane</name>
     <message>
-        <source>Structure</source>
+        <source>Form</source>
         <translation>構成</translation>
     </message>
 </context>

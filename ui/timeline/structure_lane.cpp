@@ -25,7 +25,8 @@ StructureLane::StructureLane(QCustomPlot* plot, QCPAxisRect* rect)
 }
 
 void StructureLane::retranslate() {
-  rect()->axis(QCPAxis::atLeft)->setLabel(tr("Structure"));
+  // "Form" as in a song's form (A A B A): short enough for the lane's height at any text size.
+  rect()->axis(QCPAxis::atLeft)->setLabel(tr("Form"));
 }
 
 void StructureLane::setSnapshot(const AnalysisSnapshot& snapshot) {
