@@ -23,11 +23,9 @@
 #include <QVBoxLayout>
 
 #include "action_tooltips.h"
-#include "analysis/tap_tempo.h"
 #include "annotation/reference_import.h"
 #include "key_reference_dialog.h"
 #include "motion/body_model.h"
-#include "motion/rule_inputs.h"
 #include "playback/playback_clock.h"
 #include "playback/transport.h"
 #include "review/key_pose_model.h"
@@ -42,13 +40,10 @@
 #include "timeline/timeline_viewport.h"
 #include "timeline/timeline_widget.h"
 #include "tuning/parameter_panel.h"
-#include "workspace/body_mapping_dialog.h"
 #include "workspace/file_kinds.h"
 #include "workspace/key_pose_panel.h"
 #include "workspace/message_banner.h"
-#include "workspace/motion_import_dialog.h"
 #include "workspace/offset_control.h"
-#include "workspace/offset_estimate_dialog.h"
 #include "workspace/recent_files.h"
 #include "workspace/remembered_mappings.h"
 #include "workspace/session_recovery.h"
@@ -498,65 +493,6 @@ void MainWindow::requestAnalysis() {
   runner_->request(session_->job());
 }
 
-void MainWindow::setTempoFactor(double factor) {
-  if (!snapshot_ || !snapshot_->result || snapshot_->result->beats.bpm <= 0) return;
-  const BeatTrack& beats = snapshot_->result->beats;
-  // The grid keeps the beat nearest the cursor, the one the master is looking at.
-  const double now = cursor_->time();
-  double anchor = beats.times_s.empty() ? now : beats.times_s.front();
-  for (const double t : beats.times_s)
-    if (std::abs(t - now) < std::abs(anchor - now)) anchor = t;
-  tempo_tapped_ = false;
-  session_->setTempoPrior(beats.bpm * factor, anchor);
-}
-
-void MainWindow::tapTempo() {
-  if (!transport_->playing()) {
-    statusBar()->showMessage(tr("Tap along while the music plays (Space plays)."), 5000);
-    return;
-  }
-  // The playback clock's own time, not the cursor (which its ticker moves every few ms).
-  taps_.push_back(transport_->clocks().motion_time(transport_->clock()->position()));
-  statusBar()->showMessage(tr("Tap %1").arg(taps_.size()), 2500);
-  tap_timer_->start();  // the taps end with a pause
-}
-
-void MainWindow::finishTaps() {
-  std::vector<double> taps = std::exchange(taps_, {});
-  const std::optional<TapTempo> tempo = tempo_from_taps(std::move(taps));
-  if (!tempo) {
-    statusBar()->showMessage(tr("Tap at least four beats, evenly, to give a tempo."), 5000);
-    return;
-  }
-  tempo_tapped_ = true;
-  session_->setTempoPrior(tempo->bpm, tempo->first_beat_s);
-  statusBar()->showMessage(
-      tr("Tapped tempo: %1 BPM from %2 taps").arg(tempo->bpm, 0, 'f', 1).arg(tempo->taps_used),
-      5000);
-}
-
-void MainWindow::estimateOffset() {
-  if (session_->musicPath().isEmpty() || session_->motionPath().isEmpty()) {
-    showError(tr("The offset is estimated from the music and the motion: open both first."));
-    return;
-  }
-  AnalysisJob job = session_->job();
-  job.estimate_offset = true;  // the clocks in use stay until the master applies the estimate
-  offset_estimate_pending_ = true;
-  runner_->request(job);
-}
-
-void MainWindow::showOffsetEstimate(const OffsetEstimate& estimate) {
-  if (!estimate.found) {
-    banner_->show(MessageBanner::Kind::Notice,
-                  tr("The offset cannot be estimated: too few stops, or no beats in the music."));
-    return;
-  }
-  if (property("noDialogs").toBool()) return;
-  if (const auto chosen = OffsetEstimateDialog::ask(this, estimate, session_->clocks()))
-    session_->setClocks(*chosen);
-}
-
 void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) {
   status_->hideProgress();
   snapshot_ = snapshot;
@@ -618,49 +554,6 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
     showOffsetEstimate(*snapshot->result->offset_estimate);
   }
   askMotionImport(*snapshot);
-}
-
-void MainWindow::askMotionImport(const AnalysisSnapshot& snapshot) {
-  if (!snapshot.motion || !snapshot.motion_info) return;
-  const QString path = session_->motionPath();
-  // Once per file, and never when a session (or this dialog) already gave the answers.
-  if (path == import_asked_for_ || session_->motionOptions().up_axis) return;
-  import_asked_for_ = path;
-  if (!MotionImportDialog::needsAsking(*snapshot.motion_info) || !isVisible() ||
-      property("noDialogs").toBool())
-    return;
-  auto* dialog = new MotionImportDialog(snapshot.motion, *snapshot.motion_info, this);
-  dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(dialog, &QDialog::accepted, this, [this, dialog] {
-    session_->setMotionImport(dialog->options(), session_->bodyMapping());
-  });
-  connect(dialog, &MotionImportDialog::bodyMappingRequested, this,
-          &MainWindow::openBodyMappingDialog);
-  dialog->open();  // window-modal but asynchronous: the analysis already shown stays usable
-}
-
-void MainWindow::openBodyMappingDialog() {
-  const auto clip = snapshot_ ? snapshot_->motion : nullptr;
-  if (!clip) {
-    showError(tr("Open a motion file first: the mapping is made on its markers."));
-    return;
-  }
-  auto* dialog = new BodyMappingDialog(clip, session_->mapping(), this);
-  dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(dialog, &QDialog::accepted, this, [this, dialog, clip] {
-    RememberedMappings().remember(*clip, dialog->mapping());
-    session_->setMapping(dialog->mapping());
-  });
-  dialog->open();
-}
-
-void MainWindow::showMissingRuleInputs(const AnalysisResult& result) {
-  const std::string missing = missing_rule_inputs_text(result.missing_rule_inputs);
-  if (missing.empty()) return;
-  banner_->show(MessageBanner::Kind::Notice,
-                tr("Part of the body is missing, so some speed curves are not measured: %1. "
-                   "Key poses need two of the hands and feet and the centre of mass.")
-                    .arg(QString::fromStdString(missing)));
 }
 
 void MainWindow::showError(const QString& text) {

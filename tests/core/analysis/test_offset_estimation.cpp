@@ -11,24 +11,13 @@
 #include <gtest/gtest.h>
 
 #include "analysis/pipeline.h"
+#include "clocked_performance.h"
 #include "synth/performance_synth.h"
 
 namespace kp {
 namespace {
 
-synth::Performance performance(std::uint64_t seed, double bpm, double offset_s, double drift_ppm,
-                               double duration_s = 150.0) {
-  synth::SynthSettings s;
-  s.seed = seed;
-  s.duration_s = duration_s;
-  s.bpm = bpm;
-  s.offset_s = offset_s;
-  s.drift_ppm = drift_ppm;
-  s.accent_key_poses = true;
-  s.dance.phrase_max_beats = 6;
-  s.sample_rate = 22050;
-  return synth::synthesize_performance(s);
-}
+using test::clocked_performance;
 
 // The audio and motion stages of the performance, as the estimate reads them.
 struct Stages {
@@ -58,7 +47,7 @@ TEST(OffsetEstimation, FindsAKnownOffsetAndDrift) {
   for (auto [seed, bpm, offset, drift] :
        {std::tuple{3, 104.0, 1.7, 420.0}, std::tuple{4, 126.0, -2.2, -380.0}}) {
     SCOPED_TRACE(seed);
-    const synth::Performance p = performance(std::uint64_t(seed), bpm, offset, drift);
+    const synth::Performance p = clocked_performance(std::uint64_t(seed), bpm, offset, drift);
     const OffsetEstimate e = Stages(p).estimate();
     ASSERT_TRUE(e.found);
     expect_in_sync(p, e.best.mapping);
@@ -76,7 +65,7 @@ TEST(OffsetEstimation, FindsAKnownOffsetAndDrift) {
 }
 
 TEST(OffsetEstimation, OffsetOnlyWhenNoDriftIsSearched) {
-  const synth::Performance p = performance(5, 96.0, 0.8, 0.0);
+  const synth::Performance p = clocked_performance(5, 96.0, 0.8, 0.0);
   OffsetSearch search;
   search.max_drift_ppm = 0.0;
   const OffsetEstimate e = Stages(p).estimate(search);
@@ -86,7 +75,7 @@ TEST(OffsetEstimation, OffsetOnlyWhenNoDriftIsSearched) {
 }
 
 TEST(OffsetEstimation, NothingToLineUpWithoutMusic) {
-  const synth::Performance p = performance(7, 100.0, 0.5, 0.0, 30.0);
+  const synth::Performance p = clocked_performance(7, 100.0, 0.5, 0.0, 30.0);
   const OffsetEstimate e = Stages(p, false).estimate();
   EXPECT_FALSE(e.found);
 }

@@ -9,24 +9,13 @@
 
 #include "analysis/offset_estimation.h"
 #include "analysis/pipeline.h"
+#include "clocked_performance.h"
 #include "synth/performance_synth.h"
 
 namespace kp {
 namespace {
 
-synth::Performance performance(std::uint64_t seed, double bpm, double offset_s, double drift_ppm,
-                               bool accent = true, double duration_s = 150.0) {
-  synth::SynthSettings s;
-  s.seed = seed;
-  s.duration_s = duration_s;
-  s.bpm = bpm;
-  s.offset_s = offset_s;
-  s.drift_ppm = drift_ppm;
-  s.accent_key_poses = accent;
-  s.dance.phrase_max_beats = 6;
-  s.sample_rate = 22050;
-  return synth::synthesize_performance(s);
-}
+using test::clocked_performance;
 
 AnalysisInputs inputs_of(const synth::Performance& p) {
   AnalysisInputs in;
@@ -47,7 +36,7 @@ TEST(PipelineClocks, FindsAKnownOffsetAndDrift) {
   for (auto [seed, bpm, offset, drift] :
        {std::tuple{3, 104.0, 1.7, 420.0}, std::tuple{4, 126.0, -2.2, -380.0}}) {
     SCOPED_TRACE(seed);
-    const synth::Performance p = performance(std::uint64_t(seed), bpm, offset, drift);
+    const synth::Performance p = clocked_performance(std::uint64_t(seed), bpm, offset, drift);
     const AnalysisResult r = analyze(inputs_of(p), Parameters());
     ASSERT_TRUE(r.offset_estimate && r.offset_estimate->found);
     const OffsetEstimate& e = *r.offset_estimate;
@@ -68,7 +57,7 @@ TEST(PipelineClocks, FindsAKnownOffsetAndDrift) {
 }
 
 TEST(PipelineClocks, OffsetOnlyWhenNoDriftIsSearched) {
-  const synth::Performance p = performance(5, 96.0, 0.8, 0.0);
+  const synth::Performance p = clocked_performance(5, 96.0, 0.8, 0.0);
   AnalysisInputs in = inputs_of(p);
   in.offset_search.max_drift_ppm = 0.0;
   const AnalysisResult r = analyze(in, Parameters());
@@ -78,7 +67,7 @@ TEST(PipelineClocks, OffsetOnlyWhenNoDriftIsSearched) {
 }
 
 TEST(PipelineClocks, IsADerivedStageThatThresholdsDoNotRerun) {
-  const synth::Performance p = performance(6, 110.0, -1.1, 250.0, true, 60.0);
+  const synth::Performance p = clocked_performance(6, 110.0, -1.1, 250.0, 60.0);
   AnalysisPipeline pipeline;
   AnalysisInputs in = inputs_of(p);
   in.apply_estimated_offset = false;  // shown, not applied: the given clocks are used
@@ -110,7 +99,7 @@ TEST(PipelineClocks, IsADerivedStageThatThresholdsDoNotRerun) {
 }
 
 TEST(PipelineClocks, NothingToLineUpWithoutMusicOrMotion) {
-  const synth::Performance p = performance(7, 100.0, 0.5, 0.0, true, 30.0);
+  const synth::Performance p = clocked_performance(7, 100.0, 0.5, 0.0, 30.0);
   AnalysisInputs in = inputs_of(p);
   in.audio.reset();
   in.offset_s = 0.25;

@@ -1,0 +1,82 @@
+// MainWindow's clocks and rhythm: the tempo button's corrections, tap tempo (T) and Analysis >
+// Estimate offset. Each answer is one input of the session (ui/review_session.h), one undo step;
+// this file only asks and hands it over.
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <QStatusBar>
+#include <QTimer>
+
+#include "analysis/tap_tempo.h"
+#include "main_window.h"
+#include "playback/playback_clock.h"
+#include "playback/transport.h"
+#include "review_session.h"
+#include "runner/analysis_runner.h"
+#include "time_cursor.h"
+#include "workspace/message_banner.h"
+#include "workspace/offset_estimate_dialog.h"
+
+namespace kp::ui {
+
+void MainWindow::setTempoFactor(double factor) {
+  if (!snapshot_ || !snapshot_->result || snapshot_->result->beats.bpm <= 0) return;
+  const BeatTrack& beats = snapshot_->result->beats;
+  // The grid keeps the beat nearest the cursor, the one the master is looking at.
+  const double now = cursor_->time();
+  double anchor = beats.times_s.empty() ? now : beats.times_s.front();
+  for (const double t : beats.times_s)
+    if (std::abs(t - now) < std::abs(anchor - now)) anchor = t;
+  tempo_tapped_ = false;
+  session_->setTempoPrior(beats.bpm * factor, anchor);
+}
+
+void MainWindow::tapTempo() {
+  if (!transport_->playing()) {
+    statusBar()->showMessage(tr("Tap along while the music plays (Space plays)."), 5000);
+    return;
+  }
+  // The playback clock's own time, not the cursor (which its ticker moves every few ms).
+  taps_.push_back(transport_->clocks().motion_time(transport_->clock()->position()));
+  statusBar()->showMessage(tr("Tap %1").arg(taps_.size()), 2500);
+  tap_timer_->start();  // the taps end with a pause
+}
+
+void MainWindow::finishTaps() {
+  std::vector<double> taps = std::exchange(taps_, {});
+  const std::optional<TapTempo> tempo = tempo_from_taps(std::move(taps));
+  if (!tempo) {
+    statusBar()->showMessage(tr("Tap at least four beats, evenly, to give a tempo."), 5000);
+    return;
+  }
+  tempo_tapped_ = true;
+  session_->setTempoPrior(tempo->bpm, tempo->first_beat_s);
+  statusBar()->showMessage(
+      tr("Tapped tempo: %1 BPM from %2 taps").arg(tempo->bpm, 0, 'f', 1).arg(tempo->taps_used),
+      5000);
+}
+
+void MainWindow::estimateOffset() {
+  if (session_->musicPath().isEmpty() || session_->motionPath().isEmpty()) {
+    showError(tr("The offset is estimated from the music and the motion: open both first."));
+    return;
+  }
+  AnalysisJob job = session_->job();
+  job.estimate_offset = true;  // the clocks in use stay until the master applies the estimate
+  offset_estimate_pending_ = true;
+  runner_->request(job);
+}
+
+void MainWindow::showOffsetEstimate(const OffsetEstimate& estimate) {
+  if (!estimate.found) {
+    banner_->show(MessageBanner::Kind::Notice,
+                  tr("The offset cannot be estimated: too few stops, or no beats in the music."));
+    return;
+  }
+  if (property("noDialogs").toBool()) return;
+  if (const auto chosen = OffsetEstimateDialog::ask(this, estimate, session_->clocks()))
+    session_->setClocks(*chosen);
+}
+
+}  // namespace kp::ui
