@@ -1590,6 +1590,50 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <source>(typical)</source>
         <translation>（代表例）</translation>
     </message>
+    <message>
+        <source>&amp;Name…</source>
+        <translation>名前(&amp;N)…</translation>
+    </message>
+    <message>
+        <source>Give the class a name (e.g. 手拍子); it stays with the movement when the analysis runs again</source>
+        <translation>動作クラスに名前を付けます（例: 手拍子）。解析をやり直しても名前はその動作に残ります</translation>
+    </message>
+    <message>
+        <source>&amp;Merge into</source>
+        <translation>統合先(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Make this class and another one the same movement</source>
+        <translation>このクラスと別のクラスを同じ動作にまとめます</translation>
+    </message>
+    <message>
+        <source>M&amp;ove to</source>
+        <translation>移動先(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Put this occurrence in another class</source>
+        <translation>この出現を別のクラスに移します</translation>
+    </message>
+    <message>
+        <source>&amp;Split off</source>
+        <translation>分割(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Make the selected occurrences a class of their own</source>
+        <translation>選んだ出現を新しいクラスに分けます</translation>
+    </message>
+    <message>
+        <source>A new class</source>
+        <translation>新しいクラス</translation>
+    </message>
+    <message>
+        <source>Name class %1</source>
+        <translation>クラス %1 の名前</translation>
+    </message>
+    <message>
+        <source>Name of movement class %1 (empty: none):</source>
+        <translation>動きのクラス %1 の名前（空欄: なし）:</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::RecentFiles</name>
@@ -1908,6 +1952,25 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
     <message>
         <source>Form</source>
         <translation>構成</translation>
+    </message>
+</context>
+<context>
+    <name>kp::ui::StructureResolver</name>
+    <message>
+        <source>Merge movement classes</source>
+        <translation>動作クラスの統合</translation>
+    </message>
+    <message>
+        <source>Split movement class</source>
+        <translation>動作クラスの分割</translation>
+    </message>
+    <message>
+        <source>Move primitive to class</source>
+        <translation>プリミティブを別のクラスへ移動</translation>
+    </message>
+    <message>
+        <source>Name movement class</source>
+        <translation>動作クラスに名前を付ける</translation>
     </message>
 </context>
 <context>

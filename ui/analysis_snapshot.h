@@ -12,6 +12,7 @@
 #include "motion/body_model.h"
 #include "motion/motion_clip.h"
 #include "motion/motion_file.h"
+#include "motion/motion_processing.h"
 #include "motion/speed_curves.h"
 #include "runner/plot_curves.h"
 #include "runner/spectrogram_pyramid.h"
@@ -31,6 +32,8 @@ struct AnalysisSnapshot {
   std::shared_ptr<const BodyModel> body;
   std::string body_problem;
   std::shared_ptr<const SpeedCurves> speeds;  // null without motion
+  // The whole processed motion (the structure's primitives are sampled from it); null without.
+  std::shared_ptr<const ProcessedMotion> processed;
   // The long curves ready for the timeline's graphs (built in the worker; see plot_curves.h).
   std::shared_ptr<const SpeedPlotData> speed_plot;  // null without motion
   std::shared_ptr<const OnsetPlotData> onset_plot;  // null without music

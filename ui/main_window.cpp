@@ -33,6 +33,7 @@
 #include "runner/analysis_runner.h"
 #include "skeleton/skeleton_view.h"
 #include "structure/primitives_panel.h"
+#include "structure/structure_resolver.h"
 #include "time_cursor.h"
 #include "timeline/beat_edit_binding.h"
 #include "timeline/key_pose_review_binding.h"
@@ -187,7 +188,10 @@ MainWindow::MainWindow(QWidget* parent)
   resizeDocks({skeleton_dock_, key_poses_dock_}, {420, 980}, Qt::Horizontal);
   resizeDocks({skeleton_dock_}, {290}, Qt::Vertical);  // two rows of thumbnails fit beside it
   // The movement classes of the structure, beside the thresholds (out of the way until asked).
-  primitives_ = new PrimitivesPanel(cursor_, this);
+  structure_ = new StructureResolver(session_, this);
+  connect(structure_, &StructureResolver::structureChanged, this,
+          [this](std::shared_ptr<const DanceStructure> s) { timeline_->setStructure(*s); });
+  primitives_ = new PrimitivesPanel(cursor_, structure_, this);
   primitives_dock_ = new QDockWidget(this);
   primitives_dock_->setObjectName(QStringLiteral("primitives"));
   primitives_dock_->setWidget(primitives_);
@@ -507,7 +511,7 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
   }
   timeline_->setSnapshot(snapshot);
   actions_->setSnapshot(snapshot);
-  primitives_->setResult(snapshot->result);
+  structure_->setSnapshot(snapshot);
   if (snapshot->motion != shown_clip_ || snapshot->body != shown_body_) {
     shown_clip_ = snapshot->motion;
     shown_body_ = snapshot->body;

@@ -28,6 +28,7 @@ class MessageBanner;
 class OffsetControl;
 class ParameterPanel;
 class PrimitivesPanel;
+class StructureResolver;
 class RecentFiles;
 class ReviewSession;
 class ShortcutFocusGuard;
@@ -78,6 +79,7 @@ public:
   KeyPosePanel* keyPosePanel() const { return key_poses_; }
   SkeletonView* skeletonView() const { return skeleton_; }
   PrimitivesPanel* primitivesPanel() const { return primitives_; }
+  StructureResolver* structure() const { return structure_; }
   std::shared_ptr<const AnalysisSnapshot> snapshot() const { return snapshot_; }
 
 signals:
@@ -146,6 +148,7 @@ private:
   QDockWidget* skeleton_dock_;
   KeyPosePanel* key_poses_;
   QDockWidget* key_poses_dock_;
+  StructureResolver* structure_;
   PrimitivesPanel* primitives_;
   QDockWidget* primitives_dock_;
   std::shared_ptr<const AnalysisSnapshot> snapshot_;

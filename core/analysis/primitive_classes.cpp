@@ -259,7 +259,7 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
     int& c = class_of_owner[std::size_t(owner[std::size_t(i)])];
     if (c < 0) {
       c = int(out.classes.size());
-      out.classes.push_back({structure_label(c), {}, -1, 0.0});
+      out.classes.push_back({structure_label(c), {}, -1, 0.0, 0, {}});
     }
     out.classes[std::size_t(c)].occurrences.push_back(i);
     PrimitiveOccurrence& o = out.occurrences[std::size_t(i)];

@@ -45,6 +45,10 @@ struct PrimitiveClass {
   std::vector<int> occurrences;  // indices into DanceStructure::occurrences, in time order
   int typical = -1;              // the occurrence closest to all others (the medoid)
   double spread_m = 0.0;         // mean distance of the occurrences to the typical one (0 for one)
+  // Set when the master decided this class (annotation/structure_decisions.h): their class's id
+  // (0 = as detected) and the name they gave it ("" = none).
+  int decision_id = 0;
+  std::string name;
 };
 
 struct DanceStructure {

@@ -98,6 +98,26 @@ AnalysisResult result_from_json(const json& j, Session& session) {
   return r;
 }
 
+// The analysis's structure (analysis_json.cpp writes it) as the document's rows: as detected.
+std::vector<StructurePrimitive> structure_from_json(const json& j) {
+  std::vector<StructurePrimitive> rows;
+  const json* s = jf::find(j, "structure");
+  if (!s) return rows;
+  jf::require_object(*s, "structure");
+  const json& primitives = jf::optional_array(*s, "primitives", "structure");
+  for (std::size_t i = 0; i < primitives.size(); ++i) {
+    const std::string path = jf::item("structure.primitives", i);
+    const json& e = jf::require_object(primitives[i], path);
+    StructurePrimitive p;
+    p.start_s = jf::require_number(e, "start_s", path);
+    p.end_s = jf::require_number(e, "end_s", path);
+    p.label = jf::optional_string(e, "class", path);
+    p.mirrored = jf::optional_bool(e, "mirrored", path, false);
+    rows.push_back(std::move(p));
+  }
+  return rows;
+}
+
 }  // namespace
 
 Session session_from_analysis_file(const std::string& path) {
@@ -110,6 +130,7 @@ Session session_from_analysis_file(const std::string& path) {
     session.music_path = resolved_input(session.music_path, path);
     session.motion_path = resolved_input(session.motion_path, path);
     session.annotations = document_from_analysis(r, modification_date(path));
+    session.annotations.structure = structure_from_json(j);
     if (!r.parameters.is_null()) {
       try {
         session.parameters = Parameters::from_json(r.parameters);

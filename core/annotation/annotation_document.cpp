@@ -290,7 +290,8 @@ bool AnnotationDocument::operator==(const AnnotationDocument& o) const {
          deleted_detected_beats_ == o.deleted_detected_beats_ &&
          deleted_key_poses_ == o.deleted_key_poses_ && beat_period_s == o.beat_period_s &&
          provenance == o.provenance && reference == o.reference && frame_rate == o.frame_rate &&
-         motion_start_s == o.motion_start_s && duration_s == o.duration_s;
+         motion_start_s == o.motion_start_s && duration_s == o.duration_s &&
+         structure_decisions == o.structure_decisions && structure == o.structure;
 }
 
 int AnnotationDocument::frame_of(double time_s) const {
@@ -309,6 +310,26 @@ std::vector<Primitive> motion_primitives(const AnnotationDocument& document) {
     previous = &k;
   }
   return primitives;
+}
+
+std::vector<StructurePrimitive> structure_primitives(const DanceStructure& structure) {
+  std::vector<StructurePrimitive> rows;
+  rows.reserve(structure.occurrences.size());
+  for (const PrimitiveOccurrence& o : structure.occurrences) {
+    const PrimitiveClass& c = structure.classes[std::size_t(o.class_index)];
+    rows.push_back({o.start_s, o.end_s, c.label, c.name, o.mirrored, c.decision_id > 0});
+  }
+  return rows;
+}
+
+std::string structure_text(const std::vector<StructurePrimitive>& primitives) {
+  std::string text;
+  for (const StructurePrimitive& p : primitives) {
+    if (!text.empty()) text += ' ';
+    text += p.label;
+    if (p.mirrored) text += '\'';
+  }
+  return text;
 }
 
 }  // namespace kp

@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "annotation/structure_decisions.h"
+
 namespace kp {
 
 // detected: as the analysis found it, not yet reviewed. accepted: confirmed where it is. moved:
@@ -81,6 +83,19 @@ struct ReferenceAnnotation {
   std::vector<double> times_s;      // ascending, motion clock
   std::vector<std::string> labels;  // one per time (may be empty strings)
   bool operator==(const ReferenceAnnotation&) const = default;
+};
+
+// One primitive of the dance's structure as last shown: the classes found between the key poses
+// with the master's decisions applied (annotation/structure_decisions.h). Derived, like the
+// resolved key poses: kept in the session so that exports and `keypose export --session` have
+// it without the motion.
+struct StructurePrimitive {
+  double start_s = 0.0, end_s = 0.0;  // motion clock
+  std::string label;                  // "A", "B", ...
+  std::string name;                   // the master's name of the class ("" = none)
+  bool mirrored = false;              // left and right swapped (written A')
+  bool decided = false;               // the class is the master's (merged, split, moved, named)
+  bool operator==(const StructurePrimitive&) const = default;
 };
 
 class AnnotationDocument {
@@ -159,6 +174,10 @@ public:
   std::optional<TimelineNote> remove_note(int id);
   bool set_note_text(int id, std::string text);
 
+  // ---- the dance's structure ----
+  StructureDecisions structure_decisions;     // the master's
+  std::vector<StructurePrimitive> structure;  // derived: as last resolved, in time order
+
   // ---- everything else ----
   Provenance provenance;
   std::optional<ReferenceAnnotation> reference;
@@ -195,6 +214,10 @@ struct Primitive {
   int to_key_pose_id = 0;
 };
 std::vector<Primitive> motion_primitives(const AnnotationDocument& document);
+
+// The rows of a resolved structure, and its structure string ("A A B A' C").
+std::vector<StructurePrimitive> structure_primitives(const DanceStructure& structure);
+std::string structure_text(const std::vector<StructurePrimitive>& primitives);
 
 // The document as the "annotations" object of a session file, and back (everything but the
 // provenance, which the session stores beside it). from_json throws std::invalid_argument naming

@@ -1,6 +1,7 @@
 // CSV (and its sidecar), JSON and Audacity label exports (docs/export-formats.md).
 #include "annotation/annotation_export.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -38,7 +39,22 @@ std::string one_line(std::string text) {
   return text;
 }
 
-constexpr const char* kCsvHeader = "id,time_s,frame,status,detected_time_s,parts,note";
+constexpr const char* kCsvHeader =
+    "id,time_s,frame,status,detected_time_s,parts,note,primitive_class,primitive_class_name";
+
+// The primitive of the structure that starts at a key pose (null when none does: the last key
+// pose, a rejected one, or a structure not found yet).
+const StructurePrimitive* primitive_starting_at(const AnnotationDocument& d, const KeyPose& k) {
+  if (!k.active()) return nullptr;
+  const auto it =
+      std::lower_bound(d.structure.begin(), d.structure.end(), k.time_s - 1e-6,
+                       [](const StructurePrimitive& p, double t) { return p.start_s < t; });
+  return it != d.structure.end() && it->start_s <= k.time_s + 1e-6 ? &*it : nullptr;
+}
+
+std::string primitive_label(const StructurePrimitive& p) {
+  return p.mirrored ? p.label + "'" : p.label;
+}
 
 // Times to the microsecond, so that 0.512 + 6 * 0.704 prints as 4.736, not 4.736000000000001.
 double microseconds(double t) {
@@ -72,7 +88,10 @@ std::string key_poses_csv(const AnnotationDocument& d, const ExportOptions& opti
            (frame >= 0 ? std::to_string(frame) : std::string()) + "," +
            std::string(key_pose_status_key(k.status)) + "," +
            (k.detected_time_s ? format_decimal(*k.detected_time_s, 6) : std::string()) + "," +
-           csv_field(joined(k.parts, ';')) + "," + csv_field(k.note) + "\n";
+           csv_field(joined(k.parts, ';')) + "," + csv_field(k.note);
+    const StructurePrimitive* p = primitive_starting_at(d, k);
+    out += "," + (p ? primitive_label(*p) : std::string()) + "," +
+           (p ? csv_field(p->name) : std::string()) + "\n";
   }
   return out;
 }
@@ -99,6 +118,22 @@ std::string key_poses_json(const AnnotationDocument& d, const ExportSource& sour
   ordered segments = ordered::array();
   for (const Primitive& p : motion_primitives(d))
     segments.push_back({{"start_s", microseconds(p.start_s)}, {"end_s", microseconds(p.end_s)}});
+  // The classes in order of first occurrence, and each primitive's.
+  ordered classes = ordered::array(), primitives = ordered::array();
+  std::vector<std::string> seen;
+  for (const StructurePrimitive& p : d.structure) {
+    primitives.push_back({{"start_s", microseconds(p.start_s)},
+                          {"end_s", microseconds(p.end_s)},
+                          {"class", p.label},
+                          {"mirrored", p.mirrored}});
+    if (std::find(seen.begin(), seen.end(), p.label) != seen.end()) continue;
+    seen.push_back(p.label);
+    const auto count =
+        std::count_if(d.structure.begin(), d.structure.end(),
+                      [&](const StructurePrimitive& q) { return q.label == p.label; });
+    classes.push_back(
+        {{"label", p.label}, {"name", p.name}, {"occurrences", count}, {"decided", p.decided}});
+  }
   ordered notes = ordered::array();
   for (const TimelineNote& n : d.notes())
     notes.push_back({{"time_s", microseconds(n.time_s)}, {"text", n.text}});
@@ -121,6 +156,8 @@ std::string key_poses_json(const AnnotationDocument& d, const ExportSource& sour
   j["beats"] = beats;
   j["keyposes"] = keyposes;
   j["segments"] = segments;
+  j["structure"] = {
+      {"text", structure_text(d.structure)}, {"classes", classes}, {"primitives", primitives}};
   j["notes"] = notes;
   j["parameters"] = ordered::parse(d.provenance.parameters.dump());
   return json_text(j) + "\n";
@@ -150,6 +187,10 @@ std::string key_poses_csv_sidecar(const AnnotationDocument& d, const ExportSourc
   column("detected_time_s", "number", "s", "where the analysis put it; empty for added ones");
   column("parts", "string", nullptr, "candidate groups that supported the detection, ;-separated");
   column("note", "string", nullptr, "the master's note");
+  column("primitive_class", "string", nullptr,
+         "movement class of the primitive that starts at this key pose (A, B, ...; A' mirrored); "
+         "empty for the last key pose and rejected ones");
+  column("primitive_class_name", "string", nullptr, "the master's name of that class, if any");
   ordered j;
   j["schema"] = "keypose.csv-sidecar/1";
   j["csv"] = csv_file_name;

@@ -1,4 +1,6 @@
 // The "annotations" object of a session file (docs/export-formats.md describes the fields).
+#include <algorithm>
+#include <tuple>
 #include <unordered_set>
 
 #include "annotation/annotation_document.h"
@@ -61,6 +63,61 @@ private:
   std::vector<T> items_;
 };
 
+// A time span [start_s, end_s] of an element at `path`.
+std::pair<double, double> read_span(const json& e, const std::string& path) {
+  const double start = jf::require_number(e, "start_s", path);
+  const double end = jf::require_number(e, "end_s", path);
+  if (end < start) jf::fail(path + ".end_s", "before start_s");
+  return {start, end};
+}
+
+void read_structure(const json& j, const std::string& root, AnnotationDocument& d) {
+  StructureDecisions& decisions = d.structure_decisions;
+  if (const json* s = jf::find(j, "structure_decisions")) {
+    const std::string path = root + ".structure_decisions";
+    jf::require_object(*s, path);
+    const json& classes = jf::optional_array(*s, "classes", path);
+    std::unordered_set<int> ids;
+    for (std::size_t i = 0; i < classes.size(); ++i) {
+      const std::string at = jf::item(path + ".classes", i);
+      const json& e = jf::require_object(classes[i], at);
+      StructureDecisions::Class c;
+      c.id = jf::optional_int(e, "id", at, 0);
+      if (c.id <= 0) jf::fail(at + ".id", "expected a positive id");
+      if (!ids.insert(c.id).second)
+        jf::fail(at + ".id", "class id " + std::to_string(c.id) + " already exists");
+      c.name = jf::optional_string(e, "name", at);
+      decisions.classes.push_back(std::move(c));
+    }
+    const json& occurrences = jf::optional_array(*s, "occurrences", path);
+    for (std::size_t i = 0; i < occurrences.size(); ++i) {
+      const std::string at = jf::item(path + ".occurrences", i);
+      const json& e = jf::require_object(occurrences[i], at);
+      StructureDecisions::Occurrence o;
+      std::tie(o.start_s, o.end_s) = read_span(e, at);
+      o.class_id = jf::optional_int(e, "class", at, 0);
+      if (!ids.contains(o.class_id)) jf::fail(at + ".class", "no class with this id");
+      decisions.occurrences.push_back(o);
+    }
+    std::stable_sort(decisions.occurrences.begin(), decisions.occurrences.end(),
+                     [](const auto& a, const auto& b) { return a.start_s < b.start_s; });
+  }
+  const json& structure = jf::optional_array(j, "structure", root);
+  for (std::size_t i = 0; i < structure.size(); ++i) {
+    const std::string at = jf::item(root + ".structure", i);
+    const json& e = jf::require_object(structure[i], at);
+    StructurePrimitive p;
+    std::tie(p.start_s, p.end_s) = read_span(e, at);
+    p.label = jf::optional_string(e, "class", at);
+    p.name = jf::optional_string(e, "name", at);
+    p.mirrored = jf::optional_bool(e, "mirrored", at, false);
+    p.decided = jf::optional_bool(e, "decided", at, false);
+    d.structure.push_back(std::move(p));
+  }
+  std::stable_sort(d.structure.begin(), d.structure.end(),
+                   [](const auto& a, const auto& b) { return a.start_s < b.start_s; });
+}
+
 }  // namespace
 
 json provenance_to_json(const Provenance& p) {
@@ -116,6 +173,22 @@ json annotation_to_json(const AnnotationDocument& d) {
             {"deleted_detected_beats", d.deleted_detected_beats()},
             {"deleted_key_poses", deleted_key_poses},
             {"notes", notes}};
+  json classes = json::array();
+  for (const auto& c : d.structure_decisions.classes)
+    classes.push_back({{"id", c.id}, {"name", c.name}});
+  json decided = json::array();
+  for (const auto& o : d.structure_decisions.occurrences)
+    decided.push_back({{"start_s", o.start_s}, {"end_s", o.end_s}, {"class", o.class_id}});
+  j["structure_decisions"] = {{"classes", classes}, {"occurrences", decided}};
+  json structure = json::array();
+  for (const StructurePrimitive& p : d.structure)
+    structure.push_back({{"start_s", p.start_s},
+                         {"end_s", p.end_s},
+                         {"class", p.label},
+                         {"name", p.name},
+                         {"mirrored", p.mirrored},
+                         {"decided", p.decided}});
+  j["structure"] = structure;
   if (d.reference)
     j["reference"] = {{"source_path", path_to_json(d.reference->source_path)},
                       {"format", d.reference->format},
@@ -199,6 +272,7 @@ AnnotationDocument annotation_from_json(const json& j) {
     note_batch.add(std::move(n), i);
   }
   note_batch.insert_into([&](std::vector<TimelineNote> all) { d.insert_notes(std::move(all)); });
+  read_structure(j, root, d);
   if (const json* r = jf::find(j, "reference")) {
     const std::string path = root + ".reference";
     jf::require_object(*r, path);

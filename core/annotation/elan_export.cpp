@@ -1,5 +1,6 @@
 // ELAN .eaf export (EAF 3.0, https://www.mpi.nl/tools/elan/EAFv3.0.xsd): HEADER with the music as
-// media, TIME_ORDER, one tier of key poses and one of beats, and the linguistic type they use.
+// media, TIME_ORDER, a tier of key poses, one of beats and one of the structure's primitives
+// (their movement class), and the linguistic type they use.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -87,8 +88,18 @@ std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source,
   }
   for (const Beat& b : d.beats())
     if (b.time_s >= 0) beats.emplace_back(b.time_s, b.edited ? "beat (edited)" : "beat");
-  const std::vector<Interval> tiers[2] = {point_intervals(key_poses), point_intervals(beats)};
-  const char* tier_names[2] = {"keyposes", "beats"};
+  // The structure's primitives as they are: intervals from key pose to key pose.
+  std::vector<Interval> structure;
+  for (const StructurePrimitive& p : d.structure) {
+    const long long start = std::llround(p.start_s * 1000.0), end = std::llround(p.end_s * 1000.0);
+    if (start < 0 || end <= start) continue;
+    std::string value = p.mirrored ? p.label + "'" : p.label;
+    if (!p.name.empty()) value += " " + p.name;
+    structure.push_back({start, end, value});
+  }
+  const std::vector<Interval> tiers[] = {point_intervals(key_poses), point_intervals(beats),
+                                         structure};
+  const char* tier_names[] = {"keyposes", "beats", "structure"};
 
   std::string date = d.provenance.date.empty() ? "1970-01-01T00:00:00Z" : d.provenance.date;
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -108,7 +119,7 @@ std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source,
     if (origin > 0) out += " TIME_ORIGIN=\"" + std::to_string(origin) + "\"";
     out += "/>\n";
   }
-  const std::size_t annotation_count = tiers[0].size() + tiers[1].size();
+  const std::size_t annotation_count = tiers[0].size() + tiers[1].size() + tiers[2].size();
   out += "    <PROPERTY NAME=\"lastUsedAnnotationId\">" + std::to_string(annotation_count) +
          "</PROPERTY>\n";
   out += "  </HEADER>\n  <TIME_ORDER>\n";
@@ -123,7 +134,7 @@ std::string elan_eaf(const AnnotationDocument& d, const ExportSource& source,
   out += "  </TIME_ORDER>\n";
   slot = 0;
   int id = 0;
-  for (int t = 0; t < 2; ++t) {
+  for (int t = 0; t < 3; ++t) {
     out +=
         std::string("  <TIER LINGUISTIC_TYPE_REF=\"default-lt\" TIER_ID=\"") + tier_names[t] + "\"";
     if (tiers[t].empty()) {

@@ -29,6 +29,7 @@ struct Labels {
   const char* reviewed;
   const char* reference;
   const char* score;
+  const char* structure;
   std::array<const char*, 7> columns;
   std::array<const char*, kKeyPoseStatusCount> statuses;
 };
@@ -42,6 +43,7 @@ const Labels kEnglish = {"Key poses",
                          "Reviewed",
                          "Reference",
                          "detection rate %1, false detections %2, F1 %3",
+                         "Structure",
                          {"#", "Pose", "Time (s)", "Frame", "Status", "Parts", "Note"},
                          {"detected", "accepted", "moved", "rejected", "added"}};
 const Labels kJapanese = {"キーポーズ一覧",
@@ -53,6 +55,7 @@ const Labels kJapanese = {"キーポーズ一覧",
                           "確認済み",
                           "正解データ",
                           "検出率 %1、過検出 %2、F1 %3",
+                          "構造",
                           {"番号", "姿勢", "時刻 (秒)", "フレーム", "状態", "部位", "メモ"},
                           {"未確認", "承認", "移動", "却下", "追加"}};
 
@@ -181,6 +184,18 @@ private:
                     "/" + std::to_string(score.reference_count) + ")",
                 std::to_string(score.false_detections), format_decimal(score.f1, 2)}));
     }
+    if (!d_.structure.empty()) {
+      // The structure string, then each class the master named: "A 手拍子".
+      std::string line = std::string(l_.structure) + ": " + structure_text(d_.structure);
+      std::vector<std::string> named;
+      for (const StructurePrimitive& p : d_.structure) {
+        const std::string title = p.label + " " + p.name;
+        if (!p.name.empty() && std::find(named.begin(), named.end(), title) == named.end())
+          named.push_back(title);
+      }
+      for (const std::string& n : named) line += "   " + n;
+      info(line);
+    }
     // Legend: every status with its shape.
     double x = kMargin;
     y_ += 4;
@@ -217,6 +232,14 @@ private:
       for (int s = int(t0); s <= int(t0 + per); ++s) {
         pdf_.line(x_of(s), axis, x_of(s), axis + (s % 5 == 0 ? 4 : 2));
         if (s % 5 == 0) pdf_.text(x_of(s) - 3, axis + 11, 7, std::to_string(s));
+      }
+      // Each primitive's class above its middle.
+      pdf_.set_fill({0.25, 0.25, 0.25});
+      for (const StructurePrimitive& p : d_.structure) {
+        const double middle = 0.5 * (p.start_s + p.end_s);
+        if (middle < t0 || middle > t0 + per) continue;
+        const std::string label = p.mirrored ? p.label + "'" : p.label;
+        pdf_.text(x_of(middle) - 0.5 * pdf_.text_width(label, 6.5), axis - 17, 6.5, label);
       }
       for (const KeyPose& k : d_.key_poses())
         if (k.time_s >= t0 && k.time_s <= t0 + per)

@@ -95,10 +95,15 @@ ReferenceAnnotation read_elan_reference(const std::string& path, const std::stri
   ReferenceAnnotation ref;
   ref.source_path = path;
   ref.format = "eaf";
-  bool tier_found = tier.empty();
+  // No tier named: the key pose tier of a file this program wrote, else every tier.
+  std::string wanted = tier;
+  if (wanted.empty())
+    for (const XmlElement* t : root.children_named("TIER"))
+      if (const std::string* id = t->attribute("TIER_ID"); id && *id == "keyposes") wanted = *id;
+  bool tier_found = wanted.empty();
   for (const XmlElement* t : root.children_named("TIER")) {
     const std::string* id = t->attribute("TIER_ID");
-    if (!tier.empty() && (!id || *id != tier)) continue;
+    if (!wanted.empty() && (!id || *id != wanted)) continue;
     tier_found = true;
     for (const XmlElement* annotation : t->children_named("ANNOTATION")) {
       for (const XmlElement* a : annotation->children_named("ALIGNABLE_ANNOTATION")) {

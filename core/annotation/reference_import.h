@@ -22,7 +22,8 @@ ReferenceAnnotation import_reference(const std::string& path);
 // states one (a JSON "tempo", a session's detected beat period). Throws FileError as above.
 KeyPoseReference read_reference_key_poses(const std::string& path);
 
-// ELAN: every ALIGNABLE_ANNOTATION of every tier (or only of `tier` when given), at the time of
+// ELAN: every ALIGNABLE_ANNOTATION of `tier` (none given: of the "keyposes" tier when the file
+// has one, as this program writes them, else of every tier), at the time of
 // its first time slot (TIME_ORDER's TIME_VALUE, milliseconds). Unaligned slots are skipped, and so
 // are annotations whose value marks a rejected key pose (is_rejected_label, core/eval).
 ReferenceAnnotation read_elan_reference(const std::string& path, const std::string& tier = {});

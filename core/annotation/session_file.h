@@ -1,5 +1,5 @@
 #pragma once
-// The session file (schema "keypose.session/2"; docs/export-formats.md): the inputs (music and
+// The session file (schema "keypose.session/4"; docs/export-formats.md): the inputs (music and
 // motion paths stored relative to the session file, the offset between the two clocks), the
 // motion import answers, the parameters and the preset they came from, the provenance of the
 // detected set, the annotations (the resolved key poses: the detection with the master's
@@ -18,8 +18,8 @@
 
 namespace kp {
 
-inline constexpr const char* kSessionSchema = "keypose.session/3";
-inline constexpr int kSessionSchemaVersion = 3;
+inline constexpr const char* kSessionSchema = "keypose.session/4";
+inline constexpr int kSessionSchemaVersion = 4;
 
 struct Session {
   std::string music_path;  // absolute in memory ("" = none); relative to the file on disk

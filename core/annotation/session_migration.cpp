@@ -33,6 +33,20 @@ json version_2_to_3(json j) {
   return j;
 }
 
+// /3 -> /4: the dance's structure joined the annotations: the master's class decisions
+// (annotations.structure_decisions) and the classes as last shown (annotations.structure). A /3
+// session had no decisions; its structure is found again when the analysis runs.
+json version_3_to_4(json j) {
+  j["schema"] = "keypose.session/4";
+  if (j.contains("annotations") && j["annotations"].is_object()) {
+    json& a = j["annotations"];
+    if (!a.contains("structure_decisions"))
+      a["structure_decisions"] = {{"classes", json::array()}, {"occurrences", json::array()}};
+    if (!a.contains("structure")) a["structure"] = json::array();
+  }
+  return j;
+}
+
 }  // namespace
 
 json migrate_session_json(json j, int from_version) {
@@ -42,6 +56,7 @@ json migrate_session_json(json j, int from_version) {
   // One step per version, in order.
   if (from_version <= 1) j = version_1_to_2(std::move(j));
   if (from_version <= 2) j = version_2_to_3(std::move(j));
+  if (from_version <= 3) j = version_3_to_4(std::move(j));
   return j;
 }
 

@@ -98,7 +98,7 @@ TEST_F(ExportCommand, FromAnAnalysisFile) {
   const fs::path out = dir_ / "a.csv";
   const auto r = run({"--analysis", analysis.string(), "--format", "csv", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(test::read_file(out).find("\n1,0.900000,27,detected,0.900000,left_hand;com,\n"),
+  EXPECT_NE(test::read_file(out).find("\n1,0.900000,27,detected,0.900000,left_hand;com,,,\n"),
             std::string::npos)
       << test::read_file(out);
 }

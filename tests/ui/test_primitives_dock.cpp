@@ -12,6 +12,7 @@
 
 #include "main_window.h"
 #include "structure/primitives_panel.h"
+#include "structure/structure_resolver.h"
 #include "synth/structure_set.h"
 #include "time_cursor.h"
 #include "timeline/structure_lane.h"
@@ -46,7 +47,11 @@ private slots:
   void cleanupTestCase() { delete window_; }
 
   void structureLaneShowsEveryPrimitiveWithItsLabel() {
-    const kp::DanceStructure& st = window_->snapshot()->result->structure;
+    // Shown: the classes of the primitives between the master's key poses (none edited yet, so
+    // the detection's own).
+    window_->structure()->resolveNow();
+    const kp::DanceStructure& st = *window_->structure()->structure();
+    QCOMPARE(st.text, window_->snapshot()->result->structure.text);
     QVERIFY(st.occurrences.size() + 2 >= truth_.primitives.size());
     QVERIFY(st.classes.size() >= 3);
     StructureLane* lane = window_->timeline()->structureLane();
@@ -66,7 +71,7 @@ private slots:
     dock->toggleViewAction()->trigger();
     QVERIFY(QTest::qWaitForWindowExposed(dock));
     QTreeWidget* tree = window_->primitivesPanel()->tree();
-    const kp::DanceStructure& st = window_->snapshot()->result->structure;
+    const kp::DanceStructure& st = *window_->structure()->structure();
     QCOMPARE(tree->topLevelItemCount(), int(st.classes.size()));
     for (int c = 0; c < tree->topLevelItemCount(); ++c) {
       QTreeWidgetItem* row = tree->topLevelItem(c);

@@ -446,8 +446,24 @@ void KeyPoseModel::commandSetNoteText(int id, const std::string& text) {
   if (document_.set_note_text(id, text)) emit notesChanged();
 }
 
+void KeyPoseModel::setStructureDecisions(StructureDecisions decisions, const QString& text) {
+  if (decisions == document_.structure_decisions) return;
+  undo_stack_.push(new StructureDecisionsCommand(this, document_.structure_decisions,
+                                                 std::move(decisions), text));
+}
+
+void KeyPoseModel::applyStructure(std::vector<StructurePrimitive> rows) {
+  document_.structure = std::move(rows);
+}
+
+void KeyPoseModel::commandSetStructureDecisions(const StructureDecisions& decisions) {
+  document_.structure_decisions = decisions;
+  emit structureDecisionsChanged();
+}
+
 void KeyPoseModel::commandSetDocument(const AnnotationDocument& document) {
   const bool reference_changed = document.reference != document_.reference;
+  const bool decisions_changed = document.structure_decisions != document_.structure_decisions;
   beginResetModel();
   document_ = document;
   endResetModel();
@@ -455,6 +471,7 @@ void KeyPoseModel::commandSetDocument(const AnnotationDocument& document) {
   emit beatsChanged();
   emit notesChanged();
   if (reference_changed) emit referenceChanged();
+  if (decisions_changed) emit structureDecisionsChanged();
   announceCounts();
 }
 

@@ -93,6 +93,13 @@ public:
   bool setNoteText(int id, const QString& text);
   bool deleteNote(int id);
 
+  // ---- the dance's structure (annotation/structure_decisions.h) ----
+  // The master's class decisions: one undo step (nothing when they are the same).
+  void setStructureDecisions(StructureDecisions decisions, const QString& text);
+  // The structure as shown, resolved from the detection and the decisions: derived, never an
+  // undo step (ui/structure/structure_resolver.h keeps it current).
+  void applyStructure(std::vector<StructurePrimitive> rows);
+
 signals:
   void keyPoseChanged(int id);  // time, status or note of one key pose
   void keyPosesChanged();       // inserted, removed or reordered (also after any reset)
@@ -101,6 +108,7 @@ signals:
   void referenceChanged();
   void reviewedCountChanged(int reviewed, int total);
   void documentReset();
+  void structureDecisionsChanged();
 
 public:
   // ---- used by the undo commands (ui/review/review_commands.*), not by views ----
@@ -114,6 +122,7 @@ public:
   void commandRemoveNote(int id);
   void commandSetNoteText(int id, const std::string& text);
   void commandSetDocument(const AnnotationDocument& document);  // whole-document swap
+  void commandSetStructureDecisions(const StructureDecisions& decisions);
 
 private:
   enum class DragKind { None, KeyPose, Beat };

@@ -94,4 +94,14 @@ void DocumentSwapCommand::redo() {
   model_->commandSetDocument(after_);
 }
 
+StructureDecisionsCommand::StructureDecisionsCommand(KeyPoseModel* model, StructureDecisions before,
+                                                     StructureDecisions after, const QString& text)
+    : QUndoCommand(text), model_(model), before_(std::move(before)), after_(std::move(after)) {}
+void StructureDecisionsCommand::undo() {
+  model_->commandSetStructureDecisions(before_);
+}
+void StructureDecisionsCommand::redo() {
+  model_->commandSetStructureDecisions(after_);
+}
+
 }  // namespace kp::ui

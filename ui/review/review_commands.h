@@ -73,4 +73,18 @@ private:
   AnnotationDocument before_, after_;
 };
 
+// The master's structure decisions (merge, split, move, name): only they change, so a detection
+// applied since is not undone with them.
+class StructureDecisionsCommand : public QUndoCommand {
+public:
+  StructureDecisionsCommand(KeyPoseModel* model, StructureDecisions before,
+                            StructureDecisions after, const QString& text);
+  void undo() override;
+  void redo() override;
+
+private:
+  KeyPoseModel* model_;
+  StructureDecisions before_, after_;
+};
+
 }  // namespace kp::ui

@@ -140,6 +140,7 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   }
   if (motion->clip) {
     snapshot->speeds = std::shared_ptr<const SpeedCurves>(motion, &motion->motion.speeds);
+    snapshot->processed = std::shared_ptr<const ProcessedMotion>(motion, &motion->motion);
     snapshot->speed_plot = speed_plot_.value;
   }
 

@@ -29,14 +29,12 @@ void StructureLane::retranslate() {
   rect()->axis(QCPAxis::atLeft)->setLabel(tr("Form"));
 }
 
-void StructureLane::setSnapshot(const AnalysisSnapshot& snapshot) {
+void StructureLane::setStructure(const DanceStructure& s) {
   for (QCPItemRect* r : bars_) plot_->removeItem(r);
   for (QCPItemText* t : labels_) plot_->removeItem(t);
   bars_.clear();
   labels_.clear();
   spans_.clear();
-  if (!snapshot.result) return;
-  const DanceStructure& s = snapshot.result->structure;
   QCPAxis* x = rect()->axis(QCPAxis::atBottom);
   QCPAxis* y = rect()->axis(QCPAxis::atLeft);
   for (std::size_t i = 0; i < s.occurrences.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <QColor>
 #include <QCoreApplication>
 
+#include "analysis/primitive_classes.h"
 #include "timeline/timeline_lane.h"
 
 class QCPItemRect;
@@ -25,10 +26,13 @@ public:
 
   int stretch() const override { return 5; }
   double minimumTextLines() const override { return 1.8; }
-  void setSnapshot(const AnalysisSnapshot& snapshot) override;
+  // The structure comes from StructureResolver (the master's key poses and class decisions),
+  // not from the snapshot's detection.
+  void setSnapshot(const AnalysisSnapshot&) override {}
+  void setStructure(const DanceStructure& structure);
   void retranslate() override;
 
-  // The primitive under `time_s`, or -1 (index into the snapshot's structure occurrences).
+  // The primitive under `time_s`, or -1 (index into the structure's occurrences).
   int occurrenceAt(double time_s) const;
   int barCount() const { return int(bars_.size()); }
   QString labelAt(int occurrence) const;

@@ -160,6 +160,11 @@ void TimelineWidget::setSnapshot(std::shared_ptr<const AnalysisSnapshot> snapsho
   applyRange(viewport_->start(), viewport_->end());
 }
 
+void TimelineWidget::setStructure(const DanceStructure& structure) {
+  structure_lane_->setStructure(structure);
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
 void TimelineWidget::setLogFrequency(bool log) {
   spectrogram_lane_->setLogFrequency(log);
   plot_->replot(QCustomPlot::rpQueuedReplot);

@@ -20,6 +20,10 @@ class QCPItemRect;
 class QCPAxisRect;
 class QCPPainter;
 
+namespace kp {
+struct DanceStructure;
+}
+
 namespace kp::ui {
 
 class BeatLines;
@@ -47,6 +51,8 @@ public:
   QCustomPlot* plot() const { return plot_; }
   KeyPoseLane* keyPoseLane() const { return key_pose_lane_; }
   StructureLane* structureLane() const { return structure_lane_; }
+  // The structure as resolved (ui/structure/structure_resolver.h): drawn on the Structure lane.
+  void setStructure(const DanceStructure& structure);
   TimeCursor* cursor() const { return cursor_; }
   TimelineViewport* viewport() const { return viewport_; }
   TimelineMouse* mouse() const { return mouse_; }

@@ -44,6 +44,10 @@ inline AnnotationDocument reviewed_document() {
   edited.edited = true;
   d.replace_beat(edited);
   d.insert_note({0, 2.0, "二番"});
+  // The primitives between the active key poses, one class merged and named by the master.
+  d.structure = {{0.512, 1.216, "A", "手拍子", false, true},
+                 {1.216, 2.624, "B", "", false, false},
+                 {2.624, 3.1, "A", "手拍子", true, true}};
   return d;
 }
 

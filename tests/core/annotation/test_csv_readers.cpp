@@ -61,16 +61,19 @@ TEST(CsvReaders, PandasReadsItWithNoOptions) {
       "print(len(t), t['time_s'].dtype, t['detected_time_s'].dtype, t['id'].dtype)\n"
       "print(' '.join('%.3f' % x for x in t['time_s']))\n"
       "print(' '.join(t['status']))\n"
-      "print(repr(t['note'][0]))\n";
+      "print(repr(t['note'][0]))\n"
+      "print(' '.join(str(x) for x in t['primitive_class']), t['primitive_class_name'][0])\n";
   const auto out = run(debian_python() + " -c " + quoted(script) + " " + quoted(csv.string()),
                        csv.parent_path() / "pandas.txt");
   ASSERT_TRUE(out);
   EXPECT_EQ(*out,
-            "['id', 'time_s', 'frame', 'status', 'detected_time_s', 'parts', 'note']\n"
+            "['id', 'time_s', 'frame', 'status', 'detected_time_s', 'parts', 'note', "
+            "'primitive_class', 'primitive_class_name']\n"
             "5 float64 float64 int64\n"
             "0.512 1.216 1.920 2.624 3.100\n"
             "accepted moved rejected detected added\n"
-            "'first line,\\n\"second\" line'\n");
+            "'first line,\\n\"second\" line'\n"
+            "A B nan A' nan 手拍子\n");
 }
 
 TEST(CsvReaders, RReadsItWithNoOptions) {
@@ -85,7 +88,8 @@ TEST(CsvReaders, RReadsItWithNoOptions) {
       run("Rscript -e " + quoted(script) + " " + quoted(csv.string()), csv.parent_path() / "r.txt");
   ASSERT_TRUE(out);
   EXPECT_EQ(*out,
-            "id time_s frame status detected_time_s parts note \n"
+            "id time_s frame status detected_time_s parts note primitive_class "
+            "primitive_class_name \n"
             "5 numeric integer \n"
             "0.512 1.216 1.920 2.624 3.100 \n"
             "accepted moved rejected detected added \n");

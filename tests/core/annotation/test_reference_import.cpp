@@ -58,8 +58,8 @@ TEST(ReferenceImport, RoundTripThroughEveryExporterWithJapaneseNames) {
   expect_times(labels.times_s, expected, 1e-9);
   const ReferenceAnnotation eaf = import_reference((dir / "会津磐梯山.eaf").string());
   EXPECT_EQ(eaf.format, "eaf");
-  // Both tiers (key poses and beats) by default; the key pose tier alone on request.
-  EXPECT_EQ(eaf.times_s.size(), expected.size() + d.beats().size());
+  // The key pose tier of our own file (not the beats or the structure), by default or by name.
+  expect_times(eaf.times_s, expected, 0.0005);
   const ReferenceAnnotation keyposes =
       read_elan_reference((dir / "会津磐梯山.eaf").string(), "keyposes");
   expect_times(keyposes.times_s, expected, 0.0005);  // ELAN keeps milliseconds

@@ -63,7 +63,7 @@ TEST(SessionFile, RoundTripWithRelativePathsAndJapaneseNames) {
   const Session s = sample(dir);
   write_session(file.string(), s);
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(file));
-  EXPECT_EQ(j["schema"], "keypose.session/3");
+  EXPECT_EQ(j["schema"], "keypose.session/4");
   EXPECT_EQ(j["inputs"]["music"], "../audio/会津磐梯山.wav");
   EXPECT_EQ(j["inputs"]["motion"], "../mocap/female.c3d");
   const Session back = read_session(file.string());
@@ -108,10 +108,10 @@ TEST(SessionFile, WritesAtomicallyLeavingNoTemporaryFiles) {
 TEST(SessionFile, OtherVersionsAndMalformedFilesGiveOneClearError) {
   const fs::path dir = fresh_dir("errors");
   const fs::path f = dir / "bad.json";
-  write(f, R"({"schema": "keypose.session/4", "inputs": {}})");
+  write(f, R"({"schema": "keypose.session/5", "inputs": {}})");
   EXPECT_EQ(load_error(f), f.string() +
                                " (schema): written by a newer Keypose Studio (schema "
-                               "\"keypose.session/4\"); this version reads \"keypose.session/3\"");
+                               "\"keypose.session/5\"); this version reads \"keypose.session/4\"");
   write(f, R"({"schema": "keypose.session/0"})");
   EXPECT_EQ(load_error(f), f.string() +
                                " (schema): an older session format "
@@ -166,7 +166,7 @@ TEST(SessionFile, VersionOneFilesAreMigratedWithEveryDecisionKept) {
   EXPECT_EQ(s.drift_ppm, 0.0);
   // Written back, it is a current file that reads the same.
   write_session(f.string(), s);
-  EXPECT_EQ(nlohmann::json::parse(std::ifstream(f))["schema"], "keypose.session/3");
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(f))["schema"], "keypose.session/4");
   EXPECT_EQ(read_session(f.string()).annotations, s.annotations);
 }
 
@@ -211,6 +211,45 @@ TEST(SessionFile, VersionTwoFilesKeepTheirOffsetAndGainADriftOfZero) {
   EXPECT_EQ(load_error(f), f.string() +
                                " (inputs.drift_ppm): a clock drift beyond 1000 ppm is "
                                "not a recording's");
+}
+
+TEST(SessionFile, StructureDecisionsAndTheShownStructureRoundTrip) {
+  const fs::path dir = fresh_dir("structure");
+  const fs::path f = dir / "s.json";
+  Session s = sample(dir);
+  s.annotations.structure_decisions.classes = {{3, "手拍子"}, {5, ""}};
+  s.annotations.structure_decisions.occurrences = {{1.0, 2.0, 3}, {2.0, 3.5, 5}, {3.5, 4.5, 3}};
+  s.annotations.structure = {{1.0, 2.0, "A", "手拍子", false, true},
+                             {2.0, 3.5, "B", "", true, true},
+                             {3.5, 4.5, "A", "手拍子", true, true},
+                             {4.5, 6.0, "C", "", false, false}};
+  write_session(f.string(), s);
+  const Session back = read_session(f.string());
+  EXPECT_EQ(back.annotations.structure_decisions, s.annotations.structure_decisions);
+  EXPECT_EQ(back.annotations.structure, s.annotations.structure);
+  EXPECT_EQ(structure_text(back.annotations.structure), "A B' A' C");
+  // A decision naming a class that does not exist is refused with where it is.
+  write(f, R"({"schema": "keypose.session/4", "annotations": {"structure_decisions":
+               {"classes": [{"id": 1, "name": "x"}], "occurrences": [{"start_s": 1, "end_s": 2,
+               "class": 2}]}}})");
+  EXPECT_EQ(load_error(f), f.string() +
+                               " (annotations.structure_decisions.occurrences[0].class): no class "
+                               "with this id");
+  write(f, R"({"schema": "keypose.session/4", "annotations": {"structure":
+               [{"start_s": 3, "end_s": 2, "class": "A"}]}})");
+  EXPECT_EQ(load_error(f), f.string() + " (annotations.structure[0].end_s): before start_s");
+}
+
+TEST(SessionFile, VersionThreeFilesGainNoStructureDecisions) {
+  const fs::path dir = fresh_dir("migrate3");
+  const fs::path f = dir / "three.json";
+  write(f, R"({"schema": "keypose.session/3", "inputs": {"offset_s": 0.25, "drift_ppm": 40},
+               "annotations": {"key_poses": [{"id": 2, "time_s": 1, "status": "rejected"}]}})");
+  const Session s = read_session(f.string());
+  EXPECT_DOUBLE_EQ(s.drift_ppm, 40.0);
+  EXPECT_EQ(s.annotations.key_pose(2)->status, KeyPoseStatus::Rejected);
+  EXPECT_TRUE(s.annotations.structure_decisions.empty());
+  EXPECT_TRUE(s.annotations.structure.empty());
 }
 
 TEST(SessionFile, RecoveryMarkerRoundTrips) {
