@@ -1317,6 +1317,10 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <source>Apply the runner-up offset</source>
         <translation>次点のオフセットを適用します</translation>
     </message>
+    <message>
+        <source>The Onsets lane shows where the key poses would fall on the music: orange with the best, dashed purple with the runner-up.</source>
+        <translation>「発音」レーンに、キーポーズが音楽のどこに来るかを示しています。橙は最良の推定、紫の破線は次点の場合です。</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::OnsetLane</name>

@@ -12,9 +12,11 @@
 #include "main_window.h"
 #include "playback/playback_clock.h"
 #include "playback/transport.h"
+#include "review/key_pose_model.h"
 #include "review_session.h"
 #include "runner/analysis_runner.h"
 #include "time_cursor.h"
+#include "timeline/timeline_widget.h"
 #include "workspace/message_banner.h"
 #include "workspace/offset_estimate_dialog.h"
 
@@ -74,9 +76,23 @@ void MainWindow::showOffsetEstimate(const OffsetEstimate& estimate) {
                   tr("The offset cannot be estimated: too few stops, or no beats in the music."));
     return;
   }
+  // Before anything changes, the timeline shows where the key poses would fall on the music
+  // (the onset lane, drawn on the clocks in use) with each candidate, while the master decides.
+  const TimeMapping current = session_->clocks();
+  const auto moved = [&](const OffsetCandidate& c, bool shown) {
+    std::vector<double> times;
+    if (shown)
+      for (double t : review()->document().active_key_pose_times())
+        times.push_back(current.motion_time(c.mapping.audio_time(t)));
+    return times;
+  };
+  // A runner-up with no support (none found a quarter beat away) is not drawn.
+  timeline_->setClockPreview(moved(estimate.best, true),
+                             moved(estimate.second, estimate.second.score > 0));
   if (property("noDialogs").toBool()) return;
-  if (const auto chosen = OffsetEstimateDialog::ask(this, estimate, session_->clocks()))
-    session_->setClocks(*chosen);
+  const auto chosen = OffsetEstimateDialog::ask(this, estimate, current);
+  timeline_->setClockPreview({}, {});
+  if (chosen) session_->setClocks(*chosen);
 }
 
 }  // namespace kp::ui

@@ -2,6 +2,8 @@
 // Answers the next message box a test expects, as a user would: it waits for the modal box with
 // that object name to show, records that it was shown and clicks the button. A test checks
 // shown() afterwards, so a prompt that never appeared fails the test.
+#include <functional>
+
 #include <QAbstractButton>
 #include <QApplication>
 #include <QMessageBox>
@@ -19,6 +21,8 @@ public:
     timer_.start();
   }
   bool shown() const { return shown_; }
+  // Called when the box shows, before the button is clicked (to look at the window behind it).
+  void onShown(std::function<void()> f) { on_shown_ = std::move(f); }
   QString message() const { return message_; }
 
 private:
@@ -28,6 +32,7 @@ private:
     shown_ = true;
     message_ = box->text();
     timer_.stop();
+    if (on_shown_) on_shown_();
     QAbstractButton* b = button_ != QMessageBox::NoButton ? box->button(button_) : nullptr;
     for (QAbstractButton* candidate : box->buttons())
       if (!b && candidate->text() == text_) b = candidate;
@@ -40,4 +45,5 @@ private:
   QTimer timer_;
   bool shown_ = false;
   QString message_;
+  std::function<void()> on_shown_;
 };

@@ -12,8 +12,11 @@
 #include "analysed_window.h"
 #include "dialog_answerer.h"
 #include "main_window.h"
+#include "review/key_pose_model.h"
 #include "review_session.h"
 #include "synthetic_performance.h"
+#include "timeline/onset_lane.h"
+#include "timeline/timeline_widget.h"
 #include "workspace/message_banner.h"
 
 using namespace kp;
@@ -38,9 +41,10 @@ QAction* estimate_action(MainWindow& window) {
 
 // Runs the estimate and answers its box with the button `text` ("" = Cancel); false when the
 // box never showed.
-bool run_estimate(MainWindow& window, const QString& text) {
+bool run_estimate(MainWindow& window, const QString& text, std::function<void()> while_shown = {}) {
   DialogAnswerer answer(QStringLiteral("offsetEstimate"),
                         text.isEmpty() ? QMessageBox::Cancel : QMessageBox::NoButton, text);
+  answer.onShown(std::move(while_shown));
   estimate_action(window)->trigger();
   QElapsedTimer waited;
   waited.start();
@@ -64,8 +68,19 @@ private slots:
     QCOMPARE(session.clocks().offset_s, 0.0);
     const int steps = session.undoStack()->count();
 
-    // Cancel: nothing changes.
-    QVERIFY(run_estimate(window, {}));
+    // While the box asks, the Onsets lane shows each key pose where the best estimate would put
+    // it on the music: 1.2 s later on today's clocks (the music started late). Cancel: nothing
+    // changes, and the preview goes.
+    OnsetLane* onsets = window.timeline()->onsetLane();
+    const std::vector<double> key_poses = window.review()->document().active_key_pose_times();
+    std::vector<double> previewed;
+    QVERIFY(run_estimate(window, {}, [&] { previewed = onsets->previewBest(); }));
+    QCOMPARE(previewed.size(), key_poses.size());
+    QVERIFY(!key_poses.empty());
+    for (std::size_t i = 0; i < key_poses.size(); ++i)
+      QVERIFY2(std::abs(previewed[i] - (key_poses[i] + 1.2)) < 0.015,
+               qPrintable(QStringLiteral("%1 -> %2").arg(key_poses[i]).arg(previewed[i])));
+    QVERIFY(onsets->previewBest().empty());
     QCOMPARE(session.clocks().offset_s, 0.0);
     QCOMPARE(session.undoStack()->count(), steps);
 

@@ -17,7 +17,28 @@ OnsetLane::OnsetLane(QCustomPlot* plot, QCPAxisRect* rect)
   y->setTicks(false);
   y->setTickLabels(false);
   y->setRange(0, 1.05);
+  const QPen pens[2] = {QPen(QColor(235, 120, 0), 2),
+                        QPen(QColor(120, 60, 170), 1.5, Qt::DashLine)};
+  for (int i = 0; i < 2; ++i) {
+    preview_[i] = plot->addGraph(x, y);
+    preview_[i]->setPen(pens[i]);
+    preview_[i]->removeFromLegend();
+  }
   retranslate();
+}
+
+void OnsetLane::setClockPreview(const std::vector<double>& best,
+                                const std::vector<double>& second) {
+  preview_best_ = best;
+  const std::vector<double>* lists[2] = {&best, &second};
+  for (int i = 0; i < 2; ++i) {
+    QVector<double> keys, values;
+    for (double t : *lists[i]) {
+      keys << t << t << t;
+      values << 0.0 << 1.05 << qQNaN();
+    }
+    preview_[i]->setData(keys, values, true);
+  }
 }
 
 void OnsetLane::retranslate() {

@@ -165,6 +165,12 @@ void TimelineWidget::setStructure(const DanceStructure& structure) {
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
+void TimelineWidget::setClockPreview(const std::vector<double>& best,
+                                     const std::vector<double>& second) {
+  onset_lane_->setClockPreview(best, second);
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
 void TimelineWidget::setLogFrequency(bool log) {
   spectrogram_lane_->setLogFrequency(log);
   plot_->replot(QCustomPlot::rpQueuedReplot);

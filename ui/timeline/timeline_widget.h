@@ -51,8 +51,11 @@ public:
   QCustomPlot* plot() const { return plot_; }
   KeyPoseLane* keyPoseLane() const { return key_pose_lane_; }
   StructureLane* structureLane() const { return structure_lane_; }
+  OnsetLane* onsetLane() const { return onset_lane_; }
   // The structure as resolved (ui/structure/structure_resolver.h): drawn on the Structure lane.
   void setStructure(const DanceStructure& structure);
+  // Where the key poses would fall on the music under two candidate clocks (OnsetLane).
+  void setClockPreview(const std::vector<double>& best, const std::vector<double>& second);
   TimeCursor* cursor() const { return cursor_; }
   TimelineViewport* viewport() const { return viewport_; }
   TimelineMouse* mouse() const { return mouse_; }

@@ -24,6 +24,8 @@ QString OffsetEstimateDialog::text(const OffsetEstimate& e, const TimeMapping& c
   // A dancer who stops on every beat at a steady tempo looks the same one beat later.
   if (e.confidence < 0.25)
     text += "\n" + tr("The two are close: play a few key poses with each before choosing.");
+  text += "\n" + tr("The Onsets lane shows where the key poses would fall on the music: orange "
+                    "with the best, dashed purple with the runner-up.");
   return text;
 }
 
