@@ -57,6 +57,7 @@ kp::Session large_session(int n) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  kp::cli::restart_with_huge_page_heap(argv);  // as `keypose` itself runs
   std::vector<int> sizes = {10000, 20000, 40000, 200000};
   if (argc > 1) {
     sizes.clear();

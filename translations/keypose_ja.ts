@@ -1636,7 +1636,7 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
     </message>
     <message>
         <source>Name of movement class %1 (empty: none):</source>
-        <translation>動きのクラス %1 の名前（空欄: なし）:</translation>
+        <translation>動作クラス %1 の名前 (空欄: なし):</translation>
     </message>
 </context>
 <context>

@@ -18,6 +18,10 @@ inline constexpr int kExitBadArguments = 2;
 // into its own message becomes exit status 1 and one line on stderr.
 int run(int argc, char** argv);
 
+// Starts the program once more with glibc's malloc on transparent huge pages, unless it already
+// runs so (app/cli/huge_page_heap.cpp says why); returns only when it does not restart.
+void restart_with_huge_page_heap(char** argv);
+
 // A message as one line of stderr: line breaks (a file name may hold one) written as "\n", and
 // bytes that are not UTF-8 kept as they are (the terminal shows the file's own name).
 std::string one_line(std::string message);

@@ -44,7 +44,11 @@ struct RawOptions {
   long long seed = 0, gaps = 0, decoys = 0, set_count = 0;
   bool no_drums = false, no_offbeats = false;
   double accelerate_to_bpm = 0.0;
-  std::string gap_length, phrase, intro_kind, format;
+  std::string gap_length, phrase, intro_kind, format, phrase_moves, proportions;
+  long long phrases = 0;
+  double mirror = -1.0, timing_error = -1.0;
+  bool second_dancer = false;
+  const CLI::Option* phrases_option = nullptr;
   const CLI::Option* accelerate_option = nullptr;
   const CLI::Option* seed_option = nullptr;
   const CLI::Option* set_option = nullptr;
@@ -136,6 +140,27 @@ void add_synth_options(CLI::App& cmd, SynthRequest& r, RawOptions& raw) {
   cmd.add_option("--phrase", raw.phrase, "Beats between key poses (default 2:4)")
       ->type_name("MIN:MAX")
       ->group("Motion");
+  raw.phrases_option =
+      cmd.add_option("--phrases", raw.phrases,
+                     "A choreography of N repeated phrases (the true classes in truth.json)")
+          ->type_name("N")
+          ->group("Structure");
+  cmd.add_option("--phrase-moves", raw.phrase_moves, "Primitives per phrase (default 2:3)")
+      ->type_name("MIN:MAX")
+      ->group("Structure");
+  number("--mirror", raw.mirror, "Chance that a repeat is danced mirrored (default 0.35)", "P",
+         "Structure");
+  cmd.add_flag("--second-dancer", raw.second_dancer,
+               "The same choreography danced by a second dancer of other proportions, late or "
+               "early at each key pose by a known error (truth.json: timing_errors_s)")
+      ->group("Structure");
+  cmd.add_option("--proportions", raw.proportions,
+                 "The second dancer's legs, arms and torso against the first (default "
+                 "1.08:1.12:1.05)")
+      ->type_name("LEGS:ARMS:TORSO")
+      ->group("Structure");
+  number("--timing-error", raw.timing_error,
+         "The second dancer's timing error, standard deviation (default 0.03)", "S", "Structure");
   cmd.add_option("--format", raw.format, "Motion files to write (default both)")
       ->type_name("c3d|bvh|both")
       ->check(one_of({"c3d", "bvh", "both"}))
@@ -153,6 +178,49 @@ void add_synth_options(CLI::App& cmd, SynthRequest& r, RawOptions& raw) {
                        ->type_name("N")
                        ->group("Output");
   cmd.add_flag("--quiet", r.quiet, "Print nothing on success")->group("Output");
+}
+
+// The phrase choreography and the second dancer (bench/README.md, "Structure and comparison").
+void finish_structure(SynthSettings& s, const RawOptions& raw) {
+  const bool phrase_options = !raw.phrase_moves.empty() || raw.mirror >= 0.0;
+  if (raw.phrases_option->count() > 0 || phrase_options) {
+    synth::PhraseSettings p;
+    if (raw.phrases_option->count() > 0) {
+      if (raw.phrases < 1 || raw.phrases > 26)
+        throw UsageError("--phrases needs a count between 1 and 26");
+      p.phrase_count = int(raw.phrases);
+    }
+    if (!raw.phrase_moves.empty()) {
+      const auto [min, max] = split_range("--phrase-moves", raw.phrase_moves, "primitives");
+      p.moves_min = int(parse_integer("--phrase-moves", min));
+      p.moves_max = int(parse_integer("--phrase-moves", max));
+      if (p.moves_min < 1 || p.moves_max < p.moves_min || p.moves_max > 8)
+        throw UsageError("--phrase-moves needs 1 <= MIN <= MAX <= 8");
+    }
+    if (raw.mirror >= 0.0) {
+      if (raw.mirror > 1.0) throw UsageError("--mirror needs a chance between 0 and 1");
+      p.mirror_probability = raw.mirror;
+    }
+    s.phrases = p;
+  }
+  const bool dancer_options = !raw.proportions.empty() || raw.timing_error >= 0.0;
+  if (dancer_options && !raw.second_dancer)
+    throw UsageError("--proportions and --timing-error need --second-dancer");
+  if (!raw.second_dancer) return;
+  synth::SecondDancerSettings d;
+  if (!raw.proportions.empty()) {
+    const auto [legs, rest] = split_range("--proportions", raw.proportions, "ratios");
+    const auto [arms, torso] = split_range("--proportions", rest, "ratios");
+    d.body = {parse_number("--proportions", legs), parse_number("--proportions", arms),
+              parse_number("--proportions", torso)};
+    for (double r : {d.body.legs, d.body.arms, d.body.torso})
+      if (r < 0.5 || r > 2.0) throw UsageError("--proportions needs ratios between 0.5 and 2");
+  }
+  if (raw.timing_error >= 0.0) {
+    if (raw.timing_error > 0.5) throw UsageError("--timing-error needs at most 0.5 s");
+    d.timing_error_s = raw.timing_error;
+  }
+  s.second_dancer = d;
 }
 
 // The settings CLI11 could not set alone; UsageError for the first problem.
@@ -182,6 +250,7 @@ void finish(SynthRequest& r, const RawOptions& raw) {
     s.dance.phrase_min_beats = int(std::clamp(parse_integer("--phrase", min), -1ll, 1000ll));
     s.dance.phrase_max_beats = int(std::clamp(parse_integer("--phrase", max), -1ll, 1000ll));
   }
+  finish_structure(s, raw);
   if (!raw.intro_kind.empty())
     s.intro = raw.intro_kind == "drone" ? synth::IntroKind::Drone : synth::IntroKind::Silence;
   if (raw.no_drums) s.drums = false;

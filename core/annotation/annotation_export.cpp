@@ -61,6 +61,24 @@ double microseconds(double t) {
   return std::round(t * 1e6) / 1e6;
 }
 
+// A JSON array of `n` elements, element(i) made one at a time, in the text json_text() gives it as
+// the value of a top-level member (elements at 4 spaces of indent).
+template <typename Element>
+std::string pretty_array(std::size_t n, Element element) {
+  if (n == 0) return "[]";
+  std::string out = "[\n";
+  out.reserve(n * 160);
+  for (std::size_t i = 0; i < n; ++i) {
+    out += "    ";
+    for (const char c : json_text(element(i))) {
+      out += c;
+      if (c == '\n') out += "    ";
+    }
+    out += i + 1 < n ? ",\n" : "\n";
+  }
+  return out + "  ]";
+}
+
 }  // namespace
 
 std::string format_decimal(double value, int decimals) {
@@ -99,33 +117,38 @@ std::string key_poses_csv(const AnnotationDocument& d, const ExportOptions& opti
 std::string key_poses_json(const AnnotationDocument& d, const ExportSource& source,
                            const ExportOptions& options) {
   using ordered = nlohmann::ordered_json;
-  ordered keyposes = ordered::array();
-  for (const KeyPose& k : exported_key_poses(d, options)) {
+  const std::vector<KeyPose> exported = exported_key_poses(d, options);
+  const std::vector<Primitive> primitives = motion_primitives(d);
+  // The three long lists are written one element at a time (a tree of 200k objects costs more to
+  // build and free than to write) and put in their place in the document's text.
+  const std::string keyposes = pretty_array(exported.size(), [&](std::size_t i) {
+    const KeyPose& k = exported[i];
     const int frame = d.frame_of(k.time_s);
-    keyposes.push_back(
-        {{"id", k.id},
-         {"time_s", microseconds(k.time_s)},
-         {"frame", frame >= 0 ? ordered(frame) : ordered(nullptr)},
-         {"status", std::string(key_pose_status_key(k.status))},
-         {"detected_time_s",
-          k.detected_time_s ? ordered(microseconds(*k.detected_time_s)) : ordered(nullptr)},
-         {"parts", k.parts},
-         {"note", k.note}});
-  }
-  ordered beats = ordered::array();
-  for (const Beat& b : d.beats())
-    beats.push_back({{"time_s", microseconds(b.time_s)}, {"edited", b.edited}});
-  ordered segments = ordered::array();
-  for (const Primitive& p : motion_primitives(d))
-    segments.push_back({{"start_s", microseconds(p.start_s)}, {"end_s", microseconds(p.end_s)}});
+    return ordered{{"id", k.id},
+                   {"time_s", microseconds(k.time_s)},
+                   {"frame", frame >= 0 ? ordered(frame) : ordered(nullptr)},
+                   {"status", std::string(key_pose_status_key(k.status))},
+                   {"detected_time_s", k.detected_time_s ? ordered(microseconds(*k.detected_time_s))
+                                                         : ordered(nullptr)},
+                   {"parts", k.parts},
+                   {"note", k.note}};
+  });
+  const std::string beats = pretty_array(d.beats().size(), [&](std::size_t i) {
+    const Beat& b = d.beats()[i];
+    return ordered{{"time_s", microseconds(b.time_s)}, {"edited", b.edited}};
+  });
+  const std::string segments = pretty_array(primitives.size(), [&](std::size_t i) {
+    return ordered{{"start_s", microseconds(primitives[i].start_s)},
+                   {"end_s", microseconds(primitives[i].end_s)}};
+  });
   // The classes in order of first occurrence, and each primitive's.
-  ordered classes = ordered::array(), primitives = ordered::array();
+  ordered classes = ordered::array(), structure = ordered::array();
   std::vector<std::string> seen;
   for (const StructurePrimitive& p : d.structure) {
-    primitives.push_back({{"start_s", microseconds(p.start_s)},
-                          {"end_s", microseconds(p.end_s)},
-                          {"class", p.label},
-                          {"mirrored", p.mirrored}});
+    structure.push_back({{"start_s", microseconds(p.start_s)},
+                         {"end_s", microseconds(p.end_s)},
+                         {"class", p.label},
+                         {"mirrored", p.mirrored}});
     if (std::find(seen.begin(), seen.end(), p.label) != seen.end()) continue;
     seen.push_back(p.label);
     const auto count =
@@ -153,14 +176,31 @@ std::string key_poses_json(const AnnotationDocument& d, const ExportSource& sour
                 {"bpm", d.beat_period_s > 0 ? 60.0 / d.beat_period_s : 0.0}};
   j["frame_rate"] = d.frame_rate;
   j["reviewed"] = d.reviewed_count();
-  j["beats"] = beats;
-  j["keyposes"] = keyposes;
-  j["segments"] = segments;
+  j["beats"] = nullptr;  // beats, keyposes, segments: put in place below
+  j["keyposes"] = nullptr;
+  j["segments"] = nullptr;
   j["structure"] = {
-      {"text", structure_text(d.structure)}, {"classes", classes}, {"primitives", primitives}};
+      {"text", structure_text(d.structure)}, {"classes", classes}, {"primitives", structure}};
   j["notes"] = notes;
   j["parameters"] = ordered::parse(d.provenance.parameters.dump());
-  return json_text(j) + "\n";
+  const std::string text = json_text(j);
+  std::string out;
+  out.reserve(text.size() + beats.size() + keyposes.size() + segments.size() + 1);
+  std::size_t from = 0;
+  for (const auto& [key, value] : {std::pair{"beats", &beats}, std::pair{"keyposes", &keyposes},
+                                   std::pair{"segments", &segments}}) {
+    // A top-level member is the only one at two spaces of indent at the start of a line (a
+    // string's line breaks are written as \n), so its null is found without a parser.
+    const std::string member = std::string("\n  \"") + key + "\": null";
+    const std::size_t at = text.find(member, from);
+    if (at == std::string::npos) continue;
+    const std::size_t null_at = at + member.size() - 4;
+    out.append(text, from, null_at - from);
+    out += *value;
+    from = null_at + 4;
+  }
+  out.append(text, from, std::string::npos);
+  return out + "\n";
 }
 
 std::string csv_sidecar_path(const std::string& csv_path) {

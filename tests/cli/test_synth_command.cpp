@@ -1,5 +1,7 @@
 // `keypose synth` as a subprocess: exit codes 0/1/2 with one stderr line, the files it writes,
 // byte-identical output for one seed, the demo session the application opens, and --set.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -34,6 +36,39 @@ TEST_F(SynthCommand, BadArgumentsExitTwoWithOneLine) {
   expect_failure({"synth", "--out", out, "--seed"}, 2, "--seed");
   expect_failure({"synth", "--out", out, "--tempo-map", "10:90,5:100"}, 2, "tempo map");
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(SynthCommand, PhrasesAndASecondDancerWriteTheirTruth) {
+  const fs::path a = dir_ / "phrases", b = dir_ / "second";
+  const std::vector<std::string> common = {
+      "--seed", "505",      "--duration", "20",       "--phrases", "3",      "--phrase-moves",
+      "2:2",    "--mirror", "0.5",        "--format", "c3d",       "--quiet"};
+  std::vector<std::string> first = {"synth", "--out", a.string()};
+  first.insert(first.end(), common.begin(), common.end());
+  ASSERT_EQ(run(first).exit_code, 0);
+  const nlohmann::json ta = nlohmann::json::parse(read_text(a / "truth.json"));
+  ASSERT_TRUE(ta.contains("primitives"));
+  ASSERT_GE(ta["primitives"].size(), 4u);
+  const std::string structure = ta["structure"].get<std::string>();
+  // Three phrases of two movements: at most six classes, each written once per primitive.
+  EXPECT_EQ(std::count(structure.begin(), structure.end(), ' ') + 1, long(ta["primitives"].size()));
+  EXPECT_FALSE(ta.contains("timing_errors_s"));
+  std::vector<std::string> second = {"synth",           "--out",         b.string(),
+                                     "--second-dancer", "--proportions", "1.1:1.2:1.0",
+                                     "--timing-error",  "0.02"};
+  second.insert(second.end(), common.begin(), common.end());
+  ASSERT_EQ(run(second).exit_code, 0);
+  const nlohmann::json tb = nlohmann::json::parse(read_text(b / "truth.json"));
+  // The same choreography (classes), danced with an error at every key pose, none beyond 2 s.d.
+  EXPECT_EQ(tb["structure"], ta["structure"]);
+  ASSERT_EQ(tb["timing_errors_s"].size(), tb["keyposes"].size());
+  for (const auto& e : tb["timing_errors_s"]) EXPECT_LE(std::abs(e.get<double>()), 0.04 + 1e-9);
+  expect_failure({"synth", "--out", (dir_ / "x").string(), "--phrases", "0"}, 2, "--phrases");
+  expect_failure({"synth", "--out", (dir_ / "x").string(), "--timing-error", "0.1"}, 2,
+                 "--second-dancer");
+  expect_failure(
+      {"synth", "--out", (dir_ / "x").string(), "--second-dancer", "--proportions", "1:2"}, 2,
+      "--proportions");
 }
 
 TEST_F(SynthCommand, UnwritableFolderExitsOneWithOneLine) {

@@ -26,7 +26,7 @@ namespace {
 
 constexpr int kOccurrenceRole = Qt::UserRole + 1;  // index into the structure's occurrences
 constexpr int kClassRole = Qt::UserRole + 2;       // index into the structure's classes
-constexpr QSize kThumbnail(96, 64);
+constexpr QSize kThumbnail(64, 44);                // small enough to leave the class its name
 
 QString clock_text(double s) {
   const int minutes = int(s / 60.0);
@@ -115,6 +115,8 @@ PrimitivesPanel::PrimitivesPanel(TimeCursor* cursor, StructureResolver* resolver
     auto* b = new QToolButton(this);
     b->setDefaultAction(action);
     b->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    // The menu's arrow is drawn beside the text, not over its last letters.
+    b->setStyleSheet(QStringLiteral("QToolButton { padding-right: 14px; }"));
     tools->addWidget(b);
     return b;
   };
@@ -159,6 +161,11 @@ PrimitivesPanel::PrimitivesPanel(TimeCursor* cursor, StructureResolver* resolver
   retranslate();
 }
 
+QSize PrimitivesPanel::sizeHint() const {
+  const int em = fontMetrics().horizontalAdvance(QLatin1Char('M'));
+  return {kThumbnail.width() + 30 * em, 36 * fontMetrics().height()};
+}
+
 void PrimitivesPanel::setStructure(std::shared_ptr<const DanceStructure> structure) {
   structure_ = std::move(structure);
   rebuild();
@@ -196,7 +203,12 @@ void PrimitivesPanel::rebuild() {
     return;
   }
   const DanceStructure& s = *structure_;
-  summary_->setText(tr("Structure: %1").arg(QString::fromStdString(s.text)));
+  // The structure string, then each name the master gave ("A 手拍子").
+  QString summary = tr("Structure: %1").arg(QString::fromStdString(s.text));
+  for (const PrimitiveClass& k : s.classes)
+    if (!k.name.empty())
+      summary += QStringLiteral("   ") + QString::fromStdString(structure_class_title(k));
+  summary_->setText(summary);
   summary_->setToolTip(summary_->text());
   QTreeWidgetItem* restore = nullptr;
   for (std::size_t c = 0; c < s.classes.size(); ++c) {
@@ -210,8 +222,8 @@ void PrimitivesPanel::rebuild() {
                                              : QStringLiteral("–"));
     row->setData(0, kOccurrenceRole, k.typical);
     row->setData(0, kClassRole, int(c));
-    row->setToolTip(
-        0, tr("Class %1: click to go to its typical example").arg(QString::fromStdString(k.label)));
+    row->setToolTip(0, tr("Class %1: click to go to its typical example")
+                           .arg(QString::fromStdString(structure_class_title(k))));
     if (int(c) == current_class && current_occurrence < 0) restore = row;
     for (int i : k.occurrences) {
       const PrimitiveOccurrence& o = s.occurrences[std::size_t(i)];

@@ -44,6 +44,9 @@ public:
   QMenu* mergeMenu() const { return merge_menu_; }
   QMenu* moveMenu() const { return move_menu_; }
 
+  // Wide enough for a class's name and an occurrence's time span beside the thumbnail.
+  QSize sizeHint() const override;
+
 protected:
   void changeEvent(QEvent* event) override;
 

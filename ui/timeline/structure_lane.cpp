@@ -58,6 +58,17 @@ void StructureLane::setStructure(const DanceStructure& s) {
     labels_.push_back(label);
     spans_.push_back({o.start_s, o.end_s});
   }
+  if (shown_end_ > shown_start_) visibleRangeChanged(shown_start_, shown_end_);
+}
+
+void StructureLane::visibleRangeChanged(double start, double end) {
+  shown_start_ = start, shown_end_ = end;
+  const double pixels_per_s = end > start ? rect()->width() / (end - start) : 0.0;
+  for (std::size_t i = 0; i < labels_.size(); ++i) {
+    const QFontMetrics metrics(labels_[i]->font());
+    const double width = (spans_[i].second - spans_[i].first) * pixels_per_s;
+    labels_[i]->setVisible(width >= metrics.horizontalAdvance(labels_[i]->text()) + 4);
+  }
 }
 
 QString StructureLane::labelAt(int occurrence) const {

@@ -25,12 +25,15 @@ public:
   StructureLane(QCustomPlot* plot, QCPAxisRect* rect);
 
   int stretch() const override { return 5; }
-  double minimumTextLines() const override { return 1.8; }
+  // Room for the rotated 'Form' label at any text size (at 1.8 lines 150 % text cut it).
+  double minimumTextLines() const override { return 2.6; }
   // The structure comes from StructureResolver (the master's key poses and class decisions),
   // not from the snapshot's detection.
   void setSnapshot(const AnalysisSnapshot&) override {}
   void setStructure(const DanceStructure& structure);
   void retranslate() override;
+  // A bar too narrow for its label at this zoom shows no label (letters would run together).
+  void visibleRangeChanged(double start, double end) override;
 
   // The primitive under `time_s`, or -1 (index into the structure's occurrences).
   int occurrenceAt(double time_s) const;
@@ -42,6 +45,7 @@ private:
   std::vector<QCPItemRect*> bars_;
   std::vector<QCPItemText*> labels_;
   std::vector<std::pair<double, double>> spans_;
+  double shown_start_ = 0.0, shown_end_ = 0.0;  // the visible range
 };
 
 }  // namespace kp::ui
