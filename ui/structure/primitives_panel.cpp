@@ -12,7 +12,7 @@
 #include <QMenu>
 #include <QPainter>
 #include <QPainterPath>
-#include <QToolButton>
+#include <QPushButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -111,21 +111,27 @@ PrimitivesPanel::PrimitivesPanel(TimeCursor* cursor, StructureResolver* resolver
   move_menu_->setObjectName(QStringLiteral("moveOccurrenceMenu"));
   connect(merge_menu_, &QMenu::aboutToShow, this, &PrimitivesPanel::fillMenus);
   connect(move_menu_, &QMenu::aboutToShow, this, &PrimitivesPanel::fillMenus);
-  const auto button = [&](QAction* action) {
-    auto* b = new QToolButton(this);
-    b->setDefaultAction(action);
-    b->setToolButtonStyle(Qt::ToolButtonTextOnly);
-    // The menu's arrow is drawn beside the text, not over its last letters.
-    b->setStyleSheet(QStringLiteral("QToolButton { padding-right: 14px; }"));
+  // Push buttons that follow their action (text, tip, enabled); the two with menus draw the
+  // menu's arrow beside their text. No style sheet: it would fix their font size.
+  const auto button = [&](QAction* action, QMenu* menu) {
+    auto* b = new QPushButton(this);
+    if (menu)
+      b->setMenu(menu);
+    else
+      connect(b, &QPushButton::clicked, action, &QAction::trigger);
+    const auto follow = [b, action] {
+      b->setText(action->text());
+      b->setToolTip(action->toolTip());
+      b->setEnabled(action->isEnabled());
+    };
+    connect(action, &QAction::changed, b, follow);
+    follow();
     tools->addWidget(b);
-    return b;
   };
-  button(name_);
-  merge_button_ = button(merge_menu_->menuAction());
-  merge_button_->setPopupMode(QToolButton::InstantPopup);
-  move_button_ = button(move_menu_->menuAction());
-  move_button_->setPopupMode(QToolButton::InstantPopup);
-  button(split_);
+  button(name_, nullptr);
+  button(merge_menu_->menuAction(), merge_menu_);
+  button(move_menu_->menuAction(), move_menu_);
+  button(split_, nullptr);
   tools->addStretch(1);
   tree_ = new QTreeWidget(this);
   tree_->setColumnCount(3);

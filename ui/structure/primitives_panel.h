@@ -19,7 +19,6 @@
 class QAction;
 class QLabel;
 class QMenu;
-class QToolButton;
 class QTreeWidget;
 class QTreeWidgetItem;
 
@@ -72,8 +71,6 @@ private:
   QAction* split_;
   QMenu* merge_menu_;
   QMenu* move_menu_;
-  QToolButton* merge_button_;
-  QToolButton* move_button_;
 };
 
 }  // namespace kp::ui
