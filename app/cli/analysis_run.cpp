@@ -11,6 +11,7 @@
 
 #include "analysis/analysis_json.h"
 #include "audio/audio_file.h"
+#include "audio/sample_source.h"
 #include "common/file_error.h"
 #include "motion/body_mapping.h"
 #include "motion/body_model.h"
@@ -59,9 +60,12 @@ AnalysisRun analyse_files(const AnalysisFiles& files, AnalysisInputs inputs,
   double duration = 0.0;
   try {
     if (!files.audio.empty()) {
-      auto audio = std::make_shared<AudioBuffer>(load_audio(files.audio));
-      duration = audio->duration_s();
-      inputs.audio = std::move(audio);
+      // Opened here (a file that cannot be read fails before any work), read a block at a time
+      // by the analysis.
+      std::shared_ptr<const SampleSource> music = open_audio_samples(files.audio);
+      duration = music->duration_s();
+      inputs.audio_source.identity = files.audio;
+      inputs.audio_source.open = [music] { return music; };
     }
   } catch (...) {
     if (motion.valid()) motion.wait();  // it reads `files`

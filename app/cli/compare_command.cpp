@@ -16,6 +16,7 @@
 #include "analysis/pipeline.h"
 #include "annotation/session_file.h"
 #include "audio/audio_file.h"
+#include "audio/sample_source.h"
 #include "cli/cli.h"
 #include "cli/cli_options.h"
 #include "cli/compare_command.h"
@@ -100,7 +101,11 @@ LoadedPerformance load_performance(const std::string& path) {
     throw FileError(path, "", "names no motion file: there is nothing to compare");
   std::future<std::shared_ptr<MotionClip>> clip_loading = std::async(
       std::launch::async, [&motion] { return std::make_shared<MotionClip>(load_motion(motion)); });
-  if (!music.empty()) inputs.audio = std::make_shared<AudioBuffer>(load_audio(music));
+  if (!music.empty()) {
+    std::shared_ptr<const SampleSource> samples = open_audio_samples(music);
+    inputs.audio_source.identity = music;
+    inputs.audio_source.open = [samples] { return samples; };
+  }
   auto clip = clip_loading.get();
   if (clip->frame_count < 2) throw FileError(motion, "", "has fewer than two frames");
   try {

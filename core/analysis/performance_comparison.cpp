@@ -56,13 +56,12 @@ Prepared prepare(const PerformanceView& view) {
   Prepared p;
   p.view = &view;
   const ProcessedMotion& m = *view.motion;
-  const BodyModel& body = *view.body;
   std::vector<float> heights, com;
   const int step = std::max(1, m.clip.frame_count / 4000);
   for (int f = 0; f < m.clip.frame_count; f += step) {
     const BodyFrame& bf = m.body_frames[std::size_t(f)];
-    const Vector3f l = body.landmark_position(m.clip, f, Landmark::LeftFoot);
-    const Vector3f r = body.landmark_position(m.clip, f, Landmark::RightFoot);
+    const Vector3f l = m.limb(Landmark::LeftFoot, f);
+    const Vector3f r = m.limb(Landmark::RightFoot, f);
     if (bf.valid() && !std::isnan(l.z()) && !std::isnan(r.z()))
       heights.push_back(bf.origin.z() - std::min(l.z(), r.z()));
     if (std::size_t(f) < m.com.size() && !std::isnan(m.com[std::size_t(f)].z()))
@@ -91,10 +90,9 @@ PoseVector pose_at(const Prepared& p, double t) {
   const BodyFrame& bf = m.body_frames[std::size_t(f)];
   if (!bf.valid()) return v;
   const float s = float(1.0 / p.scale);
-  const BodyModel& body = *p.view->body;
   int c = 0;
   for (Landmark l : {Landmark::LeftHand, Landmark::RightHand}) {
-    const Vector3f x = body.landmark_position(m.clip, f, l);
+    const Vector3f x = m.limb(l, f);
     if (!std::isnan(x.x())) {
       const Vector3f local = bf.axes.transpose() * (x - bf.origin);
       for (int a = 0; a < 3; ++a) v[std::size_t(c + a)] = local[a] * s;
@@ -107,7 +105,7 @@ PoseVector pose_at(const Prepared& p, double t) {
     left.normalize();
     forward.normalize();
     for (Landmark l : {Landmark::LeftFoot, Landmark::RightFoot}) {
-      const Vector3f x = body.landmark_position(m.clip, f, l);
+      const Vector3f x = m.limb(l, f);
       if (!std::isnan(x.x())) {
         const Vector3f d = x - bf.origin;
         v[std::size_t(c)] = d.dot(left) * s;

@@ -118,13 +118,16 @@ std::shared_ptr<AudioStageResult> AnalysisPipeline::run_audio(
   out->music = music_identity();
   out->parameters = audio_parameters();
   if (out->music.empty()) return out;
-  // The samples are held only while this stage runs (unless the caller holds them itself).
-  std::shared_ptr<const AudioBuffer> audio = inputs_.audio;
-  if (!audio) {
-    if (!inputs_.audio_source.decode)
-      throw std::invalid_argument("AnalysisPipeline: the music has no way to be decoded");
-    audio = inputs_.audio_source.decode();
-    if (!audio) throw std::invalid_argument("AnalysisPipeline: the music decoded to nothing");
+  // The music is read a block at a time while this stage runs (unless the caller holds its
+  // samples itself); the file is closed when it ends.
+  std::shared_ptr<const SampleSource> audio;
+  if (inputs_.audio) {
+    audio = buffer_samples(inputs_.audio);
+  } else {
+    if (!inputs_.audio_source.open)
+      throw std::invalid_argument("AnalysisPipeline: the music has no way to be read");
+    audio = inputs_.audio_source.open();
+    if (!audio) throw std::invalid_argument("AnalysisPipeline: the music opened to nothing");
   }
   BeatTrackerParams bp;
   bp.mode = rule_variant(parameters_) == RuleVariant::Paper ? BeatTrackerParams::Mode::Paper

@@ -25,8 +25,8 @@
 namespace kp {
 
 struct AnalysisInputs {
-  // The music: decoded samples, or (when `audio` is null) a source the audio stage decodes only
-  // when it has to run. Neither: no music (motion only).
+  // The music: decoded samples, or (when `audio` is null) a source the audio stage opens only
+  // when it has to run and reads a block at a time. Neither: no music (motion only).
   std::shared_ptr<const AudioBuffer> audio;
   AudioSource audio_source = {};
   std::shared_ptr<const MotionClip> motion;  // may be null (beats only)

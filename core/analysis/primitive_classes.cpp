@@ -60,8 +60,8 @@ double median_com_height(const ProcessedMotion& m) {
   return z[z.size() / 2];
 }
 
-PrimitiveFeatures sample(const ProcessedMotion& m, const BodyModel& body, double start_s,
-                         double end_s, const BeatTrack* beats, double com_reference) {
+PrimitiveFeatures sample(const ProcessedMotion& m, double start_s, double end_s,
+                         const BeatTrack* beats, double com_reference) {
   PrimitiveFeatures f;
   f.values.assign(std::size_t(kStructureSamples * kStructureChannels),
                   std::numeric_limits<float>::quiet_NaN());
@@ -93,7 +93,7 @@ PrimitiveFeatures sample(const ProcessedMotion& m, const BodyModel& body, double
     if (bf.valid()) {
       for (const auto& [landmark, channel] :
            {std::pair{Landmark::LeftHand, kLeftHand}, std::pair{Landmark::RightHand, kRightHand}}) {
-        const Vector3f p = body.landmark_position(m.clip, frame, landmark);
+        const Vector3f p = m.limb(landmark, frame);
         if (std::isnan(p.x())) continue;
         const Vector3f local = bf.axes.transpose() * (p - bf.origin);
         for (int a = 0; a < 3; ++a) out[channel + a] = local[a];
@@ -102,7 +102,7 @@ PrimitiveFeatures sample(const ProcessedMotion& m, const BodyModel& body, double
     }
     for (const auto& [landmark, channel] :
          {std::pair{Landmark::LeftFoot, kLeftFoot}, std::pair{Landmark::RightFoot, kRightFoot}}) {
-      const Vector3f p = body.landmark_position(m.clip, frame, landmark);
+      const Vector3f p = m.limb(landmark, frame);
       if (!std::isnan(p.x())) level(p, out + channel);
     }
     if (std::size_t(frame) < m.com.size() && !std::isnan(m.com[std::size_t(frame)].z()))
@@ -173,9 +173,9 @@ std::string structure_label(int class_index) {
   return label;
 }
 
-PrimitiveFeatures primitive_features(const ProcessedMotion& motion, const BodyModel& body,
+PrimitiveFeatures primitive_features(const ProcessedMotion& motion, const BodyModel& /*body*/,
                                      double start_s, double end_s, const BeatTrack* beats) {
-  return sample(motion, body, start_s, end_s, beats, median_com_height(motion));
+  return sample(motion, start_s, end_s, beats, median_com_height(motion));
 }
 
 PrimitiveFeatures mirrored_features(const PrimitiveFeatures& f) {
@@ -294,14 +294,14 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
   return out;
 }
 
-DanceStructure classify_primitives(const ProcessedMotion& motion, const BodyModel& body,
+DanceStructure classify_primitives(const ProcessedMotion& motion, const BodyModel& /*body*/,
                                    const std::vector<Segment>& segments, const BeatTrack* beats,
                                    const Parameters& parameters) {
   const double com_reference = median_com_height(motion);
   std::vector<PrimitiveFeatures> features;
   features.reserve(segments.size());
   for (const Segment& s : segments)
-    features.push_back(sample(motion, body, s.start_s, s.end_s, beats, com_reference));
+    features.push_back(sample(motion, s.start_s, s.end_s, beats, com_reference));
   return classify_features(features, segments, parameters);
 }
 

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace kp {
 
-void refine_to_attacks(const AudioBuffer& audio, double before_s, double after_s,
+void refine_to_attacks(const SampleSource& audio, double before_s, double after_s,
                        std::vector<double>& times_s) {
-  const double rate = audio.sample_rate;
-  const long count = long(audio.samples.size());
+  const double rate = audio.sample_rate();
+  const long count = audio.frame_count();
   if (!(rate > 0.0) || count < 4) return;
   // 4 ms: long enough that a low note's own waveform does not look like a series of attacks,
   // short enough that the ratio peaks sharply where the new sound begins (measured on plucked
@@ -16,10 +17,11 @@ void refine_to_attacks(const AudioBuffer& audio, double before_s, double after_s
   const long L = std::max(4L, std::lround(0.004 * rate));
   const long before = std::max(1L, std::lround(before_s * rate));
   const long after = std::max(1L, std::lround(after_s * rate));
-  const float* x = audio.samples.data();
+  std::vector<float> x;  // samples [lo - 1, hi] around the time at hand
+  long x_first = 0;
   auto hf = [&](long i) {  // first difference: an attack is broadband, a sustained note is not
     if (i <= 0 || i >= count) return 0.0;
-    const double a = std::isfinite(x[i]) ? x[i] : 0.0, b = std::isfinite(x[i - 1]) ? x[i - 1] : 0.0;
+    const double a = x[std::size_t(i - x_first)], b = x[std::size_t(i - 1 - x_first)];
     return (a - b) * (a - b);
   };
   std::vector<double> e;
@@ -27,6 +29,8 @@ void refine_to_attacks(const AudioBuffer& audio, double before_s, double after_s
     const long c = std::lround(t * rate);
     const long lo = c - before - L, hi = c + after + L;
     if (hi <= 0 || lo >= count) continue;
+    x_first = lo - 1;
+    audio.read(x_first, hi - x_first + 1, x);
     // Prefix sums of hf over [lo, hi].
     e.assign(std::size_t(hi - lo + 2), 0.0);
     for (long i = lo; i <= hi; ++i) e[std::size_t(i - lo + 1)] = e[std::size_t(i - lo)] + hf(i);

@@ -5,14 +5,15 @@
 // near it, where one exists.
 #include <vector>
 
-#include "audio/audio_buffer.h"
+#include "audio/sample_source.h"
 
 namespace kp {
 
 // For each time t (s), searches [t - before_s, t + after_s] for the sample n maximising
 // E_after(n) / E_before(n), the energy of the differentiated signal in the 4 ms after and
 // before n. Moves t there when that rise is at least a factor of 4 (6 dB); otherwise leaves it.
-void refine_to_attacks(const AudioBuffer& audio, double before_s, double after_s,
+// Reads only the few milliseconds around each time.
+void refine_to_attacks(const SampleSource& audio, double before_s, double after_s,
                        std::vector<double>& times_s);
 
 }  // namespace kp

@@ -10,6 +10,7 @@
 #include "audio/low_band.h"
 #include "audio/meter.h"
 #include "audio/metrical_guard.h"
+#include "audio/sample_source.h"
 #include "audio/spectrogram.h"
 #include "audio/tempo_estimator.h"
 
@@ -84,7 +85,7 @@ std::vector<float> novelty_curve(const OnsetFunction& d, const std::vector<float
   return detrended_novelty(c, std::lround(0.25 * d.frame_rate));
 }
 
-BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
+BeatTrack default_track(const SampleSource& audio, const OnsetFunction& d,
                         const std::vector<float>& low, const BeatTrackerParams& p) {
   BeatTrack track;
   // The tempo comes from the onsets alone; the bass only decides which of the pulses at that
@@ -171,7 +172,7 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
   // D's peak is within about a frame of the onset (onset_function.cpp): search 1.5 hops. Low
   // percussive sounds (a kick) make D peak again a period of their pitch later, 20-40 ms after
   // the attack, and the tracker may have taken such a peak: look back 40 ms.
-  const double hop_s = double(p.hop) / audio.sample_rate;
+  const double hop_s = double(p.hop) / audio.sample_rate();
   refine_to_attacks(audio, std::max(1.5 * hop_s, 0.04), 1.5 * hop_s, track.times_s);
   std::vector<double> intervals;
   for (std::size_t k = 1; k < track.times_s.size(); ++k)
@@ -204,6 +205,13 @@ BeatTrack default_track(const AudioBuffer& audio, const OnsetFunction& d,
 }  // namespace
 
 AudioAnalysis analyze_audio(const AudioBuffer& audio, const BeatTrackerParams& params,
+                            const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+  // Shares nothing: the buffer outlives the call.
+  const std::shared_ptr<const AudioBuffer> borrowed(std::shared_ptr<const AudioBuffer>(), &audio);
+  return analyze_audio(*buffer_samples(borrowed), params, progress, cancel);
+}
+
+AudioAnalysis analyze_audio(const SampleSource& audio, const BeatTrackerParams& params,
                             const ProgressCallback& progress, const std::atomic<bool>* cancel) {
   check(params);
   AudioAnalysis result;

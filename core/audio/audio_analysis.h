@@ -11,6 +11,8 @@
 
 namespace kp {
 
+class SampleSource;
+
 // Power spectrogram p(t, f), frames x bins, row-major. Frame i is centred at
 // first_frame_time_s + i / frame_rate (the centre of its window, not its start).
 struct Spectrogram {
@@ -94,6 +96,11 @@ struct AudioAnalysis {
 // empty result.
 using ProgressCallback = std::function<void(double)>;
 
+// Reads the music a block at a time (audio/sample_source.h): the samples are never all held.
+AudioAnalysis analyze_audio(const SampleSource& audio, const BeatTrackerParams& params,
+                            const ProgressCallback& progress = {},
+                            const std::atomic<bool>* cancel = nullptr);
+// The same for samples in memory.
 AudioAnalysis analyze_audio(const AudioBuffer& audio, const BeatTrackerParams& params,
                             const ProgressCallback& progress = {},
                             const std::atomic<bool>* cancel = nullptr);

@@ -1,21 +1,22 @@
 #pragma once
 // The music as the analysis asks for it: what it is (an identity; two sources with the same
-// identity are the same music) and how to decode it, which the analysis does only when its audio
-// stage has to run. So a caller can let go of the decoded samples once they are analysed (106 MB
-// for 10 minutes at 44.1 kHz) and still change thresholds or the offset without reading the file
-// again; only a change the audio stage depends on decodes it again.
+// identity are the same music) and how to open it, which the analysis does only when its audio
+// stage has to run. It then reads the samples a block at a time (audio/sample_source.h) and keeps
+// none of them (106 MB for 10 minutes at 44.1 kHz), so thresholds and the offset change without
+// reading the file again; only a change the audio stage depends on reads it again.
 #include <functional>
 #include <memory>
 #include <string>
 
-#include "audio/audio_buffer.h"
+#include "audio/sample_source.h"
 
 namespace kp {
 
 struct AudioSource {
   std::string identity;  // e.g. a file's path and modification time; empty: no music
-  // Decodes the music; throws FileError (naming the file) when it cannot.
-  std::function<std::shared_ptr<const AudioBuffer>()> decode;
+  // Opens the music (audio_file.h: open_audio_samples); throws FileError (naming the file) when
+  // it cannot.
+  std::function<std::shared_ptr<const SampleSource>()> open;
 
   explicit operator bool() const { return !identity.empty(); }
 };

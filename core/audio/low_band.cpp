@@ -29,36 +29,50 @@ struct Biquad {
 
 }  // namespace
 
-std::vector<float> low_band_rise(const AudioBuffer& audio, int hop, std::size_t frames,
+std::vector<float> low_band_rise(const SampleSource& audio, int hop, std::size_t frames,
                                  double cutoff_hz) {
   std::vector<float> rise(frames, 0.0f);
   constexpr int kBlock = 16;
-  const double rate = audio.sample_rate / kBlock;
-  if (frames == 0 || hop < 1 || !(audio.sample_rate > 0) || cutoff_hz >= 0.45 * rate) return rise;
-  const std::size_t n = audio.samples.size() / kBlock;
-  // Fourth-order Butterworth: two sections with Q = 0.5412 and 1.3066.
+  const double rate = audio.sample_rate() / kBlock;
+  if (frames == 0 || hop < 1 || !(audio.sample_rate() > 0) || cutoff_hz >= 0.45 * rate) return rise;
+  const std::size_t n = std::size_t(audio.frame_count()) / kBlock;
+  // Fourth-order Butterworth: two sections with Q = 0.5412 and 1.3066. The samples are read a
+  // chunk at a time; the filtered band (one value per 16 samples) is what is kept.
   Biquad s1(cutoff_hz, rate, 0.5411961), s2(cutoff_hz, rate, 1.3065630);
   std::vector<float> low(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    float sum = 0.0f;
-    const float* x = audio.samples.data() + i * kBlock;
-    for (int j = 0; j < kBlock; ++j) sum += std::isfinite(x[j]) ? x[j] : 0.0f;
-    low[i] = float(s2(s1(sum / kBlock)));
+  constexpr std::size_t kChunkBlocks = 16384;
+  std::vector<float> chunk;
+  for (std::size_t first = 0; first < n; first += kChunkBlocks) {
+    const std::size_t blocks = std::min(kChunkBlocks, n - first);
+    audio.read(long(first * kBlock), long(blocks * kBlock), chunk);
+    for (std::size_t i = 0; i < blocks; ++i) {
+      float sum = 0.0f;
+      const float* x = chunk.data() + i * kBlock;
+      for (int j = 0; j < kBlock; ++j) sum += x[j];
+      low[first + i] = float(s2(s1(sum / kBlock)));
+    }
   }
   // The band's energy after each frame's centre (20-80 ms: a bass note rings on, while a
   // pluck's attack noise, which reaches the band too, is over within 10-20 ms) against before it
   // (60-10 ms), as an amplitude.
-  std::vector<double> prefix(n + 1, 0.0);
-  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + double(low[i]) * low[i];
-  const auto mean_power = [&](long a, long b) {
-    a = std::clamp(a, 0L, long(n)), b = std::clamp(b, 0L, long(n));
-    return b > a ? (prefix[std::size_t(b)] - prefix[std::size_t(a)]) / double(b - a) : 0.0;
+  // Both windows only move forward with the frames: running sums, no table of n entries.
+  struct Window {
+    long a = 0, b = 0;  // [a, b) within [0, n)
+    double sum = 0.0;
+    double mean_power(long to_a, long to_b, const std::vector<float>& v) {
+      const long n = long(v.size());
+      to_a = std::clamp(to_a, 0L, n), to_b = std::clamp(to_b, 0L, n);
+      for (; b < to_b; ++b) sum += double(v[std::size_t(b)]) * v[std::size_t(b)];
+      for (; a < to_a; ++a) sum -= double(v[std::size_t(a)]) * v[std::size_t(a)];
+      return b > a ? std::max(0.0, sum) / double(b - a) : 0.0;
+    }
   };
+  Window after_window, before_window;
   const auto at = [&](double s) { return long(std::lround(s * rate)); };
   for (std::size_t f = 0; f < frames; ++f) {
     const long c = long(f * std::size_t(hop) / kBlock);
-    const double after = std::sqrt(mean_power(c + at(0.02), c + at(0.08)));
-    const double before = std::sqrt(mean_power(c - at(0.06), c - at(0.01)));
+    const double after = std::sqrt(after_window.mean_power(c + at(0.02), c + at(0.08), low));
+    const double before = std::sqrt(before_window.mean_power(c - at(0.06), c - at(0.01), low));
     rise[f] = float(std::max(0.0, after - before));
   }
   return rise;

@@ -7,14 +7,14 @@
 #include <cstddef>
 #include <vector>
 
-#include "audio/audio_buffer.h"
+#include "audio/sample_source.h"
 
 namespace kp {
 
 // The rise of the low band's amplitude at each STFT frame (frame i centred on sample i * hop):
 // its RMS over the 20-80 ms after the frame's centre minus that over the 60-10 ms before, at
 // least 0; `frames` values.
-std::vector<float> low_band_rise(const AudioBuffer& audio, int hop, std::size_t frames,
+std::vector<float> low_band_rise(const SampleSource& audio, int hop, std::size_t frames,
                                  double cutoff_hz = 100.0);
 
 }  // namespace kp

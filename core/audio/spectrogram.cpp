@@ -11,6 +11,7 @@
 
 #include "audio/huge_pages.h"
 #include "audio/onset_function.h"
+#include "audio/sample_source.h"
 
 namespace kp {
 namespace {
@@ -73,7 +74,8 @@ std::vector<float> gaussian_window(int n) {
 }
 
 struct FrameJob {
-  const float* samples;  // finite samples
+  const float* samples;  // finite samples [base, base + count) of the music (zeros outside it)
+  long base;
   long count;
   const RealFftPlan* plan;
   const std::vector<float>* window;
@@ -107,14 +109,14 @@ void frame_power(const FrameJob& job, long i, float* in, fftwf_complex* spec, fl
     std::fill(row, row + job.bins, 0.0f);
     return;
   }
-  const long start = i * job.hop - n / 2;
+  const long start = i * job.hop - n / 2 - job.base;  // in the chunk
   const float* x = job.samples;
   const long count = job.count;
   const float* w = job.window->data();
   if (start >= 0 && start + n <= count) {
     const float* s = x + start;
     for (int j = 0; j < n; ++j) in[j] = s[j] * w[j];
-  } else {  // the first and last frames reach beyond the signal: zeros there
+  } else {  // not inside the chunk (it always is, as compute_stft_onsets reads it): zeros
     for (int j = 0; j < n; ++j) {
       const long s = start + j;
       in[j] = (s >= 0 && s < count) ? x[s] * w[j] : 0.0f;
@@ -125,17 +127,6 @@ void frame_power(const FrameJob& job, long i, float* in, fftwf_complex* spec, fl
   const float scale = job.scale;
   for (int f = 0; f < job.bins; ++f)
     row[f] = (c[2 * f] * c[2 * f] + c[2 * f + 1] * c[2 * f + 1]) * scale;
-}
-
-float finite_check(const float* v, std::size_t n) {
-  float lanes[8] = {};
-  std::size_t i = 0;
-  for (; i + 8 <= n; i += 8)
-    for (int k = 0; k < 8; ++k) lanes[k] += v[i + k] - v[i + k];
-  float sum = 0.0f;
-  for (; i < n; ++i) sum += v[i] - v[i];
-  for (float l : lanes) sum += l;
-  return sum;
 }
 
 // Frames [first, last): keeps a ring of three power rows (t-1, t, t+1).
@@ -168,28 +159,34 @@ void run_frames(const FrameJob& job, long first, long last) {
 
 StftResult compute_stft_onsets(const AudioBuffer& audio, const StftSettings& settings,
                                const std::atomic<bool>* cancel) {
+  const std::shared_ptr<const AudioBuffer> borrowed(std::shared_ptr<const AudioBuffer>(), &audio);
+  return compute_stft_onsets(*buffer_samples(borrowed), settings, cancel);
+}
+
+StftResult compute_stft_onsets(const SampleSource& audio, const StftSettings& settings,
+                               const std::atomic<bool>* cancel) {
   if (settings.window < 16) throw std::invalid_argument("STFT window must be at least 16 samples");
   if (settings.hop < 1) throw std::invalid_argument("STFT hop must be at least 1 sample");
   StftResult result;
-  if (audio.samples.empty() || !(audio.sample_rate > 0.0)) return result;
+  if (audio.frame_count() <= 0 || !(audio.sample_rate() > 0.0)) return result;
 
   const int n = settings.window;
   const int bins = n / 2 + 1;
-  const double bin_hz = audio.sample_rate / n;
+  const double bin_hz = audio.sample_rate() / n;
   int stored = bins;
   if (settings.stored_max_hz > 0.0)
     stored = std::clamp(int(std::floor(settings.stored_max_hz / bin_hz)) + 1, 1, bins);
-  const long frames = long((audio.samples.size() - 1) / std::size_t(settings.hop)) + 1;
+  const long frames = (audio.frame_count() - 1) / settings.hop + 1;
 
   Spectrogram& sg = result.spectrogram;
   sg.frames = int(frames);
   sg.bins = stored;
-  sg.frame_rate = audio.sample_rate / settings.hop;
+  sg.frame_rate = audio.sample_rate() / settings.hop;
   sg.first_frame_time_s = 0.0;
   sg.bin_hz = bin_hz;
   resize_with_huge_pages(sg.power, std::size_t(frames) * std::size_t(stored));
   result.onset.frame_rate = sg.frame_rate;
-  result.onset.first_time_s = onset_latency_samples(settings.hop) / audio.sample_rate;
+  result.onset.first_time_s = onset_latency_samples(settings.hop) / audio.sample_rate();
   result.onset.values.assign(std::size_t(frames), 0.0f);
   result.frame_power.assign(std::size_t(frames), 0.0f);
   result.low_power.assign(std::size_t(frames), 0.0f);
@@ -200,44 +197,44 @@ StftResult compute_stft_onsets(const AudioBuffer& audio, const StftSettings& set
   for (float v : window) sum_w += v;
   const RealFftPlan plan(n);
   // A full-scale sine gives a peak bin power of about 1.
-  // Non-finite samples would poison every frame they touch: check once (vectorisable: v - v is 0
-  // for finite v and NaN otherwise) and analyse a cleaned copy only if needed.
-  const float* samples = audio.samples.data();
-  std::vector<float> cleaned;
-  if (!std::isfinite(finite_check(samples, audio.samples.size()))) {
-    cleaned = audio.samples;
-    for (float& v : cleaned)
-      if (!std::isfinite(v)) v = 0.0f;
-    samples = cleaned.data();
-  }
-  const FrameJob job{
-      samples,  long(audio.samples.size()),   &plan,   &window, settings.hop, bins, stored,
-      low_bins, float(4.0 / (sum_w * sum_w)), &result, cancel};
-
+  const float scale = float(4.0 / (sum_w * sum_w));
   const int threads = std::clamp(settings.threads, 1, 8);
-  const long per = (frames + threads - 1) / threads;
-  // A worker's exception (out of memory) is carried to the caller instead of ending the process.
-  std::vector<std::thread> workers;
-  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
-  for (int k = 1; k < threads; ++k) {
-    const long a = std::min(frames, k * per), b = std::min(frames, (k + 1) * per);
-    if (a < b)
-      workers.emplace_back([&job, &failures, k, a, b] {
-        try {
-          run_frames(job, a, b);
-        } catch (...) {
-          failures[std::size_t(k)] = std::current_exception();
-        }
-      });
+  // The music is read a chunk of frames at a time (about 2 M samples), with the half window
+  // and one hop on either side that its first and last frames (and their neighbours) reach.
+  const long chunk_frames = std::max(1L, (1L << 21) / settings.hop);
+  std::vector<float> chunk;
+  for (long first = 0; first < frames; first += chunk_frames) {
+    const long last = std::min(frames, first + chunk_frames);
+    const long base = (first - 1) * settings.hop - n / 2;
+    const long count = (last - first + 2) * settings.hop + n;
+    audio.read(base, count, chunk);
+    const FrameJob job{chunk.data(), base,   count,    &plan, &window, settings.hop,
+                       bins,         stored, low_bins, scale, &result, cancel};
+    const long per = (last - first + threads - 1) / threads;
+    // A worker's exception (out of memory) is carried to the caller instead of ending the process.
+    std::vector<std::thread> workers;
+    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
+    for (int k = 1; k < threads; ++k) {
+      const long a = std::min(last, first + k * per), b = std::min(last, first + (k + 1) * per);
+      if (a < b)
+        workers.emplace_back([&job, &failures, k, a, b] {
+          try {
+            run_frames(job, a, b);
+          } catch (...) {
+            failures[std::size_t(k)] = std::current_exception();
+          }
+        });
+    }
+    try {
+      run_frames(job, first, std::min(last, first + per));
+    } catch (...) {
+      failures[0] = std::current_exception();
+    }
+    for (auto& w : workers) w.join();
+    for (const auto& f : failures)
+      if (f) std::rethrow_exception(f);
+    if (cancel && cancel->load()) return StftResult{};
   }
-  try {
-    run_frames(job, 0, std::min(frames, per));
-  } catch (...) {
-    failures[0] = std::current_exception();
-  }
-  for (auto& w : workers) w.join();
-  for (const auto& f : failures)
-    if (f) std::rethrow_exception(f);
   if (cancel && cancel->load()) return StftResult{};
   return result;
 }

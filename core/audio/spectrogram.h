@@ -10,6 +10,8 @@
 
 namespace kp {
 
+class SampleSource;
+
 struct StftSettings {
   int window = 1024;              // samples; the Gaussian's sigma is window / 8
   int hop = 256;                  // samples
@@ -26,8 +28,11 @@ struct StftResult {
 };
 
 // Frame i is centred at sample i * hop (time i * hop / rate); samples outside the signal are
-// zero. Non-finite samples are treated as zero. Returns an empty result when cancelled or when
-// the audio is empty. Throws std::invalid_argument for a window < 16 or a hop < 1.
+// zero. The music is read a chunk of about 2 M samples at a time (audio/sample_source.h).
+// Non-finite samples are treated as zero. Returns an empty result when cancelled or when the
+// audio is empty. Throws std::invalid_argument for a window < 16 or a hop < 1.
+StftResult compute_stft_onsets(const SampleSource& audio, const StftSettings& settings,
+                               const std::atomic<bool>* cancel = nullptr);
 StftResult compute_stft_onsets(const AudioBuffer& audio, const StftSettings& settings,
                                const std::atomic<bool>* cancel = nullptr);
 

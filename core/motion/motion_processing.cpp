@@ -14,7 +14,6 @@
 #include "motion/centre_of_mass.h"
 #include "motion/gap_filling.h"
 #include "motion/landmark_tracks.h"
-#include "motion/large_buffer.h"
 #include "motion/parallel_chunks.h"
 
 namespace kp {
@@ -48,24 +47,6 @@ SpeedCurve curve_from(std::vector<float> speed) {
   return c;
 }
 
-// Frame-major (frame, point, axis) <-> point-major (point, frame, axis), in blocks of frames so
-// that both sides stay in cache.
-void transpose(const float* from, float* to, int frames, int points, bool to_point_major) {
-  constexpr int kBlock = 256;
-  const std::size_t fs = std::size_t(frames), ps = std::size_t(points);
-  for (int f0 = 0; f0 < frames; f0 += kBlock) {
-    const int f1 = std::min(frames, f0 + kBlock);
-    for (std::size_t p = 0; p < ps; ++p)
-      for (int f = f0; f < f1; ++f) {
-        const std::size_t frame_major = (std::size_t(f) * ps + p) * 3;
-        const std::size_t point_major = (p * fs + std::size_t(f)) * 3;
-        const float* a = from + (to_point_major ? frame_major : point_major);
-        float* b = to + (to_point_major ? point_major : frame_major);
-        b[0] = a[0], b[1] = a[1], b[2] = a[2];
-      }
-  }
-}
-
 }  // namespace
 
 ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
@@ -92,33 +73,67 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
   if (params.lowpass_hz > 0 && params.lowpass_hz < clip.frame_rate / 2)
     filter.emplace(std::clamp(params.filter_order, 1, 8), params.lowpass_hz, clip.frame_rate);
 
-  std::vector<float> tracks;
-  resize_large(tracks, clip.xyz.size());
-  transpose(clip.xyz.data(), tracks.data(), frames, points, true);
-  // Points are independent: each worker fills and filters its own range of them.
+  // The landmarks each point is part of (a landmark is the mean of its points).
+  std::vector<std::vector<int>> used_by(static_cast<std::size_t>(points));
+  LandmarkTracks landmarks;
+  landmarks.frame_count = frames;
+  for (int l = 0; l < kLandmarkCount; ++l) {
+    const std::vector<int>& ids = body[Landmark(l)];
+    if (ids.empty()) continue;
+    landmarks.track[std::size_t(l)].assign(std::size_t(frames), Eigen::Vector3f::Zero());
+    for (int id : ids) used_by[std::size_t(id)].push_back(l);
+  }
+  // The points a group at a time (a 60-minute capture's markers are 200 MB, a group of eight is
+  // 40 MB): each group is taken out of the clip point by point, gap-filled and filtered, added
+  // into the landmarks that use it, and let go.
+  constexpr int kGroup = 8;
+  std::vector<float> group;
   std::vector<GapCounts> counts(8);
-  for_each_chunk(points, long(frames) * 8, [&](int first, int last, int worker) {
-    std::vector<uint8_t> gap(static_cast<std::size_t>(frames));
-    std::vector<double> scratch;
-    for (int p = first; p < last; ++p) {
-      float* track = tracks.data() + std::size_t(p) * std::size_t(frames) * 3;
-      std::fill(gap.begin(), gap.end(), 0);
-      const GapCounts c = fill_gaps(track, frames, max_gap, params.gap_fill, gap.data());
-      counts[std::size_t(worker)].filled += c.filled;
-      counts[std::size_t(worker)].left_open += c.left_open;
-      if (filter) filter_runs(track, frames, *filter, scratch);
-      if (c.left_open)
-        for (int f = 0; f < frames; ++f)
-          out.long_gap[std::size_t(f) * std::size_t(points) + std::size_t(p)] = gap[std::size_t(f)];
+  for (int g0 = 0; g0 < points; g0 += kGroup) {
+    const int n = std::min(points, g0 + kGroup) - g0;
+    group.resize(std::size_t(n) * std::size_t(frames) * 3);
+    for (int f = 0; f < frames; ++f) {
+      const float* row = clip.xyz.data() + (std::size_t(f) * std::size_t(points) + g0) * 3;
+      for (int k = 0; k < n; ++k) {
+        float* to = group.data() + (std::size_t(k) * std::size_t(frames) + std::size_t(f)) * 3;
+        to[0] = row[3 * k], to[1] = row[3 * k + 1], to[2] = row[3 * k + 2];
+      }
     }
-  });
+    // Points are independent: each worker fills and filters its own range of them.
+    for_each_chunk(n, long(frames) * 8, [&](int first, int last, int worker) {
+      std::vector<uint8_t> gap(static_cast<std::size_t>(frames));
+      std::vector<double> scratch;
+      for (int k = first; k < last; ++k) {
+        const int p = g0 + k;
+        float* track = group.data() + std::size_t(k) * std::size_t(frames) * 3;
+        std::fill(gap.begin(), gap.end(), 0);
+        const GapCounts c = fill_gaps(track, frames, max_gap, params.gap_fill, gap.data());
+        counts[std::size_t(worker)].filled += c.filled;
+        counts[std::size_t(worker)].left_open += c.left_open;
+        if (filter) filter_runs(track, frames, *filter, scratch);
+        if (c.left_open)
+          for (int f = 0; f < frames; ++f)
+            out.long_gap[std::size_t(f) * std::size_t(points) + std::size_t(p)] =
+                gap[std::size_t(f)];
+      }
+    });
+    for (int k = 0; k < n; ++k)
+      for (int l : used_by[std::size_t(g0 + k)]) {
+        const float* q = group.data() + std::size_t(k) * std::size_t(frames) * 3;
+        std::vector<Eigen::Vector3f>& sum = landmarks.track[std::size_t(l)];
+        for (int f = 0; f < frames; ++f, q += 3)
+          sum[std::size_t(f)] += Eigen::Vector3f(q[0], q[1], q[2]);
+      }
+  }
+  group = {};
   for (const GapCounts& c : counts)
     out.filled_gap_count += c.filled, out.long_gap_count += c.left_open;
-  resize_large(out.clip.xyz, clip.xyz.size());
-  transpose(tracks.data(), out.clip.xyz.data(), frames, points, false);
-
-  const LandmarkTracks landmarks = LandmarkTracks::from_point_major(tracks.data(), frames, body);
-  tracks = {};
+  for (int l = 0; l < kLandmarkCount; ++l) {
+    const std::vector<int>& ids = body[Landmark(l)];
+    if (ids.empty()) continue;
+    const float scale = 1.0f / float(ids.size());
+    for (Eigen::Vector3f& v : landmarks.track[std::size_t(l)]) v *= scale;
+  }
   out.com = centre_of_mass(landmarks);
   out.com_from_segments = has_segment_model(body);
   out.body_frames = body_frames(landmarks);
@@ -150,6 +165,10 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
   s[Part::LeftFoot] = curve_from(speed_of(track(Landmark::LeftFoot), clip.frame_rate));
   s[Part::RightFoot] = curve_from(speed_of(track(Landmark::RightFoot), clip.frame_rate));
   s[Part::Com] = curve_from(speed_of(out.com, clip.frame_rate));
+  out.limbs.frame_count = frames;
+  for (Landmark l :
+       {Landmark::LeftHand, Landmark::RightHand, Landmark::LeftFoot, Landmark::RightFoot})
+    out.limbs.track[std::size_t(l)] = std::move(landmarks.track[std::size_t(l)]);
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "motion/body_model.h"
+#include "motion/landmark_tracks.h"
 #include "motion/motion_clip.h"
 #include "motion/speed_curves.h"
 
@@ -34,7 +35,13 @@ struct BodyFrame {
 };
 
 struct ProcessedMotion {
-  MotionClip clip;                     // gap-filled (short gaps), zero-phase filtered
+  // The clip's frame rate, start, frame count, point names and events. Its xyz is empty: the
+  // filtered markers are not kept (a 60-minute capture's are 200 MB); what the later stages
+  // read of them is in `limbs`.
+  MotionClip clip;
+  // The hands and feet, gap-filled (short gaps) and zero-phase filtered (the classes of the
+  // primitives and the comparison of two performances read them); empty where the body has none.
+  LandmarkTracks limbs;
   std::vector<Eigen::Vector3f> com;    // per frame, world, metres; NaN in a long gap
   std::vector<BodyFrame> body_frames;  // per frame
   SpeedCurves speeds;                  // m/s; valid = 0 inside long gaps of the points they use
@@ -43,6 +50,12 @@ struct ProcessedMotion {
   int filled_gap_count = 0;        // gaps interpolated
   int long_gap_count = 0;          // gaps left open
   bool com_from_segments = false;  // true: de Leva segment model; false: sparse fallback
+
+  // A limb's position (hands and feet), NaN where the body has none or in a gap.
+  Eigen::Vector3f limb(Landmark l, int frame) const {
+    const std::vector<Eigen::Vector3f>& t = limbs[l];
+    return std::size_t(frame) < t.size() ? t[std::size_t(frame)] : Eigen::Vector3f::Constant(NAN);
+  }
 
   bool in_long_gap(int frame, int point) const {
     return long_gap[std::size_t(frame) * clip.point_names.size() + point] != 0;

@@ -23,7 +23,7 @@ AudioSource AnalysisWorkState::audio_source(const QString& path) const {
       InputFiles::sameFile(QString::fromStdString(analysed->music), path))
     source.identity = analysed->music;
   // Decoded only when the audio stage runs; nobody keeps the samples once it has.
-  source.decode = [path] { return InputFiles::audio(path); };
+  source.open = [path] { return InputFiles::audio(path); };
   return source;
 }
 

@@ -3,6 +3,7 @@
 #include <QFileInfo>
 
 #include "audio/audio_file.h"
+#include "audio/sample_source.h"
 
 namespace kp::ui {
 
@@ -10,9 +11,9 @@ InputFiles::Stamp InputFiles::stamp_of(const QString& path) {
   return {path, QFileInfo(path).lastModified()};
 }
 
-std::shared_ptr<const AudioBuffer> InputFiles::audio(const QString& path) {
+std::shared_ptr<const SampleSource> InputFiles::audio(const QString& path) {
   if (path.isEmpty()) return nullptr;
-  return std::make_shared<const AudioBuffer>(load_audio(path.toStdString()));
+  return open_audio_samples(path.toStdString());
 }
 
 QString InputFiles::audioIdentity(const QString& path) {

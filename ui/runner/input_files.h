@@ -9,7 +9,7 @@
 #include <QDateTime>
 #include <QString>
 
-#include "audio/audio_buffer.h"
+#include "audio/sample_source.h"
 #include "motion/motion_clip.h"
 #include "motion/motion_file.h"
 
@@ -18,7 +18,7 @@ namespace kp::ui {
 class InputFiles {
 public:
   // Null for an empty path. Throws FileError when the file cannot be read.
-  static std::shared_ptr<const AudioBuffer> audio(const QString& path);
+  static std::shared_ptr<const SampleSource> audio(const QString& path);
   // The file's path and modification time; empty for an empty path.
   static QString audioIdentity(const QString& path);
   // Whether an audioIdentity() was made for `path`.

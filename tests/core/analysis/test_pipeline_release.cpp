@@ -29,20 +29,20 @@ std::shared_ptr<const AudioBuffer> clicks(double duration_s) {
   return a;
 }
 
-// A music "file" that counts its decodes and remembers the last buffer it made.
+// A music "file" that counts its openings and remembers the last samples it gave.
 struct CountingSource {
   int decodes = 0;
   bool gone = false;
-  std::weak_ptr<const AudioBuffer> last;
+  std::weak_ptr<const SampleSource> last;
   AudioSource source(const std::string& identity = "clicks.wav @1") {
     AudioSource s;
     s.identity = identity;
-    s.decode = [this] {
+    s.open = [this] {
       if (gone) throw FileError("clicks.wav", "", "cannot read audio: no such file");
       ++decodes;
-      auto buffer = clicks(20.0);
-      last = buffer;
-      return buffer;
+      auto samples = buffer_samples(clicks(20.0));
+      last = samples;
+      return samples;
     };
     return s;
   }
@@ -125,7 +125,7 @@ TEST(AnalysisPipelineRelease, MusicFromASourceIsDecodedOnlyWhenItsStageRuns) {
   p.set_inputs(in);
   p.run();
   EXPECT_EQ(music.decodes, 1);
-  EXPECT_TRUE(music.last.expired());  // nobody holds the decoded samples any more
+  EXPECT_TRUE(music.last.expired());  // nobody holds the music (or its file) any more
   const BeatTrack beats = p.result().beats;
   ASSERT_GT(beats.times_s.size(), 30u);
 
