@@ -115,8 +115,8 @@ PrimitiveFeatures sample(const ProcessedMotion& m, double start_s, double end_s,
 // pairwise distance is at most `threshold`. Returns a cluster index per item. Each cluster keeps
 // its nearest neighbour, so a merge rescans only the rows that pointed at the merged pair
 // (about n^2 work in all instead of n^3).
-std::vector<int> cluster(const std::vector<double>& distance, int n, double threshold) {
-  std::vector<double> d = distance;  // n x n, cluster to cluster
+std::vector<int> cluster(std::vector<double> d, int n, double threshold) {
+  // d: n x n, cluster to cluster (merged rows are overwritten)
   std::vector<int> size(std::size_t(n), 1);
   std::vector<int> owner(static_cast<std::size_t>(n));
   std::vector<bool> active(std::size_t(n), true);
@@ -234,7 +234,6 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
     for (int i = 0; i < n; ++i) mirror.push_back(mirrored_features(features[std::size_t(i)]));
   // plain[i][j], mirrored[i][j]: j as danced, and j with left and right swapped.
   std::vector<double> plain(std::size_t(n) * n, 0.0), flipped(std::size_t(n) * n, kInfinity);
-  std::vector<double> best(std::size_t(n) * n, 0.0);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
       const std::size_t ij = std::size_t(i) * n + j, ji = std::size_t(j) * n + i;
@@ -243,9 +242,13 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
       if (mirrors)
         flipped[ij] = flipped[ji] =
             primitive_distance(features[std::size_t(i)], mirror[std::size_t(j)], duration_ratio);
-      best[ij] = best[ji] = std::min(plain[ij], flipped[ij]);
     }
-  const std::vector<int> owner = cluster(best, n, threshold);
+  // The nearer of the two, as danced or mirrored (not stored: a 60-minute dance's 2,000
+  // primitives make each of these matrices 32 MB).
+  const auto best_at = [&](std::size_t ij) { return std::min(plain[ij], flipped[ij]); };
+  std::vector<double> best(std::size_t(n) * n);
+  for (std::size_t ij = 0; ij < best.size(); ++ij) best[ij] = best_at(ij);
+  const std::vector<int> owner = cluster(std::move(best), n, threshold);
   const auto is_mirror = [&](int i, int j) {
     if (i == j) return false;
     const std::size_t ij = std::size_t(i) * n + j;
@@ -272,7 +275,7 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
     double lowest = kInfinity;
     for (int i : c.occurrences) {
       double sum = 0.0;
-      for (int j : c.occurrences) sum += best[std::size_t(i) * n + j];
+      for (int j : c.occurrences) sum += best_at(std::size_t(i) * n + j);
       if (sum < lowest || c.typical < 0) lowest = sum, c.typical = i;
     }
     // Mirrored against the typical example, then turned so that the first occurrence is not.
@@ -281,7 +284,7 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
     for (int i : c.occurrences) {
       PrimitiveOccurrence& o = out.occurrences[std::size_t(i)];
       o.mirrored = is_mirror(i, c.typical) != flip;
-      o.distance_m = i == c.typical ? 0.0 : best[std::size_t(i) * n + c.typical];
+      o.distance_m = i == c.typical ? 0.0 : best_at(std::size_t(i) * n + c.typical);
       if (i != c.typical && std::isfinite(o.distance_m)) spread += o.distance_m;
     }
     c.spread_m = c.occurrences.size() > 1 ? spread / double(c.occurrences.size() - 1) : 0.0;

@@ -4,6 +4,7 @@
 // A point whose residual word is negative is invalid (a gap, NaN here).
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "common/file_error.h"
 #include "motion/c3d_parameters.h"
@@ -96,12 +97,15 @@ std::vector<std::string> point_labels(const c3d::Parameters& params, int points)
 
 // Points of every frame into clip.xyz (NaN for invalid points). One loop per storage kind and
 // processor type, so that the byte order is decided once, not per value.
+// Every 4096 frames the bytes decoded so far are given back (MappedFile::release_before).
 template <Processor proc, bool is_float>
-void decode(const unsigned char* data, std::size_t frame_bytes, float scale, MotionClip& clip) {
+void decode(const unsigned char* data, std::size_t frame_bytes, float scale, MotionClip& clip,
+            const std::function<void(const unsigned char*)>& done_before) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const int points = clip.point_count();
   float* out = clip.xyz.data();
   for (int f = 0; f < clip.frame_count; ++f) {
+    if ((f & 4095) == 0) done_before(data + std::size_t(f) * frame_bytes);
     const unsigned char* p = data + std::size_t(f) * frame_bytes;
     for (int i = 0; i < points; ++i, out += 3) {
       float x, y, z;
@@ -125,17 +129,19 @@ void decode(const unsigned char* data, std::size_t frame_bytes, float scale, Mot
 }
 
 void decode_points(const unsigned char* data, std::size_t frame_bytes, Processor proc,
-                   bool is_float, float scale, MotionClip& clip) {
+                   const std::function<void(const unsigned char*)>& done_before, bool is_float,
+                   float scale, MotionClip& clip) {
   switch (proc) {
     case Processor::Intel:
-      return is_float ? decode<Processor::Intel, true>(data, frame_bytes, scale, clip)
-                      : decode<Processor::Intel, false>(data, frame_bytes, scale, clip);
+      return is_float
+                 ? decode<Processor::Intel, true>(data, frame_bytes, scale, clip, done_before)
+                 : decode<Processor::Intel, false>(data, frame_bytes, scale, clip, done_before);
     case Processor::Dec:
-      return is_float ? decode<Processor::Dec, true>(data, frame_bytes, scale, clip)
-                      : decode<Processor::Dec, false>(data, frame_bytes, scale, clip);
+      return is_float ? decode<Processor::Dec, true>(data, frame_bytes, scale, clip, done_before)
+                      : decode<Processor::Dec, false>(data, frame_bytes, scale, clip, done_before);
     case Processor::Mips:
-      return is_float ? decode<Processor::Mips, true>(data, frame_bytes, scale, clip)
-                      : decode<Processor::Mips, false>(data, frame_bytes, scale, clip);
+      return is_float ? decode<Processor::Mips, true>(data, frame_bytes, scale, clip, done_before)
+                      : decode<Processor::Mips, false>(data, frame_bytes, scale, clip, done_before);
   }
 }
 
@@ -217,7 +223,12 @@ MotionClip read_c3d_raw(const std::string& path, MotionFileInfo& info) {
   clip.start_time_s = 0.0;
   clip.first_frame = first_frame_number(params, header_first);
   resize_large(clip.xyz, std::size_t(frames) * std::size_t(points) * 3);
-  decode_points(data + data_offset, frame_bytes, proc, is_float, std::fabs(scale), clip);
+  // The frames decoded so far leave memory as the decoding goes (a 60-minute capture is 270 MB).
+  const auto done_before = [&](const unsigned char* p) {
+    file.release_before(std::size_t(p - data));
+  };
+  decode_points(data + data_offset, frame_bytes, proc, done_before, is_float, std::fabs(scale),
+                clip);
   read_events(params, clip);
 
   const std::vector<std::string> units = params.strings("POINT", "UNITS");

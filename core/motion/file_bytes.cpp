@@ -1,5 +1,7 @@
 #include "motion/file_bytes.h"
 
+#include <algorithm>
+
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -25,16 +27,28 @@ MappedFile::MappedFile(const std::string& path, std::size_t max_bytes) {
                         std::to_string(max_bytes));
   }
   if (size_ > 0) {
-    // MAP_POPULATE maps the (usually cached) pages in one go rather than one fault at a time.
-    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    // Read ahead of the reader (it reads in order), mapped as it goes: a page is in this
+    // process's memory only from the reader's first look at it until release_before().
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
     if (p == MAP_FAILED) {
       ::close(fd);
       throw FileError(path, "", "cannot map the file into memory");
     }
+    ::madvise(p, size_, MADV_SEQUENTIAL);
+    ::madvise(p, size_, MADV_WILLNEED);
     data_ = static_cast<const char*>(p);
     mapped_ = true;
   }
   ::close(fd);
+}
+
+void MappedFile::release_before(std::size_t offset) const {
+  if (!mapped_) return;
+  static const std::size_t page = std::size_t(::sysconf(_SC_PAGESIZE));
+  const std::size_t end = std::min(offset, size_) / page * page;
+  if (end <= released_) return;
+  ::madvise(const_cast<char*>(data_) + released_, end - released_, MADV_DONTNEED);
+  released_ = end;
 }
 
 MappedFile::~MappedFile() {

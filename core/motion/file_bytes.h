@@ -19,11 +19,15 @@ public:
   MappedFile& operator=(const MappedFile&) = delete;
 
   std::string_view bytes() const { return {data_, size_}; }
+  // The reader is done with bytes [0, offset): their pages leave this process's memory (they
+  // stay in the page cache), so decoding a 270 MB capture does not hold it all at once.
+  void release_before(std::size_t offset) const;
 
 private:
   const char* data_ = "";
   std::size_t size_ = 0;
   bool mapped_ = false;
+  mutable std::size_t released_ = 0;  // bytes at the start already given back
 };
 
 // Whole contents of path as a string (for callers that keep the bytes).

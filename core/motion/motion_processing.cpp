@@ -83,10 +83,10 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
     landmarks.track[std::size_t(l)].assign(std::size_t(frames), Eigen::Vector3f::Zero());
     for (int id : ids) used_by[std::size_t(id)].push_back(l);
   }
-  // The points a group at a time (a 60-minute capture's markers are 200 MB, a group of eight is
-  // 40 MB): each group is taken out of the clip point by point, gap-filled and filtered, added
+  // The points a group at a time (a 60-minute capture's markers are 200 MB, a group of four is
+  // 20 MB): each group is taken out of the clip point by point, gap-filled and filtered, added
   // into the landmarks that use it, and let go.
-  constexpr int kGroup = 8;
+  constexpr int kGroup = 4;
   std::vector<float> group;
   std::vector<GapCounts> counts(8);
   for (int g0 = 0; g0 < points; g0 += kGroup) {
