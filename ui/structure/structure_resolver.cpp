@@ -56,33 +56,33 @@ void StructureResolver::resolveNow() {
   emit structureChanged(structure_);
 }
 
+template <typename Edit>
+void StructureResolver::edit(Edit make_decisions, const QString& text) {
+  resolveNow();  // the indices the dock gave are into the structure as shown now
+  KeyPoseModel* review = session_->review();
+  review->setStructureDecisions(make_decisions(*structure_, review->document().structure_decisions),
+                                text);
+}
+
 void StructureResolver::mergeClasses(int from_class, int into_class) {
-  resolveNow();
-  const auto& d = session_->review()->document().structure_decisions;
-  session_->review()->setStructureDecisions(merge_classes(*structure_, d, from_class, into_class),
-                                            tr("Merge movement classes"));
+  edit([&](const auto& s, const auto& d) { return merge_classes(s, d, from_class, into_class); },
+       tr("Merge movement classes"));
 }
 
 void StructureResolver::splitClass(const std::vector<int>& occurrences) {
-  resolveNow();
-  const auto& d = session_->review()->document().structure_decisions;
-  session_->review()->setStructureDecisions(split_class(*structure_, d, occurrences),
-                                            tr("Split movement class"));
+  edit([&](const auto& s, const auto& d) { return split_class(s, d, occurrences); },
+       tr("Split movement class"));
 }
 
 void StructureResolver::moveOccurrence(int occurrence, int into_class) {
-  resolveNow();
-  const auto& d = session_->review()->document().structure_decisions;
-  session_->review()->setStructureDecisions(move_occurrence(*structure_, d, occurrence, into_class),
-                                            tr("Move primitive to class"));
+  edit([&](const auto& s, const auto& d) { return move_occurrence(s, d, occurrence, into_class); },
+       tr("Move primitive to class"));
 }
 
 void StructureResolver::nameClass(int class_index, const QString& name) {
-  resolveNow();
-  const auto& d = session_->review()->document().structure_decisions;
-  session_->review()->setStructureDecisions(
-      name_class(*structure_, d, class_index, name.simplified().toStdString()),
-      tr("Name movement class"));
+  const std::string text = name.simplified().toStdString();
+  edit([&](const auto& s, const auto& d) { return name_class(s, d, class_index, text); },
+       tr("Name movement class"));
 }
 
 }  // namespace kp::ui

@@ -45,6 +45,9 @@ signals:
 
 private:
   void schedule();
+  // One edit: the new decisions from the structure as shown and the current ones, one undo step.
+  template <typename Edit>
+  void edit(Edit make_decisions, const QString& text);
 
   ReviewSession* session_;
   std::shared_ptr<const AnalysisSnapshot> snapshot_;
