@@ -8,7 +8,7 @@
 //     stage re-run alone (best of 20), and the whole analysis from the files (best of 3).
 // Usage: bench_analysis [--accuracy [COUNT [DURATION_S]]] [--speed] [--verbose]
 //                       [--first-seed N] [--set KEY=VALUE]... [--no-music-only]
-//                       [--kind standard|harder-music|continuous] [--preset NAME]
+//                       [--kind standard|harder-music|continuous|seldom-stopping] [--preset NAME]
 //        (default: both; COUNT 16, DURATION 45 s, seeds from 1000; --set changes a parameter
 //        of both rule variants, for development sweeps on other seeds; --no-music-only skips the
 //        music-aware analyses, for quick sweeps of the rhythm read from the motion; --verbose
@@ -146,7 +146,7 @@ struct BeatMatch {
 
 // Which generated set --accuracy runs on (--kind): the measurement set, or one of the harder ones
 // (core/synth/harder_sets.h).
-enum class SetKind { Standard, HarderMusic, Continuous };
+enum class SetKind { Standard, HarderMusic, Continuous, SeldomStopping };
 
 std::vector<kp::synth::SynthSettings> make_set(SetKind kind, int count, uint64_t first_seed,
                                                double duration) {
@@ -155,6 +155,8 @@ std::vector<kp::synth::SynthSettings> make_set(SetKind kind, int count, uint64_t
       return kp::synth::harder_music_set(count, first_seed, duration);
     case SetKind::Continuous:
       return kp::synth::continuous_dance_set(count, first_seed, duration);
+    case SetKind::SeldomStopping:
+      return kp::synth::seldom_stopping_set(count, first_seed, duration);
     case SetKind::Standard:
       break;
   }
@@ -364,12 +366,15 @@ int main(int argc, char** argv) {
   SetKind kind = SetKind::Standard;
   kp::Parameters params;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--kind") && i + 1 < argc) {  // standard, harder-music, continuous
+    if (!std::strcmp(argv[i], "--kind") &&
+        i + 1 < argc) {  // standard, harder-music, continuous, seldom-stopping
       const std::string k = argv[++i];
       if (k == "harder-music")
         kind = SetKind::HarderMusic;
       else if (k == "continuous")
         kind = SetKind::Continuous;
+      else if (k == "seldom-stopping")
+        kind = SetKind::SeldomStopping;
       else if (k != "standard")
         return 2;
       continue;
@@ -401,11 +406,11 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--no-music-only")) {
       no_music_only = true;
     } else {
-      std::fprintf(
-          stderr,
-          "usage: bench_analysis [--accuracy [COUNT [DURATION_S]]] [--speed] [--verbose]\n"
-          "       [--first-seed N] [--kind standard|harder-music|continuous] [--preset NAME]\n"
-          "       [--set KEY=VALUE]... [--no-music-only]\n");
+      std::fprintf(stderr,
+                   "usage: bench_analysis [--accuracy [COUNT [DURATION_S]]] [--speed] [--verbose]\n"
+                   "       [--first-seed N] [--kind "
+                   "standard|harder-music|continuous|seldom-stopping] [--preset NAME]\n"
+                   "       [--set KEY=VALUE]... [--no-music-only]\n");
       return 2;
     }
   }

@@ -1950,6 +1950,14 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <source>%1 BPM (the motion&apos;s support %2)</source>
         <translation>%1 BPM(動きによる支持 %2)</translation>
     </message>
+    <message>
+        <source>%1 BPM (the body&apos;s bounce, periodicity %2)</source>
+        <translation>%1 BPM(体の上下動、周期性 %2)</translation>
+    </message>
+    <message>
+        <source>%1 BPM (the steps, periodicity %2)</source>
+        <translation>%1 BPM(足の運び、周期性 %2)</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::StructureLane</name>

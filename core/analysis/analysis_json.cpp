@@ -77,7 +77,7 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
   // The tempi the motion supports (a rhythm read from the motion): what the UI can offer.
   nlohmann::json candidates_json = nlohmann::json::array();
   for (const TempoCandidate& c : r.beats.tempo_candidates)
-    candidates_json.push_back({{"bpm", c.bpm}, {"support", c.support}});
+    candidates_json.push_back({{"bpm", c.bpm}, {"support", c.support}, {"from", c.from}});
   j["tempo_candidates"] = std::move(candidates_json);
   nlohmann::json candidates = nlohmann::json::object();
   for (int g = 0; g < kCandidateGroupCount; ++g) {

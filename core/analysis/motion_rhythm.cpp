@@ -45,13 +45,27 @@ StillnessCurve stillness_curve(const SpeedCurves& speeds, const SpeedScale& scal
 }
 
 BeatTrack beats_from_motion(const SpeedCurves& speeds, const SpeedScale& scale, double min_bpm,
-                            double max_bpm) {
+                            double max_bpm, const std::vector<BodyPulse>& body) {
   BeatTrack track;
   const StillnessCurve c = stillness_curve(speeds, scale);
   if (c.values.size() < 8 || !(max_bpm > min_bpm) || !(min_bpm > 0)) return track;
-  const std::vector<float> pulse = stop_pulse(c);
+  std::vector<float> pulse = stop_pulse(c);
+  for (const BodyPulse& b : body) {
+    const float w = float(body_pulse_weight(b.periodicity));
+    if (w > 0.0f && b.values.size() == pulse.size())
+      for (std::size_t i = 0; i < pulse.size(); ++i) pulse[i] += w * b.values[i];
+  }
   std::vector<double> period =
       motion_local_period_frames(pulse, c.rate, min_bpm, max_bpm, &track.tempo_candidates);
+  // A body pulse's own tempo, offered beside the levels when none of them is within 4 % of it.
+  for (const BodyPulse& b : body) {
+    if (body_pulse_weight(b.periodicity) <= 0.0 || b.bpm < min_bpm || b.bpm > max_bpm) continue;
+    const bool listed =
+        std::any_of(track.tempo_candidates.begin(), track.tempo_candidates.end(),
+                    [&](const TempoCandidate& t) { return std::fabs(t.bpm / b.bpm - 1.0) < 0.04; });
+    if (!listed)
+      track.tempo_candidates.push_back({b.bpm, b.periodicity, body_rhythm_key(b.rhythm)});
+  }
   if (period.empty()) return track;
   // Beats by dynamic programming over the local tempo, as the music's default tracker does: the
   // stops pull the beats to them, the tempo carries the beats through the moves between stops.

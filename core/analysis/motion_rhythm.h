@@ -3,6 +3,7 @@
 // from a tempo the user typed in. Times are seconds on the motion clock.
 #include <optional>
 
+#include "analysis/body_pulses.h"
 #include "analysis/part_candidates.h"
 #include "audio/audio_analysis.h"
 #include "motion/speed_curves.h"
@@ -24,9 +25,11 @@ StillnessCurve stillness_curve(const SpeedCurves& speeds, const SpeedScale& scal
 // that knows a dancer stops on some beats only (motion_tempo.h), then the beats by dynamic
 // programming over that tempo (dp_beat_frames, as the music's default tracker), each on its stop's
 // peak. Follows a changing tempo. Empty when the motion shows no periodicity within
-// [min_bpm, max_bpm].
+// [min_bpm, max_bpm]. The body's other pulses (body_pulses.h), when given, add to the stops' in
+// proportion to how periodic they are (body_pulse_weight): a steady bounce or step carries the
+// tempo and the beats through a dance that seldom stops.
 BeatTrack beats_from_motion(const SpeedCurves& speeds, const SpeedScale& scale, double min_bpm,
-                            double max_bpm);
+                            double max_bpm, const std::vector<BodyPulse>& body = {});
 
 // A typed-in tempo: beats every 60/bpm s over [start_s, end_s]. The phase is first_beat_s when
 // given, else the phase at which the stillness curve (when given) is highest, else start_s.

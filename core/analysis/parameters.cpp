@@ -76,7 +76,7 @@ std::vector<ParameterSpec> make_specs() {
   add("rule.dip_depth", "rule", "Slowing depth", "%",
       "With the rule above: the body's lowest speed in the beat's window must be at most this "
       "percentage of its highest speed within a beat before and after.",
-      Stage::Rules, 5, 95, 1, 30, 30);
+      Stage::Rules, 5, 95, 1, 45, 45);
   // Hands (body frame) and the centre of mass: stops.
   add("hands.stop_ratio", "hands", "Hand stop speed", "×reference",
       "A hand is stopped while slower than this fraction of its reference speed.", Stage::Rules,

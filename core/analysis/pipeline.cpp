@@ -204,8 +204,10 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
     if (out->beats.period_s > 0) out->beats.bpm = 60.0 / out->beats.period_s;
     out->source = "music";
   } else if (s) {
-    out->beats = beats_from_motion(*s, motion_->scale, parameters_.get("beats.min_bpm"),
-                                   parameters_.get("beats.max_bpm"));
+    const double min_bpm = parameters_.get("beats.min_bpm"),
+                 max_bpm = parameters_.get("beats.max_bpm");
+    out->beats = beats_from_motion(*s, motion_->scale, min_bpm, max_bpm,
+                                   body_pulses(motion_->motion, min_bpm, max_bpm));
     out->source = "motion";
   }
   return out;

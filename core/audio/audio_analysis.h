@@ -41,6 +41,10 @@ struct OnsetFunction {
 struct TempoCandidate {
   double bpm = 0.0;
   double support = 0.0;
+  // The evidence: "motion" (the stops and the body's pulses together, analysis/motion_tempo.h),
+  // or "bounce" / "steps" (that pulse alone, its periodicity as the support:
+  // analysis/body_pulses.h).
+  std::string from = "motion";
 };
 
 struct BeatTrack {

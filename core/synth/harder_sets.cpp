@@ -31,6 +31,38 @@ SynthSettings common(int i, int count, uint64_t first_seed, double duration_s) {
   return s;
 }
 
+// The i-th continuous dancer of the harder sets (synth/continuous_dance.h), its tempo spread over
+// [min_bpm, max_bpm], over music by i % 4: plucked with drums, plucked without, a folk voice
+// without drums, a waltz.
+SynthSettings continuous_dancer(int i, int count, uint64_t first_seed, double duration_s,
+                                double min_bpm, double max_bpm) {
+  SynthSettings s = common(i, count, first_seed, duration_s);
+  s.bpm = spread(i, count, min_bpm, max_bpm);
+  s.dance.continuous = true;
+  s.dance.decoys = 0;
+  s.dance.stop_every_beats = 8;
+  s.dance.phrase_min_beats = 2;
+  s.dance.phrase_max_beats = 4;
+  s.dance.hold_max_s = 0.45;
+  switch (i % 4) {
+    case 0:
+      break;
+    case 1:
+      s.drums = false;
+      break;
+    case 2:
+      s.style = MusicStyle::FolkVoice;
+      s.drums = false;
+      s.offbeat_level = 0.7;
+      break;
+    case 3:
+      s.beats_per_bar = 3;
+      s.dance.stop_every_beats = 6;
+      break;
+  }
+  return s;
+}
+
 }  // namespace
 
 const char* harder_music_kind(int index) {
@@ -85,31 +117,20 @@ std::vector<SynthSettings> harder_music_set(int count, uint64_t first_seed, doub
 
 std::vector<SynthSettings> continuous_dance_set(int count, uint64_t first_seed, double duration_s) {
   std::vector<SynthSettings> set;
+  for (int i = 0; i < count; ++i)
+    set.push_back(continuous_dancer(i, count, first_seed, duration_s, 80.0, 130.0));
+  return set;
+}
+
+std::vector<SynthSettings> seldom_stopping_set(int count, uint64_t first_seed, double duration_s) {
+  std::vector<SynthSettings> set;
   for (int i = 0; i < count; ++i) {
-    SynthSettings s = common(i, count, first_seed, duration_s);
-    s.bpm = spread(i, count, 80.0, 130.0);
-    s.dance.continuous = true;
-    s.dance.decoys = 0;
-    s.dance.stop_every_beats = 8;
-    s.dance.phrase_min_beats = 2;
-    s.dance.phrase_max_beats = 4;
-    s.dance.hold_max_s = 0.45;
-    switch (i % 4) {
-      case 0:
-        break;
-      case 1:
-        s.drums = false;
-        break;
-      case 2:
-        s.style = MusicStyle::FolkVoice;
-        s.drums = false;
-        s.offbeat_level = 0.7;
-        break;
-      case 3:
-        s.beats_per_bar = 3;
-        s.dance.stop_every_beats = 6;
-        break;
-    }
+    SynthSettings s = continuous_dancer(i, count, first_seed, duration_s, 110.0, 140.0);
+    s.dance.stop_every_beats = s.beats_per_bar == 3 ? 24 : 32;
+    s.dance.dip_min = 0.25;
+    s.dance.dip_max = 0.5;
+    s.dance.jitter_s = 0.025;
+    s.dance.bounce_m = 0.015 + 0.02 * double(i % 3) / 2.0;
     set.push_back(s);
   }
   return set;

@@ -126,8 +126,10 @@ void StatusSummary::setTempoCandidates(const std::vector<TempoCandidate>& candid
   if (candidates.empty()) return;
   candidate_actions_.push_back(menu->addSeparator());
   for (const TempoCandidate& c : candidates) {
-    QAction* a = menu->addAction(
-        tr("%1 BPM (the motion's support %2)").arg(c.bpm, 0, 'f', 1).arg(c.support, 0, 'f', 2));
+    const QString text = c.from == "bounce"  ? tr("%1 BPM (the body's bounce, periodicity %2)")
+                         : c.from == "steps" ? tr("%1 BPM (the steps, periodicity %2)")
+                                             : tr("%1 BPM (the motion's support %2)");
+    QAction* a = menu->addAction(text.arg(c.bpm, 0, 'f', 1).arg(c.support, 0, 'f', 2));
     const double bpm = c.bpm;
     connect(a, &QAction::triggered, this, [this, bpm] { emit tempoRequested(bpm); });
     candidate_actions_.push_back(a);
