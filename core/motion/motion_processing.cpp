@@ -67,7 +67,7 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
   out.clip.point_names = clip.point_names;
   out.clip.parent = clip.parent;
   out.clip.events = clip.events;
-  out.long_gap.assign(std::size_t(frames) * std::size_t(points), 0);
+  out.long_gaps.resize(std::size_t(points));
   const int max_gap = std::max(0, int(std::floor(params.max_gap_fill_s * clip.frame_rate + 1e-9)));
   std::optional<ButterworthLowpass> filter;
   if (params.lowpass_hz > 0 && params.lowpass_hz < clip.frame_rate / 2)
@@ -112,9 +112,15 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
         counts[std::size_t(worker)].left_open += c.left_open;
         if (filter) filter_runs(track, frames, *filter, scratch);
         if (c.left_open)
-          for (int f = 0; f < frames; ++f)
-            out.long_gap[std::size_t(f) * std::size_t(points) + std::size_t(p)] =
-                gap[std::size_t(f)];
+          for (int f = 0; f < frames;) {
+            if (!gap[std::size_t(f)]) {
+              ++f;
+              continue;
+            }
+            const int first_frame = f;
+            while (f < frames && gap[std::size_t(f)]) ++f;
+            out.long_gaps[std::size_t(p)].push_back({first_frame, f});
+          }
       }
     });
     for (int k = 0; k < n; ++k)

@@ -2,8 +2,10 @@
 // From a raw clip to what the method works on (docs/method.md; paper 4.1): short gaps filled,
 // zero-phase low-pass filtered, the centre of mass, the body-centred frame and the five speed
 // curves in m/s. Long gaps stay gaps: their frames are marked and no candidate may come from them.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <vector>
 
 #include <Eigen/Core>
@@ -45,8 +47,11 @@ struct ProcessedMotion {
   std::vector<Eigen::Vector3f> com;    // per frame, world, metres; NaN in a long gap
   std::vector<BodyFrame> body_frames;  // per frame
   SpeedCurves speeds;                  // m/s; valid = 0 inside long gaps of the points they use
-  // Frame x point, like clip.xyz / 3: 1 where the point is in a gap longer than max_gap_fill_s.
-  std::vector<uint8_t> long_gap;
+  // Per point, the gaps longer than max_gap_fill_s (left open), as [first, end) frames, in order.
+  struct FrameSpan {
+    int first = 0, end = 0;
+  };
+  std::vector<std::vector<FrameSpan>> long_gaps;
   int filled_gap_count = 0;        // gaps interpolated
   int long_gap_count = 0;          // gaps left open
   bool com_from_segments = false;  // true: de Leva segment model; false: sparse fallback
@@ -58,7 +63,11 @@ struct ProcessedMotion {
   }
 
   bool in_long_gap(int frame, int point) const {
-    return long_gap[std::size_t(frame) * clip.point_names.size() + point] != 0;
+    if (std::size_t(point) >= long_gaps.size()) return false;
+    const std::vector<FrameSpan>& g = long_gaps[std::size_t(point)];
+    const auto after = std::upper_bound(g.begin(), g.end(), frame,
+                                        [](int f, const FrameSpan& s) { return f < s.first; });
+    return after != g.begin() && frame < std::prev(after)->end;
   }
 };
 
