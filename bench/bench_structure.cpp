@@ -91,8 +91,8 @@ kp::DanceStructure classes_from(const Analysed& a, const std::vector<std::string
       {"hands", {0, 6}}, {"feet", {6, 12}}, {"waist", {12, 15}}, {"com", {15, 16}}};
   std::vector<kp::PrimitiveFeatures> features;
   for (const kp::Segment& s : r.segments) {
-    kp::PrimitiveFeatures f = kp::primitive_features(*a.pipeline->processed_motion(), *a.body,
-                                                     s.start_s, s.end_s, &r.beats);
+    kp::PrimitiveFeatures f =
+        kp::primitive_features(*a.pipeline->processed_motion(), s.start_s, s.end_s, &r.beats);
     for (const auto& [name, range] : groups) {
       if (std::find(keep.begin(), keep.end(), name) != keep.end()) continue;
       for (int k = 0; k < kp::kStructureSamples; ++k)
@@ -217,8 +217,7 @@ void run_speed(const kp::Parameters& parameters) {
   for (int i = 0; i < 5; ++i) {
     const auto t0 = Clock::now();
     const double c0 = thread_cpu_s();
-    st = kp::classify_primitives(*a.pipeline->processed_motion(), *a.body, r.segments, &r.beats,
-                                 parameters);
+    st = kp::classify_primitives(*a.pipeline->processed_motion(), r.segments, &r.beats, parameters);
     best_cpu = std::min(best_cpu, thread_cpu_s() - c0);
     best = std::min(best, seconds_since(t0));
   }

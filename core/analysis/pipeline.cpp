@@ -241,11 +241,9 @@ std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
     const BeatTrack* beats = result->beats.times_s.empty() ? nullptr : &result->beats;
     kp::run_rules(*s, motion_->scale, beats, inputs_.method, parameters_, *result);
     // The classes of the primitives just found (analysis/primitive_classes.h).
-    if (motion_->clip) {
-      const BodyModel body = motion_->body ? *motion_->body : BodyModel::detect(*motion_->clip);
+    if (motion_->clip)
       result->structure =
-          classify_primitives(motion_->motion, body, result->segments, beats, parameters_);
-    }
+          classify_primitives(motion_->motion, result->segments, beats, parameters_);
   }
   out->result = std::move(result);
   return out;

@@ -173,8 +173,8 @@ std::string structure_label(int class_index) {
   return label;
 }
 
-PrimitiveFeatures primitive_features(const ProcessedMotion& motion, const BodyModel& /*body*/,
-                                     double start_s, double end_s, const BeatTrack* beats) {
+PrimitiveFeatures primitive_features(const ProcessedMotion& motion, double start_s, double end_s,
+                                     const BeatTrack* beats) {
   return sample(motion, start_s, end_s, beats, median_com_height(motion));
 }
 
@@ -297,7 +297,7 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
   return out;
 }
 
-DanceStructure classify_primitives(const ProcessedMotion& motion, const BodyModel& /*body*/,
+DanceStructure classify_primitives(const ProcessedMotion& motion,
                                    const std::vector<Segment>& segments, const BeatTrack* beats,
                                    const Parameters& parameters) {
   const double com_reference = median_com_height(motion);

@@ -60,8 +60,8 @@ struct DanceStructure {
 };
 
 // Samples one primitive [start_s, end_s] of a processed performance.
-PrimitiveFeatures primitive_features(const ProcessedMotion& motion, const BodyModel& body,
-                                     double start_s, double end_s, const BeatTrack* beats);
+PrimitiveFeatures primitive_features(const ProcessedMotion& motion, double start_s, double end_s,
+                                     const BeatTrack* beats);
 
 // The same movement with left and right swapped.
 PrimitiveFeatures mirrored_features(const PrimitiveFeatures& f);
@@ -72,7 +72,7 @@ double primitive_distance(const PrimitiveFeatures& a, const PrimitiveFeatures& b
                           double duration_ratio);
 
 // Classes of the primitives `segments` (one occurrence per segment, in the same order).
-DanceStructure classify_primitives(const ProcessedMotion& motion, const BodyModel& body,
+DanceStructure classify_primitives(const ProcessedMotion& motion,
                                    const std::vector<Segment>& segments, const BeatTrack* beats,
                                    const Parameters& parameters);
 // The same from features already sampled (the benchmark and tests use it directly).

@@ -45,7 +45,7 @@ void StructureResolver::resolveNow() {
   if (int(segments.size()) <= kMaxPrimitives) {
     const BeatTrack& beats = snapshot_->result->beats;
     detected =
-        classify_primitives(*snapshot_->processed, *snapshot_->body, segments,
+        classify_primitives(*snapshot_->processed, segments,
                             beats.times_s.empty() ? nullptr : &beats, session_->parameters());
   }
   auto resolved = std::make_shared<const DanceStructure>(
