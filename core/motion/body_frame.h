@@ -18,6 +18,12 @@ namespace kp {
 std::vector<BodyFrame> body_frames(const MotionClip& clip, const BodyModel& body);
 std::vector<BodyFrame> body_frames(const LandmarkTracks& tracks);
 
+// The landmarks body_frames reads: the waist, both shoulders and the head.
+inline bool is_body_frame_landmark(Landmark l) {
+  return l == Landmark::Waist || l == Landmark::LeftShoulder || l == Landmark::RightShoulder ||
+         l == Landmark::Head;
+}
+
 // Speed |dp/dt| in units per second by centred differences (one-sided next to a gap or an end);
 // NaN where the point or both neighbours are NaN.
 std::vector<float> speed_of(const std::vector<Eigen::Vector3f>& path, double frame_rate);

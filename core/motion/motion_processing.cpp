@@ -83,10 +83,10 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
     landmarks.track[std::size_t(l)].assign(std::size_t(frames), Eigen::Vector3f::Zero());
     for (int id : ids) used_by[std::size_t(id)].push_back(l);
   }
-  // The points a group at a time (a 60-minute capture's markers are 200 MB, a group of four is
-  // 20 MB): each group is taken out of the clip point by point, gap-filled and filtered, added
-  // into the landmarks that use it, and let go.
-  constexpr int kGroup = 4;
+  // The points a group at a time (a 60-minute capture's markers are 200 MB, a group of two is
+  // 10 MB): each group is taken out of the clip point by point, gap-filled and filtered, added
+  // into the landmarks that use it, and let go. Two points keep both cores busy.
+  constexpr int kGroup = 2;
   std::vector<float> group;
   std::vector<GapCounts> counts(8);
   for (int g0 = 0; g0 < points; g0 += kGroup) {
@@ -142,7 +142,18 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
   }
   out.com = centre_of_mass(landmarks);
   out.com_from_segments = has_segment_model(body);
+  // What follows reads only the limbs and the body frame's landmarks: the others (two thirds of
+  // them, 70 MB an hour) go before the body frames are made.
+  for (int l = 0; l < kLandmarkCount; ++l) {
+    const Landmark k = Landmark(l);
+    if (k != Landmark::LeftHand && k != Landmark::RightHand && k != Landmark::LeftFoot &&
+        k != Landmark::RightFoot && !is_body_frame_landmark(k))
+      landmarks.track[std::size_t(l)] = {};
+  }
   out.body_frames = body_frames(landmarks);
+  for (Landmark l :
+       {Landmark::Waist, Landmark::LeftShoulder, Landmark::RightShoulder, Landmark::Head})
+    landmarks.track[std::size_t(l)] = {};
 
   // Hands in the body frame, feet and CoM in the world frame (paper 4.1).
   std::vector<Eigen::Vector3f> path(static_cast<std::size_t>(frames));
