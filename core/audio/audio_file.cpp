@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -42,22 +43,25 @@ SndfileHandle open_checked(const std::string& path, SF_INFO& info) {
 // frames interleaved samples of `channels` channels into their mono mix (in place is fine for
 // one channel), non-finite samples as zero.
 void mix_down(const float* in, sf_count_t frames, int channels, float* out) {
+  // A sample whose magnitude is not at most FLT_MAX (NaN or infinite) becomes zero; written as a
+  // select, not a branch, so that the loops vectorise (this runs over every sample of the music).
+  const auto finite_or_zero = [](float v) {
+    return std::fabs(v) <= std::numeric_limits<float>::max() ? v : 0.0f;
+  };
   if (channels == 1) {
-    std::copy(in, in + frames, out);
+    for (sf_count_t i = 0; i < frames; ++i) out[i] = finite_or_zero(in[i]);
   } else if (channels == 2) {
     for (sf_count_t i = 0; i < frames; ++i)
-      out[i] = (in[2 * std::size_t(i)] + in[2 * std::size_t(i) + 1]) * 0.5f;
+      out[i] = finite_or_zero((in[2 * std::size_t(i)] + in[2 * std::size_t(i) + 1]) * 0.5f);
   } else {
     const float scale = 1.0f / float(channels);
     for (sf_count_t i = 0; i < frames; ++i) {
       const float* frame = in + std::size_t(i) * std::size_t(channels);
       float sum = 0.0f;
       for (int c = 0; c < channels; ++c) sum += frame[c];
-      out[i] = sum * scale;
+      out[i] = finite_or_zero(sum * scale);
     }
   }
-  for (sf_count_t i = 0; i < frames; ++i)
-    if (!std::isfinite(out[i])) out[i] = 0.0f;
 }
 
 // The music read from its file a block at a time (sample_source.h): seeks to where it is asked
@@ -71,9 +75,15 @@ public:
         file_(std::move(file)) {}
 
   void read(long start, long count, float* out) const override {
-    std::fill(out, out + count, 0.0f);
+    // Only what the decoder does not write is zeroed: before the music, after it, and after a
+    // read that ends early.
     const long first = std::max(start, 0L), last = std::min(start + count, frame_count());
-    if (first >= last) return;
+    if (first >= last) {
+      std::fill(out, out + count, 0.0f);
+      return;
+    }
+    std::fill(out, out + (first - start), 0.0f);
+    std::fill(out + (last - start), out + count, 0.0f);
     const std::lock_guard lock(mutex_);
     if (position_ != first) {
       if (sf_seek(file_.get(), first, SEEK_SET) < 0)
@@ -89,6 +99,7 @@ public:
       const sf_count_t got = sf_readf_float(file_.get(), block_.data(), want);
       if (got <= 0) {
         position_ = -1;  // where the decoder stopped is not known: seek next time
+        std::fill(out + (at - start), out + (last - start), 0.0f);
         return;
       }
       mix_down(block_.data(), got, channels, out + (at - start));
