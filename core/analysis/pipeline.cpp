@@ -134,14 +134,16 @@ std::shared_ptr<AudioStageResult> AnalysisPipeline::run_audio(
                                                             : BeatTrackerParams::Mode::Default;
   bp.min_bpm = parameters_.get("beats.min_bpm");
   bp.max_bpm = std::max(parameters_.get("beats.max_bpm"), bp.min_bpm + 1.0);
-  // Nobody to draw the spectrogram: keep one bin of it (its shape), not 29 MB per 10 minutes.
-  if (!spectrogram_consumer_) bp.spectrogram_max_hz = 1e-9;
+  // The power goes to the consumer a chunk at a time, as the STFT makes them, and is never
+  // stored; nobody to draw it: one bin of it (its shape), and that not kept either.
+  bp.power_sink = spectrogram_consumer_;
+  if (!spectrogram_consumer_) {
+    bp.spectrogram_max_hz = 1e-9;
+    bp.power_sink = [](const Spectrogram&, const PowerChunk&) {};
+  }
   out->analysis = analyze_audio(*audio, bp, progress, cancel);
-  if (cancelled(cancel)) return nullptr;
+  if (cancelled(cancel)) return nullptr;  // the consumer may have stopped halfway too
   out->duration_s = audio->duration_s();
-  if (spectrogram_consumer_) spectrogram_consumer_(out->analysis.spectrogram);
-  std::vector<float>().swap(out->analysis.spectrogram.power);  // gives the memory back
-  if (cancelled(cancel)) return nullptr;  // the consumer may have stopped halfway
   return out;
 }
 

@@ -61,10 +61,11 @@ struct StageRunCounts {
   bool operator==(const StageRunCounts&) const = default;
 };
 
-// Receives the power spectrogram (bins up to 3 kHz, BeatTrackerParams::spectrogram_max_hz) each
-// time the audio stage runs, on the thread running it. The pipeline keeps none of it: without a
-// consumer the power is not even stored.
-using SpectrogramConsumer = std::function<void(const Spectrogram&)>;
+// Receives the power spectrogram (bins up to 3 kHz, BeatTrackerParams::spectrogram_max_hz) a
+// chunk of frames at a time, in order, each time the audio stage runs, on the thread running it
+// (audio/audio_analysis.h, PowerSink). The pipeline keeps none of it: without a consumer the
+// power is not even made, and with one it is never all there at once.
+using SpectrogramConsumer = PowerSink;
 
 class AnalysisPipeline {
 public:

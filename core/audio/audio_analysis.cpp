@@ -220,6 +220,7 @@ AudioAnalysis analyze_audio(const SampleSource& audio, const BeatTrackerParams& 
   stft.window = params.window;
   stft.hop = params.hop;
   stft.stored_max_hz = params.spectrogram_max_hz;
+  stft.power_sink = params.power_sink;
   stft.threads = params.threads;
   StftResult spectra = compute_stft_onsets(audio, stft, cancel);
   if (cancelled(cancel)) return {};

@@ -27,6 +27,18 @@ struct Spectrogram {
   double frame_time(int frame) const { return first_frame_time_s + frame / frame_rate; }
 };
 
+// Frames [first, first + count) of a spectrogram's power (its `bins` per frame, frame-major), as
+// the STFT makes them: a chunk at a time and in order, `power` valid only during the call.
+struct PowerChunk {
+  long first = 0;
+  long count = 0;
+  const float* power = nullptr;
+};
+// Receives the chunks with the spectrogram's shape (frames, bins, rates; its power empty). A
+// consumer that keeps a picture of the power then never needs all of it as floats at once
+// (174 MB for an hour of 44.1 kHz music).
+using PowerSink = std::function<void(const Spectrogram& shape, const PowerChunk& chunk)>;
+
 // The onset function D(t) (eq. 1-2), one value per spectrogram frame. Value i belongs to time
 // first_time_s + i / frame_rate, already corrected for where the onset really is in the frame.
 struct OnsetFunction {
@@ -76,6 +88,8 @@ struct BeatTrackerParams {
   // 44.1 kHz to 29 MB, so that the whole analysis of such a piece stays under 150 MB with its
   // 106 MB of samples. All bins would take 212 MB.
   double spectrogram_max_hz = 3000.0;
+  // When set, the kept bins' power goes here a chunk at a time (spectrogram.power stays empty).
+  PowerSink power_sink;
   int threads = 2;           // STFT worker threads
   double tightness = 100.0;  // Default mode: how strongly beat intervals follow the local period
   double bass_gain =

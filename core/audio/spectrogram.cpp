@@ -84,6 +84,8 @@ struct FrameJob {
   int stored_bins;  // bins kept in the spectrogram
   int low_bins;     // bins of the bass band
   float scale;      // power normalisation
+  float* power;     // where frame t's stored bins go: power + (t - power_first) * stored_bins
+  long power_first;
   StftResult* out;
   const std::atomic<bool>* cancel;
 };
@@ -140,7 +142,6 @@ void run_frames(const FrameJob& job, long first, long last) {
   float* next = cur + job.bins;
   frame_power(job, first - 1, in.get(), spec.get(), prev);
   frame_power(job, first, in.get(), spec.get(), cur);
-  Spectrogram& sg = job.out->spectrogram;
   for (long t = first; t < last; ++t) {
     if (job.cancel && (t & 255) == 0 && job.cancel->load(std::memory_order_relaxed)) return;
     frame_power(job, t + 1, in.get(), spec.get(), next);
@@ -149,7 +150,8 @@ void run_frames(const FrameJob& job, long first, long last) {
     job.out->frame_power[std::size_t(t)] =
         low + lane_sum(cur + job.low_bins, job.bins - job.low_bins);
     job.out->low_power[std::size_t(t)] = low;
-    std::copy(cur, cur + job.stored_bins, sg.power.begin() + std::ptrdiff_t(t) * job.stored_bins);
+    std::copy(cur, cur + job.stored_bins,
+              job.power + std::ptrdiff_t(t - job.power_first) * job.stored_bins);
     std::swap(prev, cur);
     std::swap(cur, next);
   }
@@ -184,7 +186,8 @@ StftResult compute_stft_onsets(const SampleSource& audio, const StftSettings& se
   sg.frame_rate = audio.sample_rate() / settings.hop;
   sg.first_frame_time_s = 0.0;
   sg.bin_hz = bin_hz;
-  resize_with_huge_pages(sg.power, std::size_t(frames) * std::size_t(stored));
+  if (!settings.power_sink)
+    resize_with_huge_pages(sg.power, std::size_t(frames) * std::size_t(stored));
   result.onset.frame_rate = sg.frame_rate;
   result.onset.first_time_s = onset_latency_samples(settings.hop) / audio.sample_rate();
   result.onset.values.assign(std::size_t(frames), 0.0f);
@@ -203,13 +206,21 @@ StftResult compute_stft_onsets(const SampleSource& audio, const StftSettings& se
   // and one hop on either side that its first and last frames (and their neighbours) reach.
   const long chunk_frames = std::max(1L, (1L << 21) / settings.hop);
   std::vector<float> chunk;
+  std::vector<float> chunk_power;  // with a sink: the chunk's stored bins
   for (long first = 0; first < frames; first += chunk_frames) {
     const long last = std::min(frames, first + chunk_frames);
     const long base = (first - 1) * settings.hop - n / 2;
     const long count = (last - first + 2) * settings.hop + n;
     audio.read(base, count, chunk);
-    const FrameJob job{chunk.data(), base,   count,    &plan, &window, settings.hop,
-                       bins,         stored, low_bins, scale, &result, cancel};
+    float* power = sg.power.data();
+    long power_first = 0;
+    if (settings.power_sink) {
+      chunk_power.resize(std::size_t(last - first) * std::size_t(stored));
+      power = chunk_power.data();
+      power_first = first;
+    }
+    const FrameJob job{chunk.data(), base,     count, &plan, &window,     settings.hop, bins,
+                       stored,       low_bins, scale, power, power_first, &result,      cancel};
     const long per = (last - first + threads - 1) / threads;
     // A worker's exception (out of memory) is carried to the caller instead of ending the process.
     std::vector<std::thread> workers;
@@ -234,6 +245,7 @@ StftResult compute_stft_onsets(const SampleSource& audio, const StftSettings& se
     for (const auto& f : failures)
       if (f) std::rethrow_exception(f);
     if (cancel && cancel->load()) return StftResult{};
+    if (settings.power_sink) settings.power_sink(sg, {first, last - first, chunk_power.data()});
   }
   if (cancel && cancel->load()) return StftResult{};
   return result;

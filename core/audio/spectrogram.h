@@ -18,6 +18,9 @@ struct StftSettings {
   double stored_max_hz = 3000.0;  // bins above this are analysed but not kept (<= 0: keep all)
   int threads = 2;                // worker threads for the frames (the machine has two cores)
   double low_band_hz = 250.0;     // upper edge of the bass band of low_onset
+  // When set, the stored bins go here a chunk at a time, in order, and spectrogram.power stays
+  // empty (its shape is filled in as always).
+  PowerSink power_sink;
 };
 
 struct StftResult {

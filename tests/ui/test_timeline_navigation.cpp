@@ -3,6 +3,9 @@
 // (max-pooling keeps a one-frame click visible at every zoom).
 #include <QtTest>
 
+#include <cmath>
+#include <random>
+
 #include "runner/spectrogram_pyramid.h"
 #include "timeline/timeline_viewport.h"
 #include "workspace/cursor_navigation.h"
@@ -70,6 +73,48 @@ private slots:
       // The rest is 60 dB down: 20 dB above the 80 dB floor, 255 * 20 / 80 = 63.75 -> 63.
       QCOMPARE(int(out[0]), 63);
     }
+  }
+
+  // The pyramid made from the STFT's chunks (SpectrogramPyramid::Builder, as the analysis job
+  // makes it) is the one made from the whole power at once, and a level within a step (0.625 dB)
+  // of its true one.
+  void pyramidFromChunksIsTheWholeOnes() {
+    kp::Spectrogram s;
+    s.frames = 5000;
+    s.bins = 40;
+    s.frame_rate = 172.265625;
+    s.bin_hz = 75.0;
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> db(-110.0f, -20.0f);
+    s.power.resize(std::size_t(s.frames) * s.bins);
+    for (float& v : s.power) v = std::pow(10.0f, db(random) / 10.0f);
+    s.power[123] = 1e-2f;           // the loudest cell: -20 dB
+    s.power[4567] = 1e-2f * 1e-3f;  // 30 dB below it
+    const SpectrogramPyramid whole = SpectrogramPyramid::build(s);
+    SpectrogramPyramid::Builder builder;
+    kp::Spectrogram shape = s;
+    shape.power.clear();
+    for (long first = 0, count = 1; first < s.frames; first += count, count = count * 3 + 1) {
+      count = std::min<long>(count, s.frames - first);
+      builder.add(shape, {first, count, s.power.data() + std::size_t(first) * s.bins});
+    }
+    const SpectrogramPyramid chunked = builder.finish();
+    QCOMPARE(chunked.frames(), whole.frames());
+    QCOMPARE(chunked.memory_bytes(), whole.memory_bytes());
+    QCOMPARE(chunked.db_ceiling(), whole.db_ceiling());
+    QVERIFY(std::abs(whole.db_ceiling() - (-20.0)) <= SpectrogramPyramid::kStepDb);
+    const auto rows = whole.rows(s.bins, false);
+    std::vector<std::uint8_t> a, b;
+    for (double span : {1.0, 10.0, 29.0}) {
+      whole.sample(0.0, span, 300, rows, a);
+      chunked.sample(0.0, span, 300, rows, b);
+      QVERIFY(a == b);
+    }
+    // Cell 4567 (frame 114, bin 7), 30 dB down: 255 * 50 / 80 = 159.4, within one step's worth.
+    whole.sample(s.frame_time(114) - 0.5 / s.frame_rate, s.frame_time(114) + 0.5 / s.frame_rate, 1,
+                 rows, a);
+    QVERIFY(std::abs(int(a[7]) - 159) <= 3);
+    QVERIFY(SpectrogramPyramid::Builder().finish().empty());  // nothing added: no pyramid
   }
 };
 

@@ -67,20 +67,12 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   inputs.first_beat_s = job.first_beat_s;
   report(0.05);
 
-  // The pyramid is built from the power values while the audio stage runs; they go right after.
-  std::shared_ptr<const SpectrogramPyramid> fresh_pyramid;
-  bool pyramid_made = false;  // the consumer ran to its end (music too short has no pyramid)
-  pipeline_.set_spectrogram_consumer([&](const Spectrogram& spectrogram) {
-    if (spectrogram.power.empty()) {
-      pyramid_made = true;
-      return;
-    }
-    auto pyramid =
-        std::make_shared<SpectrogramPyramid>(SpectrogramPyramid::build(spectrogram, cancel));
-    if (stopped(cancel)) return;
-    fresh_pyramid = std::move(pyramid);
-    pyramid_made = true;
-  });
+  // The pyramid is built from the power values a chunk at a time while the audio stage runs
+  // (the floats of an hour's power are 174 MB; its level 0 in bytes a quarter of that).
+  SpectrogramPyramid::Builder builder;
+  const Generation audio_before = pipeline_.audio_stage() ? pipeline_.audio_stage()->generation : 0;
+  pipeline_.set_spectrogram_consumer(
+      [&builder](const Spectrogram& shape, const PowerChunk& chunk) { builder.add(shape, chunk); });
   pipeline_.set_inputs(inputs);
   pipeline_.set_parameters(job.parameters);
   try {
@@ -90,9 +82,17 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
     throw;
   }
   pipeline_.set_spectrogram_consumer({});
-  // The pyramid belongs to the audio stage just made, even when what followed was cancelled.
-  if (pyramid_made && pipeline_.audio_stage())
-    pyramid_ = {std::move(fresh_pyramid), pipeline_.audio_stage()->generation};
+  // The pyramid belongs to the audio stage just made (if it ran), even when what followed was
+  // cancelled; music too short for a frame has none. Cancelled while it was being finished, it
+  // is not kept, and the stage is forgotten below.
+  if (const auto made = pipeline_.audio_stage(); made && made->generation != audio_before) {
+    if (builder.empty()) {
+      pyramid_ = {nullptr, made->generation};
+    } else {
+      auto fresh = std::make_shared<const SpectrogramPyramid>(builder.finish(cancel));
+      if (!stopped(cancel)) pyramid_ = {std::move(fresh), made->generation};
+    }
+  }
   if (const auto made = pipeline_.audio_stage();
       made && !made->music.empty() && pyramid_.from != made->generation) {
     // The job was cancelled while the pyramid was being built, after the stage itself had

@@ -14,37 +14,49 @@ bool cancelled(const std::atomic<bool>* cancel) {
 }
 }  // namespace
 
-SpectrogramPyramid SpectrogramPyramid::build(const Spectrogram& s,
-                                             const std::atomic<bool>* cancel) {
-  SpectrogramPyramid p;
-  if (s.frames <= 0 || s.bins <= 0 || s.power.size() < std::size_t(s.frames) * s.bins) return p;
-  p.bins_ = s.bins;
-  p.frame_rate_ = s.frame_rate > 0 ? s.frame_rate : 1.0;
-  p.first_frame_time_s_ = s.first_frame_time_s;
-  p.bin_hz_ = s.bin_hz > 0 ? s.bin_hz : 1.0;
-
-  float peak = 0.0f;
-  for (float v : s.power) peak = std::max(peak, v);
-  const double ceiling = 10.0 * std::log10(double(peak) + 1e-20);
-  p.db_ceiling_ = ceiling;
-  // byte = 255 * (dB - floor) / range, computed as a scale on log10 to keep the loop cheap.
-  const float floor_db = float(ceiling - kDynamicRangeDb);
-  const float scale = float(255.0 / kDynamicRangeDb);
-
-  Level base;
-  base.frames = s.frames;
-  base.cells.resize(std::size_t(s.frames) * s.bins);
-  const std::size_t n = base.cells.size();
-  constexpr std::size_t kChunk = 1 << 16;
-  for (std::size_t start = 0; start < n; start += kChunk) {
-    if (cancelled(cancel)) return {};
-    const std::size_t end = std::min(n, start + kChunk);
-    for (std::size_t i = start; i < end; ++i) {
-      const float db = 10.0f * std::log10(s.power[i] + 1e-20f);
-      const float byte = (db - floor_db) * scale;
-      base.cells[i] = std::uint8_t(std::clamp(byte, 0.0f, 255.0f));
-    }
+void SpectrogramPyramid::Builder::add(const Spectrogram& s, const PowerChunk& chunk) {
+  if (s.frames <= 0 || s.bins <= 0 || chunk.count <= 0 || !chunk.power) return;
+  if (!pyramid_) {
+    pyramid_ = std::make_unique<SpectrogramPyramid>();
+    pyramid_->bins_ = s.bins;
+    pyramid_->frame_rate_ = s.frame_rate > 0 ? s.frame_rate : 1.0;
+    pyramid_->first_frame_time_s_ = s.first_frame_time_s;
+    pyramid_->bin_hz_ = s.bin_hz > 0 ? s.bin_hz : 1.0;
+    base_.frames = s.frames;
+    base_.cells.assign(std::size_t(s.frames) * std::size_t(s.bins), 0);
   }
+  const long first = std::clamp(chunk.first, 0L, long(base_.frames));
+  const long last = std::clamp(chunk.first + chunk.count, first, long(base_.frames));
+  const std::size_t bins = std::size_t(pyramid_->bins_);
+  const float* power = chunk.power + std::size_t(first - chunk.first) * bins;
+  std::uint8_t* out = base_.cells.data() + std::size_t(first) * bins;
+  const std::size_t n = std::size_t(last - first) * bins;
+  // byte = (dB - floor) / step, computed on log10 to keep the loop cheap.
+  const float to_steps = float(10.0 / kStepDb), floor_steps = float(kFloorDb / kStepDb);
+  std::uint8_t loudest = loudest_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float steps = std::log10(power[i] + 1e-20f) * to_steps - floor_steps;
+    out[i] = std::uint8_t(std::clamp(steps, 0.0f, 255.0f));
+    loudest = std::max(loudest, out[i]);
+  }
+  loudest_ = loudest;
+}
+
+SpectrogramPyramid SpectrogramPyramid::Builder::finish(const std::atomic<bool>* cancel) {
+  if (!pyramid_ || cancelled(cancel)) return {};
+  SpectrogramPyramid p = std::move(*pyramid_);
+  pyramid_.reset();
+  p.db_ceiling_ = kFloorDb + kStepDb * loudest_;
+  // The 80 dB below the loudest cell over the whole byte (what the lanes draw), in place.
+  const double range_steps = kDynamicRangeDb / kStepDb;
+  std::uint8_t to_display[256];
+  for (int q = 0; q < 256; ++q)
+    to_display[q] =
+        std::uint8_t(std::clamp((q - (loudest_ - range_steps)) * 255.0 / range_steps, 0.0, 255.0));
+  for (std::uint8_t& c : base_.cells) c = to_display[c];
+  Level base;
+  base.frames = base_.frames;
+  base.cells = std::move(base_.cells);
   p.levels_.push_back(std::move(base));
 
   while (p.levels_.back().frames > kCoarsestFrames) {
@@ -62,6 +74,14 @@ SpectrogramPyramid SpectrogramPyramid::build(const Spectrogram& s,
     p.levels_.push_back(std::move(coarse));
   }
   return p;
+}
+
+SpectrogramPyramid SpectrogramPyramid::build(const Spectrogram& s,
+                                             const std::atomic<bool>* cancel) {
+  if (s.frames <= 0 || s.bins <= 0 || s.power.size() < std::size_t(s.frames) * s.bins) return {};
+  Builder b;
+  b.add(s, {0, s.frames, s.power.data()});
+  return b.finish(cancel);
 }
 
 std::size_t SpectrogramPyramid::memory_bytes() const {

@@ -5,6 +5,7 @@
 // so a 10-minute piece costs the same to draw as a 10-second one (level of detail).
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "audio/audio_analysis.h"
@@ -13,7 +14,28 @@ namespace kp::ui {
 
 class SpectrogramPyramid {
 public:
-  // Returns an empty pyramid when cancelled. Dynamic range: the loudest cell down to 80 dB below.
+  // Made from the power a chunk of frames at a time, as the STFT hands it over (PowerSink), so
+  // that the power is never all there as floats: each chunk is quantised into level 0 at once
+  // (0.5 dB steps from kFloorDb, so that the loudest cell need not be known yet), and finish()
+  // spreads the 80 dB below the loudest cell over the byte's range and makes the coarser levels.
+  class Builder {
+  public:
+    void add(const Spectrogram& shape, const PowerChunk& chunk);
+    bool empty() const { return base_.cells.empty(); }
+    // Returns an empty pyramid when cancelled or when nothing was added.
+    SpectrogramPyramid finish(const std::atomic<bool>* cancel = nullptr);
+
+  private:
+    std::unique_ptr<SpectrogramPyramid> pyramid_;  // the shape, while level 0 is being filled
+    struct {
+      int frames = 0;
+      std::vector<std::uint8_t> cells;
+    } base_;
+    std::uint8_t loudest_ = 0;
+  };
+
+  // The whole spectrogram at once (its power must be there). Returns an empty pyramid when
+  // cancelled. Dynamic range: the loudest cell down to 80 dB below.
   static SpectrogramPyramid build(const Spectrogram& spectrogram,
                                   const std::atomic<bool>* cancel = nullptr);
 
@@ -26,6 +48,10 @@ public:
   double duration_s() const { return frames() / frame_rate_; }
   double db_ceiling() const { return db_ceiling_; }
   static constexpr double kDynamicRangeDb = 80.0;
+  // How level 0 is quantised while the loudest cell is not known yet: 0.625 dB steps from
+  // -150 dB (a full-scale sine's peak bin is about 0 dB) to +9.4 dB; 80 dB are 128 of them.
+  static constexpr double kFloorDb = -150.0;
+  static constexpr double kStepDb = 0.625;
   std::size_t memory_bytes() const;
 
   // One frequency row of the picture: the bins [first, last) it covers.

@@ -50,12 +50,14 @@ struct CountingSource {
 
 TEST(AnalysisPipelineRelease, SpectrogramPowerGoesToItsConsumerAndNoFurther) {
   AnalysisPipeline p;
-  int consumed = 0;
+  int consumed = 0;  // audio stage runs the consumer heard from
   std::vector<float> power;
   int frames = 0, bins = 0;
-  p.set_spectrogram_consumer([&](const Spectrogram& s) {
-    ++consumed;
-    power = s.power;
+  p.set_spectrogram_consumer([&](const Spectrogram& s, const PowerChunk& chunk) {
+    if (chunk.first == 0) ++consumed, power.clear();
+    EXPECT_TRUE(s.power.empty());  // the chunks are all there is
+    EXPECT_EQ(std::size_t(chunk.first) * std::size_t(s.bins), power.size());  // in order
+    power.insert(power.end(), chunk.power, chunk.power + chunk.count * s.bins);
     frames = s.frames, bins = s.bins;
   });
   AnalysisInputs in;
@@ -111,7 +113,7 @@ TEST(AnalysisPipelineRelease, WithoutAConsumerNoPowerIsStored) {
   EXPECT_TRUE(p.audio_analysis()->spectrogram.power.empty());
   // The beats do not depend on what is kept for drawing.
   AnalysisPipeline drawn;
-  drawn.set_spectrogram_consumer([](const Spectrogram&) {});
+  drawn.set_spectrogram_consumer([](const Spectrogram&, const PowerChunk&) {});
   drawn.set_inputs(in);
   drawn.run();
   EXPECT_EQ(drawn.result().beats.times_s, p.result().beats.times_s);

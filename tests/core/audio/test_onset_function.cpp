@@ -94,6 +94,30 @@ TEST(Spectrogram, OneOrTwoThreadsGiveTheSameResult) {
   EXPECT_EQ(a.low_power, b.low_power);
 }
 
+// A piece longer than the STFT's read chunk (2 M samples): a sink hears every stored frame once,
+// in order and in chunks, with the values the stored spectrogram has; the rest is unchanged.
+TEST(Spectrogram, ASinkGetsThePowerInOrderedChunksAndNothingIsStored) {
+  const kp::AudioBuffer audio = noise_bursts(400000);  // 6 s: 2.4 M samples
+  const kp::StftResult whole = kp::compute_stft_onsets(audio, {});
+  kp::StftSettings streamed;
+  std::vector<float> power;
+  int chunks = 0;
+  streamed.power_sink = [&](const kp::Spectrogram& shape, const kp::PowerChunk& chunk) {
+    EXPECT_EQ(std::size_t(chunk.first) * std::size_t(shape.bins), power.size());
+    EXPECT_GT(chunk.count, 0);
+    EXPECT_EQ(shape.frames, whole.spectrogram.frames);
+    EXPECT_EQ(shape.bins, whole.spectrogram.bins);
+    power.insert(power.end(), chunk.power, chunk.power + chunk.count * shape.bins);
+    ++chunks;
+  };
+  const kp::StftResult r = kp::compute_stft_onsets(audio, streamed);
+  EXPECT_GE(chunks, 2);
+  EXPECT_TRUE(r.spectrogram.power.empty());
+  EXPECT_EQ(power, whole.spectrogram.power);
+  EXPECT_EQ(r.onset.values, whole.onset.values);
+  EXPECT_EQ(r.low_power, whole.low_power);
+}
+
 TEST(Spectrogram, FrameTimeIsTheWindowCentre) {
   // A click exactly at the centre of frame 40: that frame has the most power, its neighbours
   // (a hop either side) equal, smaller amounts.
