@@ -232,28 +232,25 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
   std::vector<PrimitiveFeatures> mirror;
   if (mirrors)
     for (int i = 0; i < n; ++i) mirror.push_back(mirrored_features(features[std::size_t(i)]));
-  // plain[i][j], mirrored[i][j]: j as danced, and j with left and right swapped.
-  std::vector<double> plain(std::size_t(n) * n, 0.0), flipped(std::size_t(n) * n, kInfinity);
+  // best[i][j]: the nearer of j as danced and j with left and right swapped; mirror[i][j]: the
+  // swapped one is nearer by mirror_ratio. Only these are kept (a 60-minute dance's 2,000
+  // primitives make each double matrix 32 MB; the two distances themselves are not stored).
+  std::vector<double> best(std::size_t(n) * n, 0.0);
+  std::vector<bool> mirrored(std::size_t(n) * n, false);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
       const std::size_t ij = std::size_t(i) * n + j, ji = std::size_t(j) * n + i;
-      plain[ij] = plain[ji] =
+      const double plain =
           primitive_distance(features[std::size_t(i)], features[std::size_t(j)], duration_ratio);
-      if (mirrors)
-        flipped[ij] = flipped[ji] =
-            primitive_distance(features[std::size_t(i)], mirror[std::size_t(j)], duration_ratio);
+      const double flipped = mirrors ? primitive_distance(features[std::size_t(i)],
+                                                          mirror[std::size_t(j)], duration_ratio)
+                                     : kInfinity;
+      best[ij] = best[ji] = std::min(plain, flipped);
+      mirrored[ij] = mirrored[ji] = flipped < mirror_ratio * plain;
     }
-  // The nearer of the two, as danced or mirrored (not stored: a 60-minute dance's 2,000
-  // primitives make each of these matrices 32 MB).
-  const auto best_at = [&](std::size_t ij) { return std::min(plain[ij], flipped[ij]); };
-  std::vector<double> best(std::size_t(n) * n);
-  for (std::size_t ij = 0; ij < best.size(); ++ij) best[ij] = best_at(ij);
-  const std::vector<int> owner = cluster(std::move(best), n, threshold);
-  const auto is_mirror = [&](int i, int j) {
-    if (i == j) return false;
-    const std::size_t ij = std::size_t(i) * n + j;
-    return flipped[ij] < mirror_ratio * plain[ij];
-  };
+  const auto best_at = [&](std::size_t ij) { return best[ij]; };
+  const std::vector<int> owner = cluster(best, n, threshold);
+  const auto is_mirror = [&](int i, int j) { return i != j && mirrored[std::size_t(i) * n + j]; };
 
   // Classes in order of their first occurrence; the typical example is the medoid.
   std::vector<int> class_of_owner(std::size_t(n), -1);
