@@ -19,8 +19,8 @@ struct BodyPulse {
   // length, rate and first time): the height below its mean over ±half a second, half-wave
   // rectified, at unit RMS.
   std::vector<float> values;
-  // How periodic the height is: the largest normalised autocorrelation at a lag within the
-  // tempo range (0.5 to 4 beats of the slowest and fastest tempo). A body that only sways drifts
+  // How periodic the height is: the largest normalised autocorrelation at a lag from one beat of
+  // the fastest tempo to two beats of the slowest (at most 4 s). A body that only sways drifts
   // and scores low; a steady bounce scores 0.6-0.8 (the MoCap Toolbox dances).
   double periodicity = 0.0;
   // The tempo of its fundamental: the shortest lag with nearly the largest autocorrelation (0 when

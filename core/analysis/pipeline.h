@@ -63,8 +63,9 @@ struct StageRunCounts {
 
 // Receives the power spectrogram (bins up to 3 kHz, BeatTrackerParams::spectrogram_max_hz) a
 // chunk of frames at a time, in order, each time the audio stage runs, on the thread running it
-// (audio/audio_analysis.h, PowerSink). The pipeline keeps none of it: without a consumer the
-// power is not even made, and with one it is never all there at once.
+// (audio/audio_analysis.h, PowerSink). The pipeline keeps none of it: without a consumer only one
+// bin a frame is made (the spectrogram's shape) and dropped, and with one the power is never all
+// there at once.
 using SpectrogramConsumer = PowerSink;
 
 class AnalysisPipeline {

@@ -14,7 +14,6 @@
 namespace kp {
 
 struct BeatTrack;
-struct BodyModel;
 struct ProcessedMotion;
 struct Segment;
 class Parameters;

@@ -21,7 +21,9 @@ struct Spectrogram {
   double frame_rate = 0.0;        // frames per second (sample_rate / hop)
   double first_frame_time_s = 0;  // time of frame 0's window centre
   double bin_hz = 0.0;            // width of one frequency bin
-  std::vector<float> power;       // frames * bins
+  // frames * bins; empty when the power went to a PowerSink instead (the pipeline's case: its
+  // consumer receives it a chunk at a time), and then at() must not be used.
+  std::vector<float> power;
 
   float at(int frame, int bin) const { return power[std::size_t(frame) * bins + bin]; }
   double frame_time(int frame) const { return first_frame_time_s + frame / frame_rate; }
@@ -82,11 +84,11 @@ struct BeatTrackerParams {
   int hop = 256;          // hop in samples (paper: 256)
   double min_bpm = 60.0;  // tempo search range
   double max_bpm = 200.0;
-  // The spectrogram kept for the UI holds the bins up to this frequency (<= 0: all of them), in
-  // float at full time resolution; D(t) always sums over all bins. 3 kHz (bass, melody, voice and
-  // their first harmonics; a drum hit still shows as a vertical line) keeps ten minutes at
-  // 44.1 kHz to 29 MB, so that the whole analysis of such a piece stays under 150 MB with its
-  // 106 MB of samples. All bins would take 212 MB.
+  // The spectrogram kept for the UI holds the bins up to this frequency (<= 0: all of them), at
+  // full time resolution; D(t) always sums over all bins. 3 kHz (bass, melody, voice and their
+  // first harmonics; a drum hit still shows as a vertical line) is 29 MB of floats for ten
+  // minutes at 44.1 kHz (all bins: 212 MB), which is why a consumer takes them a chunk at a
+  // time (power_sink) rather than all at once.
   double spectrogram_max_hz = 3000.0;
   // When set, the kept bins' power goes here a chunk at a time (spectrogram.power stays empty).
   PowerSink power_sink;

@@ -12,9 +12,8 @@ std::vector<BodyFrame> body_frames(const MotionClip& clip, const BodyModel& body
 
 std::vector<BodyFrame> body_frames(const LandmarkTracks& tracks) {
   std::vector<BodyFrame> frames(std::size_t(tracks.frame_count));
-  for (int l : {int(Landmark::Waist), int(Landmark::LeftShoulder), int(Landmark::RightShoulder),
-                int(Landmark::Head)})
-    if (!tracks.has(Landmark(l))) return frames;
+  for (int l = 0; l < kLandmarkCount; ++l)
+    if (is_body_frame_landmark(Landmark(l)) && !tracks.has(Landmark(l))) return frames;
   for (int f = 0; f < tracks.frame_count; ++f) {
     const Eigen::Vector3f& waist = tracks[Landmark::Waist][std::size_t(f)];
     const Eigen::Vector3f& left = tracks[Landmark::LeftShoulder][std::size_t(f)];

@@ -151,9 +151,8 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
       landmarks.track[std::size_t(l)] = {};
   }
   out.body_frames = body_frames(landmarks);
-  for (Landmark l :
-       {Landmark::Waist, Landmark::LeftShoulder, Landmark::RightShoulder, Landmark::Head})
-    landmarks.track[std::size_t(l)] = {};
+  for (int l = 0; l < kLandmarkCount; ++l)
+    if (is_body_frame_landmark(Landmark(l))) landmarks.track[std::size_t(l)] = {};
 
   // Hands in the body frame, feet and CoM in the world frame (paper 4.1).
   std::vector<Eigen::Vector3f> path(static_cast<std::size_t>(frames));

@@ -73,31 +73,32 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   const Generation audio_before = pipeline_.audio_stage() ? pipeline_.audio_stage()->generation : 0;
   pipeline_.set_spectrogram_consumer(
       [&builder](const Spectrogram& shape, const PowerChunk& chunk) { builder.add(shape, chunk); });
+  // The pyramid belongs to the audio stage this job made (if it ran), whatever came after it: a
+  // cancel or a failure in a later stage keeps it (finishing it is a pass over its bytes, not
+  // cancelled), so the next job need not make the stage again. Music too short for a frame has
+  // none.
+  const auto keep_pyramid = [&] {
+    pipeline_.set_spectrogram_consumer({});  // it refers to this call's locals
+    const auto made = pipeline_.audio_stage();
+    if (!made || made->generation == audio_before) return;
+    pyramid_ = {
+        builder.empty() ? nullptr : std::make_shared<const SpectrogramPyramid>(builder.finish()),
+        made->generation};
+  };
   pipeline_.set_inputs(inputs);
   pipeline_.set_parameters(job.parameters);
   try {
     pipeline_.run([&](double f) { report(0.05 + 0.9 * f); }, cancel);
   } catch (...) {
-    pipeline_.set_spectrogram_consumer({});  // it refers to this call's locals
+    keep_pyramid();
     throw;
   }
-  pipeline_.set_spectrogram_consumer({});
-  // The pyramid belongs to the audio stage just made (if it ran), even when what followed was
-  // cancelled; music too short for a frame has none. Cancelled while it was being finished, it
-  // is not kept, and the stage is forgotten below.
-  if (const auto made = pipeline_.audio_stage(); made && made->generation != audio_before) {
-    if (builder.empty()) {
-      pyramid_ = {nullptr, made->generation};
-    } else {
-      auto fresh = std::make_shared<const SpectrogramPyramid>(builder.finish(cancel));
-      if (!stopped(cancel)) pyramid_ = {std::move(fresh), made->generation};
-    }
-  }
+  keep_pyramid();
   if (const auto made = pipeline_.audio_stage();
       made && !made->music.empty() && pyramid_.from != made->generation) {
-    // The job was cancelled while the pyramid was being built, after the stage itself had
-    // finished: the stage is forgotten so that the next job makes it again with its pyramid
-    // (else the spectrogram lane would stay empty for as long as the music is unchanged).
+    // An audio stage with music but no pyramid of its own (not made by a job of this state):
+    // the stage is forgotten so that the next job makes it again with its pyramid (else the
+    // spectrogram lane would stay empty for as long as the music is unchanged).
     pipeline_.discard_audio_stage();
     return nullptr;
   }

@@ -25,8 +25,10 @@ void SpectrogramPyramid::Builder::add(const Spectrogram& s, const PowerChunk& ch
     base_.frames = s.frames;
     base_.cells.assign(std::size_t(s.frames) * std::size_t(s.bins), 0);
   }
+  if (s.frames != base_.frames || s.bins != pyramid_->bins_) return;  // not this spectrogram's
   const long first = std::clamp(chunk.first, 0L, long(base_.frames));
   const long last = std::clamp(chunk.first + chunk.count, first, long(base_.frames));
+  if (last <= first) return;
   const std::size_t bins = std::size_t(pyramid_->bins_);
   const float* power = chunk.power + std::size_t(first - chunk.first) * bins;
   std::uint8_t* out = base_.cells.data() + std::size_t(first) * bins;
@@ -36,7 +38,7 @@ void SpectrogramPyramid::Builder::add(const Spectrogram& s, const PowerChunk& ch
   std::uint8_t loudest = loudest_;
   for (std::size_t i = 0; i < n; ++i) {
     const float steps = std::log10(power[i] + 1e-20f) * to_steps - floor_steps;
-    out[i] = std::uint8_t(std::clamp(steps, 0.0f, 255.0f));
+    out[i] = std::uint8_t(steps >= 0.0f ? std::min(steps, 255.0f) : 0.0f);  // NaN: 0
     loudest = std::max(loudest, out[i]);
   }
   loudest_ = loudest;
@@ -53,6 +55,7 @@ SpectrogramPyramid SpectrogramPyramid::Builder::finish(const std::atomic<bool>* 
   for (int q = 0; q < 256; ++q)
     to_display[q] =
         std::uint8_t(std::clamp((q - (loudest_ - range_steps)) * 255.0 / range_steps, 0.0, 255.0));
+  to_display[0] = 0;  // silence (and all below kFloorDb) stays black however quiet the music
   for (std::uint8_t& c : base_.cells) c = to_display[c];
   Level base;
   base.frames = base_.frames;

@@ -16,8 +16,9 @@ class SpectrogramPyramid {
 public:
   // Made from the power a chunk of frames at a time, as the STFT hands it over (PowerSink), so
   // that the power is never all there as floats: each chunk is quantised into level 0 at once
-  // (0.5 dB steps from kFloorDb, so that the loudest cell need not be known yet), and finish()
-  // spreads the 80 dB below the loudest cell over the byte's range and makes the coarser levels.
+  // (kStepDb steps from kFloorDb, so that the loudest cell need not be known yet), and finish()
+  // spreads the 80 dB below the loudest cell over the byte's range (128 steps of 0.625 dB where
+  // the floats gave 255) and makes the coarser levels. One use: add() the chunks, finish() once.
   class Builder {
   public:
     void add(const Spectrogram& shape, const PowerChunk& chunk);

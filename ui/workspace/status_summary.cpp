@@ -7,6 +7,8 @@
 #include <QProgressBar>
 #include <QToolButton>
 
+#include "analysis/body_pulses.h"
+
 namespace kp::ui {
 
 StatusSummary::StatusSummary(QWidget* parent)
@@ -126,9 +128,11 @@ void StatusSummary::setTempoCandidates(const std::vector<TempoCandidate>& candid
   if (candidates.empty()) return;
   candidate_actions_.push_back(menu->addSeparator());
   for (const TempoCandidate& c : candidates) {
-    const QString text = c.from == "bounce"  ? tr("%1 BPM (the body's bounce, periodicity %2)")
-                         : c.from == "steps" ? tr("%1 BPM (the steps, periodicity %2)")
-                                             : tr("%1 BPM (the motion's support %2)");
+    const QString text = c.from == body_rhythm_key(BodyRhythm::Bounce)
+                             ? tr("%1 BPM (the body's bounce, periodicity %2)")
+                         : c.from == body_rhythm_key(BodyRhythm::Steps)
+                             ? tr("%1 BPM (the steps, periodicity %2)")
+                             : tr("%1 BPM (the motion's support %2)");
     QAction* a = menu->addAction(text.arg(c.bpm, 0, 'f', 1).arg(c.support, 0, 'f', 2));
     const double bpm = c.bpm;
     connect(a, &QAction::triggered, this, [this, bpm] { emit tempoRequested(bpm); });
