@@ -69,18 +69,9 @@ struct Periodicity {
 // shortest).
 Periodicity periodicity(const std::vector<float>& h, double rate, double min_bpm, double max_bpm) {
   const long n = long(h.size());
-  const long half = std::max(1L, long(std::lround(kHalfWindowS * rate)));
-  std::vector<double> prefix(std::size_t(n) + 1, 0.0);
-  for (long t = 0; t < n; ++t)
-    prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + h[std::size_t(t)];
-  std::vector<float> d(static_cast<std::size_t>(n));
+  const std::vector<float> d = minus_local_mean(h, std::lround(kHalfWindowS * rate));
   double energy = 0.0;
-  for (long t = 0; t < n; ++t) {
-    const long a = std::max(0L, t - half), b = std::min(n, t + half + 1);
-    d[std::size_t(t)] = float(h[std::size_t(t)] -
-                              (prefix[std::size_t(b)] - prefix[std::size_t(a)]) / double(b - a));
-    energy += double(d[std::size_t(t)]) * d[std::size_t(t)];
-  }
+  for (const float v : d) energy += double(v) * v;
   if (!(energy > 0.0)) return {};
   const long lo = std::max(1L, long(std::floor(60.0 / max_bpm * rate)));
   const long hi = std::min(n / 2, long(std::ceil(std::min(4.0, 2.0 * 60.0 / min_bpm) * rate)));

@@ -111,19 +111,34 @@ PrimitiveFeatures sample(const ProcessedMotion& m, double start_s, double end_s,
   return f;
 }
 
+// A symmetric n x n table with no diagonal, stored as its upper triangle (n (n - 1) / 2 values:
+// a 60-minute dance's 2,000 primitives make 16 MB, not the 32 MB of the square).
+class PairTable {
+public:
+  explicit PairTable(int n) : n_(std::size_t(std::max(n, 0))), d_(n_ * (n_ ? n_ - 1 : 0) / 2) {}
+  double& at(int i, int j) {  // i != j
+    const std::size_t a = std::size_t(std::min(i, j)), b = std::size_t(std::max(i, j));
+    return d_[a * n_ - a * (a + 1) / 2 + (b - a - 1)];
+  }
+
+private:
+  std::size_t n_;
+  std::vector<double> d_;
+};
+
 // Average-linkage agglomerative clustering: merges the closest two clusters while their mean
 // pairwise distance is at most `threshold`. Returns a cluster index per item. Each cluster keeps
 // its nearest neighbour, so a merge rescans only the rows that pointed at the merged pair
 // (about n^2 work in all instead of n^3).
-std::vector<int> cluster(std::vector<double> d, int n, double threshold) {
-  // d: n x n, cluster to cluster (merged rows are overwritten)
+std::vector<int> cluster(PairTable d, int n, double threshold) {
+  // d: cluster to cluster (a merged cluster's distances are overwritten)
   std::vector<int> size(std::size_t(n), 1);
   std::vector<int> owner(static_cast<std::size_t>(n));
   std::vector<bool> active(std::size_t(n), true);
   std::vector<int> nearest(std::size_t(n), -1);
   std::vector<double> nearest_distance(std::size_t(n), kInfinity);
   for (int i = 0; i < n; ++i) owner[std::size_t(i)] = i;
-  const auto at = [&](int i, int j) -> double& { return d[std::size_t(i) * std::size_t(n) + j]; };
+  const auto at = [&](int i, int j) -> double& { return d.at(i, j); };
   const auto rescan = [&](int i) {
     nearest[std::size_t(i)] = -1;
     nearest_distance[std::size_t(i)] = kInfinity;
@@ -144,7 +159,7 @@ std::vector<int> cluster(std::vector<double> d, int n, double threshold) {
     for (int k = 0; k < n; ++k) {
       if (!active[std::size_t(k)] || k == bi || k == bj) continue;
       const double merged = (si * at(bi, k) + sj * at(bj, k)) / (si + sj);
-      at(bi, k) = at(k, bi) = merged;
+      at(bi, k) = merged;
     }
     active[std::size_t(bj)] = false;
     size[std::size_t(bi)] += size[std::size_t(bj)];
@@ -232,26 +247,22 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
   std::vector<PrimitiveFeatures> mirror;
   if (mirrors)
     for (int i = 0; i < n; ++i) mirror.push_back(mirrored_features(features[std::size_t(i)]));
-  // best[i][j]: the nearer of j as danced and j with left and right swapped; mirror[i][j]: the
-  // swapped one is nearer by mirror_ratio. Only these are kept (a 60-minute dance's 2,000
-  // primitives make each double matrix 32 MB; the two distances themselves are not stored).
-  std::vector<double> best(std::size_t(n) * n, 0.0);
-  std::vector<bool> mirrored(std::size_t(n) * n, false);
+  // The nearer of j as danced and j with left and right swapped, and whether the swapped one is
+  // nearer by mirror_ratio.
+  const auto compare = [&](int i, int j) {
+    const double plain =
+        primitive_distance(features[std::size_t(i)], features[std::size_t(j)], duration_ratio);
+    const double flipped = mirrors ? primitive_distance(features[std::size_t(i)],
+                                                        mirror[std::size_t(j)], duration_ratio)
+                                   : kInfinity;
+    return std::pair{std::min(plain, flipped), flipped < mirror_ratio * plain};
+  };
+  // Only the distances are kept for the clustering, which overwrites them as it merges; the few
+  // pairs inside each class are compared again below.
+  PairTable best(n);
   for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      const std::size_t ij = std::size_t(i) * n + j, ji = std::size_t(j) * n + i;
-      const double plain =
-          primitive_distance(features[std::size_t(i)], features[std::size_t(j)], duration_ratio);
-      const double flipped = mirrors ? primitive_distance(features[std::size_t(i)],
-                                                          mirror[std::size_t(j)], duration_ratio)
-                                     : kInfinity;
-      best[ij] = best[ji] = std::min(plain, flipped);
-      mirrored[ij] = mirrored[ji] = flipped < mirror_ratio * plain;
-    }
-  const auto best_at = [&](std::size_t ij) { return best[ij]; };
-  const std::vector<int> owner = cluster(best, n, threshold);
-  const auto is_mirror = [&](int i, int j) { return i != j && mirrored[std::size_t(i) * n + j]; };
-
+    for (int j = i + 1; j < n; ++j) best.at(i, j) = compare(i, j).first;
+  const std::vector<int> owner = cluster(std::move(best), n, threshold);
   // Classes in order of their first occurrence; the typical example is the medoid.
   std::vector<int> class_of_owner(std::size_t(n), -1);
   out.occurrences.resize(std::size_t(n));
@@ -269,22 +280,35 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
     o.features = features[std::size_t(i)];
   }
   for (PrimitiveClass& c : out.classes) {
+    const std::vector<int>& members = c.occurrences;
+    const std::size_t m = members.size();
+    // Distances and mirror bits inside the class (m x m).
+    std::vector<double> d(m * m, 0.0);
+    std::vector<bool> mirrored(m * m, false);
+    for (std::size_t a = 0; a < m; ++a)
+      for (std::size_t b = a + 1; b < m; ++b) {
+        const auto [distance, is_mirror] = compare(members[a], members[b]);
+        d[a * m + b] = d[b * m + a] = distance;
+        mirrored[a * m + b] = mirrored[b * m + a] = is_mirror;
+      }
     double lowest = kInfinity;
-    for (int i : c.occurrences) {
+    std::size_t typical = 0;
+    for (std::size_t a = 0; a < m; ++a) {
       double sum = 0.0;
-      for (int j : c.occurrences) sum += best_at(std::size_t(i) * n + j);
-      if (sum < lowest || c.typical < 0) lowest = sum, c.typical = i;
+      for (std::size_t b = 0; b < m; ++b) sum += d[a * m + b];
+      if (sum < lowest || a == 0) lowest = sum, typical = a;
     }
+    c.typical = members[typical];
     // Mirrored against the typical example, then turned so that the first occurrence is not.
-    const bool flip = is_mirror(c.occurrences.front(), c.typical);
+    const bool flip = mirrored[typical];  // the first occurrence (a = 0) against the typical
     double spread = 0.0;
-    for (int i : c.occurrences) {
-      PrimitiveOccurrence& o = out.occurrences[std::size_t(i)];
-      o.mirrored = is_mirror(i, c.typical) != flip;
-      o.distance_m = i == c.typical ? 0.0 : best_at(std::size_t(i) * n + c.typical);
-      if (i != c.typical && std::isfinite(o.distance_m)) spread += o.distance_m;
+    for (std::size_t a = 0; a < m; ++a) {
+      PrimitiveOccurrence& o = out.occurrences[std::size_t(members[a])];
+      o.mirrored = mirrored[a * m + typical] != flip;
+      o.distance_m = a == typical ? 0.0 : d[a * m + typical];
+      if (a != typical && std::isfinite(o.distance_m)) spread += o.distance_m;
     }
-    c.spread_m = c.occurrences.size() > 1 ? spread / double(c.occurrences.size() - 1) : 0.0;
+    c.spread_m = m > 1 ? spread / double(m - 1) : 0.0;
   }
   for (const PrimitiveOccurrence& o : out.occurrences) {
     if (!out.text.empty()) out.text += ' ';

@@ -45,16 +45,15 @@ void write_c3d_with_key_poses(const std::string& path, const MotionClip& clip,
 MotionClip cut_clip(const MotionClip& clip, int first_frame, int last_frame) {
   first_frame = std::clamp(first_frame, 0, std::max(0, clip.frame_count - 1));
   last_frame = std::clamp(last_frame, first_frame, std::max(0, clip.frame_count - 1));
-  MotionClip out = clip;
+  MotionClip out = clip.without_positions();  // not a copy of the whole capture per cut
   out.frame_count = clip.frame_count > 0 ? last_frame - first_frame + 1 : 0;
   out.start_time_s = 0.0;
   out.first_frame = clip.first_frame + first_frame;  // the source's own frame numbers
-  const std::size_t per_frame = std::size_t(clip.point_count()) * 3;
-  out.xyz.assign(clip.xyz.begin() + std::ptrdiff_t(first_frame * per_frame),
-                 clip.xyz.begin() + std::ptrdiff_t((first_frame + out.frame_count) * per_frame));
+  out.xyz.resize(std::size_t(out.frame_count) * std::size_t(clip.point_count()) * 3);
+  if (out.frame_count > 0 && clip.has_positions())
+    clip.read_frames(first_frame, out.frame_count, 0, clip.point_count(), out.xyz.data());
   // Events are counted from the clip's first frame; keep those inside the cut, re-timed.
   const double from = first_frame / clip.frame_rate, to = last_frame / clip.frame_rate;
-  out.events.clear();
   for (MotionEvent e : clip.events) {
     if (e.time_s < from - 1e-9 || e.time_s > to + 1e-9) continue;
     e.time_s -= from;

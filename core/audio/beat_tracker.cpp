@@ -8,21 +8,29 @@
 
 namespace kp {
 
-std::vector<float> detrended_novelty(const std::vector<float>& c, long half_window) {
+std::vector<float> minus_local_mean(const std::vector<float>& c, long half_window) {
   const long T = long(c.size());
   const long half = std::max(1L, half_window);
   std::vector<double> prefix(std::size_t(T) + 1, 0.0);
   for (long t = 0; t < T; ++t)
     prefix[std::size_t(t) + 1] = prefix[std::size_t(t)] + c[std::size_t(t)];
-  std::vector<float> n(c.size());
-  double sum2 = 0.0;
+  std::vector<float> d(c.size());
   for (long t = 0; t < T; ++t) {
     const long a = std::max(0L, t - half), b = std::min(T, t + half + 1);
     const double mean = (prefix[std::size_t(b)] - prefix[std::size_t(a)]) / double(b - a);
-    n[std::size_t(t)] = float(std::max(0.0, c[std::size_t(t)] - mean));
-    sum2 += double(n[std::size_t(t)]) * n[std::size_t(t)];
+    d[std::size_t(t)] = float(c[std::size_t(t)] - mean);
   }
-  const double rms = std::sqrt(sum2 / double(std::max(1L, T)));
+  return d;
+}
+
+std::vector<float> detrended_novelty(const std::vector<float>& c, long half_window) {
+  std::vector<float> n = minus_local_mean(c, half_window);
+  double sum2 = 0.0;
+  for (float& v : n) {
+    v = std::max(0.0f, v);
+    sum2 += double(v) * v;
+  }
+  const double rms = std::sqrt(sum2 / double(std::max<std::size_t>(1, n.size())));
   if (rms > 0.0)
     for (float& v : n) v = float(v / rms);
   return n;

@@ -6,6 +6,9 @@
 
 namespace kp {
 
+// `c` minus its mean over ±half_window values (at least 1), in time linear in the length.
+std::vector<float> minus_local_mean(const std::vector<float>& c, long half_window);
+
 // The curve a tempo and beat tracker reads: `c` minus its mean over ±half_window values (so that a
 // dense passage, or a long stillness, does not look like one long event), half-wave rectified, at
 // unit RMS.

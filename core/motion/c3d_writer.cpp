@@ -234,8 +234,8 @@ Bytes parameter_section(const MotionClip& clip, int data_start_block,
 
 void write_c3d(const std::string& path, const MotionClip& clip) {
   const std::size_t points = clip.point_names.size();
-  if (clip.xyz.size() != std::size_t(clip.frame_count) * points * 3 || points == 0 ||
-      points > 65535 || clip.frame_count <= 0 || !(clip.frame_rate > 0))
+  if (!clip.has_positions() || points == 0 || points > 65535 || clip.frame_count <= 0 ||
+      !(clip.frame_rate > 0))
     throw FileError(path, "", "cannot write a C3D file: the clip is empty or inconsistent");
   // The parameter section's size depends on DATA_START's value only through its digits, which are
   // fixed-size here: build once to measure, then with the real block number.
@@ -286,11 +286,18 @@ void write_c3d(const std::string& path, const MotionClip& clip) {
   std::memcpy(p + 4, params.data(), params.size());
   // Points: x, y, z in mm and the residual word; a gap is zeros with residual -1.
   unsigned char* d = out + std::size_t(data_start - 1) * 512;
-  const float* xyz = clip.xyz.data();
-  for (std::size_t i = 0; i < points * std::size_t(clip.frame_count); ++i, xyz += 3, d += 16) {
-    const bool valid = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
-    for (int a = 0; a < 3; ++a) c3d::put_f32(d + 4 * a, valid ? xyz[a] * 1000.0f : 0.0f);
-    c3d::put_f32(d + 12, valid ? 0.0f : -1.0f);  // residual 0: valid (all its bytes are 0)
+  // A packed clip is unpacked a block of frames at a time.
+  std::vector<float> chunk;
+  for (int f0 = 0; f0 < clip.frame_count; f0 += PackedPoints::kBlockFrames) {
+    const int n = std::min(PackedPoints::kBlockFrames, clip.frame_count - f0);
+    chunk.resize(std::size_t(n) * points * 3);
+    clip.read_frames(f0, n, 0, int(points), chunk.data());
+    const float* xyz = chunk.data();
+    for (std::size_t i = 0; i < points * std::size_t(n); ++i, xyz += 3, d += 16) {
+      const bool valid = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+      for (int a = 0; a < 3; ++a) c3d::put_f32(d + 4 * a, valid ? xyz[a] * 1000.0f : 0.0f);
+      c3d::put_f32(d + 12, valid ? 0.0f : -1.0f);  // residual 0: valid (all its bytes are 0)
+    }
   }
   write_text_atomically(path, file);
 }

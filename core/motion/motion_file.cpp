@@ -157,6 +157,7 @@ MotionClip load_motion(const std::string& path, const MotionLoadOptions& options
     guess_units(body.range[std::size_t(info.up_axis[0] - 'x')], info);
   }
   to_world_axes(clip.xyz, info.up_axis[0], info.units_to_metres);
+  clip.pack();  // complete: half the memory from here on (motion/packed_points.h)
   if (info_out) *info_out = std::move(info);
   return clip;
 }

@@ -54,18 +54,13 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
   ProcessedMotion out;
   const int frames = clip.frame_count;
   const int points = clip.point_count();
-  if (clip.xyz.size() != std::size_t(frames) * std::size_t(points) * 3 || !(clip.frame_rate > 0))
+  if (!clip.has_positions() || !(clip.frame_rate > 0))
     throw std::invalid_argument("process_motion: the clip's size or frame rate is inconsistent");
   for (const std::vector<int>& ids : body.points)
     for (int id : ids)
       if (id < 0 || id >= points)
         throw std::invalid_argument("process_motion: the body model names a point the clip lacks");
-  out.clip.source_path = clip.source_path;
-  out.clip.frame_rate = clip.frame_rate;
-  out.clip.start_time_s = clip.start_time_s;
-  out.clip.frame_count = frames;
-  out.clip.point_names = clip.point_names;
-  out.clip.parent = clip.parent;
+  out.clip = clip.without_positions();
   out.clip.events = clip.events;
   out.long_gaps.resize(std::size_t(points));
   const int max_gap = std::max(0, int(std::floor(params.max_gap_fill_s * clip.frame_rate + 1e-9)));
@@ -92,11 +87,19 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
   for (int g0 = 0; g0 < points; g0 += kGroup) {
     const int n = std::min(points, g0 + kGroup) - g0;
     group.resize(std::size_t(n) * std::size_t(frames) * 3);
-    for (int f = 0; f < frames; ++f) {
-      const float* row = clip.xyz.data() + (std::size_t(f) * std::size_t(points) + g0) * 3;
-      for (int k = 0; k < n; ++k) {
-        float* to = group.data() + (std::size_t(k) * std::size_t(frames) + std::size_t(f)) * 3;
-        to[0] = row[3 * k], to[1] = row[3 * k + 1], to[2] = row[3 * k + 2];
+    // The clip (packed or not) a block of frames at a time, turned point-major.
+    constexpr int kFramesAtOnce = PackedPoints::kBlockFrames;
+    std::vector<float> rows(std::size_t(kFramesAtOnce) * std::size_t(n) * 3);
+    for (int f0 = 0; f0 < frames; f0 += kFramesAtOnce) {
+      const int m = std::min(kFramesAtOnce, frames - f0);
+      clip.read_frames(f0, m, g0, n, rows.data());
+      for (int i = 0; i < m; ++i) {
+        const float* row = rows.data() + std::size_t(i) * std::size_t(n) * 3;
+        for (int k = 0; k < n; ++k) {
+          float* to =
+              group.data() + (std::size_t(k) * std::size_t(frames) + std::size_t(f0 + i)) * 3;
+          to[0] = row[3 * k], to[1] = row[3 * k + 1], to[2] = row[3 * k + 2];
+        }
       }
     }
     // Points are independent: each worker fills and filters its own range of them.
@@ -131,7 +134,7 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
           sum[std::size_t(f)] += Eigen::Vector3f(q[0], q[1], q[2]);
       }
   }
-  group = {};
+  group = std::vector<float>();  // (assigning {} would keep the capacity)
   for (const GapCounts& c : counts)
     out.filled_gap_count += c.filled, out.long_gap_count += c.left_open;
   for (int l = 0; l < kLandmarkCount; ++l) {

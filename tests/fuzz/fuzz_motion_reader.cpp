@@ -16,9 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   return kp::fuzz::expect_file_error_only([&] {
     const kp::MotionClip clip = kp::load_motion(path);
     kp::fuzz::require(clip.frame_count > 0, "a clip read without error has frames");
-    kp::fuzz::require(
-        clip.xyz.size() == std::size_t(clip.frame_count) * clip.point_names.size() * 3,
-        "xyz holds frame_count x points x 3 values");
+    kp::fuzz::require(clip.has_positions(), "every frame has its points' positions");
     kp::fuzz::require(std::isfinite(clip.frame_rate) && clip.frame_rate > 0,
                       "a clip read without error has a positive frame rate");
   });

@@ -58,8 +58,7 @@ void sample_pose(const MotionClip& clip, const SkeletonFigure& figure, double ti
                  std::vector<Eigen::Vector3f>& out) {
   out.resize(std::size_t(figure.figurePointCount()));
   const int n = std::min(clip.point_count(), figure.point_count);
-  if (clip.frame_count <= 0 ||
-      std::size_t(clip.frame_count) * clip.point_names.size() * 3 > clip.xyz.size()) {
+  if (clip.frame_count <= 0 || !clip.has_positions()) {
     std::fill(out.begin(), out.end(), kMissing);
     return;
   }
@@ -127,8 +126,7 @@ std::optional<Eigen::Vector3f> pose_facing(const std::vector<Eigen::Vector3f>& p
 Bounds clip_bounds(const MotionClip& clip) {
   Bounds bounds;
   const int n = clip.point_count();
-  if (clip.frame_count <= 0 || n == 0 || std::size_t(clip.frame_count) * n * 3 > clip.xyz.size())
-    return bounds;
+  if (clip.frame_count <= 0 || n == 0 || !clip.has_positions()) return bounds;
   const int step = std::max(1, clip.frame_count / 300);
   std::array<std::vector<float>, 3> axes;
   for (int f = 0; f < clip.frame_count; f += step)

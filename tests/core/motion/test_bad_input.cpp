@@ -29,7 +29,7 @@ std::string outcome(const std::string& path, const std::string& skeleton_path = 
   try {
     const MotionClip clip = load_motion(path);
     EXPECT_GT(clip.frame_count, 0);
-    EXPECT_EQ(clip.xyz.size(), std::size_t(clip.frame_count) * clip.point_names.size() * 3);
+    EXPECT_TRUE(clip.has_positions());
     return "ok";
   } catch (const FileError& e) {
     EXPECT_TRUE(e.file() == path || e.file() == skeleton_path) << e.what();

@@ -37,14 +37,17 @@ TEST(C3dReader, SixFormatVariantsDecodeToTheSamePoints) {
     EXPECT_EQ(clip.point_names, reference.point_names);
     int valid = 0;
     double worst = 0;
-    for (std::size_t i = 0; i < clip.xyz.size(); ++i) {
-      ASSERT_EQ(std::isnan(clip.xyz[i]), std::isnan(reference.xyz[i])) << "value " << i;
-      if (std::isnan(clip.xyz[i])) continue;
-      ++valid;
-      worst = std::max(worst, double(std::fabs(clip.xyz[i] - reference.xyz[i])));
-    }
-    EXPECT_GT(valid, int(clip.xyz.size() / 2));
-    // Integer files round to POINT:SCALE (1/12 mm here); float files are exact copies.
+    for (int f = 0; f < clip.frame_count; ++f)
+      for (int p = 0; p < clip.point_count(); ++p) {
+        ASSERT_EQ(clip.valid(f, p), reference.valid(f, p)) << "frame " << f << " point " << p;
+        if (!clip.valid(f, p)) continue;
+        ++valid;
+        worst = std::max(
+            worst, double((clip.position(f, p) - reference.position(f, p)).cwiseAbs().maxCoeff()));
+      }
+    EXPECT_GT(valid, clip.frame_count * clip.point_count() / 2);
+    // Integer files round to POINT:SCALE (1/12 mm here); float files are exact copies; both are
+    // packed within 1/40 mm (motion/packed_points.h).
     EXPECT_LT(worst, 0.0002) << "metres";
   }
 }

@@ -17,6 +17,10 @@
 namespace kp {
 namespace {
 
+// How far a position read back may be from the one written: float32 millimetres, and the packing
+// of a loaded clip (motion/packed_points.h).
+constexpr float kLoaded = PackedPoints::kMaxStepM / 2 + 1e-6f;
+
 MotionClip synthetic(int frames, int points) {
   MotionClip clip;
   clip.frame_rate = 120;
@@ -44,10 +48,13 @@ TEST(C3dWriter, RoundTripKeepsPointsGapsLabelsAndEvents) {
   EXPECT_DOUBLE_EQ(back.frame_rate, 120.0);
   EXPECT_FALSE(back.valid(5, 7));
   EXPECT_TRUE(back.valid(5, 8));
-  for (std::size_t i = 0; i < clip.xyz.size(); ++i) {
-    if (i / 3 == 5 * 300 + 7) continue;  // the gap: the whole point is invalid there
-    ASSERT_NEAR(back.xyz[i], clip.xyz[i], 1e-6) << i;
-  }
+  // Within float32 millimetres and the packing of a loaded clip (motion/packed_points.h).
+  for (int f = 0; f < clip.frame_count; ++f)
+    for (int p = 0; p < clip.point_count(); ++p) {
+      if (f == 5 && p == 7) continue;  // the gap: the whole point is invalid there
+      ASSERT_LE((back.position(f, p) - clip.position(f, p)).cwiseAbs().maxCoeff(), kLoaded)
+          << f << " " << p;
+    }
   ASSERT_EQ(back.events.size(), 2u);
   EXPECT_EQ(back.events[1].label, "keypose");
   EXPECT_EQ(back.events[1].context, "General");
@@ -62,7 +69,7 @@ TEST(C3dWriter, MoreThan65535FramesUseTrialFields) {
   write_c3d(path, clip);
   const MotionClip back = load_motion(path);
   EXPECT_EQ(back.frame_count, 70000);
-  EXPECT_NEAR(back.position(69999, 1).x(), clip.position(69999, 1).x(), 1e-6);
+  EXPECT_NEAR(back.position(69999, 1).x(), clip.position(69999, 1).x(), kLoaded);
   std::remove(path.c_str());
 }
 
@@ -104,14 +111,17 @@ TEST(C3dWriter, RealCaptureSurvivesAWriteReadCycle) {
   const std::string path = test::temp_path("cmu.c3d");
   write_c3d(path, clip);
   const MotionClip back = load_motion(path);
-  ASSERT_EQ(back.xyz.size(), clip.xyz.size());
+  ASSERT_EQ(back.frame_count, clip.frame_count);
   EXPECT_EQ(back.point_names, clip.point_names);
-  for (std::size_t i = 0; i < clip.xyz.size(); ++i) {
-    ASSERT_EQ(std::isnan(back.xyz[i]), std::isnan(clip.xyz[i]));
-    if (!std::isnan(clip.xyz[i])) {
-      ASSERT_NEAR(back.xyz[i], clip.xyz[i], 1e-6);
+  int valid = 0;
+  for (int f = 0; f < clip.frame_count; ++f)
+    for (int p = 0; p < clip.point_count(); ++p) {
+      ASSERT_EQ(back.valid(f, p), clip.valid(f, p));
+      if (!clip.valid(f, p)) continue;
+      ++valid;
+      ASSERT_LE((back.position(f, p) - clip.position(f, p)).cwiseAbs().maxCoeff(), kLoaded);
     }
-  }
+  EXPECT_GT(valid, clip.frame_count * clip.point_count() / 2);
   std::remove(path.c_str());
 }
 

@@ -96,6 +96,7 @@ private slots:
   void gapsAreListed() {
     auto clip = dance();
     // Marker 5 is in a gap from 1.5 s to 2.5 s.
+    clip->unpack();
     const int f0 = int(1.5 * clip->frame_rate), f1 = int(2.5 * clip->frame_rate);
     for (int f = f0; f <= f1; ++f)
       for (int a = 0; a < 3; ++a)
