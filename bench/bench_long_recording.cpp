@@ -37,14 +37,14 @@ void write_long(const kp::synth::Performance& ten, const kp::MotionClip& clip, i
   for (int c = 0; c < copies; ++c)
     for (float v : mono) stereo.push_back(v), stereo.push_back(0.5f * v);
   kp::synth::write_stereo_wav((dir / "music.wav").string(), stereo, ten.music.sample_rate);
-  stereo = {};
-  kp::MotionClip long_clip = clip;
-  long_clip.events.clear();
+  stereo = std::vector<float>();
+  kp::MotionClip ten_minutes = clip;  // read from a file: packed
+  ten_minutes.unpack();
+  kp::MotionClip long_clip = clip.without_positions();
   long_clip.frame_count = clip.frame_count * copies;
-  long_clip.xyz.clear();
-  long_clip.xyz.reserve(clip.xyz.size() * std::size_t(copies));
+  long_clip.xyz.reserve(ten_minutes.xyz.size() * std::size_t(copies));
   for (int c = 0; c < copies; ++c)
-    long_clip.xyz.insert(long_clip.xyz.end(), clip.xyz.begin(), clip.xyz.end());
+    long_clip.xyz.insert(long_clip.xyz.end(), ten_minutes.xyz.begin(), ten_minutes.xyz.end());
   kp::write_c3d((dir / "motion.c3d").string(), long_clip);
 }
 

@@ -57,7 +57,9 @@ private slots:
     s.power[std::size_t(click) * s.bins + 10] = 1.0f;  // one loud cell
     const SpectrogramPyramid p = SpectrogramPyramid::build(s);
     QCOMPARE(p.frames(), s.frames);
-    QVERIFY(p.memory_bytes() < 2 * std::size_t(s.frames) * s.bins + 1);
+    // The full level and the pooled ones (a quarter of the one below each): 4/3 of the full one.
+    QVERIFY(p.memory_bytes() < std::size_t(s.frames) * s.bins * 4 / 3 + 64 * s.bins);
+    QVERIFY(p.memory_bytes() > std::size_t(s.frames) * s.bins * 13 / 10);
     const auto rows = p.rows(16, false);
     const double click_t = s.frame_time(click);
     std::vector<std::uint8_t> out;

@@ -8,6 +8,10 @@ namespace kp::ui {
 namespace {
 // Coarser levels stop once a whole piece fits in a few thousand columns.
 constexpr int kCoarsestFrames = 2048;
+// Each level pools this many frames of the one below: the levels above the full one then hold a
+// third of it (a factor of 2 would double it: an hour's full level is 43 MB), and a column reads
+// at most 4 cells of its level.
+constexpr int kLevelFactor = 4;
 
 bool cancelled(const std::atomic<bool>* cancel) {
   return cancel && cancel->load(std::memory_order_relaxed);
@@ -66,13 +70,15 @@ SpectrogramPyramid SpectrogramPyramid::Builder::finish(const std::atomic<bool>* 
     if (cancelled(cancel)) return {};
     const Level& fine = p.levels_.back();
     Level coarse;
-    coarse.frames = (fine.frames + 1) / 2;
+    coarse.frames = (fine.frames + kLevelFactor - 1) / kLevelFactor;
     coarse.cells.resize(std::size_t(coarse.frames) * p.bins_);
     for (int f = 0; f < coarse.frames; ++f) {
-      const std::uint8_t* a = &fine.cells[std::size_t(2 * f) * p.bins_];
-      const std::uint8_t* b = 2 * f + 1 < fine.frames ? a + p.bins_ : a;
       std::uint8_t* out = &coarse.cells[std::size_t(f) * p.bins_];
-      for (int k = 0; k < p.bins_; ++k) out[k] = std::max(a[k], b[k]);
+      const int last = std::min(fine.frames, (f + 1) * kLevelFactor);
+      for (int g = f * kLevelFactor; g < last; ++g) {
+        const std::uint8_t* a = &fine.cells[std::size_t(g) * p.bins_];
+        for (int k = 0; k < p.bins_; ++k) out[k] = std::max(out[k], a[k]);
+      }
     }
     p.levels_.push_back(std::move(coarse));
   }
@@ -126,9 +132,10 @@ void SpectrogramPyramid::sample(double t0, double t1, int columns, const std::ve
 
   const double frames_per_column = (t1 - t0) * frame_rate_ / columns;
   int level = 0;
-  while (level + 1 < int(levels_.size()) && double(1 << (level + 1)) <= frames_per_column) ++level;
+  double per_cell = 1.0;  // level-0 frames per cell of the level
+  while (level + 1 < int(levels_.size()) && per_cell * kLevelFactor <= frames_per_column)
+    ++level, per_cell *= kLevelFactor;
   const Level& L = levels_[level];
-  const double per_cell = double(1 << level);
 
   for (int c = 0; c < columns; ++c) {
     // u: position in level-0 frames, frame i spanning [i, i + 1).
