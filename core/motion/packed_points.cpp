@@ -22,42 +22,53 @@ PackedPoints::PackedPoints(const std::vector<float>& xyz, int frames, int points
     frames_ = 0;
     return;
   }
-  const int blocks = (frames_ + kBlockFrames - 1) / kBlockFrames;
-  codings_.resize(std::size_t(blocks) * std::size_t(points_) * 3);
-  codes_.resize(codings_.size() * kBlockFrames);
   const std::size_t stride = std::size_t(points_) * 3;
+  const int blocks = (frames_ + kBlockFrames - 1) / kBlockFrames;
+  codings_.resize(std::size_t(blocks) * stride);
+  codes_.resize(xyz.size());
+  // A block at a time, frame by frame, all coordinates of a frame in one loop (contiguous: the
+  // compiler vectorises it).
+  std::vector<float> lo(stride), hi(stride), inverse(stride);
   for (int b = 0; b < blocks; ++b) {
     const int f0 = b * kBlockFrames, n = std::min(kBlockFrames, frames_ - f0);
+    const float* block = xyz.data() + std::size_t(f0) * stride;
+    std::fill(lo.begin(), lo.end(), std::numeric_limits<float>::infinity());
+    std::fill(hi.begin(), hi.end(), -std::numeric_limits<float>::infinity());
+    // min and max pass over NaN (every comparison with it is false).
+    for (int i = 0; i < n; ++i) {
+      const float* row = block + std::size_t(i) * stride;
+      for (std::size_t c = 0; c < stride; ++c) {
+        lo[c] = row[c] < lo[c] ? row[c] : lo[c];
+        hi[c] = hi[c] < row[c] ? row[c] : hi[c];
+      }
+    }
+    Coding* coding = codings_.data() + std::size_t(b) * stride;
     for (std::size_t c = 0; c < stride; ++c) {
-      const float* v = xyz.data() + std::size_t(f0) * stride + c;
-      float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-      bool finite = true;
-      for (int i = 0; i < n; ++i) {
-        const float x = v[std::size_t(i) * stride];
-        if (std::isnan(x)) continue;
-        finite = finite && std::isfinite(x);
-        lo = std::min(lo, x), hi = std::max(hi, x);
-      }
-      Coding& k = codings_[std::size_t(b) * stride + c];
-      uint16_t* code = codes_.data() + (std::size_t(b) * stride + c) * kBlockFrames;
-      const float step = finite && lo <= hi ? (hi - lo) / kLevels : 0.0f;
-      if (!finite || !(step <= kMaxStepM)) {  // infinities, or a range too wide: floats
-        if (raw_.size() > std::numeric_limits<uint32_t>::max() - kBlockFrames)
-          throw std::length_error("PackedPoints: too many coordinates kept as floats");
-        k.step = std::numeric_limits<float>::quiet_NaN();
-        k.raw_at = uint32_t(raw_.size());
-        for (int i = 0; i < n; ++i) raw_.push_back(v[std::size_t(i) * stride]);
-        raw_.resize(raw_.size() + std::size_t(kBlockFrames - n));
-        continue;
-      }
-      k.base = lo <= hi ? lo : 0.0f;
+      Coding& k = coding[c];
+      const bool all_gaps = lo[c] > hi[c];
+      const bool finite = std::isfinite(lo[c]) && std::isfinite(hi[c]);
+      const float step = finite ? (hi[c] - lo[c]) / kLevels : 0.0f;
+      inverse[c] = step > 0.0f ? 1.0f / step : 0.0f;
+      k.base = finite ? lo[c] : 0.0f;
       k.step = step;
-      const float inverse = step > 0.0f ? 1.0f / step : 0.0f;
-      for (int i = 0; i < n; ++i) {
-        const float x = v[std::size_t(i) * stride];
-        code[i] = std::isnan(x)
-                      ? kGap
-                      : uint16_t(std::min(kLevels, std::nearbyint((x - k.base) * inverse)));
+      if (all_gaps || (finite && step <= kMaxStepM)) continue;
+      // Infinities, or a range too wide: this coordinate's block is kept as floats.
+      if (raw_.size() > std::numeric_limits<uint32_t>::max() - kBlockFrames)
+        throw std::length_error("PackedPoints: too many coordinates kept as floats");
+      k.step = std::numeric_limits<float>::quiet_NaN();
+      k.raw_at = uint32_t(raw_.size());
+      for (int i = 0; i < n; ++i) raw_.push_back(block[std::size_t(i) * stride + c]);
+      k.base = 0.0f, inverse[c] = 0.0f;  // its codes are not read
+    }
+    for (int i = 0; i < n; ++i) {
+      const float* row = block + std::size_t(i) * stride;
+      uint16_t* code = codes_.data() + (std::size_t(f0) + std::size_t(i)) * stride;
+      for (std::size_t c = 0; c < stride; ++c) {
+        // (x - base) / step is in [0, 65534] for a value (+ 0.5 and truncation round it), NaN
+        // for a gap.
+        const float q =
+            std::min(kLevels, std::max(0.0f, (row[c] - coding[c].base) * inverse[c]) + 0.5f);
+        code[c] = row[c] == row[c] ? uint16_t(q) : kGap;
       }
     }
   }
@@ -70,11 +81,10 @@ std::size_t PackedPoints::bytes() const {
 }
 
 float PackedPoints::value(int frame, int point, int axis) const {
-  const int b = frame / kBlockFrames, i = frame % kBlockFrames;
-  const std::size_t s = slot(b, point, axis);
-  const Coding& k = codings_[s];
-  if (std::isnan(k.step)) return raw_[k.raw_at + std::size_t(i)];
-  const uint16_t code = codes_[s * kBlockFrames + std::size_t(i)];
+  const std::size_t c = std::size_t(point) * 3 + std::size_t(axis);
+  const Coding& k = codings_[std::size_t(frame / kBlockFrames) * std::size_t(points_) * 3 + c];
+  if (std::isnan(k.step)) return raw_[k.raw_at + std::size_t(frame % kBlockFrames)];
+  const uint16_t code = codes_[std::size_t(frame) * std::size_t(points_) * 3 + c];
   return code == kGap ? std::numeric_limits<float>::quiet_NaN() : k.base + k.step * float(code);
 }
 
@@ -83,26 +93,28 @@ void PackedPoints::read(int first_frame, int frames, int first_point, int points
   if (first_frame < 0 || frames < 0 || first_frame + frames > frames_ || first_point < 0 ||
       points < 0 || first_point + points > points_)
     throw std::out_of_range("PackedPoints::read: frames or points outside the clip");
-  const std::size_t row = std::size_t(points) * 3;
-  for (int f = first_frame; f < first_frame + frames;) {
-    const int b = f / kBlockFrames, i0 = f % kBlockFrames;
-    const int n = std::min(kBlockFrames - i0, first_frame + frames - f);
-    float* to = out + std::size_t(f - first_frame) * row;
-    for (int p = 0; p < points; ++p)
-      for (int a = 0; a < 3; ++a) {
-        const std::size_t s = slot(b, first_point + p, a);
-        const Coding& k = codings_[s];
-        float* o = to + std::size_t(p) * 3 + std::size_t(a);
-        if (std::isnan(k.step)) {
-          const float* r = raw_.data() + k.raw_at + std::size_t(i0);
-          for (int i = 0; i < n; ++i) o[std::size_t(i) * row] = r[i];
-          continue;
-        }
-        const uint16_t* c = codes_.data() + s * kBlockFrames + std::size_t(i0);
-        for (int i = 0; i < n; ++i)
-          o[std::size_t(i) * row] = c[i] == kGap ? std::numeric_limits<float>::quiet_NaN()
-                                                 : k.base + k.step * float(c[i]);
+  const std::size_t stride = std::size_t(points_) * 3, width = std::size_t(points) * 3;
+  const std::size_t c0 = std::size_t(first_point) * 3;
+  const int end = first_frame + frames;
+  for (int f = first_frame; f < end;) {  // a block at a time: one coding per coordinate
+    const int b = f / kBlockFrames, n = std::min(end, (b + 1) * kBlockFrames) - f;
+    const Coding* coding = codings_.data() + std::size_t(b) * stride + c0;
+    float* to = out + std::size_t(f - first_frame) * width;
+    for (std::size_t c = 0; c < width; ++c) {
+      const Coding& k = coding[c];
+      float* o = to + c;
+      if (std::isnan(k.step)) {
+        const float* r = raw_.data() + k.raw_at + std::size_t(f - b * kBlockFrames);
+        for (int i = 0; i < n; ++i) o[std::size_t(i) * width] = r[i];
+        continue;
       }
+      const uint16_t* q = codes_.data() + std::size_t(f) * stride + c0 + c;
+      for (int i = 0; i < n; ++i) {
+        const uint16_t code = q[std::size_t(i) * stride];
+        o[std::size_t(i) * width] =
+            code == kGap ? std::numeric_limits<float>::quiet_NaN() : k.base + k.step * float(code);
+      }
+    }
     f += n;
   }
 }

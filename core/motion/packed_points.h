@@ -40,21 +40,18 @@ public:
 
 private:
   // How one coordinate of one point is kept in one block: value = base + step * code, or, when
-  // step is NaN, as floats at raw_[raw_at ...].
+  // step is NaN, as floats at raw_[raw_at + frame in the block].
   struct Coding {
     float base = 0.0f;
     float step = 0.0f;
     uint32_t raw_at = 0;
   };
-  std::size_t slot(int block, int point, int axis) const {
-    return (std::size_t(block) * std::size_t(points_) + std::size_t(point)) * 3 + std::size_t(axis);
-  }
 
   int frames_ = 0;
   int points_ = 0;
   std::vector<Coding> codings_;  // per block, point and axis
-  std::vector<uint16_t> codes_;  // kBlockFrames per coding, in frame order
-  std::vector<float> raw_;       // kBlockFrames per coding kept as floats
+  std::vector<uint16_t> codes_;  // per frame, point and axis, as xyz was (unused where raw)
+  std::vector<float> raw_;       // the frames of a block of each coding kept as floats
 };
 
 }  // namespace kp
