@@ -1,8 +1,8 @@
 #pragma once
 // The spectrogram as the timeline draws it: power in dB quantised to one byte, at full time
 // resolution (level 0) and pooled 4, 16, 64... frames at a time (max-pooled, so a short loud onset
-// never vanishes when zoomed out). A redraw reads only the level whose frames are about one per
-// pixel, so a 10-minute piece costs the same to draw as a 10-second one (level of detail).
+// never vanishes when zoomed out). A redraw reads only the coarsest level with at least one cell
+// per pixel (at most 4), so a 10-minute piece costs the same to draw as a 10-second one.
 #include <atomic>
 #include <cstdint>
 #include <memory>
