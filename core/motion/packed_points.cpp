@@ -25,7 +25,7 @@ PackedPoints::PackedPoints(const std::vector<float>& xyz, int frames, int points
   const std::size_t stride = std::size_t(points_) * 3;
   const int blocks = (frames_ + kBlockFrames - 1) / kBlockFrames;
   codings_.resize(std::size_t(blocks) * stride);
-  codes_.resize(xyz.size());
+  codes_.resize(codings_.size() * kBlockFrames);
   // A block at a time, frame by frame, all coordinates of a frame in one loop (contiguous: the
   // compiler vectorises it).
   std::vector<float> lo(stride), hi(stride), inverse(stride);
@@ -60,15 +60,17 @@ PackedPoints::PackedPoints(const std::vector<float>& xyz, int frames, int points
       for (int i = 0; i < n; ++i) raw_.push_back(block[std::size_t(i) * stride + c]);
       k.base = 0.0f, inverse[c] = 0.0f;  // its codes are not read
     }
+    // Written coordinate-major within the block (its codes, 15 KB for 39 markers, stay in the
+    // cache), so that a reader of a few points touches only their codes.
+    uint16_t* code = codes_.data() + std::size_t(b) * stride * kBlockFrames;
     for (int i = 0; i < n; ++i) {
       const float* row = block + std::size_t(i) * stride;
-      uint16_t* code = codes_.data() + (std::size_t(f0) + std::size_t(i)) * stride;
       for (std::size_t c = 0; c < stride; ++c) {
         // (x - base) / step is in [0, 65534] for a value (+ 0.5 and truncation round it), NaN
         // for a gap.
         const float q =
             std::min(kLevels, std::max(0.0f, (row[c] - coding[c].base) * inverse[c]) + 0.5f);
-        code[c] = row[c] == row[c] ? uint16_t(q) : kGap;
+        code[c * kBlockFrames + std::size_t(i)] = row[c] == row[c] ? uint16_t(q) : kGap;
       }
     }
   }
@@ -84,7 +86,9 @@ float PackedPoints::value(int frame, int point, int axis) const {
   const std::size_t c = std::size_t(point) * 3 + std::size_t(axis);
   const Coding& k = codings_[std::size_t(frame / kBlockFrames) * std::size_t(points_) * 3 + c];
   if (std::isnan(k.step)) return raw_[k.raw_at + std::size_t(frame % kBlockFrames)];
-  const uint16_t code = codes_[std::size_t(frame) * std::size_t(points_) * 3 + c];
+  const uint16_t code =
+      codes_[(std::size_t(frame / kBlockFrames) * std::size_t(points_) * 3 + c) * kBlockFrames +
+             std::size_t(frame % kBlockFrames)];
   return code == kGap ? std::numeric_limits<float>::quiet_NaN() : k.base + k.step * float(code);
 }
 
@@ -108,9 +112,10 @@ void PackedPoints::read(int first_frame, int frames, int first_point, int points
         for (int i = 0; i < n; ++i) o[std::size_t(i) * width] = r[i];
         continue;
       }
-      const uint16_t* q = codes_.data() + std::size_t(f) * stride + c0 + c;
+      const uint16_t* q = codes_.data() + (std::size_t(b) * stride + c0 + c) * kBlockFrames +
+                          std::size_t(f - b * kBlockFrames);
       for (int i = 0; i < n; ++i) {
-        const uint16_t code = q[std::size_t(i) * stride];
+        const uint16_t code = q[i];
         o[std::size_t(i) * width] =
             code == kGap ? std::numeric_limits<float>::quiet_NaN() : k.base + k.step * float(code);
       }

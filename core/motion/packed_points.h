@@ -50,7 +50,7 @@ private:
   int frames_ = 0;
   int points_ = 0;
   std::vector<Coding> codings_;  // per block, point and axis
-  std::vector<uint16_t> codes_;  // per frame, point and axis, as xyz was (unused where raw)
+  std::vector<uint16_t> codes_;  // kBlockFrames per coding, in frame order (unused where raw)
   std::vector<float> raw_;       // the frames of a block of each coding kept as floats
 };
 
