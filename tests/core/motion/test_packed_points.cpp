@@ -5,15 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
+#include <cstdio>
 #include <random>
-
-#include <unistd.h>
 
 #include "annotation/motion_export.h"
 #include "motion/c3d_writer.h"
 #include "motion/motion_file.h"
 #include "motion/packed_points.h"
+#include "motion_test_data.h"
 #include "synth/performance_synth.h"
 
 namespace kp {
@@ -129,10 +128,7 @@ TEST(PackedPoints, ALoadedClipIsPackedAndReadsAsTheFileWrote) {
   settings.duration_s = 4.0;
   settings.gaps = 3;
   const synth::Performance perf = synth::synthesize_performance(settings);
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("kp_packed_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "m.c3d").string();
+  const std::string path = test::temp_path("packed.c3d");
   write_c3d(path, perf.markers);
   const MotionClip loaded = load_motion(path);
   ASSERT_TRUE(loaded.xyz.empty());
@@ -154,7 +150,7 @@ TEST(PackedPoints, ALoadedClipIsPackedAndReadsAsTheFileWrote) {
         EXPECT_EQ(cut.position(f, p), loaded.position(100 + f, p));
       }
 
-  const std::string again = (dir / "again.c3d").string();
+  const std::string again = test::temp_path("packed_again.c3d");
   write_c3d(again, loaded);
   const MotionClip reread = load_motion(again);
   ASSERT_EQ(reread.frame_count, loaded.frame_count);
@@ -164,7 +160,8 @@ TEST(PackedPoints, ALoadedClipIsPackedAndReadsAsTheFileWrote) {
         EXPECT_LE((reread.position(f, p) - loaded.position(f, p)).cwiseAbs().maxCoeff(),
                   PackedPoints::kMaxStepM);
       }
-  std::filesystem::remove_all(dir);
+  std::remove(path.c_str());
+  std::remove(again.c_str());
 }
 
 }  // namespace
