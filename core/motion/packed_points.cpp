@@ -22,10 +22,14 @@ PackedPoints::PackedPoints(const std::vector<float>& xyz, int frames, int points
     frames_ = 0;
     return;
   }
+  auto store = std::make_shared<Store>();
+  std::vector<Coding>& codings = store->codings;
+  std::vector<uint16_t>& codes = store->codes;
+  std::vector<float>& raw = store->raw;
   const std::size_t stride = std::size_t(points_) * 3;
   const int blocks = (frames_ + kBlockFrames - 1) / kBlockFrames;
-  codings_.resize(std::size_t(blocks) * stride);
-  codes_.resize(codings_.size() * kBlockFrames);
+  codings.resize(std::size_t(blocks) * stride);
+  codes.resize(codings.size() * kBlockFrames);
   // A block at a time, frame by frame, all coordinates of a frame in one loop (contiguous: the
   // compiler vectorises it).
   std::vector<float> lo(stride), hi(stride), inverse(stride);
@@ -42,7 +46,7 @@ PackedPoints::PackedPoints(const std::vector<float>& xyz, int frames, int points
         hi[c] = hi[c] < row[c] ? row[c] : hi[c];
       }
     }
-    Coding* coding = codings_.data() + std::size_t(b) * stride;
+    Coding* coding = codings.data() + std::size_t(b) * stride;
     for (std::size_t c = 0; c < stride; ++c) {
       Coding& k = coding[c];
       const bool all_gaps = lo[c] > hi[c];
@@ -53,16 +57,16 @@ PackedPoints::PackedPoints(const std::vector<float>& xyz, int frames, int points
       k.step = step;
       if (all_gaps || (finite && step <= kMaxStepM)) continue;
       // Infinities, or a range too wide: this coordinate's block is kept as floats.
-      if (raw_.size() > std::numeric_limits<uint32_t>::max() - kBlockFrames)
+      if (raw.size() > std::numeric_limits<uint32_t>::max() - kBlockFrames)
         throw std::length_error("PackedPoints: too many coordinates kept as floats");
       k.step = std::numeric_limits<float>::quiet_NaN();
-      k.raw_at = uint32_t(raw_.size());
-      for (int i = 0; i < n; ++i) raw_.push_back(block[std::size_t(i) * stride + c]);
+      k.raw_at = uint32_t(raw.size());
+      for (int i = 0; i < n; ++i) raw.push_back(block[std::size_t(i) * stride + c]);
       k.base = 0.0f, inverse[c] = 0.0f;  // its codes are not read
     }
     // Written coordinate-major within the block (its codes, 15 KB for 39 markers, stay in the
     // cache), so that a reader of a few points touches only their codes.
-    uint16_t* code = codes_.data() + std::size_t(b) * stride * kBlockFrames;
+    uint16_t* code = codes.data() + std::size_t(b) * stride * kBlockFrames;
     for (int i = 0; i < n; ++i) {
       const float* row = block + std::size_t(i) * stride;
       for (std::size_t c = 0; c < stride; ++c) {
@@ -74,21 +78,24 @@ PackedPoints::PackedPoints(const std::vector<float>& xyz, int frames, int points
       }
     }
   }
-  raw_.shrink_to_fit();
+  raw.shrink_to_fit();
+  store_ = std::move(store);
 }
 
 std::size_t PackedPoints::bytes() const {
-  return codings_.size() * sizeof(Coding) + codes_.size() * sizeof(uint16_t) +
-         raw_.size() * sizeof(float);
+  if (!store_) return 0;
+  return store_->codings.size() * sizeof(Coding) + store_->codes.size() * sizeof(uint16_t) +
+         store_->raw.size() * sizeof(float);
 }
 
 float PackedPoints::value(int frame, int point, int axis) const {
+  const Store& s = *store_;
   const std::size_t c = std::size_t(point) * 3 + std::size_t(axis);
-  const Coding& k = codings_[std::size_t(frame / kBlockFrames) * std::size_t(points_) * 3 + c];
-  if (std::isnan(k.step)) return raw_[k.raw_at + std::size_t(frame % kBlockFrames)];
+  const Coding& k = s.codings[std::size_t(frame / kBlockFrames) * std::size_t(points_) * 3 + c];
+  if (std::isnan(k.step)) return s.raw[k.raw_at + std::size_t(frame % kBlockFrames)];
   const uint16_t code =
-      codes_[(std::size_t(frame / kBlockFrames) * std::size_t(points_) * 3 + c) * kBlockFrames +
-             std::size_t(frame % kBlockFrames)];
+      s.codes[(std::size_t(frame / kBlockFrames) * std::size_t(points_) * 3 + c) * kBlockFrames +
+              std::size_t(frame % kBlockFrames)];
   return code == kGap ? std::numeric_limits<float>::quiet_NaN() : k.base + k.step * float(code);
 }
 
@@ -97,22 +104,24 @@ void PackedPoints::read(int first_frame, int frames, int first_point, int points
   if (first_frame < 0 || frames < 0 || first_frame + frames > frames_ || first_point < 0 ||
       points < 0 || first_point + points > points_)
     throw std::out_of_range("PackedPoints::read: frames or points outside the clip");
+  if (frames == 0 || points == 0) return;
+  const Store& s = *store_;
   const std::size_t stride = std::size_t(points_) * 3, width = std::size_t(points) * 3;
   const std::size_t c0 = std::size_t(first_point) * 3;
   const int end = first_frame + frames;
   for (int f = first_frame; f < end;) {  // a block at a time: one coding per coordinate
     const int b = f / kBlockFrames, n = std::min(end, (b + 1) * kBlockFrames) - f;
-    const Coding* coding = codings_.data() + std::size_t(b) * stride + c0;
+    const Coding* coding = s.codings.data() + std::size_t(b) * stride + c0;
     float* to = out + std::size_t(f - first_frame) * width;
     for (std::size_t c = 0; c < width; ++c) {
       const Coding& k = coding[c];
       float* o = to + c;
       if (std::isnan(k.step)) {
-        const float* r = raw_.data() + k.raw_at + std::size_t(f - b * kBlockFrames);
+        const float* r = s.raw.data() + k.raw_at + std::size_t(f - b * kBlockFrames);
         for (int i = 0; i < n; ++i) o[std::size_t(i) * width] = r[i];
         continue;
       }
-      const uint16_t* q = codes_.data() + (std::size_t(b) * stride + c0 + c) * kBlockFrames +
+      const uint16_t* q = s.codes.data() + (std::size_t(b) * stride + c0 + c) * kBlockFrames +
                           std::size_t(f - b * kBlockFrames);
       for (int i = 0; i < n; ++i) {
         const uint16_t code = q[i];

@@ -13,6 +13,7 @@
 // System Positioning Performance", Sensors 17(7), 1591, 2017).
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace kp {
@@ -47,11 +48,17 @@ private:
     uint32_t raw_at = 0;
   };
 
+  struct Store {
+    std::vector<Coding> codings;  // per block, point and axis
+    std::vector<uint16_t> codes;  // kBlockFrames per coding, in frame order (unused where raw)
+    std::vector<float> raw;       // the frames of a block of each coding kept as floats
+  };
+
   int frames_ = 0;
   int points_ = 0;
-  std::vector<Coding> codings_;  // per block, point and axis
-  std::vector<uint16_t> codes_;  // kBlockFrames per coding, in frame order (unused where raw)
-  std::vector<float> raw_;       // the frames of a block of each coding kept as floats
+  // Never changed once packed, so copies of a clip share it (a clip copied to add its events
+  // before writing, motion/c3d_writer.h, costs no second copy of the capture).
+  std::shared_ptr<const Store> store_;
 };
 
 }  // namespace kp

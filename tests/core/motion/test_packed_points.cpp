@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
 
 #include "annotation/motion_export.h"
@@ -118,6 +119,22 @@ TEST(PackedPoints, AnHourOfPointsWouldHoldHalfTheMemory) {
   const double ratio = double(packed.packed.bytes()) / double(open.xyz.size() * sizeof(float));
   EXPECT_LT(ratio, 0.56);  // 2 bytes a value and 12 a block's coding of 64 values
   EXPECT_GT(ratio, 0.5);
+}
+
+TEST(PackedPoints, ACopyOfAPackedClipReadsTheSameAfterTheOriginalIsGone) {
+  const MotionClip open = walking_clip(PackedPoints::kBlockFrames * 3 + 5, 4, 4);
+  auto original = std::make_unique<MotionClip>(open);
+  original->pack();
+  MotionClip copy = *original;
+  copy.events.push_back({"Key pose", "General", 0.5});  // what the C3D export adds to a copy
+  original.reset();
+  ASSERT_TRUE(copy.has_positions());
+  for (int f = 0; f < copy.frame_count; ++f)
+    for (int p = 0; p < copy.point_count(); ++p) {
+      ASSERT_EQ(copy.valid(f, p), open.valid(f, p)) << f << " " << p;
+      if (!open.valid(f, p)) continue;
+      EXPECT_NEAR((copy.position(f, p) - open.position(f, p)).norm(), 0.0, PackedPoints::kMaxStepM);
+    }
 }
 
 TEST(PackedPoints, ALoadedClipIsPackedAndReadsAsTheFileWrote) {
