@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <future>
 #include <memory>
 #include <optional>
 
@@ -47,36 +46,31 @@ BodyModel body_of(const MotionClip& clip, const AnalysisFiles& files) {
 AnalysisRun analyse_files(const AnalysisFiles& files, AnalysisInputs inputs,
                           const Parameters& parameters,
                           const std::function<ProgressCallback(double)>& progress_for) {
-  // The two files load at the same time (they are independent, and both are large).
-  std::future<std::shared_ptr<MotionClip>> motion;
   MotionFileInfo info;
-  if (!files.motion.empty()) {
-    motion = std::async(std::launch::async, [&files, &info] {
-      MotionLoadOptions options;
-      options.skeleton_path = files.skeleton;
-      return std::make_shared<MotionClip>(load_motion(files.motion, options, &info));
-    });
-  }
-  double duration = 0.0;
-  try {
-    if (!files.audio.empty()) {
-      // Opened here (a file that cannot be read fails before any work), read a block at a time
-      // by the analysis.
-      std::shared_ptr<const SampleSource> music = open_audio_samples(files.audio);
-      duration = music->duration_s();
-      inputs.audio_source.identity = files.audio;
-      inputs.audio_source.open = [music] { return music; };
-    }
-  } catch (...) {
-    if (motion.valid()) motion.wait();  // it reads `files`
-    throw;
-  }
-  if (motion.valid()) {
-    auto clip = motion.get();
+  // The capture as the analysis needs it: read, at least two frames, its body found.
+  const auto load = [&files, &info]() -> LoadedMotion {
+    MotionLoadOptions options;
+    options.skeleton_path = files.skeleton;
+    auto clip = std::make_shared<MotionClip>(load_motion(files.motion, options, &info));
     if (clip->frame_count < 2) throw FileError(files.motion, "", "has fewer than two frames");
-    inputs.body = std::make_shared<BodyModel>(body_of(*clip, files));
-    duration = std::max(duration, clip->duration_s());
-    inputs.motion = std::move(clip);
+    auto body = std::make_shared<BodyModel>(body_of(*clip, files));
+    return {std::move(clip), std::move(body)};
+  };
+  double duration = 0.0;
+  if (!files.audio.empty()) {
+    // Opened here (a file that cannot be read fails before any work), read a block at a time
+    // by the analysis. The capture is read by the motion stage, on its own thread while the
+    // music is analysed (analysis/pipeline.h, MotionSource).
+    std::shared_ptr<const SampleSource> music = open_audio_samples(files.audio);
+    duration = music->duration_s();
+    inputs.audio_source.identity = files.audio;
+    inputs.audio_source.open = [music] { return music; };
+    if (!files.motion.empty()) inputs.motion_source = {files.motion, load};
+  } else if (!files.motion.empty()) {  // nothing to read beside it: read it first, for its length
+    LoadedMotion motion = load();
+    duration = motion.clip->duration_s();
+    inputs.motion = std::move(motion.clip);
+    inputs.body = std::move(motion.body);
   }
   const ProgressCallback progress = progress_for ? progress_for(duration) : ProgressCallback{};
   AnalysisRun run;

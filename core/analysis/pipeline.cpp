@@ -69,8 +69,11 @@ bool AnalysisPipeline::audio_stale() const {
 }
 
 bool AnalysisPipeline::motion_stale() const {
-  return !motion_ || motion_->clip != inputs_.motion || motion_->body != inputs_.body ||
-         motion_->parameters != motion_parameters();
+  if (!motion_ || motion_->parameters != motion_parameters()) return true;
+  if (!inputs_.motion && inputs_.motion_source)  // the same source need not be read again
+    return motion_->source != inputs_.motion_source.identity;
+  return motion_->clip != inputs_.motion || motion_->body != inputs_.body ||
+         !motion_->source.empty();
 }
 
 bool AnalysisPipeline::offset_stale() const {
@@ -151,13 +154,22 @@ std::shared_ptr<MotionStageResult> AnalysisPipeline::run_motion() const {
   auto out = std::make_shared<MotionStageResult>();
   out->clip = inputs_.motion;
   out->body = inputs_.body;
+  if (!inputs_.motion && inputs_.motion_source) {
+    if (!inputs_.motion_source.load)
+      throw std::invalid_argument("AnalysisPipeline: the motion has no way to be read");
+    LoadedMotion loaded = inputs_.motion_source.load();
+    if (!loaded.clip) throw std::invalid_argument("AnalysisPipeline: the motion loaded to nothing");
+    out->clip = std::move(loaded.clip);
+    out->body = std::move(loaded.body);
+    out->source = inputs_.motion_source.identity;
+  }
   out->parameters = motion_parameters();
-  if (inputs_.motion) {
-    const BodyModel body = inputs_.body ? *inputs_.body : BodyModel::detect(*inputs_.motion);
+  if (out->clip) {
+    const BodyModel body = out->body ? *out->body : BodyModel::detect(*out->clip);
     MotionProcessingParams mp;
     mp.lowpass_hz = parameters_.get("motion.lowpass_hz");
     mp.max_gap_fill_s = parameters_.get("motion.max_gap_fill_s");
-    out->motion = process_motion(*inputs_.motion, body, mp);
+    out->motion = process_motion(*out->clip, body, mp);
     out->scale = speed_scale(out->motion.speeds, parameters_.get("motion.reference_percentile"));
   }
   return out;
@@ -258,7 +270,7 @@ const AnalysisResult& AnalysisPipeline::run(const ProgressCallback& progress,
   const bool audio = audio_stale(), motion = motion_stale();
   std::shared_ptr<MotionStageResult> new_motion;
   std::future<std::shared_ptr<MotionStageResult>> motion_job;
-  if (audio && motion && !music_identity().empty() && inputs_.motion)
+  if (audio && motion && !music_identity().empty() && (inputs_.motion || inputs_.motion_source))
     motion_job = std::async(std::launch::async, [this] { return run_motion(); });
   if (audio) {
     std::shared_ptr<AudioStageResult> new_audio;

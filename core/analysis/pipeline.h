@@ -24,6 +24,20 @@
 
 namespace kp {
 
+// A motion capture the motion stage loads itself, when it has to run: at the same time as the
+// music is analysed, rather than before.
+struct LoadedMotion {
+  std::shared_ptr<const MotionClip> clip;
+  std::shared_ptr<const BodyModel> body;  // null: BodyModel::detect(*clip)
+};
+struct MotionSource {
+  std::string identity;  // e.g. the file's path; empty: none
+  // Reads the capture (and finds its body); throws FileError (naming the file) when it cannot.
+  std::function<LoadedMotion()> load;
+
+  explicit operator bool() const { return !identity.empty(); }
+};
+
 struct AnalysisInputs {
   // The music: decoded samples, or (when `audio` is null) a source the audio stage opens only
   // when it has to run and reads a block at a time. Neither: no music (motion only).
@@ -31,6 +45,7 @@ struct AnalysisInputs {
   AudioSource audio_source = {};
   std::shared_ptr<const MotionClip> motion;  // may be null (beats only)
   std::shared_ptr<const BodyModel> body;     // null: BodyModel::detect(*motion)
+  MotionSource motion_source = {};           // read by the motion stage when `motion` is null
   // The clocks (analysis/time_mapping.h): audio time = offset + motion time * (1 + drift / 1e6).
   double offset_s = 0.0;
   double drift_ppm = 0.0;

@@ -41,6 +41,7 @@ struct MotionStageResult {
   Generation generation = 0;
   std::shared_ptr<const MotionClip> clip;  // the clip it was made from
   std::shared_ptr<const BodyModel> body;   // as given (null: detected from the clip)
+  std::string source;                      // MotionSource::identity, when it was loaded from one
   StageParameters parameters;              // motion.*
   ProcessedMotion motion;
   SpeedScale scale;  // the reference speeds (motion.reference_percentile)

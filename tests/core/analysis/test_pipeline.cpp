@@ -1,6 +1,7 @@
 #include "analysis/pipeline.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -91,6 +92,51 @@ TEST(AnalysisPipeline, PureAnalyzeEqualsTheStagedResult) {
   EXPECT_EQ(pure.beats.times_s, staged.beats.times_s);
   EXPECT_EQ(pure.parameters, params.to_json());
   EXPECT_FALSE(pure.program_version.empty());
+}
+
+// A capture the motion stage reads itself (MotionSource), beside music: the same result as the
+// clip given, read once while its identity stays, again when it changes, and what the reading
+// throws comes out of run().
+TEST(AnalysisPipeline, AMotionSourceIsReadByTheMotionStageOnceAndGivesTheSameResult) {
+  KP_REQUIRE_SHARED_DATA();
+  AnalysisInputs given;
+  given.audio = clicks(0.5, 0.3, 20.0);
+  given.motion = macarena();
+  const AnalysisResult expected = analyze(given, Parameters{});
+
+  int reads = 0;
+  AnalysisInputs in;
+  in.audio = given.audio;
+  in.motion_source = {"143_35.amc", [&reads] {
+                        ++reads;
+                        return LoadedMotion{macarena(), nullptr};
+                      }};
+  AnalysisPipeline p;
+  p.set_inputs(in);
+  const AnalysisResult& result = p.run();
+  EXPECT_EQ(reads, 1);
+  EXPECT_EQ(result.keyposes, expected.keyposes);
+  EXPECT_EQ(result.beats.times_s, expected.beats.times_s);
+  ASSERT_NE(p.speeds(), nullptr);
+
+  Parameters params;
+  params.set("hands.stop_ratio", 0.25);  // the rules only: the capture is not read again
+  p.set_parameters(params);
+  p.run();
+  EXPECT_EQ(reads, 1);
+  EXPECT_EQ(p.stage_runs(), (StageRunCounts{1, 1, 1, 2}));
+
+  in.motion_source.identity = "another take.amc";  // another file: read again
+  p.set_inputs(in);
+  p.run();
+  EXPECT_EQ(reads, 2);
+  EXPECT_EQ(p.stage_runs().motion, 2);
+
+  in.motion_source = {"broken.amc", []() -> LoadedMotion {
+                        throw std::runtime_error("broken.amc: line 3: not a frame number");
+                      }};
+  p.set_inputs(in);
+  EXPECT_THROW(p.run(), std::runtime_error);
 }
 
 TEST(AnalysisPipeline, TypedTempoGivesItsGridOnTheMotion) {
