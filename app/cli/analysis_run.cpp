@@ -1,6 +1,7 @@
 #include "cli/analysis_run.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -47,14 +48,25 @@ AnalysisRun analyse_files(const AnalysisFiles& files, AnalysisInputs inputs,
                           const Parameters& parameters,
                           const std::function<ProgressCallback(double)>& progress_for) {
   MotionFileInfo info;
+  // Read beside the music (below), a capture that cannot be read stops the music's analysis at
+  // once (as a cancel: the pipeline then throws the capture's error), and no progress is shown
+  // before it has been read: a bad file gives its one line and nothing else.
+  std::atomic<bool> motion_failed{false};
+  std::atomic<bool> motion_read{files.audio.empty() || files.motion.empty()};
   // The capture as the analysis needs it: read, at least two frames, its body found.
-  const auto load = [&files, &info]() -> LoadedMotion {
-    MotionLoadOptions options;
-    options.skeleton_path = files.skeleton;
-    auto clip = std::make_shared<MotionClip>(load_motion(files.motion, options, &info));
-    if (clip->frame_count < 2) throw FileError(files.motion, "", "has fewer than two frames");
-    auto body = std::make_shared<BodyModel>(body_of(*clip, files));
-    return {std::move(clip), std::move(body)};
+  const auto load = [&files, &info, &motion_failed, &motion_read]() -> LoadedMotion {
+    try {
+      MotionLoadOptions options;
+      options.skeleton_path = files.skeleton;
+      auto clip = std::make_shared<MotionClip>(load_motion(files.motion, options, &info));
+      if (clip->frame_count < 2) throw FileError(files.motion, "", "has fewer than two frames");
+      auto body = std::make_shared<BodyModel>(body_of(*clip, files));
+      motion_read = true;
+      return {std::move(clip), std::move(body)};
+    } catch (...) {
+      motion_failed = true;
+      throw;
+    }
   };
   double duration = 0.0;
   if (!files.audio.empty()) {
@@ -65,16 +77,21 @@ AnalysisRun analyse_files(const AnalysisFiles& files, AnalysisInputs inputs,
     duration = music->duration_s();
     inputs.audio_source.identity = files.audio;
     inputs.audio_source.open = [music] { return music; };
-    if (!files.motion.empty()) inputs.motion_source = {files.motion, load};
+    if (!files.motion.empty())  // what `load` reads: the capture, its skeleton and its mapping
+      inputs.motion_source = {files.motion + '\n' + files.skeleton + '\n' + files.mapping, load};
   } else if (!files.motion.empty()) {  // nothing to read beside it: read it first, for its length
     LoadedMotion motion = load();
     duration = motion.clip->duration_s();
     inputs.motion = std::move(motion.clip);
     inputs.body = std::move(motion.body);
   }
-  const ProgressCallback progress = progress_for ? progress_for(duration) : ProgressCallback{};
+  ProgressCallback progress = progress_for ? progress_for(duration) : ProgressCallback{};
+  if (progress)
+    progress = [shown = std::move(progress), &motion_read](double f) {
+      if (motion_read) shown(f);
+    };
   AnalysisRun run;
-  run.result = analyze(inputs, parameters, progress);
+  run.result = analyze(inputs, parameters, progress, &motion_failed);
   for (const std::string& note : info.notes) run.notes.push_back("warning: " + note);
   const AnalysisResult& r = run.result;
   std::vector<std::string>& notes = run.notes;

@@ -1,6 +1,6 @@
 #pragma once
 // One analysis of a performance's files, as `keypose analyze` and `keypose batch` both run it:
-// the music and the motion load at the same time, the body comes from a mapping file or the name
+// the capture is read while the music is analysed, the body comes from a mapping file or the name
 // tables, and everything wrong with a file is one FileError naming it.
 #include <functional>
 #include <string>
@@ -25,7 +25,8 @@ struct AnalysisRun {
   std::vector<std::string> notes;
 };
 
-// `inputs` gives the clocks, method and tempo; its audio, motion and body are filled here.
+// `inputs` gives the clocks, method and tempo; its audio and motion (a source read by the motion
+// stage, or with no music the clip and body themselves) are filled here.
 // `progress_for(duration_s)` may return a callback for the analysis of that long a recording.
 AnalysisRun analyse_files(const AnalysisFiles& files, AnalysisInputs inputs,
                           const Parameters& parameters,

@@ -45,7 +45,9 @@ struct AnalysisInputs {
   AudioSource audio_source = {};
   std::shared_ptr<const MotionClip> motion;  // may be null (beats only)
   std::shared_ptr<const BodyModel> body;     // null: BodyModel::detect(*motion)
-  MotionSource motion_source = {};           // read by the motion stage when `motion` is null
+  // Read by the motion stage when `motion` is null (its body is the loaded one, not `body`); a
+  // source is known by its identity: the same identity is not read again.
+  MotionSource motion_source = {};
   // The clocks (analysis/time_mapping.h): audio time = offset + motion time * (1 + drift / 1e6).
   double offset_s = 0.0;
   double drift_ppm = 0.0;

@@ -29,7 +29,7 @@ public:
 
   int frame_count() const { return frames_; }
   int point_count() const { return points_; }
-  bool empty() const { return frames_ == 0; }
+  bool empty() const { return !store_; }  // also once moved from
   // Bytes held (for the benchmarks and the tests).
   std::size_t bytes() const;
 

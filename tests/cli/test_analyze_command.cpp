@@ -259,6 +259,12 @@ TEST_F(AnalyzeCommand, UnreadableInputExitsOneNamingTheFile) {
   const std::string junk = (dir_ / "junk.c3d").string();
   std::ofstream(junk) << "this is not a C3D file at all, just text";
   expect_failure({"analyze", "--motion", junk}, 1, "junk.c3d");
+  // With music beside it the capture is read while the music is analysed: the same one line,
+  // with no progress before it, though music this long shows its progress (LongInputs... below).
+  const std::string music = clicks_wav(0.5, 0.3, 70.0);
+  expect_failure({"analyze", "--audio", music, "--motion", junk}, 1, "junk.c3d");
+  expect_failure({"analyze", "--audio", music, "--motion", (dir_ / "none.c3d").string()}, 1,
+                 "none.c3d");
   // An AMC without its ASF beside it: a clear error; --skeleton names it.
   const std::string amc = (dir_ / "143_35.amc").string();
   fs::copy_file(kMacarena, amc);
