@@ -265,8 +265,9 @@ std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
 
 const AnalysisResult& AnalysisPipeline::run(const ProgressCallback& progress,
                                             const std::atomic<bool>* cancel) {
-  // Audio and motion are independent: the motion is processed on a second thread while the audio
-  // is analysed on this one (which keeps the progress callback on the caller's thread).
+  // Audio and motion are independent: the motion is read (from a MotionSource) and processed on a
+  // second thread while the audio is analysed on this one (which keeps the progress callback on
+  // the caller's thread).
   const bool audio = audio_stale(), motion = motion_stale();
   std::shared_ptr<MotionStageResult> new_motion;
   std::future<std::shared_ptr<MotionStageResult>> motion_job;
