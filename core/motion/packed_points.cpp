@@ -90,12 +90,11 @@ std::size_t PackedPoints::bytes() const {
 
 float PackedPoints::value(int frame, int point, int axis) const {
   const Store& s = *store_;
-  const std::size_t c = std::size_t(point) * 3 + std::size_t(axis);
-  const Coding& k = s.codings[std::size_t(frame / kBlockFrames) * std::size_t(points_) * 3 + c];
-  if (std::isnan(k.step)) return s.raw[k.raw_at + std::size_t(frame % kBlockFrames)];
-  const uint16_t code =
-      s.codes[(std::size_t(frame / kBlockFrames) * std::size_t(points_) * 3 + c) * kBlockFrames +
-              std::size_t(frame % kBlockFrames)];
+  const std::size_t at = slot(frame / kBlockFrames, std::size_t(point) * 3 + std::size_t(axis));
+  const std::size_t i = std::size_t(frame % kBlockFrames);
+  const Coding& k = s.codings[at];
+  if (std::isnan(k.step)) return s.raw[k.raw_at + i];
+  const uint16_t code = s.codes[at * kBlockFrames + i];
   return code == kGap ? std::numeric_limits<float>::quiet_NaN() : k.base + k.step * float(code);
 }
 
@@ -106,12 +105,13 @@ void PackedPoints::read(int first_frame, int frames, int first_point, int points
     throw std::out_of_range("PackedPoints::read: frames or points outside the clip");
   if (frames == 0 || points == 0) return;
   const Store& s = *store_;
-  const std::size_t stride = std::size_t(points_) * 3, width = std::size_t(points) * 3;
+  const std::size_t width = std::size_t(points) * 3;
   const std::size_t c0 = std::size_t(first_point) * 3;
   const int end = first_frame + frames;
   for (int f = first_frame; f < end;) {  // a block at a time: one coding per coordinate
     const int b = f / kBlockFrames, n = std::min(end, (b + 1) * kBlockFrames) - f;
-    const Coding* coding = s.codings.data() + std::size_t(b) * stride + c0;
+    const std::size_t at = slot(b, c0);
+    const Coding* coding = s.codings.data() + at;
     float* to = out + std::size_t(f - first_frame) * width;
     for (std::size_t c = 0; c < width; ++c) {
       const Coding& k = coding[c];
@@ -121,8 +121,8 @@ void PackedPoints::read(int first_frame, int frames, int first_point, int points
         for (int i = 0; i < n; ++i) o[std::size_t(i) * width] = r[i];
         continue;
       }
-      const uint16_t* q = s.codes.data() + (std::size_t(b) * stride + c0 + c) * kBlockFrames +
-                          std::size_t(f - b * kBlockFrames);
+      const uint16_t* q =
+          s.codes.data() + (at + c) * kBlockFrames + std::size_t(f - b * kBlockFrames);
       for (int i = 0; i < n; ++i) {
         const uint16_t code = q[i];
         o[std::size_t(i) * width] =

@@ -41,7 +41,7 @@ public:
 
 private:
   // How one coordinate of one point is kept in one block: value = base + step * code, or, when
-  // step is NaN, as floats at raw_[raw_at + frame in the block].
+  // step is NaN, as floats at Store::raw[raw_at + frame in the block].
   struct Coding {
     float base = 0.0f;
     float step = 0.0f;
@@ -53,6 +53,12 @@ private:
     std::vector<uint16_t> codes;  // kBlockFrames per coding, in frame order (unused where raw)
     std::vector<float> raw;       // the frames of a block of each coding kept as floats
   };
+
+  // The index of a block's coding of coordinate `c` (point * 3 + axis); its codes start at
+  // kBlockFrames times that.
+  std::size_t slot(int block, std::size_t c) const {
+    return std::size_t(block) * std::size_t(points_) * 3 + c;
+  }
 
   int frames_ = 0;
   int points_ = 0;
