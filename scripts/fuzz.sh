@@ -4,6 +4,9 @@
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]     each harness for SECONDS (default 60); all of them
 #                                              unless named (c3d bvh csv ... audio_analysis)
 #   KP_FUZZ_RUNS=1000000 scripts/fuzz.sh 0 xml  a number of executions instead of a time
+#   KP_FUZZ_TIMEOUT=120 ...                     seconds before one input counts as a hang
+#                                              (default 20; libFuzzer times the wall clock, so a
+#                                              fuzzer starved by a build needs more)
 #
 # Builds build-fuzz/ (clang-14, ASan + UBSan + libFuzzer; KP_FUZZ_BUILD to change) the first time,
 # makes each harness's working corpus from tests/fuzz/seeds, tests/fuzz/regression, the real
@@ -96,7 +99,7 @@ for h in "${harnesses[@]}"; do
   log=$work/$h.log
   echo "== fuzz_$h ${limit[*]} ($(ls "$corpus" | wc -l) inputs to start from)" >&2
   status=0
-  nice -n 10 "$bin" "${limit[@]}" -max_len="$(max_len "$h")" -timeout=20 -rss_limit_mb=2048 \
+  nice -n 10 "$bin" "${limit[@]}" -max_len="$(max_len "$h")" -timeout="${KP_FUZZ_TIMEOUT:-20}" -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" >"$log" 2>&1 || status=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
   speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)

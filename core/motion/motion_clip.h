@@ -14,6 +14,11 @@
 
 namespace kp {
 
+// The longest capture the program takes: two days. A header whose frame count and rate say more
+// has the rate wrong (a C3D at 0.000001 Hz), and the beat grids, timelines and exports of such a
+// span would not fit in memory.
+inline constexpr double kMaxCaptureSeconds = 48.0 * 3600.0;
+
 struct MotionEvent {
   std::string label;    // e.g. "Foot Strike", "keypose"
   std::string context;  // e.g. "Left", "Right", "General"

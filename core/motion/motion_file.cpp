@@ -6,6 +6,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "common/file_error.h"
 #include "motion/bvh_document.h"
@@ -124,6 +125,14 @@ MotionClip load_motion(const std::string& path, const MotionLoadOptions& options
   if (!(info.frame_rate > 0))
     throw FileError(path, "", "the file does not state its frame rate; please give one");
   clip.frame_rate = info.frame_rate;
+  if (!(clip.duration_s() <= kMaxCaptureSeconds)) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "%d frames at %g Hz would last %.0f hours, more than the 48 that are taken; is "
+                  "the frame rate right?",
+                  clip.frame_count, clip.frame_rate, clip.duration_s() / 3600.0);
+    throw FileError(path, "", why);
+  }
 
   const BodyExtent body = body_extent(clip);
   const std::array<double, 3>& extent = body.range;
