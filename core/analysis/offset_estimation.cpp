@@ -1,7 +1,9 @@
 #include "analysis/offset_estimation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <numbers>
 #include <tuple>
 
 #include "analysis/motion_rhythm.h"
@@ -15,17 +17,85 @@ constexpr double kLagStep = 0.005;     // s: the coarse search's offset step
 constexpr double kSmoothSigma = 0.02;  // s: D(t) smoothed so a stop strays from its onset a bit
 constexpr double kWindow = 40.0;       // s: windows of the coarse search (drift inside: <= 12 ms)
 constexpr double kOnBeat = 0.04;       // s: a stop this close to a beat is on it (support)
-// s: how far the centre of a stop (below) lies after its beat: 3.3 ms, the mean error of the
-// estimate without this correction on the development seeds 100-105 (bench/bench_offset.cpp).
+// s: how far the pulse's centroid (below) lies after the stop, when it has to stand for the
+// stop: 3.3 ms, the mean error without this correction on the development seeds 100-105
+// (bench/bench_offset.cpp).
 constexpr double kStopLag = 0.0033;
+// A part's speed on the way into and out of a stop, as fractions of its reference speed, that
+// say when it stops and starts again (part_stop_centre).
+constexpr double kStopFitLow = 0.01, kStopFitHigh = 0.06;
+constexpr double kStopReach = 0.2;  // s: a part's stop is looked for this far from the pulse's
 
 struct Stop {
   double time_s;  // motion clock
   double weight;
 };
 
-// The stops: peaks of the stop pulse above its RMS (1), at least 0.15 s apart, each placed
-// at the centre of the stop (below).
+// The groups whose stops make the body's: each hand, the feet together, the CoM.
+struct PartGroup {
+  std::vector<Part> parts;
+};
+const std::array<PartGroup, 4>& part_groups() {
+  static const std::array<PartGroup, 4> groups = {
+      PartGroup{{Part::LeftHand}}, PartGroup{{Part::RightHand}},
+      PartGroup{{Part::LeftFoot, Part::RightFoot}}, PartGroup{{Part::Com}}};
+  return groups;
+}
+
+// The centre of a part's stop near frame `around`, in frames, or a negative number when it has
+// none there. Into and out of a stop, a smooth movement's speed grows with the square of the
+// time from it (minimum jerk, and any movement whose acceleration is not zero at the end), so
+// sqrt(speed) is a straight line in time on each side: the lines fitted where the speed is a few
+// per cent of the part's reference reach zero where the part stops and where it starts again.
+// Their midpoint does not move with how long or fast the movements in and out are, which is what
+// shifts a centroid of the stillness (by 50 ms, against 3 ms for this, on bench_offset's
+// development seeds).
+double part_stop_centre(const SpeedCurves& speeds, const SpeedScale& scale, const PartGroup& group,
+                        long around) {
+  const long n = speeds.frame_count;
+  const long reach = std::max(2L, std::lround(kStopReach * speeds.frame_rate));
+  const long a = std::max(0L, around - reach), b = std::min(n, around + reach + 1);
+  if (b - a < 5) return -1.0;
+  double ref = 0.0;
+  for (Part p : group.parts) ref = std::max(ref, scale.reference[int(p)]);
+  if (!(ref > 0)) return -1.0;
+  // The group's speed: its fastest part (the feet stop when both do).
+  std::vector<double> v(std::size_t(b - a), 0.0);
+  for (Part p : group.parts) {
+    const SpeedCurve& c = speeds[p];
+    if (long(c.speed.size()) < b) return -1.0;
+    for (long i = a; i < b; ++i) {
+      if (!c.valid.empty() && !c.valid[std::size_t(i)]) return -1.0;
+      v[std::size_t(i - a)] = std::max(v[std::size_t(i - a)], double(c.speed[std::size_t(i)]));
+    }
+  }
+  const long m = long(std::min_element(v.begin(), v.end()) - v.begin());
+  const double low = kStopFitLow * ref, high = kStopFitHigh * ref;
+  if (!(v[std::size_t(m)] <= high)) return -1.0;
+  // The zero of the line fitted to sqrt(v / ref) over the samples in [low, high] met walking
+  // from the minimum by `step` until the speed passes `high`; `slope` must be of the step's sign.
+  const auto zero = [&](long step) {
+    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (long i = m; i >= 0 && i < long(v.size()) && v[std::size_t(i)] <= high; i += step) {
+      if (v[std::size_t(i)] < low) continue;
+      const double x = double(i), y = std::sqrt(v[std::size_t(i)] / ref);
+      sw += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    const double var = sxx * sw - sx * sx;
+    if (sw < 2 || !(var > 0)) return std::nan("");
+    const double slope = (sxy * sw - sx * sy) / var, intercept = (sy - slope * sx) / sw;
+    if (!(slope * double(step) > 0)) return std::nan("");
+    return -intercept / slope;
+  };
+  const double in = zero(-1), out = zero(+1);
+  if (!(in >= 0 && in <= out && out <= double(v.size() - 1))) return -1.0;
+  return double(a) + 0.5 * (in + out);
+}
+
+// The stops: peaks of the stop pulse above its RMS (1), at least 0.15 s apart. Each is placed at
+// the mean of the centres of its parts' stops (part_stop_centre), or when no part gives one, at
+// the centroid of the pulse above half its peak (a held key pose is a plateau, whose highest
+// sample may lie anywhere along it).
 std::vector<Stop> stops_of(const SpeedCurves& speeds, const SpeedScale& scale) {
   std::vector<Stop> out;
   const StillnessCurve still = stillness_curve(speeds, scale);
@@ -39,8 +109,6 @@ std::vector<Stop> stops_of(const SpeedCurves& speeds, const SpeedScale& scale) {
     for (long j = std::max(0L, i - gap); j <= std::min(n - 1, i + gap) && highest; ++j)
       highest = p[j] < p[i] || (p[j] == p[i] && j >= i);
     if (!highest) continue;
-    // The stop's centre: the centroid of the pulse above half its peak (a held key pose is a
-    // plateau, whose highest sample may lie anywhere along it).
     const float half = 0.5f * p[i];
     const long reach = std::lround(0.3 * still.rate);
     double sw = 0, st = 0;
@@ -48,9 +116,15 @@ std::vector<Stop> stops_of(const SpeedCurves& speeds, const SpeedScale& scale) {
       sw += p[j] - half, st += (p[j] - half) * double(j);
     for (long j = i + 1; j <= std::min(n - 1, i + reach) && p[j] > half; ++j)
       sw += p[j] - half, st += (p[j] - half) * double(j);
-    const double centre = sw > 0 ? st / sw : double(i);
-    out.push_back(
-        {still.first_time_s + centre / still.rate - kStopLag, std::min(double(p[i]), 4.0)});
+    const double centroid = still.first_time_s + (sw > 0 ? st / sw : double(i)) / still.rate;
+    double sum = 0;
+    int parts = 0;
+    const long frame = std::lround((centroid - speeds.start_time_s) * speeds.frame_rate);
+    for (const PartGroup& g : part_groups()) {
+      const double c = part_stop_centre(speeds, scale, g, frame);
+      if (c >= 0) sum += speeds.start_time_s + c / speeds.frame_rate, ++parts;
+    }
+    out.push_back({parts > 0 ? sum / parts : centroid - kStopLag, std::min(double(p[i]), 4.0)});
   }
   return out;
 }
@@ -151,23 +225,44 @@ TimeMapping refine(TimeMapping m, const std::vector<Stop>& stops, const std::vec
   }
   m.drift_ppm = best_drift;
   m.offset_s = base_mid + best_shift - mid * m.rate();
-  // The line fit over the stops now on beats, twice, the second time over the closer ones.
-  for (double inlier : {0.015, 0.01}) {
-    double sw = 0, st = 0, sr = 0, stt = 0, str = 0;
-    for (const Stop& s : stops) {
-      const double a = m.audio_time(s.time_s);
-      const double r = nearest(beats, a) - a;
-      if (std::abs(r) >= inlier) continue;
-      const double w = s.weight * s.weight, t = s.time_s - mid;
+  // The line fit, each stop weighted by how likely it is to be on its beat rather than one of the
+  // stops that are not (a normal spread about the beat against a uniform one over +-kOnBeat, the
+  // spread and the share on beats re-estimated each round: expectation-maximisation).
+  double spread = 0.02, on_share = 0.7;
+  std::vector<double> residual(stops.size());
+  const auto residuals = [&] {
+    for (std::size_t k = 0; k < stops.size(); ++k) {
+      const double a = m.audio_time(stops[k].time_s);
+      residual[k] = nearest(beats, a) - a;
+    }
+  };
+  for (int round = 0; round < 30; ++round) {
+    residuals();
+    double sw = 0, st = 0, sr = 0, stt = 0, str = 0, near = 0;
+    std::vector<double> weight(stops.size(), 0.0);
+    for (std::size_t k = 0; k < stops.size(); ++k) {
+      const double r = residual[k];
+      if (std::abs(r) >= kOnBeat) continue;
+      near += 1;
+      const double normal = on_share * std::exp(-0.5 * (r / spread) * (r / spread)) /
+                            (spread * std::sqrt(2 * std::numbers::pi));
+      const double uniform = (1 - on_share) / (2 * kOnBeat);
+      const double w = weight[k] = normal / (normal + uniform);
+      const double t = stops[k].time_s - mid;
       sw += w, st += w * t, sr += w * r, stt += w * t * t, str += w * t * r;
     }
-    if (sw <= 0) break;
+    if (!(sw > 0)) break;
     const double mt = st / sw, mr = sr / sw, var = stt / sw - mt * mt;
     const double slope = max_drift_ppm > 0 && var > 1.0 ? (str / sw - mt * mr) / var : 0.0;
     const double at_mid = mr - slope * mt;
     const double audio_mid = m.audio_time(mid) + at_mid;
     m.drift_ppm = std::clamp(m.drift_ppm + slope * 1e6, -max_drift_ppm, max_drift_ppm);
     m.offset_s = audio_mid - mid * m.rate();
+    residuals();
+    double srr = 0;
+    for (std::size_t k = 0; k < stops.size(); ++k) srr += weight[k] * residual[k] * residual[k];
+    spread = std::max(0.003, std::sqrt(srr / sw));
+    on_share = std::clamp(sw / near, 0.05, 0.99);
   }
   return m;
 }

@@ -1,8 +1,8 @@
 // The clocks' mapping found from the recordings: generated performances with a known offset and
 // drift (the synth's clocks: audio = offset + motion * (1 + drift)), their key poses accented in
 // the music, are lined up to within 10 ms at their start and their end, and on the right beat.
-// These pieces are 150 s long, to keep the test quick; the drift is better determined over a
-// 10-minute one (bench/bench_offset.cpp measures the 5 ms target there).
+// These pieces are 150 s long, to keep the test quick, but one: the drift is better determined
+// over 10 minutes, and there the target is 5 ms (bench/bench_offset.cpp measures it on 40).
 #include "analysis/offset_estimation.h"
 
 #include <cmath>
@@ -61,6 +61,19 @@ TEST(OffsetEstimation, FindsAKnownOffsetAndDrift) {
     EXPECT_EQ(e.best.score, 1.0);
     EXPECT_GE(e.best.stops_on_beats, e.second.stops_on_beats);
     EXPECT_GT(e.best.stops_on_beats, e.stops / 3);
+  }
+}
+
+// Two development seeds of bench_offset whose stops, placed at the centroid of the body's
+// stillness, put the end 7.6 and 9.9 ms off; the stops of the parts themselves, 0.7 and 0.3 ms.
+TEST(OffsetEstimation, TenMinutesLineUpToFiveMilliseconds) {
+  for (auto [seed, bpm, offset, drift] :
+       {std::tuple{111, 131.6, 2.401, -369.8}, std::tuple{116, 138.2, -0.703, -80.3}}) {
+    SCOPED_TRACE(seed);
+    const synth::Performance p = clocked_performance(std::uint64_t(seed), bpm, offset, drift, 600);
+    const OffsetEstimate e = Stages(p).estimate();
+    ASSERT_TRUE(e.found);
+    expect_in_sync(p, e.best.mapping, 0.005);
   }
 }
 
