@@ -10,6 +10,7 @@
 #include "analysis/analysis_json.h"
 #include "analysis/pipeline.h"
 #include "analysis/tap_tempo.h"
+#include "analysis/time_mapping.h"
 #include "cli/analysis_run.h"
 #include "cli/cli.h"
 #include "cli/cli_options.h"
@@ -148,12 +149,12 @@ Command add_analyze_command(CLI::App& keypose) {
                   "or auto: estimated from where the dancer stops on the music's beats, with its "
                   "confidence in the analysis (offset_estimate)")
       ->type_name("S|auto")
-      ->check(word_or_finite_in("auto", -3600, 3600));
+      ->check(word_or_finite_in("auto", -kMaxOffsetS, kMaxOffsetS));
   cmd->add_option("--drift", r->drift_ppm,
                   "How fast the capture's clock runs against the music's, in parts per million "
                   "(-1000 to 1000, default 0): audio time = offset + motion time * (1 + PPM/1e6)")
       ->type_name("PPM")
-      ->check(finite_in(-1000, 1000));
+      ->check(finite_in(-kMaxDriftPpm, kMaxDriftPpm));
   cmd->add_option("--method", r->method,
                   "music: key poses on the music's beats (default); motion: the motion-only "
                   "baseline")

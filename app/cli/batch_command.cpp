@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/analysis_json.h"
+#include "analysis/time_mapping.h"
 #include "cli/analysis_run.h"
 #include "cli/batch_plan.h"
 #include "cli/cli.h"
@@ -127,7 +128,7 @@ Outcome run_one(const Request& r, const BatchItem& item, const Parameters& commo
       double v = 0.0;
       const auto parsed = std::from_chars(offset.data(), offset.data() + offset.size(), v);
       if (parsed.ec != std::errc() || parsed.ptr != offset.data() + offset.size() ||
-          !std::isfinite(v) || std::abs(v) > 3600)
+          !std::isfinite(v) || std::abs(v) > kMaxOffsetS)
         throw FileError(r.manifest, item.name, "offset \"" + offset + "\" is not seconds or auto");
     }
     AnalysisFiles files = item.files;
@@ -394,7 +395,7 @@ Command add_batch_command(CLI::App& keypose) {
                   "Seconds to add to motion times to get music times, or auto (estimated per "
                   "performance); a manifest's offset column wins")
       ->type_name("S|auto")
-      ->check(word_or_finite_in("auto", -3600, 3600));
+      ->check(word_or_finite_in("auto", -kMaxOffsetS, kMaxOffsetS));
   cmd->add_option("--method", r->method, "music (default) or motion")
       ->type_name("music|motion")
       ->check(one_of({"music", "motion"}));

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "analysis/motion_tempo.h"
 #include "audio/beat_tracker.h"
@@ -95,6 +97,12 @@ BeatTrack beats_from_tempo(double bpm, std::optional<double> first_beat_s, doubl
   BeatTrack track;
   if (!(bpm > 0) || !(end_s > start_s)) return track;
   const double period = 60.0 / bpm;
+  // A tempo or a span no recording has (a session's tempo of 1e300, a music-only span at an
+  // offset of 1e12 s) would not fit in memory: refused, as a stage refuses its input.
+  if (!((end_s - start_s) / period < kMaxTypedBeats))
+    throw std::invalid_argument("a tempo of " + std::to_string(bpm) + " BPM over " +
+                                std::to_string(end_s - start_s) +
+                                " s would make more than ten million beats");
   double phase = start_s;
   if (first_beat_s) {
     phase = *first_beat_s;
@@ -102,7 +110,8 @@ BeatTrack beats_from_tempo(double bpm, std::optional<double> first_beat_s, doubl
     // The phase whose beat grid collects the most stops (the stop pulse: a long stillness is a
     // plateau there and does not pull the phase).
     const std::vector<float> pulse = stop_pulse(*stillness);
-    const int steps = std::max(1, int(std::lround(period * stillness->rate)));
+    const double pulse_s = double(stillness->values.size()) / stillness->rate;
+    const int steps = std::max(1, int(std::lround(std::min(period, pulse_s) * stillness->rate)));
     double best = -1.0;
     for (int s = 0; s < steps; ++s) {
       const double offset = s / stillness->rate;
@@ -113,7 +122,10 @@ BeatTrack beats_from_tempo(double bpm, std::optional<double> first_beat_s, doubl
     }
   }
   // Beats before `phase` continue the grid backwards, so the first beat lies in [start, start+P).
-  const double first = phase - std::floor((phase - start_s) / period) * period;
+  // (fmod is exact however far the phase lies: a first beat typed at 1e300 s still gives one.)
+  double first = start_s + std::fmod(phase - start_s, period);
+  if (first < start_s) first += period;
+  if (!std::isfinite(first)) first = start_s;
   for (long k = 0; first + double(k) * period <= end_s + 1e-9; ++k)
     track.times_s.push_back(first + double(k) * period);
   track.period_s = period;

@@ -24,7 +24,10 @@ constexpr double kStopLag = 0.0033;
 // A part's speed on the way into and out of a stop, as fractions of its reference speed, that
 // say when it stops and starts again (part_stop_centre).
 constexpr double kStopFitLow = 0.01, kStopFitHigh = 0.06;
-constexpr double kStopReach = 0.2;  // s: a part's stop is looked for this far from the pulse's
+constexpr double kStopReach = 0.2;  // s: how far from the pulse's peak a part's stop may lie
+// s: the stops of the first three hours are lined up; the mapping found there holds for the rest
+// (it is a line), and the search grows with the square of the span.
+constexpr double kMaxSpan = 3 * 3600.0;
 
 struct Stop {
   double time_s;  // motion clock
@@ -43,10 +46,11 @@ const std::array<PartGroup, 4>& part_groups() {
 }
 
 // The centre of a part's stop near frame `around`, in frames, or a negative number when it has
-// none there. Into and out of a stop, a smooth movement's speed grows with the square of the
-// time from it (minimum jerk, and any movement whose acceleration is not zero at the end), so
-// sqrt(speed) is a straight line in time on each side: the lines fitted where the speed is a few
-// per cent of the part's reference reach zero where the part stops and where it starts again.
+// none there (or a sample there is missing or not a number). Into and out of a stop, a smooth
+// movement's speed grows with the square of the time from it (its acceleration is zero where it
+// stops, as in a minimum-jerk movement), so sqrt(speed) is a straight line in time on each side:
+// the lines fitted where the speed is a few per cent of the part's reference reach zero where the
+// part stops and where it starts again.
 // Their midpoint does not move with how long or fast the movements in and out are, which is what
 // shifts a centroid of the stillness (by 50 ms, against 3 ms for this, on bench_offset's
 // development seeds).
@@ -63,10 +67,11 @@ double part_stop_centre(const SpeedCurves& speeds, const SpeedScale& scale, cons
   std::vector<double> v(std::size_t(b - a), 0.0);
   for (Part p : group.parts) {
     const SpeedCurve& c = speeds[p];
-    if (long(c.speed.size()) < b) return -1.0;
+    if (long(c.speed.size()) < b || (!c.valid.empty() && long(c.valid.size()) < b)) return -1.0;
     for (long i = a; i < b; ++i) {
-      if (!c.valid.empty() && !c.valid[std::size_t(i)]) return -1.0;
-      v[std::size_t(i - a)] = std::max(v[std::size_t(i - a)], double(c.speed[std::size_t(i)]));
+      const double speed = c.speed[std::size_t(i)];
+      if ((!c.valid.empty() && !c.valid[std::size_t(i)]) || !std::isfinite(speed)) return -1.0;
+      v[std::size_t(i - a)] = std::max(v[std::size_t(i - a)], speed);
     }
   }
   const long m = long(std::min_element(v.begin(), v.end()) - v.begin());
@@ -126,7 +131,20 @@ std::vector<Stop> stops_of(const SpeedCurves& speeds, const SpeedScale& scale) {
     }
     out.push_back({parts > 0 ? sum / parts : centroid - kStopLag, std::min(double(p[i]), 4.0)});
   }
-  return out;
+  // Two peaks of the pulse less than 2 kStopReach apart can find the same parts' stops: in time
+  // order, and one stop for the two (the stronger's weight).
+  std::sort(out.begin(), out.end(),
+            [](const Stop& x, const Stop& y) { return x.time_s < y.time_s; });
+  std::vector<Stop> merged;
+  for (const Stop& s : out) {
+    if (!merged.empty() && s.time_s - merged.back().time_s < 1e-3)
+      merged.back().weight = std::max(merged.back().weight, s.weight);
+    else
+      merged.push_back(s);
+  }
+  while (merged.size() > 1 && merged.back().time_s - merged.front().time_s > kMaxSpan)
+    merged.pop_back();
+  return merged;
 }
 
 // D(t) as the coarse search reads it: compressed, detrended, at unit RMS, smoothed.
@@ -199,8 +217,9 @@ double beat_fit(const std::vector<Stop>& stops, const std::vector<double>& beats
 }
 
 // Pulls the mapping onto the beats: the offset and drift near the coarse one that put the most
-// stops nearest to beats (a search over +-40 ms and +-150 ppm), then a weighted line fit of
-// (beat - mapped stop) against the stop's time over the stops within 15 ms.
+// stops nearest to beats (a search over +-40 ms and +-150 ppm), then a line fit of (beat - mapped
+// stop) against the stop's time, each stop weighted by the chance that it is on its beat (not by
+// its pulse's height: a part's stop is as precise in a short stop as in a long one).
 TimeMapping refine(TimeMapping m, const std::vector<Stop>& stops, const std::vector<double>& beats,
                    double max_drift_ppm) {
   const double t0 = stops.front().time_s, t1 = stops.back().time_s;
@@ -229,6 +248,7 @@ TimeMapping refine(TimeMapping m, const std::vector<Stop>& stops, const std::vec
   // stops that are not (a normal spread about the beat against a uniform one over +-kOnBeat, the
   // spread and the share on beats re-estimated each round: expectation-maximisation).
   double spread = 0.02, on_share = 0.7;
+  const double searched_mid = m.audio_time(mid);
   std::vector<double> residual(stops.size());
   const auto residuals = [&] {
     for (std::size_t k = 0; k < stops.size(); ++k) {
@@ -253,11 +273,16 @@ TimeMapping refine(TimeMapping m, const std::vector<Stop>& stops, const std::vec
     }
     if (!(sw > 0)) break;
     const double mt = st / sw, mr = sr / sw, var = stt / sw - mt * mt;
-    const double slope = max_drift_ppm > 0 && var > 1.0 ? (str / sw - mt * mr) / var : 0.0;
-    const double at_mid = mr - slope * mt;
-    const double audio_mid = m.audio_time(mid) + at_mid;
-    m.drift_ppm = std::clamp(m.drift_ppm + slope * 1e6, -max_drift_ppm, max_drift_ppm);
+    const double fitted = max_drift_ppm > 0 && var > 1.0 ? (str / sw - mt * mr) / var : 0.0;
+    const double drift = std::clamp(m.drift_ppm + fitted * 1e6, -max_drift_ppm, max_drift_ppm);
+    const double slope = (drift - m.drift_ppm) * 1e-6;
+    // The middle moves no farther than a stop counts as on a beat from where the search put it.
+    const double audio_mid = std::clamp(m.audio_time(mid) + mr - slope * mt, searched_mid - kOnBeat,
+                                        searched_mid + kOnBeat);
+    const bool settled = std::abs(audio_mid - m.audio_time(mid)) < 1e-6 && std::abs(slope) < 1e-9;
+    m.drift_ppm = drift;
     m.offset_s = audio_mid - mid * m.rate();
+    if (settled) break;
     residuals();
     double srr = 0;
     for (std::size_t k = 0; k < stops.size(); ++k) srr += weight[k] * residual[k] * residual[k];

@@ -7,6 +7,11 @@
 // The analysis, playback, the timeline and every export convert through this and nothing else.
 namespace kp {
 
+// The farthest apart two clocks of one performance are taken to be: the command line's --offset
+// and --drift, a batch manifest and a session file all refuse more.
+inline constexpr double kMaxOffsetS = 3600.0;
+inline constexpr double kMaxDriftPpm = 1000.0;
+
 struct TimeMapping {
   double offset_s = 0.0;   // audio time at motion time 0
   double drift_ppm = 0.0;  // + : the audio clock runs fast against the motion clock

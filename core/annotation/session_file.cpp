@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "analysis/time_mapping.h"
 #include "annotation/json_document.h"
 #include "annotation/json_fields.h"
 #include "annotation/session_migration.h"
@@ -163,8 +164,10 @@ Session session_from_text(const std::string& text, const std::string& session_pa
       s.music_path = path_resolved_from(optional_path(*inputs, "music", "inputs"), base);
       s.motion_path = path_resolved_from(optional_path(*inputs, "motion", "inputs"), base);
       s.offset_s = jf::optional_number(*inputs, "offset_s", "inputs", 0.0);
+      if (std::abs(s.offset_s) > kMaxOffsetS)
+        jf::fail("inputs.offset_s", "an offset beyond an hour is not a recording's");
       s.drift_ppm = jf::optional_number(*inputs, "drift_ppm", "inputs", 0.0);
-      if (std::abs(s.drift_ppm) > 1000.0)
+      if (std::abs(s.drift_ppm) > kMaxDriftPpm)
         jf::fail("inputs.drift_ppm", "a clock drift beyond 1000 ppm is not a recording's");
       s.method = jf::optional_string(*inputs, "method", "inputs", "music");
       if (s.method != "music" && s.method != "motion")

@@ -14,9 +14,9 @@
 
 namespace kp {
 
-// The longest capture the program takes: two days. A header whose frame count and rate say more
-// has the rate wrong (a C3D at 0.000001 Hz), and the beat grids, timelines and exports of such a
-// span would not fit in memory.
+// The longest capture the program takes, and the farthest from zero its first frame may lie: two
+// days. A header whose frame count and rate say more has the rate wrong (a C3D at 0.000001 Hz),
+// and the beat grids, timelines and exports of such a span would not fit in memory.
 inline constexpr double kMaxCaptureSeconds = 48.0 * 3600.0;
 
 struct MotionEvent {

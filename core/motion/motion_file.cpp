@@ -128,11 +128,13 @@ MotionClip load_motion(const std::string& path, const MotionLoadOptions& options
   if (!(clip.duration_s() <= kMaxCaptureSeconds)) {
     char why[160];
     std::snprintf(why, sizeof why,
-                  "%d frames at %g Hz would last %.0f hours, more than the 48 that are taken; is "
-                  "the frame rate right?",
+                  "%d frames at %g Hz would last %.3g hours, longer than the 48 hours accepted; "
+                  "is the frame rate right?",
                   clip.frame_count, clip.frame_rate, clip.duration_s() / 3600.0);
     throw FileError(path, "", why);
   }
+  if (!(std::abs(clip.start_time_s) <= kMaxCaptureSeconds))
+    throw FileError(path, "", "the first frame's time lies more than 48 hours from zero");
 
   const BodyExtent body = body_extent(clip);
   const std::array<double, 3>& extent = body.range;

@@ -56,8 +56,11 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
   const int points = clip.point_count();
   if (!clip.has_positions() || !(clip.frame_rate > 0))
     throw std::invalid_argument("process_motion: the clip's size or frame rate is inconsistent");
-  if (!(clip.duration_s() <= kMaxCaptureSeconds))
-    throw std::invalid_argument("process_motion: the clip lasts longer than 48 hours");
+  if (!(clip.duration_s() <= kMaxCaptureSeconds) ||
+      !(std::abs(clip.start_time_s) <= kMaxCaptureSeconds))
+    throw std::invalid_argument(
+        "process_motion: the clip lasts longer than 48 hours or starts "
+        "more than 48 hours from zero");
   for (const std::vector<int>& ids : body.points)
     for (int id : ids)
       if (id < 0 || id >= points)

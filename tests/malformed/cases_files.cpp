@@ -169,15 +169,12 @@ void huge_counts(Corpus& c) {
                            "Xposition Yposition Zposition\n}\nMOTION\nFrames: 2\n"
                            "Frame Time: 1e-300\n0 0 0\n1 1 1\n")),
         Expect::BadInput);
-  // Two frames a million seconds apart: 555 hours, whose beat grid at a typed tempo once took
-  // all the memory there was (the fuzzer's tests/fuzz/regression/motion_analysis/oom-*).
-  std::vector<std::string> slow =
-      c.as_motion(c.file("frametime_1e6.bvh",
-                         "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 "
-                         "Xposition Yposition Zposition\n}\nMOTION\nFrames: 2\n"
-                         "Frame Time: 1000000\n0 0 0\n1 1 1\n"));
+  // Three frames 10^6 s apart: 833 hours at 10^-6 Hz, whose beat grid at a typed tempo once took
+  // all the memory there was (tests/fuzz/regression/motion_analysis/oom-*).
+  std::vector<std::string> slow = c.as_motion(c.file(
+      "rate_1e-6.csv", "frame,time_s,A_x,A_y,A_z\n0,0,1,2,3\n1,1000000,1,2,3\n2,2000000,1,2,3\n"));
   slow.insert(slow.end(), {"--tempo", "60"});
-  c.add("huge counts", "bvh frame time 1e6 with a tempo", slow, Expect::BadInput,
+  c.add("huge counts", "csv at 1e-6 Hz with a tempo", slow, Expect::BadInput,
         "is the frame rate right?");
   c.add("huge counts", "amc frame 2147483647",
         c.as_amc(c.file("bigframe.amc", ":DEGREES\n2147483647\nroot 0 0 0 0 0 0\n")),

@@ -33,7 +33,7 @@ struct Case {
   std::string group;
   std::vector<std::string> args;
   Expect expect;
-  std::string stdout_needle;  // Works: a text stdout must contain ("" = anything)
+  std::string needle;  // a text stdout (Works) or stderr (BadInput) must contain ("" = anything)
 };
 
 inline std::string shared(const std::string& relative) {

@@ -102,6 +102,8 @@ std::string problem(const Case& c, const Outcome& o) {
     case Expect::BadInput:
       if (o.exit_code != 1) return "exit " + std::to_string(o.exit_code) + ", expected 1";
       if (!one_line) return "stderr is not one line";
+      if (!c.needle.empty() && o.err.find(c.needle) == std::string::npos)
+        return "stderr lacks \"" + c.needle + "\"";
       return "";
     case Expect::BadArguments:
       if (o.exit_code != 2) return "exit " + std::to_string(o.exit_code) + ", expected 2";
@@ -109,8 +111,8 @@ std::string problem(const Case& c, const Outcome& o) {
       return "";
     case Expect::Works:
       if (o.exit_code != 0) return "exit " + std::to_string(o.exit_code) + ", expected 0";
-      if (!c.stdout_needle.empty() && o.out.find(c.stdout_needle) == std::string::npos)
-        return "stdout lacks \"" + c.stdout_needle + "\"";
+      if (!c.needle.empty() && o.out.find(c.needle) == std::string::npos)
+        return "stdout lacks \"" + c.needle + "\"";
       return "";
     case Expect::WorksOrBadInput:
       if (o.exit_code == 0) return "";

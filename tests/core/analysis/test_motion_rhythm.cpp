@@ -79,6 +79,20 @@ TEST(MotionRhythm, TypedTempoTakesItsPhaseFromTheStillness) {
   EXPECT_TRUE(beats_from_tempo(0.0, std::nullopt, 0.0, 20.0).times_s.empty());
 }
 
+// What a session file can hold but no recording has: refused, or a grid like any other, never a
+// loop that fills the memory.
+TEST(MotionRhythm, TypedTempoOfNoRecordingIsRefused) {
+  EXPECT_THROW(beats_from_tempo(1e300, std::nullopt, 0.0, 20.0), std::invalid_argument);
+  EXPECT_THROW(beats_from_tempo(120.0, std::nullopt, 0.0, 1e12), std::invalid_argument);
+  const BeatTrack far = beats_from_tempo(100.0, 1e300, 0.0, 20.0);
+  ASSERT_GE(far.times_s.size(), 33u);
+  EXPECT_GE(far.times_s[0], 0.0);
+  EXPECT_LT(far.times_s[0], 0.6);
+  EXPECT_NEAR(far.times_s[1] - far.times_s[0], 0.6, 1e-9);
+  const BeatTrack slow = beats_from_tempo(1e-300, std::nullopt, 0.0, 20.0);
+  EXPECT_EQ(slow.times_s.size(), 1u);
+}
+
 }  // namespace
 }  // namespace kp
 

@@ -64,8 +64,10 @@ TEST(OffsetEstimation, FindsAKnownOffsetAndDrift) {
   }
 }
 
-// Two development seeds of bench_offset whose stops, placed at the centroid of the body's
-// stillness, put the end 7.6 and 9.9 ms off; the stops of the parts themselves, 0.7 and 0.3 ms.
+// Two 10-minute performances (the clocks of bench_offset's development seeds 111 and 116, at this
+// file's 22.05 kHz) that a stop placed at the centroid of the body's stillness put 7.6 and 9.9 ms
+// off at the end; the stops of the parts themselves put them within about a millisecond. A
+// regression test, not a measurement: bench/bench_offset.cpp measures on held-out seeds.
 TEST(OffsetEstimation, TenMinutesLineUpToFiveMilliseconds) {
   for (auto [seed, bpm, offset, drift] :
        {std::tuple{111, 131.6, 2.401, -369.8}, std::tuple{116, 138.2, -0.703, -80.3}}) {

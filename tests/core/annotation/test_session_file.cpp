@@ -211,6 +211,9 @@ TEST(SessionFile, VersionTwoFilesKeepTheirOffsetAndGainADriftOfZero) {
   EXPECT_EQ(load_error(f), f.string() +
                                " (inputs.drift_ppm): a clock drift beyond 1000 ppm is "
                                "not a recording's");
+  write(f, R"({"schema": "keypose.session/3", "inputs": {"offset_s": -1e12}})");
+  EXPECT_EQ(load_error(f),
+            f.string() + " (inputs.offset_s): an offset beyond an hour is not a recording's");
 }
 
 TEST(SessionFile, StructureDecisionsAndTheShownStructureRoundTrip) {
