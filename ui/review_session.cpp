@@ -1,8 +1,11 @@
 #include "review_session.h"
 
+#include <algorithm>
+
 #include <QFileInfo>
 #include <QUndoStack>
 
+#include "analysis/time_mapping.h"
 #include "annotation/detection_merge.h"
 #include "review/key_pose_model.h"
 #include "session_commands.h"
@@ -175,18 +178,20 @@ void ReviewSession::setMotion(const QString& path) {
   pushInputs(std::move(after), tr("Open motion"));
 }
 
+// The clocks a session file takes (annotation/session_file.cpp refuses more): whatever is typed
+// or estimated is kept within them, so that what is saved always opens again.
 void ReviewSession::setOffset(double seconds) {
   if (!std::isfinite(seconds)) return;
   Session after = inputs_;
-  after.offset_s = seconds;
+  after.offset_s = std::clamp(seconds, -kMaxOffsetS, kMaxOffsetS);
   pushInputs(std::move(after), tr("Change offset"), QStringLiteral("offset"));
 }
 
 void ReviewSession::setClocks(const TimeMapping& clocks) {
   if (!std::isfinite(clocks.offset_s) || !std::isfinite(clocks.drift_ppm)) return;
   Session after = inputs_;
-  after.offset_s = clocks.offset_s;
-  after.drift_ppm = clocks.drift_ppm;
+  after.offset_s = std::clamp(clocks.offset_s, -kMaxOffsetS, kMaxOffsetS);
+  after.drift_ppm = std::clamp(clocks.drift_ppm, -kMaxDriftPpm, kMaxDriftPpm);
   pushInputs(std::move(after), tr("Apply estimated offset"));
 }
 

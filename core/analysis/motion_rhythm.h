@@ -33,7 +33,7 @@ BeatTrack beats_from_motion(const SpeedCurves& speeds, const SpeedScale& scale, 
 
 // A typed-in tempo: beats every 60/bpm s over [start_s, end_s]. The phase is first_beat_s when
 // given, else the phase at which the stillness curve (when given) is highest, else start_s.
-// std::invalid_argument when that would be kMaxTypedBeats beats or more.
+// std::invalid_argument when that would be more than kMaxTypedBeats beats.
 inline constexpr double kMaxTypedBeats = 1e7;
 BeatTrack beats_from_tempo(double bpm, std::optional<double> first_beat_s, double start_s,
                            double end_s, const StillnessCurve* stillness = nullptr);

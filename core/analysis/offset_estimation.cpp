@@ -52,7 +52,7 @@ const std::array<PartGroup, 4>& part_groups() {
 // the lines fitted where the speed is a few per cent of the part's reference reach zero where the
 // part stops and where it starts again.
 // Their midpoint does not move with how long or fast the movements in and out are, which is what
-// shifts a centroid of the stillness (by 50 ms, against 3 ms for this, on bench_offset's
+// scatters a centroid of the stillness (by 50 ms, against 3 ms for this, on bench_offset's
 // development seeds).
 double part_stop_centre(const SpeedCurves& speeds, const SpeedScale& scale, const PartGroup& group,
                         long around) {

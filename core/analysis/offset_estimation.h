@@ -1,11 +1,11 @@
 #pragma once
 // Finding the music <-> motion time mapping (analysis/time_mapping.h) from the recordings
 // themselves: where a dancer's stops line up with the music. The stops are the peaks of the stop
-// pulse (analysis/motion_tempo.h) on the motion clock, each placed at the mean of the moments its
-// hands, feet and CoM stop (where sqrt(speed) on the way in and out reaches zero); the music is
-// its onset function D(t) and its beats on the audio clock.
+// pulse (analysis/motion_tempo.h) on the motion clock, each placed at the mean over its hands, feet
+// and CoM of the middle of each one's stop (between where sqrt(speed) on the way in and on the
+// way out reaches zero); the music is its onset function D(t) and its beats on the audio clock.
 //
-// 1. Coarse: the recording is cut into windows of about a minute; in each, the stops' pulse is
+// 1. Coarse: the recording is cut into windows of about 40 s; in each, the stops' pulse is
 //    cross-correlated with a smoothed D(t) over every offset in the range (5 ms steps). An offset
 //    and drift score the sum of the windows' correlations at the offset each window sees
 //    (offset + drift * its time), so a drift of 500 ppm over an hour (1.8 s) costs nothing more.

@@ -3,7 +3,7 @@
 // keys go where the focus is (Return in a threshold spin box changes the value, adds no key
 // pose; Ctrl+Z in the note field undoes its text; Escape gives the keys back to the timeline);
 // and the undo history walks back and forth across review edits and threshold changes, every
-// state exactly as it was.
+// state exactly as it was. Clocks set beyond what a session file takes are kept within it.
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -254,6 +254,23 @@ private slots:
       QVERIFY2(same_review(review->document(), states[i].document),
                qPrintable(QStringLiteral("redo to state %1").arg(i)));
     }
+  }
+
+  // Clocks beyond what a session file takes (an estimate applied again and again on poor data)
+  // are kept within it, so the session saved with them opens again.
+  void clocksBeyondWhatASessionTakesAreKeptWithinIt() {
+    ReviewSession* session = window_->session();
+    QSignalSpy finished(window_, &MainWindow::analysisFinished);
+    session->setClocks({5000.0, -4000.0});
+    QCOMPARE(session->clocks(), (TimeMapping{kMaxOffsetS, -kMaxDriftPpm}));
+    const QString path = dir_.filePath(QStringLiteral("far_clocks.json"));
+    session->save(path);
+    const Session saved = read_session(path.toStdString());
+    QCOMPARE(saved.offset_s, kMaxOffsetS);
+    QCOMPARE(saved.drift_ppm, -kMaxDriftPpm);
+    session->setOffset(-1e9);
+    QCOMPARE(session->clocks().offset_s, -kMaxOffsetS);
+    QVERIFY(finished.count() > 0 || finished.wait(kAnalysisTimeoutMs));
   }
 };
 
