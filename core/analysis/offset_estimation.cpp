@@ -249,17 +249,17 @@ TimeMapping refine(TimeMapping m, const std::vector<Stop>& stops, const std::vec
   // spread and the share on beats re-estimated each round: expectation-maximisation).
   double spread = 0.02, on_share = 0.7;
   const double searched_mid = m.audio_time(mid);
-  std::vector<double> residual(stops.size());
+  std::vector<double> residual(stops.size()), weight(stops.size());
   const auto residuals = [&] {
     for (std::size_t k = 0; k < stops.size(); ++k) {
       const double a = m.audio_time(stops[k].time_s);
       residual[k] = nearest(beats, a) - a;
     }
   };
+  residuals();
   for (int round = 0; round < 30; ++round) {
-    residuals();
     double sw = 0, st = 0, sr = 0, stt = 0, str = 0, near = 0;
-    std::vector<double> weight(stops.size(), 0.0);
+    std::fill(weight.begin(), weight.end(), 0.0);
     for (std::size_t k = 0; k < stops.size(); ++k) {
       const double r = residual[k];
       if (std::abs(r) >= kOnBeat) continue;

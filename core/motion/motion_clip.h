@@ -48,6 +48,10 @@ struct MotionClip {
 
   int point_count() const { return int(point_names.size()); }
   double duration_s() const { return frame_rate > 0 ? frame_count / frame_rate : 0.0; }
+  // Within kMaxCaptureSeconds in length and in where it starts (false for NaN too).
+  bool within_capture_limits() const {
+    return duration_s() <= kMaxCaptureSeconds && std::abs(start_time_s) <= kMaxCaptureSeconds;
+  }
   double frame_time(int frame) const { return start_time_s + frame / frame_rate; }
   // Whether every frame has its positions (in one form or the other).
   bool has_positions() const {

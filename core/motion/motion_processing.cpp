@@ -56,8 +56,7 @@ ProcessedMotion process_motion(const MotionClip& clip, const BodyModel& body,
   const int points = clip.point_count();
   if (!clip.has_positions() || !(clip.frame_rate > 0))
     throw std::invalid_argument("process_motion: the clip's size or frame rate is inconsistent");
-  if (!(clip.duration_s() <= kMaxCaptureSeconds) ||
-      !(std::abs(clip.start_time_s) <= kMaxCaptureSeconds))
+  if (!clip.within_capture_limits())
     throw std::invalid_argument(
         "process_motion: the clip lasts longer than 48 hours or starts "
         "more than 48 hours from zero");
