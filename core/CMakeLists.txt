@@ -29,6 +29,23 @@ kp_core_module(synth DEPS keypose_analysis)
 kp_core_module(annotation DEPS keypose_analysis PkgConfig::EXPAT PkgConfig::CAIRO
                PkgConfig::PANGOCAIRO)
 
+# In a fuzz build (-DKP_FUZZ=ON) the numerical code goes without libFuzzer's comparison tracing,
+# which records the operands of every integer comparison so that the fuzzer can match the magic
+# values a reader compares against. Numerical loops compare only counters, and the tracing took
+# half of the analysis harnesses' time (tests/fuzz/README.md). Their edges are still counted; the
+# readers and parsers named here keep it.
+if(KP_FUZZ)
+  set(kp_parsers audio/audio_file.cpp motion/asf_amc_reader.cpp motion/bvh_reader.cpp
+      motion/c3d_parameters.cpp motion/c3d_reader.cpp motion/file_bytes.cpp
+      motion/marker_table_reader.cpp motion/motion_file.cpp analysis/analysis_json.cpp
+      analysis/parameters.cpp)
+  file(GLOB kp_numerical CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+       audio/*.cpp motion/*.cpp analysis/*.cpp)
+  list(REMOVE_ITEM kp_numerical ${kp_parsers})
+  set_source_files_properties(${kp_numerical} PROPERTIES COMPILE_OPTIONS
+                              -fno-sanitize-coverage=trace-cmp)
+endif()
+
 add_library(keypose_core INTERFACE)
 target_link_libraries(keypose_core INTERFACE keypose_common keypose_audio keypose_motion
                       keypose_eval keypose_analysis keypose_synth keypose_annotation)
