@@ -142,7 +142,10 @@ BeatTrack default_track(const SampleSource& audio, const OnsetFunction& d,
   // The phase from the lowest band (a bass line, the kick), below the melody's notes, whose
   // low harmonics fill the bass band of `bass` too (audio/low_band.h).
   const std::vector<float> sub = low_band_rise(audio, p.hop, d.values.size());
-  if (bass_between_beats(sub, frames, guard)) {
+  // Where the bass does not tell, the bar does: the beats carry it, the off-beats do not. Judged
+  // on D, as the alternation above; not against a beat the master marked.
+  if (bass_between_beats(sub, frames, guard) ||
+      (!(p.prior_beat_s >= 0.0) && bar_between_beats(d.values, frames, guard))) {
     frames = shifted_by_half(frames);
     while (!frames.empty() && frames.back() > double(novelty.size() - 1)) frames.pop_back();
   }

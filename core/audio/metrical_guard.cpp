@@ -65,6 +65,56 @@ bool bass_between_beats(const std::vector<float>& bass, const std::vector<double
   return mid > 0.0 && mid > s.bass_ratio * on;
 }
 
+double bar_contrast(const std::vector<double>& accent) {
+  double best = 0.0;
+  for (std::size_t m = 2; m <= 4; ++m) {
+    const std::size_t bars = accent.size() / m;
+    if (bars < 4) continue;
+    std::vector<double> sum(m, 0.0), sum2(m, 0.0);
+    for (std::size_t k = 0; k < bars * m; ++k)
+      sum[k % m] += accent[k], sum2[k % m] += accent[k] * accent[k];
+    const std::size_t top = std::size_t(std::max_element(sum.begin(), sum.end()) - sum.begin());
+    double rest = 0.0, rest2 = 0.0;
+    for (std::size_t j = 0; j < m; ++j)
+      if (j != top) rest += sum[j], rest2 += sum2[j];
+    const double n_top = double(bars), n_rest = double(bars * (m - 1));
+    const double mean_top = sum[top] / n_top, mean_rest = rest / n_rest;
+    const double var_top = std::max(0.0, sum2[top] / n_top - mean_top * mean_top);
+    const double var_rest = std::max(0.0, rest2 / n_rest - mean_rest * mean_rest);
+    const double se = std::sqrt(var_top / n_top + var_rest / n_rest);
+    if (se > 0.0) best = std::max(best, (mean_top - mean_rest) / se);
+  }
+  return best;
+}
+
+bool bar_between_beats(const std::vector<float>& strength, const std::vector<double>& beats,
+                       const MetricalGuardSettings& s) {
+  if (beats.size() < 17) return false;
+  // Square roots of the onset strength, so that a few very loud notes do not decide it; at each
+  // beat and at the midpoint after it.
+  std::vector<double> on, mid, louder;
+  for (std::size_t k = 0; k + 1 < beats.size(); ++k) {
+    on.push_back(std::sqrt(peak_near(strength, beats[k], s.radius)));
+    mid.push_back(std::sqrt(peak_near(strength, 0.5 * (beats[k] + beats[k + 1]), s.radius)));
+    louder.push_back(std::max(on.back(), mid.back()));
+  }
+  // Only where the music plays: a silent or droning intro, or the end's silence, would add
+  // positions with no onset at all to every place in the bar and hide the pattern.
+  std::vector<double> sorted = louder;
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2),
+                   sorted.end());
+  const double floor = 0.25 * sorted[sorted.size() / 2];
+  std::size_t first = 0, last = louder.size();
+  while (first < last && !(louder[first] >= floor)) ++first;
+  while (last > first && !(louder[last - 1] >= floor)) --last;
+  const auto span = [&](const std::vector<double>& v) {
+    return std::vector<double>(v.begin() + std::ptrdiff_t(first), v.begin() + std::ptrdiff_t(last));
+  };
+  const double beats_bar = bar_contrast(span(on)), mids_bar = bar_contrast(span(mid));
+  return mids_bar >= s.bar_contrast_min &&
+         mids_bar >= s.bar_contrast_ratio * std::max(beats_bar, 1.0);
+}
+
 std::vector<double> shifted_by_half(const std::vector<double>& beats) {
   std::vector<double> out;
   for (std::size_t k = 0; k + 1 < beats.size(); ++k) out.push_back(0.5 * (beats[k] + beats[k + 1]));

@@ -8,7 +8,11 @@
 //    a dance beat is more likely to have;
 //  - phase: accompaniment puts its bass on the beat and its chords between (an off-beat may be
 //    the louder), so a grid whose midpoints carry clearly more bass than its beats is off by half
-//    a period.
+//    a period;
+//  - phase, where there is no bass: the beats carry the bar (one of every two, three or four is
+//    stressed: the downbeat), the off-beats between them are all alike. A grid whose onsets show
+//    no bar while its midpoints clearly do is on the off-beats (louder off-beat chords with no
+//    drums: a skank, an oom-pah).
 // Positions are frames of the onset function.
 #include <vector>
 
@@ -21,6 +25,10 @@ struct MetricalGuardSettings {
   double fast_beat_bpm = 160.0;   // a simple beat faster than this is less likely than its group
   double grouping_margin = 0.15;  // lag-3 accent correlation must beat lag 2 by this much
   double bass_ratio = 2.0;        // midpoints' bass / beats' bass that means "off by half"
+  // A bar pattern is "clear" at this many standard errors (bar_contrast), and the midpoints' must
+  // be this many times the beats' (or 1, whichever is larger).
+  double bar_contrast_min = 4.0;
+  double bar_contrast_ratio = 3.0;
 };
 
 // The factor (1, 0.5 or 1.5) to multiply the beat period by. `strength` is the curve accents
@@ -34,6 +42,16 @@ double triple_grouping_factor(const std::vector<float>& strength, const std::vec
 // beats (and there is bass at all).
 bool bass_between_beats(const std::vector<float>& bass, const std::vector<double>& beats,
                         const MetricalGuardSettings& s);
+
+// How plainly a sequence of accents, one per beat, shows a bar: for bars of 2, 3 and 4 beats,
+// how far the strongest place in the bar stands above the others, in standard errors of the
+// difference of their means; the largest of the three (0 with fewer than four bars).
+double bar_contrast(const std::vector<double>& accent);
+
+// True when the midpoints between the beats show a clear bar pattern and the beats do not (the
+// settings' bar_contrast_min and bar_contrast_ratio).
+bool bar_between_beats(const std::vector<float>& strength, const std::vector<double>& beats,
+                       const MetricalGuardSettings& s);
 
 // The midpoints between consecutive beats, plus one beyond the last at the same spacing: the
 // grid shifted by half a period.
