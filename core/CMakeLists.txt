@@ -29,19 +29,30 @@ kp_core_module(synth DEPS keypose_analysis)
 kp_core_module(annotation DEPS keypose_analysis PkgConfig::EXPAT PkgConfig::CAIRO
                PkgConfig::PANGOCAIRO)
 
-# In a fuzz build (-DKP_FUZZ=ON) the numerical code goes without libFuzzer's comparison tracing,
-# which records the operands of every integer comparison so that the fuzzer can match the magic
-# values a reader compares against. Numerical loops compare only counters, and the tracing took
-# half of the analysis harnesses' time (tests/fuzz/README.md). Their edges are still counted; the
-# readers and parsers named here keep it.
+# In a fuzz build (-DKP_FUZZ=ON) the numerical stages named here go without libFuzzer's
+# comparison tracing, which records the operands of every integer comparison so that the fuzzer
+# can match the magic values and names a reader compares against. Numerical loops compare only
+# counters, and the tracing took half of the analysis harnesses' time (tests/fuzz/README.md).
+# Their edges are still counted. Everything not named (every reader, parser and name matcher, and
+# any new file) keeps it.
 if(KP_FUZZ)
-  set(kp_parsers audio/audio_file.cpp motion/asf_amc_reader.cpp motion/bvh_reader.cpp
-      motion/c3d_parameters.cpp motion/c3d_reader.cpp motion/file_bytes.cpp
-      motion/marker_table_reader.cpp motion/motion_file.cpp analysis/analysis_json.cpp
-      analysis/parameters.cpp)
-  file(GLOB kp_numerical CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
-       audio/*.cpp motion/*.cpp analysis/*.cpp)
-  list(REMOVE_ITEM kp_numerical ${kp_parsers})
+  set(kp_numerical
+      audio/attack_refinement.cpp audio/audio_analysis.cpp audio/beat_period_refinement.cpp
+      audio/beat_tracker.cpp audio/low_band.cpp audio/meter.cpp audio/metrical_guard.cpp
+      audio/onset_function.cpp audio/sample_source.cpp audio/spectrogram.cpp
+      audio/tempo_estimator.cpp
+      motion/body_frame.cpp motion/butterworth.cpp motion/centre_of_mass.cpp
+      motion/gap_filling.cpp motion/landmark_tracks.cpp motion/motion_processing.cpp
+      motion/packed_points.cpp motion/rule_inputs.cpp
+      analysis/body_dips.cpp analysis/body_pulses.cpp analysis/key_pose_rules.cpp
+      analysis/motion_rhythm.cpp analysis/motion_tempo.cpp analysis/offset_estimation.cpp
+      analysis/part_candidates.cpp analysis/performance_comparison.cpp analysis/pipeline.cpp
+      analysis/primitive_classes.cpp analysis/tempo_guard.cpp)
+  foreach(f ${kp_numerical})
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+      message(FATAL_ERROR "core/CMakeLists.txt names ${f}, which does not exist")
+    endif()
+  endforeach()
   set_source_files_properties(${kp_numerical} PROPERTIES COMPILE_OPTIONS
                               -fno-sanitize-coverage=trace-cmp)
 endif()

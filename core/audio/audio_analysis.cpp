@@ -74,6 +74,18 @@ std::vector<float> bass_rise(const std::vector<float>& low_power, double frame_r
   return rise;
 }
 
+// True when the grid's beat nearest `mark` (a frame) is more than a quarter of the local period
+// from it: the grid is nearer half a beat off the mark than on it.
+bool half_a_beat_from(const std::vector<double>& frames, const std::vector<double>& period,
+                      double mark) {
+  if (frames.empty() || period.empty()) return false;
+  double nearest = frames.front();
+  for (double f : frames)
+    if (std::abs(f - mark) < std::abs(nearest - mark)) nearest = f;
+  const std::size_t at = std::size_t(std::clamp(std::lround(mark), 0L, long(period.size()) - 1));
+  return std::abs(nearest - mark) > 0.25 * period[at];
+}
+
 std::vector<float> novelty_curve(const OnsetFunction& d, const std::vector<float>& low_power,
                                  double bass_gain) {
   std::vector<float> c(d.values.size());
@@ -97,11 +109,13 @@ BeatTrack default_track(const SampleSource& audio, const OnsetFunction& d,
   tempo.min_bpm = p.min_bpm;
   tempo.max_bpm = p.max_bpm;
   const bool prior = p.prior_bpm > 0.0;
+  const bool pinned = prior && p.prior_beat_s >= 0.0;  // a beat the master marked
   if (prior) {
     tempo.prior_bpm = std::clamp(p.prior_bpm, p.min_bpm, p.max_bpm);
     tempo.prior_octaves = 0.07;  // about +-5 % at one standard deviation
-    if (p.prior_beat_s >= 0.0) {
-      // The marked beat: the strongest onset within 60 ms of it becomes a peak no path skips.
+    if (pinned) {
+      // The marked beat: the strongest onset within 60 ms of it earns a bonus that draws the path
+      // through it (the phase check below makes sure the grid ends up on it).
       const long c = std::lround((p.prior_beat_s - d.first_time_s) * d.frame_rate);
       const long r = std::max(1L, std::lround(0.06 * d.frame_rate));
       long arg = -1;
@@ -141,11 +155,19 @@ BeatTrack default_track(const SampleSource& audio, const OnsetFunction& d,
   frames = dp_beat_frames(novelty, period, p.tightness);
   // The phase from the lowest band (a bass line, the kick), below the melody's notes, whose
   // low harmonics fill the bass band of `bass` too (audio/low_band.h).
-  const std::vector<float> sub = low_band_rise(audio, p.hop, d.values.size());
-  // Where the bass does not tell, the bar does: the beats carry it, the off-beats do not. Judged
-  // on D, as the alternation above; not against a beat the master marked.
-  if (bass_between_beats(sub, frames, guard) ||
-      (!(p.prior_beat_s >= 0.0) && bar_between_beats(d.values, frames, guard))) {
+  // Where the bass does not tell, the bar does: the beats carry it, the off-beats do not (judged
+  // on D, as the alternation above). A beat the master marked decides instead of both: the grid
+  // goes where it is.
+  bool half_off = false;
+  if (pinned) {
+    half_off = half_a_beat_from(frames, period, (p.prior_beat_s - d.first_time_s) * d.frame_rate);
+  } else {
+    const std::vector<float> sub = low_band_rise(audio, p.hop, d.values.size());
+    const BassPhase bass_at = bass_phase(sub, frames, guard);
+    half_off = bass_at == BassPhase::Between ||
+               (bass_at == BassPhase::Unclear && bar_between_beats(d.values, frames, guard));
+  }
+  if (half_off) {
     frames = shifted_by_half(frames);
     while (!frames.empty() && frames.back() > double(novelty.size() - 1)) frames.pop_back();
   }

@@ -182,8 +182,14 @@ std::vector<double> beat_confidence(const std::vector<float>& d, int radius,
     for (long t = std::max(0L, c - radius); t <= std::min(T - 1, c + radius); ++t)
       peak[k] = std::max(peak[k], double(d[std::size_t(t)]));
   }
-  std::vector<double> sorted = peak;
-  if (sorted.empty()) return peak;
+  if (peak.empty()) return peak;
+  // A typical beat's onset: the median over the beats where there is sound at all (more than a
+  // hundredth of the loudest), so that a long silence after the music does not make it nothing.
+  const double loudest = *std::max_element(peak.begin(), peak.end());
+  std::vector<double> sorted;
+  for (double p : peak)
+    if (p > 0.01 * loudest) sorted.push_back(p);
+  if (sorted.empty()) return std::vector<double>(peak.size(), 0.0);
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2),
                    sorted.end());
   const double median = sorted[sorted.size() / 2];

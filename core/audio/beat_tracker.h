@@ -53,7 +53,8 @@ bool double_period_where_alternating(const std::vector<float>& d, const std::vec
 void snap_to_peaks(const std::vector<float>& d, int radius, std::vector<double>& beats);
 
 // Confidence of each beat: the largest d within +-radius frames of it, relative to the median
-// of that value over all beats, clamped to [0, 1].
+// of that value over the beats where there is sound (above a hundredth of the loudest), clamped
+// to [0, 1].
 std::vector<double> beat_confidence(const std::vector<float>& d, int radius,
                                     const std::vector<double>& beats);
 

@@ -54,15 +54,17 @@ double triple_grouping_factor(const std::vector<float>& strength, const std::vec
   return 1.0;
 }
 
-bool bass_between_beats(const std::vector<float>& bass, const std::vector<double>& beats,
-                        const MetricalGuardSettings& s) {
-  if (beats.size() < 8 || bass.empty()) return false;
+BassPhase bass_phase(const std::vector<float>& bass, const std::vector<double>& beats,
+                     const MetricalGuardSettings& s) {
+  if (beats.size() < 8 || bass.empty()) return BassPhase::Unclear;
   double on = 0.0, mid = 0.0;
   for (std::size_t k = 0; k + 1 < beats.size(); ++k) {
     on += peak_near(bass, beats[k], s.radius);
     mid += peak_near(bass, 0.5 * (beats[k] + beats[k + 1]), s.radius);
   }
-  return mid > 0.0 && mid > s.bass_ratio * on;
+  if (mid > 0.0 && mid > s.bass_ratio * on) return BassPhase::Between;
+  if (on > 0.0 && on > s.bass_on_beats_ratio * mid) return BassPhase::OnBeats;
+  return BassPhase::Unclear;
 }
 
 double bar_contrast(const std::vector<double>& accent) {
@@ -70,19 +72,26 @@ double bar_contrast(const std::vector<double>& accent) {
   for (std::size_t m = 2; m <= 4; ++m) {
     const std::size_t bars = accent.size() / m;
     if (bars < 4) continue;
-    std::vector<double> sum(m, 0.0), sum2(m, 0.0);
-    for (std::size_t k = 0; k < bars * m; ++k)
-      sum[k % m] += accent[k], sum2[k % m] += accent[k] * accent[k];
-    const std::size_t top = std::size_t(std::max_element(sum.begin(), sum.end()) - sum.begin());
-    double rest = 0.0, rest2 = 0.0;
+    std::vector<double> mean(m, 0.0);
+    for (std::size_t k = 0; k < bars * m; ++k) mean[k % m] += accent[k] / double(bars);
+    const std::size_t top = std::size_t(std::max_element(mean.begin(), mean.end()) - mean.begin());
+    double mean_rest = 0.0;
     for (std::size_t j = 0; j < m; ++j)
-      if (j != top) rest += sum[j], rest2 += sum2[j];
-    const double n_top = double(bars), n_rest = double(bars * (m - 1));
-    const double mean_top = sum[top] / n_top, mean_rest = rest / n_rest;
-    const double var_top = std::max(0.0, sum2[top] / n_top - mean_top * mean_top);
-    const double var_rest = std::max(0.0, rest2 / n_rest - mean_rest * mean_rest);
-    const double se = std::sqrt(var_top / n_top + var_rest / n_rest);
-    if (se > 0.0) best = std::max(best, (mean_top - mean_rest) / se);
+      if (j != top) mean_rest += mean[j] / double(m - 1);
+    // Each place's spread about its own mean (two passes: no cancellation).
+    double var_top = 0.0, var_rest = 0.0;
+    for (std::size_t k = 0; k < bars * m; ++k) {
+      const double e = accent[k] - mean[k % m];
+      (k % m == top ? var_top : var_rest) += e * e;
+    }
+    var_top /= double(bars);
+    var_rest /= double(bars * (m - 1));
+    // A pattern repeated exactly has no spread: its contrast is then very large, not nothing.
+    const double se =
+        std::max(std::sqrt(var_top / double(bars) + var_rest / double(bars * (m - 1))),
+                 1e-9 * (std::abs(mean[top]) + std::abs(mean_rest)));
+    const double t = (mean[top] - mean_rest) / se;
+    if (std::isfinite(t)) best = std::max(best, t);
   }
   return best;
 }
@@ -111,8 +120,7 @@ bool bar_between_beats(const std::vector<float>& strength, const std::vector<dou
     return std::vector<double>(v.begin() + std::ptrdiff_t(first), v.begin() + std::ptrdiff_t(last));
   };
   const double beats_bar = bar_contrast(span(on)), mids_bar = bar_contrast(span(mid));
-  return mids_bar >= s.bar_contrast_min &&
-         mids_bar >= s.bar_contrast_ratio * std::max(beats_bar, 1.0);
+  return mids_bar >= s.bar_contrast_min && mids_bar >= s.bar_contrast_ratio * beats_bar;
 }
 
 std::vector<double> shifted_by_half(const std::vector<double>& beats) {

@@ -25,8 +25,12 @@ struct MetricalGuardSettings {
   double fast_beat_bpm = 160.0;   // a simple beat faster than this is less likely than its group
   double grouping_margin = 0.15;  // lag-3 accent correlation must beat lag 2 by this much
   double bass_ratio = 2.0;        // midpoints' bass / beats' bass that means "off by half"
+  // Beats' bass / midpoints' bass that means the bass itself is on the beats, so the bar check is
+  // not asked (the louder off-beat plucks of a piece with no bass leak 1.8-2.4 times as much into
+  // the band at the off-beats as at the beats; a kick on the beat gives 8-17 times).
+  double bass_on_beats_ratio = 4.0;
   // A bar pattern is "clear" at this many standard errors (bar_contrast), and the midpoints' must
-  // be this many times the beats' (or 1, whichever is larger).
+  // be this many times the beats'.
   double bar_contrast_min = 4.0;
   double bar_contrast_ratio = 3.0;
 };
@@ -38,10 +42,12 @@ double triple_grouping_factor(const std::vector<float>& strength, const std::vec
                               const std::vector<double>& local_period,
                               const MetricalGuardSettings& s);
 
-// True when the bass rise near the midpoints between the beats is bass_ratio times that near the
-// beats (and there is bass at all).
-bool bass_between_beats(const std::vector<float>& bass, const std::vector<double>& beats,
-                        const MetricalGuardSettings& s);
+// Where the bass rise falls against the beats: Between when that near the midpoints between the
+// beats is bass_ratio times that near the beats, OnBeats when that near the beats is
+// bass_on_beats_ratio times that near the midpoints, else (or with no bass at all) Unclear.
+enum class BassPhase { Between, OnBeats, Unclear };
+BassPhase bass_phase(const std::vector<float>& bass, const std::vector<double>& beats,
+                     const MetricalGuardSettings& s);
 
 // How plainly a sequence of accents, one per beat, shows a bar: for bars of 2, 3 and 4 beats,
 // how far the strongest place in the bar stands above the others, in standard errors of the
@@ -49,7 +55,7 @@ bool bass_between_beats(const std::vector<float>& bass, const std::vector<double
 double bar_contrast(const std::vector<double>& accent);
 
 // True when the midpoints between the beats show a clear bar pattern and the beats do not (the
-// settings' bar_contrast_min and bar_contrast_ratio).
+// settings' bar_contrast_min and bar_contrast_ratio). For a grid whose bass phase is Unclear.
 bool bar_between_beats(const std::vector<float>& strength, const std::vector<double>& beats,
                        const MetricalGuardSettings& s);
 

@@ -109,17 +109,10 @@ std::vector<double> local_period_frames(const std::vector<float>& novelty,
   std::vector<double> obs(std::size_t(blocks) * candidates, 0.0);
   std::vector<double> window(static_cast<std::size_t>(lags));
   std::vector<char> active(std::size_t(blocks), 0);
-  // The window slides: each block enters once and leaves once (in double, so that what leaves
-  // is what entered to a few parts in 1e16).
-  const auto add_block = [&](int k, double sign) {
-    if (k < 0 || k >= blocks) return;
-    const float* row = &block[std::size_t(k) * lags];
-    for (int L = 0; L < lags; ++L) window[std::size_t(L)] += sign * double(row[L]);
-  };
-  for (int k = 0; k < half_window; ++k) add_block(k, 1.0);
   for (int b = 0; b < blocks; ++b) {
-    add_block(b + half_window, 1.0);
-    add_block(b - half_window - 1, -1.0);
+    std::fill(window.begin(), window.end(), 0.0);
+    for (int k = std::max(0, b - half_window); k <= std::min(blocks - 1, b + half_window); ++k)
+      for (int L = 0; L < lags; ++L) window[std::size_t(L)] += block[std::size_t(k) * lags + L];
     double best = 0.0;
     double* o = &obs[std::size_t(b) * candidates];
     if (observe) observe(window.data(), lags, o);

@@ -3,6 +3,7 @@
 // CC BY-NC-SA 4.0, see shared/data/beat_audio/madmom_sample/SOURCE.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -122,6 +123,43 @@ TEST(BeatTracking, NoBeatsInAnIntroOrABreakOfSilence) {
     EXPECT_GE(c, 0.0);
     EXPECT_LE(c, 1.0);
   }
+}
+
+// Music for 12 s, then 28 s of silence (a rehearsal recording that runs on): the beats of the
+// music are all found, and none in the silence. A typical beat's onset used to be the median
+// over the whole grid, which was nothing once most of the grid lay in the silence.
+TEST(BeatTracking, MusicFollowedByALongSilenceKeepsItsBeats) {
+  auto spec = piece_spec(22050, 110, 110, true, 0.5, 1.0, 43);
+  spec.duration_s = 40.0;
+  auto piece = kp::testing::make_piece(spec);
+  const double end = 12.0;
+  for (std::size_t i = std::size_t(end * 22050); i < piece.audio.samples.size(); ++i)
+    piece.audio.samples[i] = 0.0f;
+  std::vector<double> truth;
+  for (double b : piece.beats)
+    if (b < end) truth.push_back(b);
+  piece.beats = truth;
+  const kp::AudioAnalysis a = kp::analyze_audio(piece.audio, {});
+  EXPECT_GE(f_measure(piece, a.beats), 0.95);
+  for (double t : a.beats.times_s) EXPECT_LT(t, end + 0.1) << "a beat in the silence";
+}
+
+// A beat the master marked (a tap, with its tempo) decides the phase, whatever the bass and the
+// onsets say: here they tap the off-beats of music whose bass and kick are on the beat, and the
+// beats are then the off-beats all along.
+TEST(BeatTracking, AMarkedBeatDecidesThePhaseEvenOnAnOffBeat) {
+  const auto piece = kp::testing::make_piece(piece_spec(22050, 100, 100, true, 0.5, 1.0, 41));
+  std::vector<double> offbeats;
+  for (std::size_t k = 0; k + 1 < piece.beats.size(); ++k)
+    offbeats.push_back(0.5 * (piece.beats[k] + piece.beats[k + 1]));
+  BeatTrackerParams params;
+  params.prior_bpm = 100.0;
+  params.prior_beat_s = offbeats[10];
+  const kp::AudioAnalysis tapped = kp::analyze_audio(piece.audio, params);
+  EXPECT_GE(kp::beat_f_measure(offbeats, tapped.beats.times_s), 0.95);
+  // Marked on a beat, the same music keeps its beats.
+  params.prior_beat_s = piece.beats[10];
+  EXPECT_GE(f_measure(piece, kp::analyze_audio(piece.audio, params).beats), 0.95);
 }
 
 TEST(BeatTracking, WorksAt8And192kHz) {

@@ -35,6 +35,29 @@ TEST(BarContrast, ADownbeatStandsOutAndEvenPulsesDoNot) {
     EXPECT_LT(bar_contrast(accents({0.9}, 80, 0.15, seed)), 4.0) << seed;
   }
   EXPECT_EQ(bar_contrast({1.0, 0.5, 1.0, 0.5, 1.0, 0.5}), 0.0);  // fewer than four bars
+  // A pattern repeated exactly has no spread at all: the plainest bar there is.
+  EXPECT_GT(bar_contrast(accents({1.0, 0.5, 0.5}, 12, 0.0, 1)), 1e3);
+  EXPECT_EQ(bar_contrast(accents({0.7}, 48, 0.0, 1)), 0.0);
+}
+
+TEST(BassPhase, BetweenOnTheBeatsOrUnclear) {
+  MetricalGuardSettings s;
+  s.frame_rate = 100.0;
+  s.radius = 2;
+  std::vector<double> beats;
+  for (int k = 0; k < 20; ++k) beats.push_back(20.0 + 50.0 * k);
+  const auto bass_at = [&](double on, double between) {
+    std::vector<float> bass(1100, 0.0f);
+    for (double b : beats) {
+      bass[std::size_t(b)] = float(on);
+      bass[std::size_t(b + 25)] = float(between);
+    }
+    return bass_phase(bass, beats, s);
+  };
+  EXPECT_EQ(bass_at(0.1, 1.0), BassPhase::Between);
+  EXPECT_EQ(bass_at(1.0, 0.1), BassPhase::OnBeats);
+  EXPECT_EQ(bass_at(1.0, 0.5), BassPhase::Unclear);  // twice: leakage, not a bass line
+  EXPECT_EQ(bass_at(0.0, 0.0), BassPhase::Unclear);
 }
 
 // An onset strength curve (100 frames a second) with a pulse of `level(k)` at frame `at(k)`.
