@@ -160,10 +160,13 @@ Command add_analyze_command(CLI::App& keypose) {
                   "baseline")
       ->type_name("music|motion")
       ->check(one_of({"music", "motion"}));
-  r->tempo = cmd->add_option("--tempo", r->tempo_bpm,
-                             "A known tempo (10 to 400) instead of the estimated one")
-                 ->type_name("BPM")
-                 ->check(finite_in(10, 400));
+  r->tempo =
+      cmd->add_option("--tempo", r->tempo_bpm,
+                      "A known tempo (10 to 400) instead of the estimated one: with --audio it "
+                      "guides the music's tracker (the beats follow the music's tempo "
+                      "changes), where the music bears it out within 4 %")
+          ->type_name("BPM")
+          ->check(finite_in(10, 400));
   r->first_beat =
       cmd->add_option("--first-beat", r->first_beat_s, "The time of a beat, with --tempo")
           ->type_name("S")

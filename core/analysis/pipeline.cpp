@@ -115,6 +115,40 @@ const AnalysisResult& AnalysisPipeline::result() const {
   return rules_ ? *rules_->result : no_result();
 }
 
+std::shared_ptr<const SampleSource> AnalysisPipeline::open_music() const {
+  if (inputs_.audio) return buffer_samples(inputs_.audio);
+  if (!inputs_.audio_source.open)
+    throw std::invalid_argument("AnalysisPipeline: the music has no way to be read");
+  std::shared_ptr<const SampleSource> audio = inputs_.audio_source.open();
+  if (!audio) throw std::invalid_argument("AnalysisPipeline: the music opened to nothing");
+  return audio;
+}
+
+BeatTrackerParams AnalysisPipeline::beat_tracker_params() const {
+  BeatTrackerParams bp;
+  bp.mode = rule_variant(parameters_) == RuleVariant::Paper ? BeatTrackerParams::Mode::Paper
+                                                            : BeatTrackerParams::Mode::Default;
+  bp.min_bpm = parameters_.get("beats.min_bpm");
+  bp.max_bpm = std::max(parameters_.get("beats.max_bpm"), bp.min_bpm + 1.0);
+  return bp;
+}
+
+std::optional<BeatTrack> AnalysisPipeline::music_beats_from_tempo(const AudioAnalysis& music,
+                                                                  const TimeMapping& clocks) const {
+  BeatTrackerParams bp = beat_tracker_params();
+  // The tempo and the beat are the motion clock's; the tracker works on the music's.
+  const double bpm = *inputs_.tempo_bpm / clocks.rate();
+  if (bp.mode != BeatTrackerParams::Mode::Default || !(bpm >= bp.min_bpm && bpm <= bp.max_bpm))
+    return std::nullopt;
+  bp.prior_bpm = bpm;
+  if (inputs_.first_beat_s) bp.prior_beat_s = clocks.audio_time(*inputs_.first_beat_s);
+  BeatTrack beats = track_beats_again(*open_music(), music, bp);
+  // The master's tempo stands where the music does not bear it out (beats within 4 % of it,
+  // as the tempo checks elsewhere): a count that is not one of the music's levels.
+  if (beats.times_s.size() < 2 || !(std::abs(beats.bpm - bpm) <= 0.04 * bpm)) return std::nullopt;
+  return beats;
+}
+
 std::shared_ptr<AudioStageResult> AnalysisPipeline::run_audio(
     const ProgressCallback& progress, const std::atomic<bool>* cancel) const {
   auto out = std::make_shared<AudioStageResult>();
@@ -123,20 +157,8 @@ std::shared_ptr<AudioStageResult> AnalysisPipeline::run_audio(
   if (out->music.empty()) return out;
   // The music is read a block at a time while this stage runs (unless the caller holds its
   // samples itself); the file is closed when it ends.
-  std::shared_ptr<const SampleSource> audio;
-  if (inputs_.audio) {
-    audio = buffer_samples(inputs_.audio);
-  } else {
-    if (!inputs_.audio_source.open)
-      throw std::invalid_argument("AnalysisPipeline: the music has no way to be read");
-    audio = inputs_.audio_source.open();
-    if (!audio) throw std::invalid_argument("AnalysisPipeline: the music opened to nothing");
-  }
-  BeatTrackerParams bp;
-  bp.mode = rule_variant(parameters_) == RuleVariant::Paper ? BeatTrackerParams::Mode::Paper
-                                                            : BeatTrackerParams::Mode::Default;
-  bp.min_bpm = parameters_.get("beats.min_bpm");
-  bp.max_bpm = std::max(parameters_.get("beats.max_bpm"), bp.min_bpm + 1.0);
+  const std::shared_ptr<const SampleSource> audio = open_music();
+  BeatTrackerParams bp = beat_tracker_params();
   // The power goes to the consumer a chunk at a time, as the STFT makes them, and is never
   // stored; nobody to draw it: one bin of it (its shape), and that not kept either.
   bp.power_sink = spectrogram_consumer_;
@@ -197,7 +219,25 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
   out->parameters = audio_parameters();
   const SpeedCurves* s = speeds();
   const AudioAnalysis* music = audio_analysis();
-  if (inputs_.tempo_bpm) {
+  // The music's beats on the motion clock.
+  const auto to_motion_clock = [&](BeatTrack beats) {
+    for (double& t : beats.times_s) t = clocks.motion_time(t);  // audio -> motion clock
+    for (double& t : beats.downbeats_s) t = clocks.motion_time(t);
+    // Periods are durations: a motion second is rate() audio seconds.
+    beats.period_s /= clocks.rate();
+    for (double& p : beats.local_period_s) p /= clocks.rate();
+    if (beats.period_s > 0) beats.bpm = 60.0 / beats.period_s;
+    return beats;
+  };
+  // With music, a typed or tapped tempo guides its tracker (the beats follow the music's own
+  // tempo changes at that level, through the marked beat); without music, or out of the
+  // tracker's range, it makes a grid of its own.
+  std::optional<BeatTrack> guided;
+  if (inputs_.tempo_bpm && music) guided = music_beats_from_tempo(*music, clocks);
+  if (guided) {
+    out->beats = to_motion_clock(std::move(*guided));
+    out->source = "tempo";
+  } else if (inputs_.tempo_bpm) {
     double start = 0.0, end = 0.0;
     if (s && s->frame_count > 0)
       start = s->time(0), end = s->time(s->frame_count - 1);
@@ -209,13 +249,7 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
                                   still ? &*still : nullptr);
     out->source = "tempo";
   } else if (music) {
-    out->beats = music->beats;
-    for (double& t : out->beats.times_s) t = clocks.motion_time(t);  // audio -> motion clock
-    for (double& t : out->beats.downbeats_s) t = clocks.motion_time(t);
-    // Periods are durations: a motion second is rate() audio seconds.
-    out->beats.period_s /= clocks.rate();
-    for (double& p : out->beats.local_period_s) p /= clocks.rate();
-    if (out->beats.period_s > 0) out->beats.bpm = 60.0 / out->beats.period_s;
+    out->beats = to_motion_clock(music->beats);
     out->source = "music";
   } else if (s) {
     const double min_bpm = parameters_.get("beats.min_bpm"),

@@ -58,9 +58,12 @@ struct AnalysisInputs {
   bool apply_estimated_offset = false;
   OffsetSearch offset_search;
   Method method = Method::Music;
-  std::optional<double> tempo_bpm;     // typed-in tempo when there is no music
-  std::optional<double> first_beat_s;  // with tempo_bpm, motion clock
-  // A typed-in tempo wins over the music's; without either, the rhythm comes from the motion.
+  std::optional<double> tempo_bpm;     // a typed-in or tapped tempo (motion clock)
+  std::optional<double> first_beat_s;  // with tempo_bpm, a beat the master marked (motion clock)
+  // With music, a typed-in tempo guides its tracker as a prior (and the marked beat sets the
+  // phase); without music, beyond beats.min_bpm-max_bpm, or where the music's beats do not come
+  // within 4 % of it, it makes a grid of its own. Without either, the rhythm comes from the
+  // motion.
 
   TimeMapping clocks() const { return {offset_s, drift_ppm}; }
 };
@@ -131,6 +134,13 @@ private:
 
   // Each makes its stage's new result (its generation still 0); run() numbers and publishes it.
   // run_audio returns null when cancelled. run_audio and run_motion may run at the same time.
+  std::shared_ptr<const SampleSource> open_music() const;
+  BeatTrackerParams beat_tracker_params() const;
+  // The music's beats tracked again with the typed-in tempo as a prior (audio clock); none
+  // when the tempo is out of the tracker's range, the paper variant is asked for, or the beats
+  // found are not within 4 % of the tempo.
+  std::optional<BeatTrack> music_beats_from_tempo(const AudioAnalysis& music,
+                                                  const TimeMapping& clocks) const;
   std::shared_ptr<AudioStageResult> run_audio(const ProgressCallback& progress,
                                               const std::atomic<bool>* cancel) const;
   std::shared_ptr<MotionStageResult> run_motion() const;

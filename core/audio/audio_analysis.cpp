@@ -229,6 +229,14 @@ BeatTrack default_track(const SampleSource& audio, const OnsetFunction& d,
 
 }  // namespace
 
+BeatTrack track_beats_again(const SampleSource& audio, const AudioAnalysis& analysis,
+                            const BeatTrackerParams& params) {
+  check(params);
+  if (analysis.onset.values.empty() || analysis.low_power.size() != analysis.onset.values.size())
+    return {};
+  return default_track(audio, analysis.onset, analysis.low_power, params);
+}
+
 AudioAnalysis analyze_audio(const AudioBuffer& audio, const BeatTrackerParams& params,
                             const ProgressCallback& progress, const std::atomic<bool>* cancel) {
   // Shares nothing: the buffer outlives the call.
@@ -252,10 +260,11 @@ AudioAnalysis analyze_audio(const SampleSource& audio, const BeatTrackerParams& 
   if (progress) progress(0.8);
   result.spectrogram = std::move(spectra.spectrogram);
   result.onset = std::move(spectra.onset);
+  result.low_power = std::move(spectra.low_power);
   if (!result.onset.values.empty())
     result.beats = params.mode == BeatTrackerParams::Mode::Paper
                        ? paper_track(result.onset, params)
-                       : default_track(audio, result.onset, spectra.low_power, params);
+                       : default_track(audio, result.onset, result.low_power, params);
   if (cancelled(cancel)) return {};
   if (progress) progress(1.0);
   return result;

@@ -109,6 +109,7 @@ struct BeatTrackerParams {
 struct AudioAnalysis {
   Spectrogram spectrogram;
   OnsetFunction onset;
+  std::vector<float> low_power;  // the bass band's power at each onset frame (to track again)
   BeatTrack beats;
 };
 
@@ -124,5 +125,11 @@ AudioAnalysis analyze_audio(const SampleSource& audio, const BeatTrackerParams& 
 AudioAnalysis analyze_audio(const AudioBuffer& audio, const BeatTrackerParams& params,
                             const ProgressCallback& progress = {},
                             const std::atomic<bool>* cancel = nullptr);
+
+// The beats tracked again from an analysis of the same music with other parameters: a tempo
+// prior and a marked beat (BeatTrackerParams::prior_bpm, prior_beat_s) from the master. Default
+// mode; the music is read again only near the beats (their attacks) and for its lowest band.
+BeatTrack track_beats_again(const SampleSource& audio, const AudioAnalysis& analysis,
+                            const BeatTrackerParams& params);
 
 }  // namespace kp

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/audio/synthetic_music.h"
+#include "eval/beat_metrics.h"
 #include "motion/motion_file.h"
 
 #include "shared_data.h"
@@ -153,6 +155,35 @@ TEST(AnalysisPipeline, TypedTempoGivesItsGridOnTheMotion) {
   EXPECT_LE(r.beats.times_s.back(), macarena()->duration_s());
   for (const auto& k : r.keyposes)  // every key pose sits on a grid beat
     EXPECT_NEAR(std::remainder(k.time_s - 0.35, 0.6), 0.0, 1e-6) << k.time_s;
+}
+
+// With music, a typed tempo guides its tracker: the beats follow the music speeding up from 92
+// to 108 BPM, where a grid at the typed 100 BPM would drift off within a few bars. A tempo that
+// is none of the music's levels stays the master's own grid.
+TEST(AnalysisPipeline, ATypedTempoGuidesTheMusicsTrackerWhereTheMusicBearsItOut) {
+  const auto piece =
+      kp::testing::make_piece(kp::testing::piece_spec(22050, 92, 108, true, 0.5, 0.0, 5, 30.0));
+  AnalysisInputs in;
+  in.audio = std::make_shared<AudioBuffer>(piece.audio);
+  in.tempo_bpm = 100.0;
+  const AnalysisResult guided = analyze(in, Parameters());
+  EXPECT_EQ(guided.beat_source, "tempo");
+  EXPECT_GE(beat_f_measure(piece.beats, guided.beats.times_s), 0.95);
+  // Twice the music's tempo (every half beat) is one of its levels too.
+  in.tempo_bpm = 200.0;
+  const AnalysisResult doubled = analyze(in, Parameters());
+  ASSERT_GT(doubled.beats.times_s.size(), 2u);
+  EXPECT_NEAR(doubled.beats.bpm, 2.0 * guided.beats.bpm, 0.04 * doubled.beats.bpm);
+
+  const auto steady =
+      kp::testing::make_piece(kp::testing::piece_spec(22050, 100, 100, true, 0.5, 0.0, 6, 30.0));
+  in.audio = std::make_shared<AudioBuffer>(steady.audio);
+  in.tempo_bpm = 80.0;  // 4:5 of the music
+  in.first_beat_s = 1.0;
+  const AnalysisResult counted = analyze(in, Parameters());
+  EXPECT_EQ(counted.beat_source, "tempo");
+  ASSERT_GT(counted.beats.times_s.size(), 5u);
+  EXPECT_NEAR(counted.beats.times_s[4] - counted.beats.times_s[3], 0.75, 1e-9);
 }
 
 TEST(AnalysisPipeline, MusicBeatsMoveToTheMotionClockByTheOffset) {

@@ -140,11 +140,14 @@ TEST(AnalysisPipelineRelease, MusicFromASourceIsDecodedOnlyWhenItsStageRuns) {
   ASSERT_EQ(p.result().beats.times_s.size(), beats.times_s.size());
   EXPECT_NEAR(p.result().beats.times_s.front(), beats.times_s.front() - 0.2, 1e-12);
 
-  // A typed tempo without motion spans the music, whose length was kept.
+  // A typed tempo without motion spans the music, whose length was kept. It guides the music's
+  // tracker, which reads the music again (near the beats).
   in.tempo_bpm = 100.0;
   in.first_beat_s = 0.0;
   p.set_inputs(in);
   p.run();
+  EXPECT_EQ(music.decodes, 2);
+  EXPECT_TRUE(music.last.expired());
   ASSERT_GT(p.result().beats.times_s.size(), 2u);
   EXPECT_NEAR(p.result().beats.times_s.back(), 20.0 - 0.2, 0.6 + 1e-9);  // within one beat
 
@@ -169,7 +172,7 @@ TEST(AnalysisPipelineRelease, MusicFromASourceIsDecodedOnlyWhenItsStageRuns) {
   in.tempo_bpm.reset();
   p.set_inputs(in);
   p.run();
-  EXPECT_EQ(music.decodes, 2);
+  EXPECT_EQ(music.decodes, 3);
   EXPECT_EQ(p.stage_runs().audio, 2);
   EXPECT_EQ(p.result().beats.times_s.size(), beats.times_s.size());
 
@@ -177,7 +180,7 @@ TEST(AnalysisPipelineRelease, MusicFromASourceIsDecodedOnlyWhenItsStageRuns) {
   in.audio_source = music.source("clicks.wav @2");
   p.set_inputs(in);
   p.run();
-  EXPECT_EQ(music.decodes, 3);
+  EXPECT_EQ(music.decodes, 4);
 }
 
 TEST(AnalysisPipelineRelease, APublishedResultNeverChangesAndLivesWhileHeld) {
