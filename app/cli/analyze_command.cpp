@@ -164,7 +164,7 @@ Command add_analyze_command(CLI::App& keypose) {
       cmd->add_option("--tempo", r->tempo_bpm,
                       "A known tempo (10 to 400) instead of the estimated one: with --audio it "
                       "guides the music's tracker (the beats follow the music's tempo "
-                      "changes), where the music bears it out within 4 %")
+                      "changes), where the music bears it out within 5 %")
           ->type_name("BPM")
           ->check(finite_in(10, 400));
   r->first_beat =

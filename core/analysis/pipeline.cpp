@@ -142,10 +142,29 @@ std::optional<BeatTrack> AnalysisPipeline::music_beats_from_tempo(const AudioAna
     return std::nullopt;
   bp.prior_bpm = bpm;
   if (inputs_.first_beat_s) bp.prior_beat_s = clocks.audio_time(*inputs_.first_beat_s);
-  BeatTrack beats = track_beats_again(*open_music(), music, bp);
-  // The master's tempo stands where the music does not bear it out (beats within 4 % of it,
-  // as the tempo checks elsewhere): a count that is not one of the music's levels.
-  if (beats.times_s.size() < 2 || !(std::abs(beats.bpm - bpm) <= 0.04 * bpm)) return std::nullopt;
+  BeatTrack beats;
+  try {
+    beats = track_beats_again(*open_music(), music, bp);
+  } catch (const std::exception&) {
+    // The music cannot be read again (the file gone since its stage ran): the master's grid,
+    // as a threshold or offset change keeps working without the file.
+    return std::nullopt;
+  }
+  if (beats.times_s.size() < 2) return std::nullopt;
+  // The master's tempo stands where the music does not bear it out: the beats' own tempo where
+  // the master marked a beat (the tempo of their taps), or over the whole piece, more than 5 %
+  // (the prior's width) from it is a count that is none of the music's levels.
+  double found_bpm = beats.bpm;
+  if (bp.prior_beat_s >= 0.0) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < beats.times_s.size(); ++i)
+      if (std::abs(beats.times_s[i] - bp.prior_beat_s) <
+          std::abs(beats.times_s[k] - bp.prior_beat_s))
+        k = i;
+    if (k < beats.local_period_s.size() && beats.local_period_s[k] > 0.0)
+      found_bpm = 60.0 / beats.local_period_s[k];
+  }
+  if (!(std::abs(found_bpm - bpm) <= 0.05 * bpm)) return std::nullopt;
   return beats;
 }
 

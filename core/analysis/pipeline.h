@@ -40,7 +40,8 @@ struct MotionSource {
 
 struct AnalysisInputs {
   // The music: decoded samples, or (when `audio` is null) a source the audio stage opens only
-  // when it has to run and reads a block at a time. Neither: no music (motion only).
+  // when it has to run and reads a block at a time (and the beat stage, with a typed-in tempo,
+  // near the beats). Neither: no music (motion only).
   std::shared_ptr<const AudioBuffer> audio;
   AudioSource audio_source = {};
   std::shared_ptr<const MotionClip> motion;  // may be null (beats only)
@@ -61,9 +62,9 @@ struct AnalysisInputs {
   std::optional<double> tempo_bpm;     // a typed-in or tapped tempo (motion clock)
   std::optional<double> first_beat_s;  // with tempo_bpm, a beat the master marked (motion clock)
   // With music, a typed-in tempo guides its tracker as a prior (and the marked beat sets the
-  // phase); without music, beyond beats.min_bpm-max_bpm, or where the music's beats do not come
-  // within 4 % of it, it makes a grid of its own. Without either, the rhythm comes from the
-  // motion.
+  // phase), so that the beat stage reads the music again; without music, beyond
+  // beats.min_bpm-max_bpm, with the paper variant, or where the music's beats do not come within
+  // 5 % of it, it makes a grid of its own. Without either, the rhythm comes from the motion.
 
   TimeMapping clocks() const { return {offset_s, drift_ppm}; }
 };
@@ -137,8 +138,9 @@ private:
   std::shared_ptr<const SampleSource> open_music() const;
   BeatTrackerParams beat_tracker_params() const;
   // The music's beats tracked again with the typed-in tempo as a prior (audio clock); none
-  // when the tempo is out of the tracker's range, the paper variant is asked for, or the beats
-  // found are not within 4 % of the tempo.
+  // when the tempo is out of the tracker's range, the paper variant is asked for, the music
+  // cannot be read again, or the beats' tempo (at the marked beat, else overall) is more than
+  // 5 % from it.
   std::optional<BeatTrack> music_beats_from_tempo(const AudioAnalysis& music,
                                                   const TimeMapping& clocks) const;
   std::shared_ptr<AudioStageResult> run_audio(const ProgressCallback& progress,

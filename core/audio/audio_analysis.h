@@ -98,8 +98,8 @@ struct BeatTrackerParams {
       6.0;  // Default mode: weight of the bass band's rise (< 250 Hz) in beat placement
   // Default mode: a tempo the user gave (typed, tapped or a x2 / x1/2 / x3/2 / x2/3 of the
   // readout) guides the tracker instead of replacing it: the tempogram's prior is centred there
-  // and narrow (+-10 %), so the beats follow the music's own tempo changes at that metrical
-  // level. 0: none.
+  // and narrow (+-5 % at one standard deviation), so the beats follow the music's own tempo changes
+  // at that metrical level. 0: none.
   double prior_bpm = 0.0;
   // With prior_bpm: a beat the user marked (audio clock, s; e.g. the first tap or a downbeat):
   // the beats pass through the onset nearest it. Negative: none.

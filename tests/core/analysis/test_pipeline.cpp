@@ -169,11 +169,17 @@ TEST(AnalysisPipeline, ATypedTempoGuidesTheMusicsTrackerWhereTheMusicBearsItOut)
   const AnalysisResult guided = analyze(in, Parameters());
   EXPECT_EQ(guided.beat_source, "tempo");
   EXPECT_GE(beat_f_measure(piece.beats, guided.beats.times_s), 0.95);
-  // Twice the music's tempo (every half beat) is one of its levels too.
+  // Tapped at the start, where the music is at 92: the taps' tempo, far from the piece's median.
+  in.tempo_bpm = 92.0;
+  in.first_beat_s = piece.beats[2];
+  EXPECT_GE(beat_f_measure(piece.beats, analyze(in, Parameters()).beats.times_s), 0.95);
+  in.first_beat_s.reset();
+  // Twice the music's tempo (every half beat) is one of its levels too, and followed as well.
   in.tempo_bpm = 200.0;
-  const AnalysisResult doubled = analyze(in, Parameters());
-  ASSERT_GT(doubled.beats.times_s.size(), 2u);
-  EXPECT_NEAR(doubled.beats.bpm, 2.0 * guided.beats.bpm, 0.04 * doubled.beats.bpm);
+  std::vector<double> halves;
+  for (std::size_t k = 0; k + 1 < piece.beats.size(); ++k)
+    halves.insert(halves.end(), {piece.beats[k], 0.5 * (piece.beats[k] + piece.beats[k + 1])});
+  EXPECT_GE(beat_f_measure(halves, analyze(in, Parameters()).beats.times_s), 0.95);
 
   const auto steady =
       kp::testing::make_piece(kp::testing::piece_spec(22050, 100, 100, true, 0.5, 0.0, 6, 30.0));

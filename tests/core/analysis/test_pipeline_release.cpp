@@ -140,8 +140,9 @@ TEST(AnalysisPipelineRelease, MusicFromASourceIsDecodedOnlyWhenItsStageRuns) {
   ASSERT_EQ(p.result().beats.times_s.size(), beats.times_s.size());
   EXPECT_NEAR(p.result().beats.times_s.front(), beats.times_s.front() - 0.2, 1e-12);
 
-  // A typed tempo without motion spans the music, whose length was kept. It guides the music's
-  // tracker, which reads the music again (near the beats).
+  // A typed tempo without motion spans the music, whose length was kept. The beat stage reads the
+  // music again to track it with the tempo as a prior (100 on these clicks at 120 is none of
+  // their levels: the typed grid stays).
   in.tempo_bpm = 100.0;
   in.first_beat_s = 0.0;
   p.set_inputs(in);
@@ -151,9 +152,14 @@ TEST(AnalysisPipelineRelease, MusicFromASourceIsDecodedOnlyWhenItsStageRuns) {
   ASSERT_GT(p.result().beats.times_s.size(), 2u);
   EXPECT_NEAR(p.result().beats.times_s.back(), 20.0 - 0.2, 0.6 + 1e-9);  // within one beat
 
-  // An audio parameter needs the samples: the file gone, one clear error naming it and the
-  // published results as they were.
+  // The file gone: the clocks still move (the typed grid, without reading the music again).
   music.gone = true;
+  in.offset_s = 0.3;
+  p.set_inputs(in);
+  EXPECT_NO_THROW(p.run());
+  EXPECT_NEAR(p.result().beats.times_s.back(), 20.0 - 0.3, 0.6 + 1e-9);
+  // An audio parameter needs the samples: one clear error naming the file and the published
+  // results as they were.
   const auto audio_before = p.audio_stage();
   const auto result_before = p.rule_stage();
   Parameters params;
