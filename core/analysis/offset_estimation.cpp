@@ -187,10 +187,7 @@ MusicCurve music_curve(const OnsetFunction& d) {
 }
 
 double nearest(const std::vector<double>& sorted, double t) {
-  auto it = std::lower_bound(sorted.begin(), sorted.end(), t);
-  double best = it != sorted.end() ? *it : 1e300;
-  if (it != sorted.begin() && std::abs(*(it - 1) - t) < std::abs(best - t)) best = *(it - 1);
-  return best;
+  return sorted.empty() ? 1e300 : sorted[nearest_index(sorted, t)];
 }
 
 int stops_on_beats(const std::vector<Stop>& stops, const std::vector<double>& beats,

@@ -8,6 +8,7 @@
 #include "analysis/motion_rhythm.h"
 #include "analysis/offset_estimation.h"
 #include "analysis/tempo_guard.h"
+#include "audio/beat_tracker.h"
 #include "common/version.h"
 #include "motion/rule_inputs.h"
 
@@ -156,11 +157,7 @@ std::optional<BeatTrack> AnalysisPipeline::music_beats_from_tempo(const AudioAna
   // (the prior's width) from it is a count that is none of the music's levels.
   double found_bpm = beats.bpm;
   if (bp.prior_beat_s >= 0.0) {
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < beats.times_s.size(); ++i)
-      if (std::abs(beats.times_s[i] - bp.prior_beat_s) <
-          std::abs(beats.times_s[k] - bp.prior_beat_s))
-        k = i;
+    const std::size_t k = nearest_index(beats.times_s, bp.prior_beat_s);
     if (k < beats.local_period_s.size() && beats.local_period_s[k] > 0.0)
       found_bpm = 60.0 / beats.local_period_s[k];
   }

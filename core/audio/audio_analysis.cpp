@@ -79,9 +79,7 @@ std::vector<float> bass_rise(const std::vector<float>& low_power, double frame_r
 bool half_a_beat_from(const std::vector<double>& frames, const std::vector<double>& period,
                       double mark) {
   if (frames.empty() || period.empty()) return false;
-  double nearest = frames.front();
-  for (double f : frames)
-    if (std::abs(f - mark) < std::abs(nearest - mark)) nearest = f;
+  const double nearest = frames[nearest_index(frames, mark)];
   const std::size_t at = std::size_t(std::clamp(std::lround(mark), 0L, long(period.size()) - 1));
   return std::abs(nearest - mark) > 0.25 * period[at];
 }

@@ -161,6 +161,13 @@ bool double_period_where_alternating(const std::vector<float>& d, const std::vec
   return changed;
 }
 
+std::size_t nearest_index(const std::vector<double>& sorted, double t) {
+  const auto it = std::lower_bound(sorted.begin(), sorted.end(), t);
+  std::size_t k = std::size_t(it - sorted.begin());
+  if (k == sorted.size() || (k > 0 && t - sorted[k - 1] < sorted[k] - t)) --k;
+  return k;
+}
+
 void snap_to_peaks(const std::vector<float>& d, int radius, std::vector<double>& beats) {
   const long T = long(d.size());
   for (double& b : beats) {

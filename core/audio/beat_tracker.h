@@ -52,6 +52,9 @@ bool double_period_where_alternating(const std::vector<float>& d, const std::vec
 // frame by parabolic interpolation.
 void snap_to_peaks(const std::vector<float>& d, int radius, std::vector<double>& beats);
 
+// The index of the value in `sorted` (ascending, not empty) nearest t.
+std::size_t nearest_index(const std::vector<double>& sorted, double t);
+
 // Confidence of each beat: the largest d within +-radius frames of it, relative to the median
 // of that value over the beats where there is sound (above a hundredth of the loudest), clamped
 // to [0, 1].
