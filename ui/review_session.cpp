@@ -182,17 +182,30 @@ void ReviewSession::setMotion(const QString& path) {
 // or estimated is kept within them, so that what is saved always opens again.
 void ReviewSession::setOffset(double seconds) {
   if (!std::isfinite(seconds)) return;
-  Session after = inputs_;
-  after.offset_s = std::clamp(seconds, -kMaxOffsetS, kMaxOffsetS);
-  pushInputs(std::move(after), tr("Change offset"), QStringLiteral("offset"));
+  setClocksAs({std::clamp(seconds, -kMaxOffsetS, kMaxOffsetS), inputs_.drift_ppm},
+              tr("Change offset"), QStringLiteral("offset"));
 }
 
 void ReviewSession::setClocks(const TimeMapping& clocks) {
   if (!std::isfinite(clocks.offset_s) || !std::isfinite(clocks.drift_ppm)) return;
+  setClocksAs({std::clamp(clocks.offset_s, -kMaxOffsetS, kMaxOffsetS),
+               std::clamp(clocks.drift_ppm, -kMaxDriftPpm, kMaxDriftPpm)},
+              tr("Apply estimated offset"), QString());
+}
+
+// With music, a marked beat is a beat of the music (tapped while it played, or one of its beats
+// chosen): it keeps its place in the music when the clocks move, in the same undo step.
+// Session::first_beat_s is on the motion clock (analysis/pipeline.h), so it moves on that clock.
+void ReviewSession::setClocksAs(const TimeMapping& clocks, const QString& text,
+                                const QString& merge_key) {
   Session after = inputs_;
-  after.offset_s = std::clamp(clocks.offset_s, -kMaxOffsetS, kMaxOffsetS);
-  after.drift_ppm = std::clamp(clocks.drift_ppm, -kMaxDriftPpm, kMaxDriftPpm);
-  pushInputs(std::move(after), tr("Apply estimated offset"));
+  after.offset_s = clocks.offset_s;
+  after.drift_ppm = clocks.drift_ppm;
+  if (after.first_beat_s && !after.music_path.empty()) {
+    const double moved = clocks.motion_time(this->clocks().audio_time(*after.first_beat_s));
+    if (std::isfinite(moved)) after.first_beat_s = moved;
+  }
+  pushInputs(std::move(after), text, merge_key);
 }
 
 void ReviewSession::setMethod(Method method) {

@@ -109,6 +109,7 @@ signals:
 
 private:
   void pushInputs(Session after, const QString& text, const QString& merge_key = {});
+  void setClocksAs(const TimeMapping& clocks, const QString& text, const QString& merge_key);
   void setRestoredUnsaved(bool unsaved);
   void resetTo(Session session, const QString& path);
 

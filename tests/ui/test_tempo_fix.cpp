@@ -1,7 +1,12 @@
 // Fixing the rhythm as a master does, on a generated performance at 100 BPM: the status bar says
 // where the beats came from; "Twice as fast" lays the beats out at 200 BPM (one undo step that
 // Ctrl+Z takes back to the music's tempo, saved in the session); T tapped along with the playing
-// music at 0.75 s gives 80 BPM; and "The detected tempo" goes back to the music's.
+// music at 0.75 s gives 80 BPM; and "The detected tempo" goes back to the music's. A marked beat
+// keeps its place in the music when the offset moves.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include <QAction>
 #include <QMenu>
 #include <QSignalSpy>
@@ -90,6 +95,53 @@ private slots:
     QVERIFY(finished.wait(kTimeoutMs));
     QVERIFY(std::abs(shown_bpm(window) - 100.0) < 1.0);
     QVERIFY(window.statusSummary()->tempoText().contains(QStringLiteral("from the music")));
+  }
+
+  // A beat marked with music is a beat of the music: when the offset then moves by half a beat
+  // (the music slid against the dancer), the beats stay on the music's beats instead of turning
+  // to its off-beats, and Ctrl+Z puts the mark back with the offset.
+  void aMarkedBeatKeepsItsPlaceInTheMusicWhenTheOffsetMoves() {
+    const SyntheticPerformance performance(30.0, 100.0, 5);
+    QTemporaryDir recovery;
+    MainWindow window;
+    window.show();
+    QVERIFY(open_analysed(window, performance, recovery.path(), kTimeoutMs));
+    ReviewSession* session = window.session();
+    const std::vector<double> detected = window.snapshot()->result->beats.times_s;
+    QVERIFY(detected.size() > 20);
+    const double marked = detected[detected.size() / 2];
+
+    QSignalSpy finished(&window, &MainWindow::analysisFinished);
+    session->setTempoPrior(100.0, marked);
+    QVERIFY(finished.wait(kTimeoutMs));
+    const auto music_times = [&] {
+      std::vector<double> out;
+      for (const double t : window.snapshot()->result->beats.times_s)
+        out.push_back(session->clocks().audio_time(t));
+      return out;
+    };
+    const std::vector<double> before = music_times();
+    const double offset = session->offset();
+
+    session->setOffset(offset + 0.3);  // half of the 0.6 s beat
+    QVERIFY(finished.wait(kTimeoutMs));
+    QVERIFY(window.statusSummary()->tempoText().contains(QStringLiteral("typed in")));
+    QCOMPARE(session->job().first_beat_s.value_or(-1.0), marked - 0.3);
+    const std::vector<double> after = music_times();
+    int matched = 0;
+    for (const double t : after) {
+      double nearest = 1e9;
+      for (const double u : before) nearest = std::min(nearest, std::abs(t - u));
+      matched += nearest < 0.03;
+    }
+    QVERIFY2(
+        matched >= int(after.size()) - 2,
+        qPrintable(QStringLiteral("%1 of %2 beats on the music's").arg(matched).arg(after.size())));
+
+    session->undoStack()->undo();
+    QVERIFY(finished.wait(kTimeoutMs));
+    QCOMPARE(session->offset(), offset);
+    QCOMPARE(session->job().first_beat_s.value_or(-1.0), marked);
   }
 };
 
