@@ -1139,6 +1139,10 @@
         <source>Open mo&amp;tion...</source>
         <translation>モーションを開く(&amp;T)...</translation>
     </message>
+    <message>
+        <source>There are no beats yet to start a bar on.</source>
+        <translation>小節を始める拍がまだありません。</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MarkerOverlay</name>
@@ -1339,6 +1343,10 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
     <message>
         <source>Onsets</source>
         <translation>発音</translation>
+    </message>
+    <message>
+        <source>Bars</source>
+        <translation>小節</translation>
     </message>
 </context>
 <context>
@@ -1680,6 +1688,10 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <source>Apply estimated offset</source>
         <translation>推定したオフセットを適用</translation>
     </message>
+    <message>
+        <source>Mark the bars</source>
+        <translation>小節の指定</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::SessionAutosave</name>
@@ -1804,6 +1816,10 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <source>Edited beats</source>
         <translation>修正した拍</translation>
     </message>
+    <message>
+        <source>Bars</source>
+        <translation>小節</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::SpeedLane</name>
@@ -1903,10 +1919,6 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <translation>テンポを修正</translation>
     </message>
     <message>
-        <source>Correct the tempo: twice or half as fast, 3:2 or 2:3 (the beats are laid out again from the first one), or back to the detected tempo. T taps the tempo while playing.</source>
-        <translation>テンポを修正します: 2 倍、半分、3:2、2:3(拍は最初の拍から並べ直します)、または検出したテンポに戻します。再生中は T でテンポをタップできます。</translation>
-    </message>
-    <message>
         <source>Twice as fast (×2)</source>
         <translation>2 倍の速さ(×2)</translation>
     </message>
@@ -1957,6 +1969,14 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
     <message>
         <source>%1 BPM (the steps, periodicity %2)</source>
         <translation>%1 BPM(足の運び、周期性 %2)</translation>
+    </message>
+    <message>
+        <source>Correct the tempo: twice or half as fast, 3:2 or 2:3 (the beats are laid out again from the first one), or back to the detected tempo; or say where the bars start. T taps the tempo while playing.</source>
+        <translation>テンポを修正します: 2 倍、半分、3:2、2:3(拍は最初の拍から並べ直します)、または検出したテンポに戻します。小節の始まりも指定できます。再生中は T でテンポをタップできます。</translation>
+    </message>
+    <message>
+        <source>A bar starts on the beat at the cursor</source>
+        <translation>カーソルの拍から小節を始める</translation>
     </message>
 </context>
 <context>

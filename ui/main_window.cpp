@@ -218,6 +218,7 @@ MainWindow::MainWindow(QWidget* parent)
     if (snapshot_ && snapshot_->result && snapshot_->result->beats.bpm > 0)
       setTempoFactor(bpm / snapshot_->result->beats.bpm);
   });
+  connect(status_, &StatusSummary::downbeatRequested, this, &MainWindow::markDownbeat);
   connect(status_, &StatusSummary::detectedTempoRequested, this, [this] {
     tempo_tapped_ = false;
     session_->setTempoPrior(std::nullopt, std::nullopt);

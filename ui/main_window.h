@@ -102,8 +102,11 @@ private:
   void estimateOffset();
   // The tempo button's corrections and T (tap tempo): a tempo prior, one undo step each.
   void setTempoFactor(double factor);
+  // The beat nearest the cursor starts a bar (one undo step; the bars are drawn on the timeline).
+  void markDownbeat();
   void tapTempo();
   void finishTaps();
+  double beatAtCursor() const;
   void showOffsetEstimate(const OffsetEstimate& estimate);
   void showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot);
   void showError(const QString& text);

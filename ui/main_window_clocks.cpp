@@ -9,6 +9,7 @@
 #include <QTimer>
 
 #include "analysis/tap_tempo.h"
+#include "audio/beat_tracker.h"
 #include "main_window.h"
 #include "playback/playback_clock.h"
 #include "playback/transport.h"
@@ -22,16 +23,27 @@
 
 namespace kp::ui {
 
+// The beat the master is looking at: the analysis's beat nearest the cursor (the cursor when there
+// are none).
+double MainWindow::beatAtCursor() const {
+  const double now = cursor_->time();
+  const std::vector<double>& beats = snapshot_->result->beats.times_s;
+  return beats.empty() ? now : beats[nearest_index(beats, now)];
+}
+
 void MainWindow::setTempoFactor(double factor) {
   if (!snapshot_ || !snapshot_->result || snapshot_->result->beats.bpm <= 0) return;
-  const BeatTrack& beats = snapshot_->result->beats;
   // The grid keeps the beat nearest the cursor, the one the master is looking at.
-  const double now = cursor_->time();
-  double anchor = beats.times_s.empty() ? now : beats.times_s.front();
-  for (const double t : beats.times_s)
-    if (std::abs(t - now) < std::abs(anchor - now)) anchor = t;
   tempo_tapped_ = false;
-  session_->setTempoPrior(beats.bpm * factor, anchor);
+  session_->setTempoPrior(snapshot_->result->beats.bpm * factor, beatAtCursor());
+}
+
+void MainWindow::markDownbeat() {
+  if (!snapshot_ || !snapshot_->result || snapshot_->result->beats.times_s.empty()) {
+    statusBar()->showMessage(tr("There are no beats yet to start a bar on."), 5000);
+    return;
+  }
+  session_->setDownbeat(beatAtCursor());
 }
 
 void MainWindow::tapTempo() {

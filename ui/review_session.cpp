@@ -23,7 +23,7 @@ bool same_job_inputs(const Session& a, const Session& b) {
   return a.music_path == b.music_path && a.motion_path == b.motion_path &&
          a.offset_s == b.offset_s && a.drift_ppm == b.drift_ppm && a.method == b.method &&
          a.tempo_bpm == b.tempo_bpm && a.first_beat_s == b.first_beat_s &&
-         a.parameters == b.parameters && x.up_axis == y.up_axis &&
+         a.downbeat_s == b.downbeat_s && a.parameters == b.parameters && x.up_axis == y.up_axis &&
          x.units_to_metres == y.units_to_metres && x.frame_rate == y.frame_rate &&
          x.skeleton_path == y.skeleton_path && a.body_mapping == b.body_mapping;
 }
@@ -67,6 +67,7 @@ AnalysisJob ReviewSession::job() const {
   job.method = method();
   job.tempo_bpm = inputs_.tempo_bpm;
   job.first_beat_s = inputs_.first_beat_s;
+  job.downbeat_s = inputs_.downbeat_s;
   job.parameters = inputs_.parameters;
   job.body_mapping = mapping();
   return job;
@@ -193,18 +194,20 @@ void ReviewSession::setClocks(const TimeMapping& clocks) {
               tr("Apply estimated offset"), QString());
 }
 
-// With music, a marked beat is a beat of the music (tapped while it played, or one of its beats
-// chosen): it keeps its place in the music when the clocks move, in the same undo step.
-// Session::first_beat_s is on the motion clock (analysis/pipeline.h), so it moves on that clock.
+// With music, a marked beat or downbeat is a beat of the music (tapped while it played, or one of
+// its beats chosen): it keeps its place in the music when the clocks move, in the same undo step.
+// Session keeps them on the motion clock (analysis/pipeline.h), so they move on that clock.
 void ReviewSession::setClocksAs(const TimeMapping& clocks, const QString& text,
                                 const QString& merge_key) {
   Session after = inputs_;
   after.offset_s = clocks.offset_s;
   after.drift_ppm = clocks.drift_ppm;
-  if (after.first_beat_s && !after.music_path.empty()) {
-    const double moved = clocks.motion_time(this->clocks().audio_time(*after.first_beat_s));
-    if (std::isfinite(moved)) after.first_beat_s = moved;
-  }
+  if (!after.music_path.empty())
+    for (std::optional<double>* mark : {&after.first_beat_s, &after.downbeat_s}) {
+      if (!*mark) continue;
+      const double moved = clocks.motion_time(this->clocks().audio_time(**mark));
+      if (std::isfinite(moved)) *mark = moved;
+    }
   pushInputs(std::move(after), text, merge_key);
 }
 
@@ -219,6 +222,12 @@ void ReviewSession::setTempoPrior(std::optional<double> bpm, std::optional<doubl
   after.tempo_bpm = bpm;
   after.first_beat_s = first_beat_s;
   pushInputs(std::move(after), tr("Set tempo"));
+}
+
+void ReviewSession::setDownbeat(std::optional<double> downbeat_s) {
+  Session after = inputs_;
+  after.downbeat_s = downbeat_s;
+  pushInputs(std::move(after), tr("Mark the bars"));
 }
 
 void ReviewSession::setParameters(const Parameters& parameters, const QString& preset) {

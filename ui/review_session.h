@@ -78,6 +78,8 @@ public:
   void setClocks(const TimeMapping& clocks);
   void setMethod(Method method);
   void setTempoPrior(std::optional<double> bpm, std::optional<double> first_beat_s);
+  // A beat that starts a bar (motion clock; none: the bars the analysis finds).
+  void setDownbeat(std::optional<double> downbeat_s);
   // `preset`: the preset chooser's key the values came from or were edited away from.
   void setParameters(const Parameters& parameters, const QString& preset);
   void setMotionImport(const MotionLoadOptions& options, const nlohmann::json& body_mapping);

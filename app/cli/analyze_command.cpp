@@ -48,9 +48,10 @@ struct Request {
   std::string out;
   std::string method = "music";
   std::string offset = "0";  // seconds, or "auto": estimated from the stops and the music
-  double drift_ppm = 0.0, tempo_bpm = 0.0, first_beat_s = 0.0;
+  double drift_ppm = 0.0, tempo_bpm = 0.0, first_beat_s = 0.0, downbeat_s = 0.0;
   const CLI::Option* tempo = nullptr;
   const CLI::Option* first_beat = nullptr;
+  const CLI::Option* downbeat = nullptr;
 };
 
 // What CLI11 cannot check: at least one input, and the options that need another.
@@ -79,6 +80,7 @@ void check(Request& r) {
   r.inputs.tempo_bpm = given(r.tempo, r.tempo_bpm);
   r.inputs.first_beat_s = given(r.first_beat, r.first_beat_s);
   if (r.inputs.first_beat_s && !r.inputs.tempo_bpm) throw UsageError("--first-beat needs --tempo");
+  r.inputs.downbeat_s = given(r.downbeat, r.downbeat_s);
   if (!r.tap_times.empty() && r.tempo && r.tempo->count() > 0)
     throw UsageError("give --tempo or --tap-times, not both");
 }
@@ -171,6 +173,12 @@ Command add_analyze_command(CLI::App& keypose) {
       cmd->add_option("--first-beat", r->first_beat_s, "The time of a beat, with --tempo")
           ->type_name("S")
           ->check(finite_in(-3600, 36000));
+  r->downbeat = cmd->add_option("--downbeat", r->downbeat_s,
+                                "The time of a beat that starts a bar: the bars run through the "
+                                "beat nearest it (with --tempo and no --first-beat, it is the "
+                                "marked beat too)")
+                    ->type_name("S")
+                    ->check(finite_in(-3600, 36000));
   cmd->add_option("--tap-times", r->tap_times,
                   "Times tapped along with the beat, one per line (seconds, motion clock; an "
                   "Audacity label track reads too): the tempo and a beat, as --tempo and "

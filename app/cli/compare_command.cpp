@@ -68,9 +68,11 @@ LoadedPerformance load_performance(const std::string& path) {
     music = s.music_path;
     motion = s.motion_path;
     inputs.offset_s = s.offset_s;
+    inputs.drift_ppm = s.drift_ppm;
     inputs.method = s.method == "motion" ? Method::Motion : Method::Music;
     inputs.tempo_bpm = s.tempo_bpm;
     inputs.first_beat_s = s.first_beat_s;
+    inputs.downbeat_s = s.downbeat_s;
     parameters = s.parameters;
     out.key_poses_s = s.annotations.active_key_pose_times();
     out.key_poses_given = !s.annotations.key_poses().empty();
@@ -85,6 +87,8 @@ LoadedPerformance load_performance(const std::string& path) {
     motion = resolved("motion");
     if (in.is_object() && in.contains("offset_s") && in["offset_s"].is_number())
       inputs.offset_s = in["offset_s"].get<double>();
+    if (in.is_object() && in.contains("drift_ppm") && in["drift_ppm"].is_number())
+      inputs.drift_ppm = in["drift_ppm"].get<double>();
     if (in.is_object() && member_string(in, "method") == "motion") inputs.method = Method::Motion;
     try {
       if (j.contains("parameters") && j["parameters"].is_object() && !j["parameters"].empty())

@@ -9,6 +9,7 @@
 #include "analysis/offset_estimation.h"
 #include "analysis/tempo_guard.h"
 #include "audio/beat_tracker.h"
+#include "audio/meter.h"
 #include "common/version.h"
 #include "motion/rule_inputs.h"
 
@@ -93,7 +94,8 @@ TimeMapping AnalysisPipeline::clocks_for_beats() const {
 bool AnalysisPipeline::beats_stale() const {
   return !beats_ || beats_->audio != audio_->generation || beats_->motion != motion_->generation ||
          !(beats_->clocks == clocks_for_beats()) || beats_->tempo_bpm != inputs_.tempo_bpm ||
-         beats_->first_beat_s != inputs_.first_beat_s || beats_->parameters != audio_parameters();
+         beats_->first_beat_s != inputs_.first_beat_s || beats_->downbeat_s != inputs_.downbeat_s ||
+         beats_->parameters != audio_parameters();
 }
 
 bool AnalysisPipeline::rules_stale() const {
@@ -134,6 +136,10 @@ BeatTrackerParams AnalysisPipeline::beat_tracker_params() const {
   return bp;
 }
 
+std::optional<double> AnalysisPipeline::marked_beat() const {
+  return inputs_.first_beat_s ? inputs_.first_beat_s : inputs_.downbeat_s;
+}
+
 std::optional<BeatTrack> AnalysisPipeline::music_beats_from_tempo(const AudioAnalysis& music,
                                                                   const TimeMapping& clocks) const {
   BeatTrackerParams bp = beat_tracker_params();
@@ -142,7 +148,8 @@ std::optional<BeatTrack> AnalysisPipeline::music_beats_from_tempo(const AudioAna
   if (bp.mode != BeatTrackerParams::Mode::Default || !(bpm >= bp.min_bpm && bpm <= bp.max_bpm))
     return std::nullopt;
   bp.prior_bpm = bpm;
-  if (inputs_.first_beat_s) bp.prior_beat_s = clocks.audio_time(*inputs_.first_beat_s);
+  if (const std::optional<double> marked = marked_beat())
+    bp.prior_beat_s = clocks.audio_time(*marked);
   BeatTrack beats;
   try {
     beats = track_beats_again(*open_music(), music, bp);
@@ -232,6 +239,7 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
   out->clocks = clocks;
   out->tempo_bpm = inputs_.tempo_bpm;
   out->first_beat_s = inputs_.first_beat_s;
+  out->downbeat_s = inputs_.downbeat_s;
   out->parameters = audio_parameters();
   const SpeedCurves* s = speeds();
   const AudioAnalysis* music = audio_analysis();
@@ -261,8 +269,8 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
       end = clocks.motion_time(audio_->duration_s);
     std::optional<StillnessCurve> still;
     if (s) still = stillness_curve(*s, motion_->scale);
-    out->beats = beats_from_tempo(*inputs_.tempo_bpm, inputs_.first_beat_s, start, end,
-                                  still ? &*still : nullptr);
+    out->beats =
+        beats_from_tempo(*inputs_.tempo_bpm, marked_beat(), start, end, still ? &*still : nullptr);
     out->source = "tempo";
   } else if (music) {
     out->beats = to_motion_clock(music->beats);
@@ -296,6 +304,13 @@ std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
       parameters_.get("rule.tempo_guard") > 0.5 && beats_->source != "tempo")
     result->beats =
         guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_, &result->tempo_doubled);
+  // The bars the master marked, on the beats as shown (after the guard); the beat stage's key
+  // holds the mark, so a new one makes new beats and these rules run again.
+  if (beats_->downbeat_s) {
+    BeatTrack& b = result->beats;
+    if (b.meter <= 0) b.meter = 4;
+    b.downbeats_s = downbeats_through(b.times_s, b.meter, *beats_->downbeat_s);
+  }
   result->parameters = parameters_.to_json();
   result->program_version = kProgramVersion;
   // A partial body (given by the caller; the name tables' own is always whole) lacks curves.

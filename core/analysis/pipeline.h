@@ -61,6 +61,10 @@ struct AnalysisInputs {
   Method method = Method::Music;
   std::optional<double> tempo_bpm;     // a typed-in or tapped tempo (motion clock)
   std::optional<double> first_beat_s;  // with tempo_bpm, a beat the master marked (motion clock)
+  // A beat the master marked as the start of a bar (motion clock): the bars (BeatTrack's
+  // downbeats_s) run through the beat nearest it, every meter-th beat (the music's meter, or 4
+  // where it has none); with tempo_bpm and no first_beat_s it is the marked beat too.
+  std::optional<double> downbeat_s;
   // With music, a typed-in tempo guides its tracker as a prior (and the marked beat sets the
   // phase), so that the beat stage reads the music again; without music, beyond
   // beats.min_bpm-max_bpm, with the paper variant, or where the music's beats do not come within
@@ -137,6 +141,8 @@ private:
   // run_audio returns null when cancelled. run_audio and run_motion may run at the same time.
   std::shared_ptr<const SampleSource> open_music() const;
   BeatTrackerParams beat_tracker_params() const;
+  // The beat that sets a typed tempo's phase: the one marked, else the marked downbeat.
+  std::optional<double> marked_beat() const;
   // The music's beats tracked again with the typed-in tempo as a prior (audio clock); none
   // when the tempo is out of the tracker's range, the paper variant is asked for, the music
   // cannot be read again, or the beats' tempo (at the marked beat, else overall) is more than

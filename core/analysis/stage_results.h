@@ -61,7 +61,7 @@ struct BeatStageResult {
   Generation generation = 0;
   Generation audio = 0, motion = 0;  // the stage results it was made from (0: none)
   TimeMapping clocks;                // the mapping used (given, or the estimate applied)
-  std::optional<double> tempo_bpm, first_beat_s;
+  std::optional<double> tempo_bpm, first_beat_s, downbeat_s;
   StageParameters parameters;  // beats.*
   BeatTrack beats;
   std::string source;  // "music", "motion", "tempo" or empty (no beats)

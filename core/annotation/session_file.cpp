@@ -138,7 +138,8 @@ std::string session_to_text(const Session& s, const std::string& session_path) {
                  {"drift_ppm", s.drift_ppm},
                  {"method", s.method},
                  {"tempo_bpm", optional_number_json(s.tempo_bpm)},
-                 {"first_beat_s", optional_number_json(s.first_beat_s)}};
+                 {"first_beat_s", optional_number_json(s.first_beat_s)},
+                 {"downbeat_s", optional_number_json(s.downbeat_s)}};
   j["motion_import"] = motion_import_to_json(s, base);
   j["parameters"] = s.parameters.to_json();
   j["preset"] = s.preset;
@@ -174,6 +175,7 @@ Session session_from_text(const std::string& text, const std::string& session_pa
         jf::fail("inputs.method", "expected \"music\" or \"motion\", not \"" + s.method + "\"");
       s.tempo_bpm = optional_time(*inputs, "tempo_bpm", "inputs");
       s.first_beat_s = optional_time(*inputs, "first_beat_s", "inputs");
+      s.downbeat_s = optional_time(*inputs, "downbeat_s", "inputs");
     }
     if (const json* p = jf::find(j, "parameters")) {
       try {

@@ -1,5 +1,5 @@
 #pragma once
-// The session file (schema "keypose.session/4"; docs/export-formats.md): the inputs (music and
+// The session file (schema "keypose.session/5"; docs/export-formats.md): the inputs (music and
 // motion paths stored relative to the session file, the offset between the two clocks), the
 // motion import answers, the parameters and the preset they came from, the provenance of the
 // detected set, the annotations (the resolved key poses: the detection with the master's
@@ -18,18 +18,21 @@
 
 namespace kp {
 
-inline constexpr const char* kSessionSchema = "keypose.session/4";
-inline constexpr int kSessionSchemaVersion = 4;
+inline constexpr const char* kSessionSchema = "keypose.session/5";
+inline constexpr int kSessionSchemaVersion = 5;
 
 struct Session {
   std::string music_path;  // absolute in memory ("" = none); relative to the file on disk
   std::string motion_path;
   // The clocks (core/analysis/time_mapping.h): audio time = offset + motion time * (1 + drift).
   double offset_s = 0.0;
-  double drift_ppm = 0.0;           // the capture's clock against the music's, parts per million
-  std::string method = "music";     // "music" or "motion"
-  std::optional<double> tempo_bpm;  // typed-in tempo (no music)
+  double drift_ppm = 0.0;        // the capture's clock against the music's, parts per million
+  std::string method = "music";  // "music" or "motion"
+  // The rhythm the master gave (motion clock; analysis/pipeline.h, AnalysisInputs): a typed or
+  // tapped tempo, a beat marked with it, and a beat marked as the start of a bar.
+  std::optional<double> tempo_bpm;
   std::optional<double> first_beat_s;
+  std::optional<double> downbeat_s;
   Parameters parameters;
   std::string preset;  // the preset the parameters were last chosen from ("" = none)
   // The answers of the motion import (up axis, units, frame rate, skeleton file): unset = as the

@@ -47,6 +47,16 @@ json version_3_to_4(json j) {
   return j;
 }
 
+// /4 -> /5: the master can mark a beat as the start of a bar (inputs.downbeat_s). A /4 session
+// had none: null, the bars the analysis finds. (A /5 file is refused by a program that reads /4,
+// rather than its mark being dropped without a word.)
+json version_4_to_5(json j) {
+  j["schema"] = "keypose.session/5";
+  if (j.contains("inputs") && j["inputs"].is_object() && !j["inputs"].contains("downbeat_s"))
+    j["inputs"]["downbeat_s"] = nullptr;
+  return j;
+}
+
 }  // namespace
 
 json migrate_session_json(json j, int from_version) {
@@ -57,6 +67,7 @@ json migrate_session_json(json j, int from_version) {
   if (from_version <= 1) j = version_1_to_2(std::move(j));
   if (from_version <= 2) j = version_2_to_3(std::move(j));
   if (from_version <= 3) j = version_3_to_4(std::move(j));
+  if (from_version <= 4) j = version_4_to_5(std::move(j));
   return j;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "audio/beat_tracker.h"
+
 namespace kp {
 namespace {
 
@@ -99,6 +101,16 @@ MeterEstimate estimate_meter(const std::vector<double>& accent) {
   m.first_downbeat = m.meter == 2 ? p2 : p4;
   m.confidence = std::clamp(c2 / 2.0, 0.0, 1.0);
   return m;
+}
+
+std::vector<double> downbeats_through(const std::vector<double>& beats, int meter,
+                                      double marked_s) {
+  std::vector<double> out;
+  if (beats.empty() || meter < 1 || !std::isfinite(marked_s)) return out;
+  const std::size_t k = nearest_index(beats, marked_s);
+  for (std::size_t i = k % std::size_t(meter); i < beats.size(); i += std::size_t(meter))
+    out.push_back(beats[i]);
+  return out;
 }
 
 }  // namespace kp

@@ -23,4 +23,8 @@ std::vector<double> beat_accents(const std::vector<double>& beat_frames,
                                  const std::vector<float>& onset, const std::vector<float>& bass,
                                  int radius, double bass_weight = 1.0);
 
+// The bars a master marked: the beat nearest `marked_s` starts a bar, and so does every
+// `meter`-th beat before and after it (`beats` sorted; empty when there are none or meter < 1).
+std::vector<double> downbeats_through(const std::vector<double>& beats, int meter, double marked_s);
+
 }  // namespace kp

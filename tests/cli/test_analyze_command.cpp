@@ -1,6 +1,7 @@
 // `keypose analyze` as a subprocess: the README.md contract (JSON shape, exit codes 0/1/2, one
 // clear line on stderr, --out written atomically). Real file: CMU 143_35 Macarena (motion only;
 // /work/shared/data/asf_amc/cmu_dance/SOURCE.md).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -117,6 +118,24 @@ TEST_F(AnalyzeCommand, ParamsFileAndTypedTempo) {
   EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 103.0, 1e-9);
   std::ofstream(params) << R"({"hands.stop_ratio": 5})";
   expect_failure({"analyze", "--motion", kMacarena, "--params", params}, 1, "hands.stop_ratio");
+}
+
+// --downbeat: the bars run through the beat nearest the time given, every meter-th beat (4 on a
+// typed tempo's grid); with --tempo and no --first-beat the grid goes through it too.
+TEST_F(AnalyzeCommand, AMarkedDownbeatStartsTheBars) {
+  KP_REQUIRE_SHARED_DATA();
+  auto r = run({"analyze", "--motion", kMacarena, "--tempo", "103", "--downbeat", "1.3"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["meter"], 4);
+  const auto beats = j["beats"].get<std::vector<double>>();
+  const auto bars = j["downbeats"].get<std::vector<double>>();
+  ASSERT_GT(bars.size(), 2u);
+  const auto at_the_mark = [](double t) { return std::abs(t - 1.3) < 1e-9; };
+  EXPECT_TRUE(std::any_of(beats.begin(), beats.end(), at_the_mark));
+  EXPECT_TRUE(std::any_of(bars.begin(), bars.end(), at_the_mark));
+  EXPECT_NEAR(bars[1] - bars[0], 4 * 60.0 / 103.0, 1e-9);
+  expect_failure({"analyze", "--motion", kMacarena, "--downbeat", "nan"}, 2, "--downbeat");
 }
 
 // Taps a little off a 0.6 s beat (one missed, one doubled) give 100 BPM and the grid through the

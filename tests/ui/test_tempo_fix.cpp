@@ -2,7 +2,8 @@
 // where the beats came from; "Twice as fast" lays the beats out at 200 BPM (one undo step that
 // Ctrl+Z takes back to the music's tempo, saved in the session); T tapped along with the playing
 // music at 0.75 s gives 80 BPM; and "The detected tempo" goes back to the music's. A marked beat
-// keeps its place in the music when the offset moves.
+// keeps its place in the music when the offset moves; a bar marked at the cursor is drawn, saved
+// and opened again.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -21,6 +22,8 @@
 #include "review_session.h"
 #include "synthetic_performance.h"
 #include "time_cursor.h"
+#include "timeline/beat_lines.h"
+#include "timeline/timeline_widget.h"
 #include "workspace/status_summary.h"
 
 using namespace kp;
@@ -142,6 +145,58 @@ private slots:
     QVERIFY(finished.wait(kTimeoutMs));
     QCOMPARE(session->offset(), offset);
     QCOMPARE(session->job().first_beat_s.value_or(-1.0), marked);
+  }
+
+  // "A bar starts on the beat at the cursor": the bars run from the beat nearest the cursor, the
+  // timeline marks them, one undo step, and the mark is still there when the saved session is
+  // opened again.
+  void aBarMarkedAtTheCursorIsDrawnSavedAndReopened() {
+    const SyntheticPerformance performance(30.0, 100.0, 7);
+    QTemporaryDir dir;
+    MainWindow window;
+    window.show();
+    QVERIFY(
+        open_analysed(window, performance, dir.filePath(QStringLiteral("recovery")), kTimeoutMs));
+    const std::vector<double> beats = window.snapshot()->result->beats.times_s;
+    const std::vector<double> found_bars = window.snapshot()->result->beats.downbeats_s;
+    QVERIFY(beats.size() > 20);
+    const auto starts_bar = [](const std::vector<double>& bars, double t) {
+      return std::find(bars.begin(), bars.end(), t) != bars.end();
+    };
+    std::size_t k = 13;  // a beat the analysis's own bars do not start on
+    while (starts_bar(found_bars, beats[k])) ++k;
+    const double downbeat = beats[k];
+    window.cursor()->setTime(downbeat + 0.05);
+    QUndoStack* undo = window.session()->undoStack();
+    const int steps = undo->count();
+
+    QSignalSpy finished(&window, &MainWindow::analysisFinished);
+    QAction* bar = fix_action(window, 6);
+    QVERIFY(bar);
+    bar->trigger();
+    QVERIFY(finished.wait(kTimeoutMs));
+    QCOMPARE(undo->count(), steps + 1);
+    const BeatTrack& marked = window.snapshot()->result->beats;
+    QCOMPARE(marked.times_s, beats);  // the beats stay where they were
+    QVERIFY(marked.meter > 0);
+    QVERIFY(starts_bar(marked.downbeats_s, downbeat));
+    QVERIFY(!starts_bar(marked.downbeats_s, beats[k + 1]));
+    for (BeatLines* lines : window.timeline()->beatLines())
+      QVERIFY(starts_bar(lines->bars(), downbeat));
+
+    const QString path = dir.filePath(QStringLiteral("bars.json"));
+    window.session()->save(path);
+    MainWindow reopened;
+    reopened.show();
+    QSignalSpy reopened_finished(&reopened, &MainWindow::analysisFinished);
+    reopened.openFromCommandLine(path, {}, {});
+    QVERIFY(reopened_finished.wait(kTimeoutMs));
+    QCOMPARE(reopened.session()->job().downbeat_s.value_or(-1.0), downbeat);
+    QVERIFY(starts_bar(reopened.snapshot()->result->beats.downbeats_s, downbeat));
+
+    undo->undo();
+    QVERIFY(finished.wait(kTimeoutMs));
+    QVERIFY(!window.session()->job().downbeat_s);
   }
 };
 

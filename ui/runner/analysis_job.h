@@ -27,6 +27,7 @@ struct AnalysisJob {
   Method method = Method::Music;
   std::optional<double> tempo_bpm;
   std::optional<double> first_beat_s;
+  std::optional<double> downbeat_s;
   Parameters parameters;
 
   TimeMapping clocks() const { return {offset_s, drift_ppm}; }

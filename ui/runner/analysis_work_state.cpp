@@ -65,6 +65,7 @@ std::shared_ptr<const AnalysisSnapshot> AnalysisWorkState::run(
   inputs.method = job.method;
   inputs.tempo_bpm = job.tempo_bpm;
   inputs.first_beat_s = job.first_beat_s;
+  inputs.downbeat_s = job.downbeat_s;
   report(0.05);
 
   // The pyramid is built from the power values a chunk at a time while the audio stage runs

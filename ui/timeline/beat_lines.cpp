@@ -32,8 +32,12 @@ BeatLines::BeatLines(QCustomPlot* plot, QCPAxisRect* rect, const QPen& detected,
     : rect_(rect),
       detected_graph_(impulse_graph(plot, rect, detected)),
       edited_graph_(impulse_graph(plot, rect, edited)),
+      bars_graph_(plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft))),
       guide_(new QCPItemStraightLine(plot)),
       top_(top) {
+  bars_graph_->setLineStyle(QCPGraph::lsNone);
+  bars_graph_->setScatterStyle(
+      QCPScatterStyle(QCPScatterStyle::ssTriangleInverted, edited.color(), edited.color(), 8));
   guide_->setClipAxisRect(rect);
   for (QCPItemPosition* p : {guide_->point1, guide_->point2}) {
     p->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
@@ -56,20 +60,27 @@ void BeatLines::setSnapshotBeats(const std::vector<double>& detected) {
   setBeats(detected, {});
 }
 
+void BeatLines::setBars(const std::vector<double>& downbeats) {
+  bars_ = downbeats;
+  redraw();
+}
+
 void BeatLines::setTop(double top) {
   if (top == top_) return;
   top_ = top;
   redraw();
 }
 
-void BeatLines::setNames(const QString& detected, const QString& edited) {
+void BeatLines::setNames(const QString& detected, const QString& edited, const QString& bars) {
   detected_graph_->setName(detected);
   edited_graph_->setName(edited);
+  bars_graph_->setName(bars);
 }
 
 void BeatLines::redraw() {
   set_impulses(detected_graph_, detected_, top_);
   set_impulses(edited_graph_, edited_, top_);
+  set_impulses(bars_graph_, bars_, top_);
   visibleRangeChanged(start_, end_, pixels_);
 }
 
@@ -81,6 +92,12 @@ void BeatLines::visibleRangeChanged(double start, double end, int pixels) {
   const bool sparse = n * kPixelsPerLine <= pixels_;
   detected_graph_->setVisible(sparse);
   edited_graph_->setVisible(sparse);
+  // Bars are a few times sparser than beats: their marks stay a little longer while zooming out.
+  bars_graph_->setVisible(count_in(bars_, start, end) * 3 * kPixelsPerLine <= pixels_);
+}
+
+bool BeatLines::barsShown() const {
+  return bars_graph_->visible();
 }
 
 bool BeatLines::shown() const {

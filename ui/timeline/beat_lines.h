@@ -4,7 +4,8 @@
 // corrected beat reads as corrected at a glance (by width and dash, not colour alone). While a beat
 // is dragged, a guide line shows where it will land. Level of detail: the lines are hidden while
 // denser than one per few pixels (a 10-minute piece has a thousand beats; drawn all at once they
-// only paint the lane over).
+// only paint the lane over). The bars' first beats (the analysis's downbeats, or those a master
+// marked) carry a small triangle at the top of their lines.
 #include <vector>
 
 #include <QPen>
@@ -28,9 +29,11 @@ public:
   void setBeats(const std::vector<double>& detected, const std::vector<double>& edited);
   // The detected beats of an analysis, shown until a review model supplies the beats.
   void setSnapshotBeats(const std::vector<double>& detected);
+  // The downbeats (sorted; from the analysis, whatever the review edits).
+  void setBars(const std::vector<double>& downbeats);
   void setFromReview(bool on) { from_review_ = on; }
   void setTop(double top);
-  void setNames(const QString& detected, const QString& edited);
+  void setNames(const QString& detected, const QString& edited, const QString& bars);
 
   void visibleRangeChanged(double start, double end, int pixels);
   // Whether the lines are drawn at the current zoom (hidden ones cannot be grabbed either).
@@ -43,6 +46,8 @@ public:
 
   const std::vector<double>& detected() const { return detected_; }
   const std::vector<double>& edited() const { return edited_; }
+  const std::vector<double>& bars() const { return bars_; }
+  bool barsShown() const;
 
 private:
   void redraw();
@@ -50,8 +55,9 @@ private:
   QCPAxisRect* rect_;
   QCPGraph* detected_graph_;
   QCPGraph* edited_graph_;
+  QCPGraph* bars_graph_;
   QCPItemStraightLine* guide_;
-  std::vector<double> detected_, edited_;
+  std::vector<double> detected_, edited_, bars_;
   double top_;
   bool from_review_ = false;
   double start_ = 0.0, end_ = 0.0;

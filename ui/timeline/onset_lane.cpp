@@ -46,7 +46,7 @@ void OnsetLane::retranslate() {
       ->axis(QCPAxis::atLeft)
       ->setLabel(tr("Onsets"));  // short: the lane is low (the curve is named in full)
   onset_->setName(tr("Onset function"));
-  beats_.setNames(tr("Beats"), tr("Edited beats"));
+  beats_.setNames(tr("Beats"), tr("Edited beats"), tr("Bars"));
 }
 
 void OnsetLane::setSnapshot(const AnalysisSnapshot& snapshot) {
@@ -56,6 +56,7 @@ void OnsetLane::setSnapshot(const AnalysisSnapshot& snapshot) {
   else
     onset_->setData(QSharedPointer<QCPGraphDataContainer>::create());  // never clear a shared one
   beats_.setSnapshotBeats(snapshot.result ? snapshot.result->beats.times_s : std::vector<double>{});
+  beats_.setBars(snapshot.result ? snapshot.result->beats.downbeats_s : std::vector<double>{});
 }
 
 void OnsetLane::visibleRangeChanged(double start, double end) {

@@ -31,13 +31,14 @@ SpectrogramLane::SpectrogramLane(QCustomPlot* plot, QCPAxisRect* rect)
 
 void SpectrogramLane::retranslate() {
   rect()->axis(QCPAxis::atLeft)->setLabel(tr("Spectrogram"));
-  beats_.setNames(tr("Beats"), tr("Edited beats"));
+  beats_.setNames(tr("Beats"), tr("Edited beats"), tr("Bars"));
 }
 
 void SpectrogramLane::setSnapshot(const AnalysisSnapshot& snapshot) {
   pyramid_ = snapshot.spectrogram;
   clocks_ = snapshot.result ? snapshot.result->clocks() : TimeMapping{};
   beats_.setSnapshotBeats(snapshot.result ? snapshot.result->beats.times_s : std::vector<double>{});
+  beats_.setBars(snapshot.result ? snapshot.result->beats.downbeats_s : std::vector<double>{});
   visibleRangeChanged(start_, end_);
 }
 

@@ -35,6 +35,7 @@ StatusSummary::StatusSummary(QWidget* parent)
   menu->addSeparator();
   connect(menu->addAction(QString()), &QAction::triggered, this,
           &StatusSummary::detectedTempoRequested);
+  connect(menu->addAction(QString()), &QAction::triggered, this, &StatusSummary::downbeatRequested);
   fix_tempo_->setMenu(menu);
   fix_tempo_->setPopupMode(QToolButton::InstantPopup);
   fix_tempo_->setEnabled(false);
@@ -61,14 +62,15 @@ void StatusSummary::retranslate() {
   fix_tempo_->setAccessibleName(tr("Fix the tempo"));
   fix_tempo_->setToolTip(
       tr("Correct the tempo: twice or half as fast, 3:2 or 2:3 (the beats are "
-         "laid out again from the first one), or back to the detected tempo. "
-         "T taps the tempo while playing."));
+         "laid out again from the first one), or back to the detected tempo; "
+         "or say where the bars start. T taps the tempo while playing."));
   const QList<QAction*> fixes = fix_tempo_->menu()->actions();
   fixes[0]->setText(tr("Twice as fast (×2)"));
   fixes[1]->setText(tr("Half as fast (×½)"));
   fixes[2]->setText(tr("Three beats for two (×3/2)"));
   fixes[3]->setText(tr("Two beats for three (×2/3)"));
   fixes[5]->setText(tr("The detected tempo"));
+  fixes[6]->setText(tr("A bar starts on the beat at the cursor"));
   beats_->setAccessibleName(tr("Beat count"));
   key_poses_->setAccessibleName(tr("Key poses reviewed"));
   tempo_->setText(tempoText());

@@ -46,6 +46,7 @@ signals:
   // or back to the detected tempo.
   void tempoFactorRequested(double factor);
   void detectedTempoRequested();
+  void downbeatRequested();         // the beat at the cursor starts a bar
   void tempoRequested(double bpm);  // a candidate chosen
 
 protected:

@@ -1,10 +1,13 @@
 #include "analysis/pipeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
+#include "audio/beat_tracker.h"
+#include "clocked_performance.h"
 #include "core/audio/synthetic_music.h"
 #include "eval/beat_metrics.h"
 #include "motion/motion_file.h"
@@ -190,6 +193,43 @@ TEST(AnalysisPipeline, ATypedTempoGuidesTheMusicsTrackerWhereTheMusicBearsItOut)
   EXPECT_EQ(counted.beat_source, "tempo");
   ASSERT_GT(counted.beats.times_s.size(), 5u);
   EXPECT_NEAR(counted.beats.times_s[4] - counted.beats.times_s[3], 0.75, 1e-9);
+}
+
+TEST(AnalysisPipeline, AMarkedDownbeatStartsTheBarsAndLeavesTheBeats) {
+  AnalysisInputs in;
+  in.audio = clicks(0.5, 0.25, 12.0);
+  AnalysisPipeline p;
+  p.set_inputs(in);
+  p.run();
+  const BeatTrack found = p.result().beats;
+  ASSERT_GT(found.times_s.size(), 12u);
+  const double marked = found.times_s[5];
+  in.downbeat_s = marked + 0.04;  // a click near the beat, as the cursor rarely sits on it
+  p.set_inputs(in);
+  p.run();
+  const BeatTrack& bars = p.result().beats;
+  EXPECT_EQ(bars.times_s, found.times_s);  // the beats stay; only the bars move
+  const int meter = found.meter > 0 ? found.meter : 4;
+  EXPECT_EQ(bars.meter, meter);
+  ASSERT_GE(bars.downbeats_s.size(), 2u);
+  EXPECT_TRUE(std::find(bars.downbeats_s.begin(), bars.downbeats_s.end(), marked) !=
+              bars.downbeats_s.end());
+  for (std::size_t k = 0; k + 1 < bars.downbeats_s.size(); ++k)
+    EXPECT_NEAR(bars.downbeats_s[k + 1] - bars.downbeats_s[k], 0.5 * meter, 0.02);
+  EXPECT_LT(bars.downbeats_s.front(), found.times_s[std::size_t(meter)]);
+  EXPECT_EQ(p.stage_runs().audio, 1);  // the music is not read again for a mark
+  EXPECT_EQ(p.stage_runs().beats, 2);
+  // With a typed tempo and no marked beat, the downbeat sets the grid's phase too (no music).
+  AnalysisInputs grid;
+  grid.motion =
+      std::make_shared<MotionClip>(test::clocked_performance(3, 100.0, 0.0, 0.0, 20.0).joints);
+  grid.tempo_bpm = 120.0;
+  grid.downbeat_s = 3.1;
+  const AnalysisResult r = analyze(grid, Parameters());
+  ASSERT_GT(r.beats.times_s.size(), 8u);
+  EXPECT_NEAR(r.beats.times_s[nearest_index(r.beats.times_s, 3.1)], 3.1, 1e-9);
+  EXPECT_EQ(r.beats.meter, 4);
+  EXPECT_NEAR(r.beats.downbeats_s[1] - r.beats.downbeats_s[0], 2.0, 1e-9);
 }
 
 TEST(AnalysisPipeline, MusicBeatsMoveToTheMotionClockByTheOffset) {

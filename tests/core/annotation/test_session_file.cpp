@@ -36,6 +36,7 @@ Session sample(const fs::path& dir) {
   s.motion_path = (dir / "mocap" / "female.c3d").string();
   s.offset_s = 0.125;
   s.tempo_bpm = 85.0;
+  s.downbeat_s = 2.11;
   s.parameters = Parameters::preset("paper");
   KeyPose k;
   k.time_s = 1.216;
@@ -63,7 +64,7 @@ TEST(SessionFile, RoundTripWithRelativePathsAndJapaneseNames) {
   const Session s = sample(dir);
   write_session(file.string(), s);
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(file));
-  EXPECT_EQ(j["schema"], "keypose.session/4");
+  EXPECT_EQ(j["schema"], kSessionSchema);
   EXPECT_EQ(j["inputs"]["music"], "../audio/会津磐梯山.wav");
   EXPECT_EQ(j["inputs"]["motion"], "../mocap/female.c3d");
   const Session back = read_session(file.string());
@@ -72,6 +73,7 @@ TEST(SessionFile, RoundTripWithRelativePathsAndJapaneseNames) {
   EXPECT_DOUBLE_EQ(back.offset_s, 0.125);
   EXPECT_EQ(back.tempo_bpm, 85.0);
   EXPECT_FALSE(back.first_beat_s);
+  EXPECT_EQ(back.downbeat_s, 2.11);
   EXPECT_EQ(back.parameters, s.parameters);
   EXPECT_EQ(back.annotations, s.annotations);
   EXPECT_EQ(back.view, s.view);
@@ -108,10 +110,10 @@ TEST(SessionFile, WritesAtomicallyLeavingNoTemporaryFiles) {
 TEST(SessionFile, OtherVersionsAndMalformedFilesGiveOneClearError) {
   const fs::path dir = fresh_dir("errors");
   const fs::path f = dir / "bad.json";
-  write(f, R"({"schema": "keypose.session/5", "inputs": {}})");
+  write(f, R"({"schema": "keypose.session/6", "inputs": {}})");
   EXPECT_EQ(load_error(f), f.string() +
                                " (schema): written by a newer Keypose Studio (schema "
-                               "\"keypose.session/5\"); this version reads \"keypose.session/4\"");
+                               "\"keypose.session/6\"); this version reads \"keypose.session/5\"");
   write(f, R"({"schema": "keypose.session/0"})");
   EXPECT_EQ(load_error(f), f.string() +
                                " (schema): an older session format "
@@ -166,7 +168,7 @@ TEST(SessionFile, VersionOneFilesAreMigratedWithEveryDecisionKept) {
   EXPECT_EQ(s.drift_ppm, 0.0);
   // Written back, it is a current file that reads the same.
   write_session(f.string(), s);
-  EXPECT_EQ(nlohmann::json::parse(std::ifstream(f))["schema"], "keypose.session/4");
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(f))["schema"], kSessionSchema);
   EXPECT_EQ(read_session(f.string()).annotations, s.annotations);
 }
 
@@ -253,6 +255,22 @@ TEST(SessionFile, VersionThreeFilesGainNoStructureDecisions) {
   EXPECT_EQ(s.annotations.key_pose(2)->status, KeyPoseStatus::Rejected);
   EXPECT_TRUE(s.annotations.structure_decisions.empty());
   EXPECT_TRUE(s.annotations.structure.empty());
+}
+
+TEST(SessionFile, VersionFourFilesKeepTheirRhythmAndGainNoMarkedDownbeat) {
+  const fs::path dir = fresh_dir("migrate4");
+  const fs::path f = dir / "four.json";
+  write(f, R"({"schema": "keypose.session/4", "inputs": {"tempo_bpm": 92, "first_beat_s": 1.5},
+               "annotations": {"key_poses": [{"id": 3, "time_s": 2, "status": "accepted"}]}})");
+  const Session s = read_session(f.string());
+  EXPECT_EQ(s.tempo_bpm, 92.0);
+  EXPECT_EQ(s.first_beat_s, 1.5);
+  EXPECT_FALSE(s.downbeat_s);
+  EXPECT_EQ(s.annotations.key_pose(3)->status, KeyPoseStatus::Accepted);
+  write_session(f.string(), s);
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(f));
+  EXPECT_EQ(j["schema"], "keypose.session/5");
+  EXPECT_TRUE(j["inputs"]["downbeat_s"].is_null());
 }
 
 TEST(SessionFile, RecoveryMarkerRoundTrips) {
