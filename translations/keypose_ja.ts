@@ -1978,6 +1978,10 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <source>A bar starts on the beat at the cursor</source>
         <translation>カーソルの拍から小節を始める</translation>
     </message>
+    <message>
+        <source>The detected bars</source>
+        <translation>検出した小節</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::StructureLane</name>

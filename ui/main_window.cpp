@@ -219,6 +219,8 @@ MainWindow::MainWindow(QWidget* parent)
       setTempoFactor(bpm / snapshot_->result->beats.bpm);
   });
   connect(status_, &StatusSummary::downbeatRequested, this, &MainWindow::markDownbeat);
+  connect(status_, &StatusSummary::detectedBarsRequested, this,
+          [this] { session_->setDownbeat(std::nullopt); });
   connect(status_, &StatusSummary::detectedTempoRequested, this, [this] {
     tempo_tapped_ = false;
     session_->setTempoPrior(std::nullopt, std::nullopt);

@@ -135,7 +135,10 @@ void ReviewSession::setRestoredUnsaved(bool unsaved) {
 // ---- edits ----
 
 void ReviewSession::pushInputs(Session after, const QString& text, const QString& merge_key) {
-  if (same_job_inputs(after, inputs_) && after.preset == inputs_.preset) return;
+  if (same_job_inputs(after, inputs_) && after.preset == inputs_.preset &&
+      after.tempo_follows_music == inputs_.tempo_follows_music &&
+      after.downbeat_follows_music == inputs_.downbeat_follows_music)
+    return;
   review_->cancelDrag();
   review_->undoStack()->push(
       new SessionInputsCommand(this, inputs_, std::move(after), text, merge_key));
@@ -194,20 +197,26 @@ void ReviewSession::setClocks(const TimeMapping& clocks) {
               tr("Apply estimated offset"), QString());
 }
 
-// With music, a marked beat or downbeat is a beat of the music (tapped while it played, or one of
-// its beats chosen): it keeps its place in the music when the clocks move, in the same undo step.
-// Session keeps them on the motion clock (analysis/pipeline.h), so they move on that clock.
+// A tempo, beat or downbeat given with the music open is the music's (tapped while it played, or
+// one of its beats chosen): it keeps its place in the music when the clocks move, in the same
+// undo step. Session keeps them on the motion clock (analysis/pipeline.h), so they move on that
+// clock. One given without music is the dancer's and stays where it is.
 void ReviewSession::setClocksAs(const TimeMapping& clocks, const QString& text,
                                 const QString& merge_key) {
   Session after = inputs_;
   after.offset_s = clocks.offset_s;
   after.drift_ppm = clocks.drift_ppm;
-  if (!after.music_path.empty())
-    for (std::optional<double>* mark : {&after.first_beat_s, &after.downbeat_s}) {
-      if (!*mark) continue;
-      const double moved = clocks.motion_time(this->clocks().audio_time(**mark));
-      if (std::isfinite(moved)) *mark = moved;
-    }
+  const TimeMapping before = this->clocks();
+  const auto follow = [&](std::optional<double>& mark) {
+    const double moved = mark ? clocks.motion_time(before.audio_time(*mark)) : 0.0;
+    if (mark && std::isfinite(moved)) mark = moved;
+  };
+  if (after.tempo_follows_music) {
+    follow(after.first_beat_s);
+    // The music's tempo on the motion clock: a motion second is rate() music seconds.
+    if (after.tempo_bpm) after.tempo_bpm = *after.tempo_bpm * clocks.rate() / before.rate();
+  }
+  if (after.downbeat_follows_music) follow(after.downbeat_s);
   pushInputs(std::move(after), text, merge_key);
 }
 
@@ -221,12 +230,14 @@ void ReviewSession::setTempoPrior(std::optional<double> bpm, std::optional<doubl
   Session after = inputs_;
   after.tempo_bpm = bpm;
   after.first_beat_s = first_beat_s;
+  after.tempo_follows_music = bpm && !after.music_path.empty();
   pushInputs(std::move(after), tr("Set tempo"));
 }
 
 void ReviewSession::setDownbeat(std::optional<double> downbeat_s) {
   Session after = inputs_;
   after.downbeat_s = downbeat_s;
+  after.downbeat_follows_music = downbeat_s && !after.music_path.empty();
   pushInputs(std::move(after), tr("Mark the bars"));
 }
 

@@ -71,7 +71,7 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
   j["beat_source"] =
       r.beat_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.beat_source);
   j["beats"] = r.beats.times_s;
-  // Bars from the music (core/audio/meter.h): null when the beats did not come from the music.
+  // Bars (BeatTrack::meter): the music's, or where the master marked one; null when not known.
   j["meter"] = r.beats.meter > 0 ? nlohmann::json(r.beats.meter) : nlohmann::json(nullptr);
   j["downbeats"] = r.beats.downbeats_s;
   // The tempi the motion supports (a rhythm read from the motion): what the UI can offer.

@@ -1,6 +1,7 @@
 #include "analysis/pipeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <future>
 #include <stdexcept>
 
@@ -140,25 +141,36 @@ std::optional<double> AnalysisPipeline::marked_beat() const {
   return inputs_.first_beat_s ? inputs_.first_beat_s : inputs_.downbeat_s;
 }
 
-std::optional<BeatTrack> AnalysisPipeline::music_beats_from_tempo(const AudioAnalysis& music,
-                                                                  const TimeMapping& clocks) const {
+std::optional<GuidedBeats> AnalysisPipeline::music_beats_from_tempo(
+    const AudioAnalysis& music, const TimeMapping& clocks) const {
   BeatTrackerParams bp = beat_tracker_params();
   // The tempo and the beat are the motion clock's; the tracker works on the music's.
-  const double bpm = *inputs_.tempo_bpm / clocks.rate();
-  if (bp.mode != BeatTrackerParams::Mode::Default || !(bpm >= bp.min_bpm && bpm <= bp.max_bpm))
-    return std::nullopt;
-  bp.prior_bpm = bpm;
+  GuidedBeats out;
+  out.prior_bpm = *inputs_.tempo_bpm / clocks.rate();
   if (const std::optional<double> marked = marked_beat())
-    bp.prior_beat_s = clocks.audio_time(*marked);
+    out.prior_beat_s = clocks.audio_time(*marked);
+  if (bp.mode != BeatTrackerParams::Mode::Default ||
+      !(out.prior_bpm >= bp.min_bpm && out.prior_bpm <= bp.max_bpm))
+    return out;
+  // The same prior on the same music and beat parameters as last time: the same beats. (The
+  // marked beat's music time, moved with the clocks, may differ in its last bits.)
+  const GuidedBeats* last = beats_ && beats_->guided ? &*beats_->guided : nullptr;
+  if (last && beats_->audio == audio_->generation && beats_->parameters == audio_parameters() &&
+      std::abs(last->prior_bpm - out.prior_bpm) <= 1e-9 * out.prior_bpm &&
+      std::abs(last->prior_beat_s - out.prior_beat_s) <= 1e-9)
+    return *last;
+  bp.prior_bpm = out.prior_bpm;
+  bp.prior_beat_s = out.prior_beat_s;
   BeatTrack beats;
   try {
     beats = track_beats_again(*open_music(), music, bp);
   } catch (const std::exception&) {
     // The music cannot be read again (the file gone since its stage ran): the master's grid,
-    // as a threshold or offset change keeps working without the file.
+    // as a threshold or offset change keeps working without the file (and nothing is kept, so
+    // that the music is read once it is back).
     return std::nullopt;
   }
-  if (beats.times_s.size() < 2) return std::nullopt;
+  if (beats.times_s.size() < 2) return out;
   // The master's tempo stands where the music does not bear it out: the beats' own tempo where
   // the master marked a beat (the tempo of their taps), or over the whole piece, more than 5 %
   // (the prior's width) from it is a count that is none of the music's levels.
@@ -168,8 +180,8 @@ std::optional<BeatTrack> AnalysisPipeline::music_beats_from_tempo(const AudioAna
     if (k < beats.local_period_s.size() && beats.local_period_s[k] > 0.0)
       found_bpm = 60.0 / beats.local_period_s[k];
   }
-  if (!(std::abs(found_bpm - bpm) <= 0.05 * bpm)) return std::nullopt;
-  return beats;
+  if (std::abs(found_bpm - out.prior_bpm) <= 0.05 * out.prior_bpm) out.beats = std::move(beats);
+  return out;
 }
 
 std::shared_ptr<AudioStageResult> AnalysisPipeline::run_audio(
@@ -256,10 +268,9 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
   // With music, a typed or tapped tempo guides its tracker (the beats follow the music's own
   // tempo changes at that level, through the marked beat); without music, or out of the
   // tracker's range, it makes a grid of its own.
-  std::optional<BeatTrack> guided;
-  if (inputs_.tempo_bpm && music) guided = music_beats_from_tempo(*music, clocks);
-  if (guided) {
-    out->beats = to_motion_clock(std::move(*guided));
+  if (inputs_.tempo_bpm && music) out->guided = music_beats_from_tempo(*music, clocks);
+  if (out->guided && out->guided->beats) {
+    out->beats = to_motion_clock(*out->guided->beats);
     out->source = "tempo";
   } else if (inputs_.tempo_bpm) {
     double start = 0.0, end = 0.0;
@@ -306,7 +317,7 @@ std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
         guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_, &result->tempo_doubled);
   // The bars the master marked, on the beats as shown (after the guard); the beat stage's key
   // holds the mark, so a new one makes new beats and these rules run again.
-  if (beats_->downbeat_s) {
+  if (beats_->downbeat_s && !result->beats.times_s.empty()) {
     BeatTrack& b = result->beats;
     if (b.meter <= 0) b.meter = 4;
     b.downbeats_s = downbeats_through(b.times_s, b.meter, *beats_->downbeat_s);

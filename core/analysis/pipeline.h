@@ -143,12 +143,12 @@ private:
   BeatTrackerParams beat_tracker_params() const;
   // The beat that sets a typed tempo's phase: the one marked, else the marked downbeat.
   std::optional<double> marked_beat() const;
-  // The music's beats tracked again with the typed-in tempo as a prior (audio clock); none
-  // when the tempo is out of the tracker's range, the paper variant is asked for, the music
-  // cannot be read again, or the beats' tempo (at the marked beat, else overall) is more than
-  // 5 % from it.
-  std::optional<BeatTrack> music_beats_from_tempo(const AudioAnalysis& music,
-                                                  const TimeMapping& clocks) const;
+  // The music's beats tracked again with the typed-in tempo as a prior (audio clock), or the
+  // last beat stage's when its prior was the same; no beats when the tempo is out of the
+  // tracker's range, the paper variant is asked for, or the beats' tempo (at the marked beat,
+  // else overall) is more than 5 % from it; nothing at all when the music cannot be read again.
+  std::optional<GuidedBeats> music_beats_from_tempo(const AudioAnalysis& music,
+                                                    const TimeMapping& clocks) const;
   std::shared_ptr<AudioStageResult> run_audio(const ProgressCallback& progress,
                                               const std::atomic<bool>* cancel) const;
   std::shared_ptr<MotionStageResult> run_motion() const;

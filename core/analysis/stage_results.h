@@ -55,6 +55,16 @@ struct OffsetStageResult {
   OffsetEstimate estimate;  // not found without music or motion
 };
 
+// The music tracked again with a typed tempo as its prior, on the music's clock, and the prior
+// that made it (audio clock): a later run with the same prior on the same music (an offset moved
+// with the marked beat moving along, a threshold changed) takes these beats instead of reading
+// the music again.
+struct GuidedBeats {
+  double prior_bpm = 0.0;
+  double prior_beat_s = -1.0;      // -1: no marked beat
+  std::optional<BeatTrack> beats;  // none: the music does not bear the tempo out
+};
+
 // The beats on the motion clock: the music's mapped through the clocks, a typed-in tempo's grid,
 // or a rhythm read from the motion.
 struct BeatStageResult {
@@ -64,7 +74,8 @@ struct BeatStageResult {
   std::optional<double> tempo_bpm, first_beat_s, downbeat_s;
   StageParameters parameters;  // beats.*
   BeatTrack beats;
-  std::string source;  // "music", "motion", "tempo" or empty (no beats)
+  std::string source;                 // "music", "motion", "tempo" or empty (no beats)
+  std::optional<GuidedBeats> guided;  // with a typed tempo and music, unless it could not be read
 };
 
 struct RuleStageResult {

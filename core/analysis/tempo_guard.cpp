@@ -69,9 +69,10 @@ BeatTrack guard_half_tempo(const SpeedCurves& speeds, const SpeedScale& scale,
   }
   BeatTrack out = halved_periods(std::move(all), local, beats.period_s);
   out.confidence = std::move(confidence);
-  // The bars stay where they were; a bar of two music beats is one of four dance beats.
-  if (beats.meter == 2) {
-    out.meter = 4;
+  // The bars stay where they were: a bar of two, three or four music beats is one of four, six or
+  // eight dance beats.
+  if (beats.meter > 0) {
+    out.meter = 2 * beats.meter;
     out.downbeats_s = beats.downbeats_s;
   }
   if (doubled) *doubled = true;

@@ -139,7 +139,9 @@ std::string session_to_text(const Session& s, const std::string& session_path) {
                  {"method", s.method},
                  {"tempo_bpm", optional_number_json(s.tempo_bpm)},
                  {"first_beat_s", optional_number_json(s.first_beat_s)},
-                 {"downbeat_s", optional_number_json(s.downbeat_s)}};
+                 {"downbeat_s", optional_number_json(s.downbeat_s)},
+                 {"tempo_follows_music", s.tempo_follows_music},
+                 {"downbeat_follows_music", s.downbeat_follows_music}};
   j["motion_import"] = motion_import_to_json(s, base);
   j["parameters"] = s.parameters.to_json();
   j["preset"] = s.preset;
@@ -176,6 +178,9 @@ Session session_from_text(const std::string& text, const std::string& session_pa
       s.tempo_bpm = optional_time(*inputs, "tempo_bpm", "inputs");
       s.first_beat_s = optional_time(*inputs, "first_beat_s", "inputs");
       s.downbeat_s = optional_time(*inputs, "downbeat_s", "inputs");
+      s.tempo_follows_music = jf::optional_bool(*inputs, "tempo_follows_music", "inputs", false);
+      s.downbeat_follows_music =
+          jf::optional_bool(*inputs, "downbeat_follows_music", "inputs", false);
     }
     if (const json* p = jf::find(j, "parameters")) {
       try {

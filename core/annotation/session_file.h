@@ -33,6 +33,10 @@ struct Session {
   std::optional<double> tempo_bpm;
   std::optional<double> first_beat_s;
   std::optional<double> downbeat_s;
+  // Whether the tempo and its beat, and the downbeat, were given with the music open: they are
+  // the music's then, and move with it when the clocks change (ui/review_session.cpp).
+  bool tempo_follows_music = false;
+  bool downbeat_follows_music = false;
   Parameters parameters;
   std::string preset;  // the preset the parameters were last chosen from ("" = none)
   // The answers of the motion import (up axis, units, frame rate, skeleton file): unset = as the

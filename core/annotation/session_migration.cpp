@@ -47,13 +47,21 @@ json version_3_to_4(json j) {
   return j;
 }
 
-// /4 -> /5: the master can mark a beat as the start of a bar (inputs.downbeat_s). A /4 session
-// had none: null, the bars the analysis finds. (A /5 file is refused by a program that reads /4,
-// rather than its mark being dropped without a word.)
+// /4 -> /5: the master can mark a beat as the start of a bar (inputs.downbeat_s), and the marks
+// say whether they are the music's (inputs.tempo_follows_music, downbeat_follows_music). A /4
+// session had no downbeat (null: the bars the analysis finds); its tempo was the music's when it
+// had music, which is how a /4 program treated it. (A /5 file is refused by a program that reads
+// /4, rather than its marks being dropped without a word.)
 json version_4_to_5(json j) {
   j["schema"] = "keypose.session/5";
-  if (j.contains("inputs") && j["inputs"].is_object() && !j["inputs"].contains("downbeat_s"))
-    j["inputs"]["downbeat_s"] = nullptr;
+  if (!j.contains("inputs") || !j["inputs"].is_object()) return j;
+  json& in = j["inputs"];
+  if (!in.contains("downbeat_s")) in["downbeat_s"] = nullptr;
+  // A path is a string, or an object for one that is not UTF-8 (common/path_json.h).
+  const bool music = in.contains("music") && !in["music"].is_null() && in["music"] != "";
+  const bool tempo = in.contains("tempo_bpm") && in["tempo_bpm"].is_number();
+  if (!in.contains("tempo_follows_music")) in["tempo_follows_music"] = music && tempo;
+  if (!in.contains("downbeat_follows_music")) in["downbeat_follows_music"] = false;
   return j;
 }
 

@@ -68,8 +68,10 @@ struct BeatTrack {
   std::vector<double> confidence;  // one per beat, in [0, 1]
   // Local beat period at each beat (equals period_s for constant tempo).
   std::vector<double> local_period_s;
-  // Bars (default mode, from the music; audio/meter.h): beats to the bar (2, 3 or 4; 0 when not
-  // known) and the bars' first beats, a subset of times_s.
+  // Bars (default mode, from the music; audio/meter.h): beats to the bar (2, 3 or 4; twice that
+  // when the half-tempo guard doubled the beats, analysis/tempo_guard.h; 4 on a rhythm without
+  // bars where the master marked one; 0 when not known) and the bars' first beats, a subset of
+  // times_s.
   int meter = 0;
   std::vector<double> downbeats_s;
   // The metrical levels the evidence supports (from the motion: analysis/motion_tempo.h), the

@@ -72,6 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   inputs.method = (method & 1) ? kp::Method::Motion : kp::Method::Music;
   if (method & 2) inputs.tempo_bpm = 10.0 + double(method >> 2) * 6.0;
   if ((method & 6) == 6) inputs.first_beat_s = double(method >> 4) - 4.0;
+  if (method & 8) inputs.downbeat_s = double(method >> 4) * 0.7 - 2.0;  // a marked bar
   try {
     inputs.body = std::make_shared<kp::BodyModel>(kp::BodyModel::detect(*clip));
   } catch (const kp::BodyModelError&) {

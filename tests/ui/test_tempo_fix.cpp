@@ -117,6 +117,8 @@ private slots:
     QSignalSpy finished(&window, &MainWindow::analysisFinished);
     session->setTempoPrior(100.0, marked);
     QVERIFY(finished.wait(kTimeoutMs));
+    session->setDownbeat(marked);
+    QVERIFY(finished.wait(kTimeoutMs));
     const auto music_times = [&] {
       std::vector<double> out;
       for (const double t : window.snapshot()->result->beats.times_s)
@@ -130,6 +132,7 @@ private slots:
     QVERIFY(finished.wait(kTimeoutMs));
     QVERIFY(window.statusSummary()->tempoText().contains(QStringLiteral("typed in")));
     QCOMPARE(session->job().first_beat_s.value_or(-1.0), marked - 0.3);
+    QCOMPARE(session->job().downbeat_s.value_or(-1.0), marked - 0.3);
     const std::vector<double> after = music_times();
     int matched = 0;
     for (const double t : after) {
@@ -145,6 +148,27 @@ private slots:
     QVERIFY(finished.wait(kTimeoutMs));
     QCOMPARE(session->offset(), offset);
     QCOMPARE(session->job().first_beat_s.value_or(-1.0), marked);
+    QCOMPARE(session->job().downbeat_s.value_or(-1.0), marked);
+  }
+
+  // Marks given without music are the dancer's: opening music and sliding it leaves them; given
+  // with the music open they slide with it, and a change of drift keeps the tempo the music's.
+  void marksGivenWithoutMusicStayWithTheDancer() {
+    ReviewSession session;
+    session.setTempoPrior(100.0, 2.0);
+    session.setDownbeat(2.0);
+    session.setMusic(QStringLiteral("/nowhere/music.wav"));
+    session.setOffset(0.3);
+    QCOMPARE(session.job().first_beat_s.value_or(-1.0), 2.0);
+    QCOMPARE(session.job().downbeat_s.value_or(-1.0), 2.0);
+    session.setTempoPrior(100.0, 2.0);
+    session.setOffset(0.5);
+    QCOMPARE(session.job().first_beat_s.value_or(-1.0), 1.8);
+    QCOMPARE(session.job().downbeat_s.value_or(-1.0), 2.0);  // still the dancer's
+    session.setClocks({0.5, 500.0});
+    QCOMPARE(session.job().tempo_bpm.value_or(-1.0), 100.0 * (1.0 + 500e-6));
+    // The beat is where the music had it: at 2.3 s of the music's clock.
+    QCOMPARE(session.clocks().audio_time(*session.job().first_beat_s), 2.3);
   }
 
   // "A bar starts on the beat at the cursor": the bars run from the beat nearest the cursor, the
@@ -194,9 +218,16 @@ private slots:
     QCOMPARE(reopened.session()->job().downbeat_s.value_or(-1.0), downbeat);
     QVERIFY(starts_bar(reopened.snapshot()->result->beats.downbeats_s, downbeat));
 
-    undo->undo();
+    // "The detected bars" takes the mark away (a step of its own); undo brings it back.
+    QAction* detected_bars = fix_action(window, 7);
+    QVERIFY(detected_bars);
+    detected_bars->trigger();
     QVERIFY(finished.wait(kTimeoutMs));
     QVERIFY(!window.session()->job().downbeat_s);
+    QCOMPARE(window.snapshot()->result->beats.downbeats_s, found_bars);
+    undo->undo();
+    QVERIFY(finished.wait(kTimeoutMs));
+    QCOMPARE(window.session()->job().downbeat_s.value_or(-1.0), downbeat);
   }
 };
 

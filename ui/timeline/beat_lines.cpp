@@ -92,7 +92,7 @@ void BeatLines::visibleRangeChanged(double start, double end, int pixels) {
   const bool sparse = n * kPixelsPerLine <= pixels_;
   detected_graph_->setVisible(sparse);
   edited_graph_->setVisible(sparse);
-  // Bars are a few times sparser than beats: their marks stay a little longer while zooming out.
+  // A bar's triangle needs about three lines' room (it hides before the lines in bars of 2).
   bars_graph_->setVisible(count_in(bars_, start, end) * 3 * kPixelsPerLine <= pixels_);
 }
 

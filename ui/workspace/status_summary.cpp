@@ -36,6 +36,8 @@ StatusSummary::StatusSummary(QWidget* parent)
   connect(menu->addAction(QString()), &QAction::triggered, this,
           &StatusSummary::detectedTempoRequested);
   connect(menu->addAction(QString()), &QAction::triggered, this, &StatusSummary::downbeatRequested);
+  connect(menu->addAction(QString()), &QAction::triggered, this,
+          &StatusSummary::detectedBarsRequested);
   fix_tempo_->setMenu(menu);
   fix_tempo_->setPopupMode(QToolButton::InstantPopup);
   fix_tempo_->setEnabled(false);
@@ -71,6 +73,7 @@ void StatusSummary::retranslate() {
   fixes[3]->setText(tr("Two beats for three (×2/3)"));
   fixes[5]->setText(tr("The detected tempo"));
   fixes[6]->setText(tr("A bar starts on the beat at the cursor"));
+  fixes[7]->setText(tr("The detected bars"));
   beats_->setAccessibleName(tr("Beat count"));
   key_poses_->setAccessibleName(tr("Key poses reviewed"));
   tempo_->setText(tempoText());

@@ -46,7 +46,8 @@ signals:
   // or back to the detected tempo.
   void tempoFactorRequested(double factor);
   void detectedTempoRequested();
-  void downbeatRequested();         // the beat at the cursor starts a bar
+  void downbeatRequested();  // the beat at the cursor starts a bar
+  void detectedBarsRequested();
   void tempoRequested(double bpm);  // a candidate chosen
 
 protected:

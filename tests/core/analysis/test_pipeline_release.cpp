@@ -152,6 +152,18 @@ TEST(AnalysisPipelineRelease, MusicFromASourceIsDecodedOnlyWhenItsStageRuns) {
   ASSERT_GT(p.result().beats.times_s.size(), 2u);
   EXPECT_NEAR(p.result().beats.times_s.back(), 20.0 - 0.2, 0.6 + 1e-9);  // within one beat
 
+  // The offset moved with the marked beat moving along (as the application moves it): the same
+  // prior on the music's clock, so the music is not read again; nor for a rule threshold.
+  in.offset_s = 0.25;
+  in.first_beat_s = -0.05;
+  p.set_inputs(in);
+  p.run();
+  EXPECT_EQ(music.decodes, 2);
+  EXPECT_NEAR(p.result().beats.times_s.back(), 20.0 - 0.25, 0.6 + 1e-9);
+  in.offset_s = 0.2;
+  in.first_beat_s = 0.0;
+  p.set_inputs(in);
+
   // The file gone: the clocks still move (the typed grid, without reading the music again).
   music.gone = true;
   in.offset_s = 0.3;

@@ -36,6 +36,21 @@ TEST(TempoGuard, DoublesABeatGridAtHalfTheTempo) {
   EXPECT_DOUBLE_EQ(out.bpm, 120.0);
 }
 
+// The bars stay where the music has them: three music beats to the bar are six dance beats.
+TEST(TempoGuard, ADoubledGridKeepsItsBars) {
+  const auto b = dance();
+  const SpeedScale scale = speed_scale(b.curves(), 95);
+  BeatTrack half = beats_every(1.0, 1.0, 18.0);
+  half.meter = 3;
+  for (std::size_t k = 1; k < half.times_s.size(); k += 3)
+    half.downbeats_s.push_back(half.times_s[k]);
+  bool doubled = false;
+  const BeatTrack out = guard_half_tempo(b.curves(), scale, half, Parameters(), &doubled);
+  ASSERT_TRUE(doubled);
+  EXPECT_EQ(out.meter, 6);
+  EXPECT_EQ(out.downbeats_s, half.downbeats_s);
+}
+
 TEST(TempoGuard, KeepsTheRightTempoDespiteOffBeatPauses) {
   auto b = dance();
   for (double t = 1.25; t < 18.0; t += 2.0) b.stroke(Part::RightHand, t - 0.2, t, 0.05);

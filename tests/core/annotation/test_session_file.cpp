@@ -37,6 +37,7 @@ Session sample(const fs::path& dir) {
   s.offset_s = 0.125;
   s.tempo_bpm = 85.0;
   s.downbeat_s = 2.11;
+  s.downbeat_follows_music = true;
   s.parameters = Parameters::preset("paper");
   KeyPose k;
   k.time_s = 1.216;
@@ -74,6 +75,8 @@ TEST(SessionFile, RoundTripWithRelativePathsAndJapaneseNames) {
   EXPECT_EQ(back.tempo_bpm, 85.0);
   EXPECT_FALSE(back.first_beat_s);
   EXPECT_EQ(back.downbeat_s, 2.11);
+  EXPECT_TRUE(back.downbeat_follows_music);
+  EXPECT_FALSE(back.tempo_follows_music);
   EXPECT_EQ(back.parameters, s.parameters);
   EXPECT_EQ(back.annotations, s.annotations);
   EXPECT_EQ(back.view, s.view);
@@ -260,12 +263,18 @@ TEST(SessionFile, VersionThreeFilesGainNoStructureDecisions) {
 TEST(SessionFile, VersionFourFilesKeepTheirRhythmAndGainNoMarkedDownbeat) {
   const fs::path dir = fresh_dir("migrate4");
   const fs::path f = dir / "four.json";
-  write(f, R"({"schema": "keypose.session/4", "inputs": {"tempo_bpm": 92, "first_beat_s": 1.5},
+  write(f, R"({"schema": "keypose.session/4", "inputs": {"music": "m.wav", "tempo_bpm": 92,
+               "first_beat_s": 1.5},
                "annotations": {"key_poses": [{"id": 3, "time_s": 2, "status": "accepted"}]}})");
   const Session s = read_session(f.string());
   EXPECT_EQ(s.tempo_bpm, 92.0);
   EXPECT_EQ(s.first_beat_s, 1.5);
   EXPECT_FALSE(s.downbeat_s);
+  // Its tempo was given with the music open: the music's, as a /4 program treated it.
+  EXPECT_TRUE(s.tempo_follows_music);
+  EXPECT_FALSE(s.downbeat_follows_music);
+  write(f, R"({"schema": "keypose.session/4", "inputs": {"tempo_bpm": 92}})");
+  EXPECT_FALSE(read_session(f.string()).tempo_follows_music);  // no music: the dancer's
   EXPECT_EQ(s.annotations.key_pose(3)->status, KeyPoseStatus::Accepted);
   write_session(f.string(), s);
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(f));
