@@ -1,7 +1,8 @@
 // `keypose compare`: two performances of the same dance compared beat by beat
 // (core/analysis/performance_comparison.h). Each side is a session (its music, motion, offset,
-// parameters and reviewed key poses) or an analysis written by `keypose analyze` (its inputs,
-// parameters and key poses); both are analysed again from their files for the motion.
+// parameters, clocks, rhythm, motion import answers and body mapping, and reviewed key poses) or
+// an analysis written by `keypose analyze` (its inputs, parameters and key poses); both are
+// analysed again from their files for the motion.
 #include <filesystem>
 #include <future>
 #include <iostream>
@@ -23,6 +24,7 @@
 #include "common/atomic_file.h"
 #include "common/file_error.h"
 #include "common/path_json.h"
+#include "motion/body_mapping.h"
 #include "motion/body_model.h"
 #include "motion/motion_file.h"
 
@@ -62,6 +64,8 @@ LoadedPerformance load_performance(const std::string& path) {
   AnalysisInputs inputs;
   Parameters parameters;
   std::string music, motion;
+  MotionLoadOptions motion_options;
+  std::optional<BodyMapping> mapping;
   LoadedPerformance out;
   if (schema.rfind("keypose.session/", 0) == 0) {
     const Session s = read_session(path);
@@ -73,6 +77,8 @@ LoadedPerformance load_performance(const std::string& path) {
     inputs.tempo_bpm = s.tempo_bpm;
     inputs.first_beat_s = s.first_beat_s;
     inputs.downbeat_s = s.downbeat_s;
+    motion_options = s.motion_options;
+    if (!s.body_mapping.is_null()) mapping = body_mapping_from_json(s.body_mapping);  // checked
     parameters = s.parameters;
     out.key_poses_s = s.annotations.active_key_pose_times();
     out.key_poses_given = !s.annotations.key_poses().empty();
@@ -103,8 +109,10 @@ LoadedPerformance load_performance(const std::string& path) {
   }
   if (motion.empty())
     throw FileError(path, "", "names no motion file: there is nothing to compare");
-  std::future<std::shared_ptr<MotionClip>> clip_loading = std::async(
-      std::launch::async, [&motion] { return std::make_shared<MotionClip>(load_motion(motion)); });
+  std::future<std::shared_ptr<MotionClip>> clip_loading =
+      std::async(std::launch::async, [&motion, &motion_options] {
+        return std::make_shared<MotionClip>(load_motion(motion, motion_options));
+      });
   if (!music.empty()) {
     std::shared_ptr<const SampleSource> samples = open_audio_samples(music);
     inputs.audio_source.identity = music;
@@ -113,9 +121,11 @@ LoadedPerformance load_performance(const std::string& path) {
   auto clip = clip_loading.get();
   if (clip->frame_count < 2) throw FileError(motion, "", "has fewer than two frames");
   try {
-    out.body = std::make_shared<BodyModel>(BodyModel::detect(*clip));
+    out.body = std::make_shared<BodyModel>(body_for_analysis(*clip, mapping ? &*mapping : nullptr));
   } catch (const BodyModelError& e) {
     throw FileError(motion, "", e.what());
+  } catch (const std::invalid_argument& e) {  // a mapped label the motion does not have
+    throw FileError(path, "motion_import.body_mapping", e.what());
   }
   inputs.motion = std::move(clip);
   inputs.body = out.body;

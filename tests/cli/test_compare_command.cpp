@@ -1,0 +1,82 @@
+// `keypose compare` as a subprocess, on one generated choreography danced by two bodies (the
+// second late or early at each key pose by the timing errors truth.json records): the README.md
+// contract (exit codes 0/1/2, one clear line on stderr) and a session side read with its motion
+// import answers and body mapping, as the application saved them.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "keypose_process.h"
+
+namespace kp {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CompareCommand : public test::CommandTest {
+protected:
+  // A 20 s performance analysed from its music and motion: the analysis file's path.
+  std::string analysed(const std::string& name, bool second_dancer) {
+    const fs::path folder = dir_ / name;
+    std::vector<std::string> synth = {"synth",      "--out", folder.string(), "--seed", "3",
+                                      "--duration", "20",    "--quiet"};
+    if (second_dancer) synth.push_back("--second-dancer");
+    EXPECT_EQ(run(synth).exit_code, 0);
+    const std::string out = (folder / "analysis.json").string();
+    const auto r = run({"analyze", "--audio", (folder / "music.wav").string(), "--motion",
+                        (folder / "motion.c3d").string(), "--out", out});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return out;
+  }
+};
+
+TEST_F(CompareCommand, TwoDancersOfOneChoreographyAreMatchedKeyPoseByKeyPose) {
+  const std::string a = analysed("first", false), b = analysed("second", true);
+  const std::string out = (dir_ / "c.json").string();
+  const auto r = run({"compare", "--a", a, "--b", b, "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("key poses of A hit by B"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(std::ifstream(out));
+  ASSERT_TRUE(j["key_poses"].is_array());
+  const auto& poses = j["key_poses"];
+  ASSERT_GE(poses.size(), 8u);
+  // The second dancer's timing errors are a few tens of ms: most key poses are hit, and the
+  // mean lag is of that size, not of a beat.
+  EXPECT_GE(j["summary"]["hits"].get<double>(), 0.8 * double(poses.size()));
+  EXPECT_LT(j["summary"]["mean_abs_lag_ms"].get<double>(), 100.0);
+  // The usage contract: both sides are needed.
+  const auto usage = run({"compare", "--a", a});
+  EXPECT_EQ(usage.exit_code, 2);
+}
+
+TEST_F(CompareCommand, ASessionIsReadWithItsBodyMapping) {
+  const std::string a = analysed("first", false);
+  const fs::path folder = dir_ / "first";
+  const std::string session = (dir_ / "s.json").string();
+  // The session the application would save after Motion > Body mapping named a marker this
+  // capture does not have: compare reads the mapping (and says what is wrong with it) instead
+  // of finding the body by itself.
+  std::ofstream(session) << nlohmann::json{
+      {"schema", "keypose.session/5"},
+      {"inputs",
+       {{"music", (folder / "music.wav").string()}, {"motion", (folder / "motion.c3d").string()}}},
+      {"motion_import", {{"body_mapping", {{"left_hand", "NO_SUCH_MARKER"}}}}}};
+  const auto bad = CommandTest::expect_failure({"compare", "--a", a, "--b", session}, 1,
+                                               "motion_import.body_mapping");
+  EXPECT_NE(bad.err.find("NO_SUCH_MARKER"), std::string::npos) << bad.err;
+  // Without the mapping, the same session compares.
+  std::ofstream(session) << nlohmann::json{
+      {"schema", "keypose.session/5"},
+      {"inputs",
+       {{"music", (folder / "music.wav").string()}, {"motion", (folder / "motion.c3d").string()}}}};
+  const auto good = run({"compare", "--a", a, "--b", session});
+  ASSERT_EQ(good.exit_code, 0) << good.err;
+  EXPECT_GE(nlohmann::json::parse(good.out)["summary"]["hits"].get<int>(), 8);
+}
+
+}  // namespace
+}  // namespace kp
