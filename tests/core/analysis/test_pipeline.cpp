@@ -232,6 +232,24 @@ TEST(AnalysisPipeline, AMarkedDownbeatStartsTheBarsAndLeavesTheBeats) {
   EXPECT_NEAR(r.beats.downbeats_s[1] - r.beats.downbeats_s[0], 2.0, 1e-9);
 }
 
+// A master dragging the offset passes through half a beat: the dancer then stops between the
+// music's beats, and the half-tempo guard must not take that for beats the tracker skipped (the
+// music is quiet there): the tempo stays the music's.
+TEST(AnalysisPipeline, AnOffsetHalfABeatOutKeepsTheMusicsTempo) {
+  const synth::Performance perf = test::clocked_performance(4, 100.0, 0.0, 0.0, 40.0);
+  AnalysisInputs in;
+  in.audio = std::make_shared<AudioBuffer>(perf.music);
+  in.motion = std::make_shared<MotionClip>(perf.joints);
+  const AnalysisResult right = analyze(in, Parameters());
+  ASSERT_NEAR(right.beats.bpm, 100.0, 1.0);
+  for (const double offset : {0.15, 0.3, -0.3}) {
+    in.offset_s = offset;
+    const AnalysisResult r = analyze(in, Parameters());
+    EXPECT_FALSE(r.tempo_doubled) << offset;
+    EXPECT_NEAR(r.beats.bpm, 100.0, 1.0) << offset;
+  }
+}
+
 TEST(AnalysisPipeline, MusicBeatsMoveToTheMotionClockByTheOffset) {
   AnalysisInputs in;
   in.audio = clicks(0.5, 0.25, 12.0);
