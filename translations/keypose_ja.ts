@@ -1692,6 +1692,10 @@ Confidence %6 (0: the two are as good, 1: a clear win). Now: %7.</source>
         <source>Mark the bars</source>
         <translation>小節の指定</translation>
     </message>
+    <message>
+        <source>Use the detected bars</source>
+        <translation>検出した小節に戻す</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::SessionAutosave</name>

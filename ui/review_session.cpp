@@ -238,7 +238,7 @@ void ReviewSession::setDownbeat(std::optional<double> downbeat_s) {
   Session after = inputs_;
   after.downbeat_s = downbeat_s;
   after.downbeat_follows_music = downbeat_s && !after.music_path.empty();
-  pushInputs(std::move(after), tr("Mark the bars"));
+  pushInputs(std::move(after), downbeat_s ? tr("Mark the bars") : tr("Use the detected bars"));
 }
 
 void ReviewSession::setParameters(const Parameters& parameters, const QString& preset) {

@@ -1,7 +1,8 @@
 // What stands between a master and a lost decision, in the workspace window on a generated
 // performance: closing with unsaved changes asks (and Cancel keeps the window and the edits);
 // keys go where the focus is (Return in a threshold spin box changes the value, adds no key
-// pose; Ctrl+Z in the note field undoes its text; Escape gives the keys back to the timeline);
+// pose; Ctrl+Z in the note field undoes its text, in the offset box the offset; Escape gives the
+// keys back to the timeline);
 // and the undo history walks back and forth across review edits and threshold changes, every
 // state exactly as it was. Clocks set beyond what a session file takes are kept within it.
 #include <QCloseEvent>
@@ -203,6 +204,33 @@ private slots:
     QTest::keyClick(note, Qt::Key_Escape);
     QTRY_VERIFY(window_->timeline()->hasFocus());
     window_->session()->undoStack()->undo();
+  }
+
+  // The offset typed and Return: Ctrl+Z there takes the offset back (the box's value is the
+  // session's), and Ctrl+Y puts it again.
+  void ctrlZInTheOffsetBoxUndoesTheOffset() {
+    ReviewSession* session = window_->session();
+    QDoubleSpinBox* offset = nullptr;
+    for (QDoubleSpinBox* spin : window_->findChildren<QDoubleSpinBox*>())
+      if (spin->accessibleName() == QStringLiteral("Music offset in milliseconds")) offset = spin;
+    QVERIFY(offset);
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_));
+    const double before = session->offset();
+    offset->setFocus(Qt::TabFocusReason);
+    QTRY_VERIFY(offset->hasFocus());
+    offset->selectAll();
+    QTest::keyClicks(offset, QStringLiteral("40"));
+    QTest::keyClick(offset, Qt::Key_Return);
+    QTRY_COMPARE(session->offset(), before + 0.040);
+    QTest::keyClick(offset, Qt::Key_Z, Qt::ControlModifier);
+    QTRY_COMPARE(session->offset(), before);
+    QTest::keyClick(offset, Qt::Key_Y, Qt::ControlModifier);
+    QTRY_COMPARE(session->offset(), before + 0.040);
+    session->undoStack()->undo();
+    QTest::keyClick(offset, Qt::Key_Escape);
+    QSignalSpy finished(window_, &MainWindow::analysisFinished);
+    QVERIFY(finished.wait(kAnalysisTimeoutMs));
   }
 
   void undoWalksBackAndForthAcrossEditsAndThresholdChanges() {

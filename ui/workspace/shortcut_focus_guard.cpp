@@ -48,8 +48,16 @@ bool ShortcutFocusGuard::eventFilter(QObject* watched, QEvent* event) {
                             !static_cast<const QComboBox*>(focus)->isEditable());
   const Qt::KeyboardModifiers commands = Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier;
   const bool single_key = !(key->modifiers() & commands);
-  const bool own_undo =
-      text_field && (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo));
+  const bool undo_key = key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo) ||
+                        (key->key() == Qt::Key_Y && key->modifiers() == Qt::ControlModifier);
+  // A spin box's value is a step of the session's history as it is typed (the offset, a
+  // threshold): Ctrl+Z there is the window's, and takes the value back (the box's line edit
+  // would claim it for its text). A text field's is its own.
+  if (undo_key && qobject_cast<const QAbstractSpinBox*>(focus)) {
+    key->ignore();
+    return true;
+  }
+  const bool own_undo = text_field && undo_key;
   if (single_key || own_undo) {
     key->accept();  // the widget takes the key; no window shortcut fires
     return true;

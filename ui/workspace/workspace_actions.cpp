@@ -138,7 +138,8 @@ WorkspaceActions::WorkspaceActions(TimeCursor* cursor, Transport* transport,
   QAction* undo = review_model_->undoStack()->createUndoAction(this, tr("Undo"));
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = review_model_->undoStack()->createRedoAction(this, tr("Redo"));
-  redo->setShortcut(QKeySequence::Redo);
+  // Ctrl+Shift+Z (this platform's) and Ctrl+Y (as most editors on every platform).
+  redo->setShortcuts({QKeySequence(QKeySequence::Redo), QKeySequence(Qt::CTRL | Qt::Key_Y)});
   review_ << undo << redo;
 
   TimelineViewport* vp = timeline_->viewport();
