@@ -278,6 +278,15 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
       start = s->time(0), end = s->time(s->frame_count - 1);
     else if (music)
       end = clocks.motion_time(audio_->duration_s);
+    // With music, the grid lies where the music plays (its own beats' span, a tenth of a typed
+    // beat either side): no beats in a silent or droning intro.
+    if (music && !music->beats.times_s.empty()) {
+      const double margin = 6.0 / *inputs_.tempo_bpm;
+      const double from =
+          std::max(start, clocks.motion_time(music->beats.times_s.front()) - margin);
+      const double to = std::min(end, clocks.motion_time(music->beats.times_s.back()) + margin);
+      if (to > from) start = from, end = to;
+    }
     std::optional<StillnessCurve> still;
     if (s) still = stillness_curve(*s, motion_->scale);
     out->beats =

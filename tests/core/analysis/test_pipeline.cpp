@@ -250,6 +250,19 @@ TEST(AnalysisPipeline, AnOffsetHalfABeatOutKeepsTheMusicsTempo) {
   }
 }
 
+// A typed tempo the music does not bear out (below the tracker's range) gives the master's grid,
+// where the music plays: none of its beats in the silence before the first note.
+TEST(AnalysisPipeline, ATypedGridStartsWithTheMusic) {
+  AnalysisInputs in;
+  in.audio = clicks(0.5, 3.0, 15.0);
+  in.tempo_bpm = 40.0;
+  const AnalysisResult r = analyze(in, Parameters());
+  EXPECT_EQ(r.beat_source, "tempo");
+  ASSERT_GT(r.beats.times_s.size(), 5u);
+  EXPECT_GE(r.beats.times_s.front(), 3.0 - 0.15 - 1e-9);
+  EXPECT_NEAR(r.beats.times_s[1] - r.beats.times_s[0], 1.5, 1e-9);
+}
+
 TEST(AnalysisPipeline, MusicBeatsMoveToTheMotionClockByTheOffset) {
   AnalysisInputs in;
   in.audio = clicks(0.5, 0.25, 12.0);
