@@ -321,16 +321,9 @@ std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
   result->beats = beats_->beats;
   const SpeedCurves* s = speeds();
   if (s && rule_variant(parameters_) == RuleVariant::Default &&
-      parameters_.get("rule.tempo_guard") > 0.5 && beats_->source != "tempo") {
-    // The music's beats are doubled only where it sounds between them as a skipped beat would:
-    // stops between the beats of music that is quiet there are the clocks' offset being wrong
-    // (a master dragging it passes through half a beat), not a beat the tracker skipped.
-    const AudioAnalysis* music = beats_->source == "music" ? audio_analysis() : nullptr;
-    if (!music ||
-        midpoint_onset_ratio(music->onset, music->beats.times_s) >= kSkippedBeatOnsetRatio)
-      result->beats =
-          guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_, &result->tempo_doubled);
-  }
+      parameters_.get("rule.tempo_guard") > 0.5 && beats_->source != "tempo")
+    result->beats =
+        guard_half_tempo(*s, motion_->scale, beats_->beats, parameters_, &result->tempo_doubled);
   // The bars the master marked, on the beats as shown (after the guard); the beat stage's key
   // holds the mark, so a new one makes new beats and these rules run again.
   if (beats_->downbeat_s && !result->beats.times_s.empty()) {

@@ -1,7 +1,6 @@
 #include "analysis/tempo_guard.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "analysis/key_pose_rules.h"
 
@@ -78,38 +77,6 @@ BeatTrack guard_half_tempo(const SpeedCurves& speeds, const SpeedScale& scale,
   }
   if (doubled) *doubled = true;
   return out;
-}
-
-double midpoint_onset_ratio(const OnsetFunction& onset, const std::vector<double>& beats_s) {
-  const std::vector<float>& d = onset.values;
-  if (d.empty() || !(onset.frame_rate > 0) || beats_s.size() < 4) return 0.0;
-  const int radius = std::max(1, int(std::lround(0.05 * onset.frame_rate)));
-  const auto peak = [&](double t) {
-    const long c = std::lround((t - onset.first_time_s) * onset.frame_rate);
-    float best = 0.0f;
-    for (long i = std::max(0L, c - radius); i <= std::min(long(d.size()) - 1, c + radius); ++i)
-      best = std::max(best, d[std::size_t(i)]);
-    return double(best);
-  };
-  std::vector<double> on, between;
-  double loudest = 0.0;
-  for (std::size_t i = 0; i + 1 < beats_s.size(); ++i) {
-    on.push_back(peak(beats_s[i]));
-    between.push_back(peak(0.5 * (beats_s[i] + beats_s[i + 1])));
-    loudest = std::max(loudest, on.back());
-  }
-  // Where there is sound: not the silence before or after the music.
-  std::vector<double> on_sounding, between_sounding;
-  for (std::size_t i = 0; i < on.size(); ++i)
-    if (on[i] > 0.01 * loudest)
-      on_sounding.push_back(on[i]), between_sounding.push_back(between[i]);
-  if (on_sounding.size() < 4) return 0.0;
-  const auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
-  const double m_on = median(on_sounding);
-  return m_on > 0 ? median(between_sounding) / m_on : 0.0;
 }
 
 }  // namespace kp

@@ -20,16 +20,4 @@ BeatTrack guard_half_tempo(const SpeedCurves& speeds, const SpeedScale& scale,
                            const BeatTrack& beats, const Parameters& parameters,
                            bool* doubled = nullptr);
 
-// How strongly the music sounds halfway between its beats against on them: the median over the
-// beats with sound of the onset function's peak (within 50 ms) at each midpoint, over the median
-// peak at the beats (`beats_s` on the onset function's clock). A tracker at half the tempo has
-// the skipped beats' onsets at its midpoints (about 1); the music's own off-beats are weaker.
-double midpoint_onset_ratio(const OnsetFunction& onset, const std::vector<double>& beats_s);
-
-// Below this midpoint_onset_ratio the music's beats are not doubled by the guard. The demo's
-// music (`keypose synth --demo`) is at 0.075, the harder generated sets'
-// pieces at 0 to 5.8 (off-beats louder than beats); none of the benchmark sets doubles a music
-// grid at the right clocks either way (bench/README.md, "Half-tempo guard").
-inline constexpr double kSkippedBeatOnsetRatio = 0.3;
-
 }  // namespace kp

@@ -232,22 +232,22 @@ TEST(AnalysisPipeline, AMarkedDownbeatStartsTheBarsAndLeavesTheBeats) {
   EXPECT_NEAR(r.beats.downbeats_s[1] - r.beats.downbeats_s[0], 2.0, 1e-9);
 }
 
-// A master dragging the offset passes through half a beat: the dancer then stops between the
-// music's beats, and the half-tempo guard must not take that for beats the tracker skipped (the
-// music is quiet there): the tempo stays the music's.
-TEST(AnalysisPipeline, AnOffsetHalfABeatOutKeepsTheMusicsTempo) {
-  const synth::Performance perf = test::clocked_performance(4, 100.0, 0.0, 0.0, 40.0);
+// Music at 150 BPM whose tracker gives half of it (75): the dancer stops on the skipped beats as
+// often as on the tracked ones, and the half-tempo guard doubles the music's grid (synth seeds
+// 1-4 at 150 BPM are all tracked at 75; without the guard key pose F1 is 0.50-0.68).
+TEST(AnalysisPipeline, TheGuardDoublesMusicTrackedAtHalfItsTempo) {
+  synth::SynthSettings settings;
+  settings.seed = 2;
+  settings.bpm = 150.0;
+  settings.duration_s = 40.0;
+  const synth::Performance perf = synth::synthesize_performance(settings);
   AnalysisInputs in;
   in.audio = std::make_shared<AudioBuffer>(perf.music);
   in.motion = std::make_shared<MotionClip>(perf.joints);
-  const AnalysisResult right = analyze(in, Parameters());
-  ASSERT_NEAR(right.beats.bpm, 100.0, 1.0);
-  for (const double offset : {0.15, 0.3, -0.3}) {
-    in.offset_s = offset;
-    const AnalysisResult r = analyze(in, Parameters());
-    EXPECT_FALSE(r.tempo_doubled) << offset;
-    EXPECT_NEAR(r.beats.bpm, 100.0, 1.0) << offset;
-  }
+  const AnalysisResult r = analyze(in, Parameters());
+  EXPECT_EQ(r.beat_source, "music");
+  EXPECT_TRUE(r.tempo_doubled);
+  EXPECT_NEAR(r.beats.bpm, 150.0, 2.0);
 }
 
 // A typed tempo the music does not bear out (below the tracker's range) gives the master's grid,
