@@ -24,13 +24,15 @@
 namespace kp::ui {
 
 // The beat the master is looking at: the analysis's beat nearest the cursor (the cursor when there
-// are none). With music the beats are the music's: an analysis made before the clocks last moved
-// (its re-run still going) has them where the clocks in use now put them.
+// are none). Beats of the music (its own, or guided by a tempo given with it) from an analysis made
+// before the clocks last moved (its re-run still going) are where the clocks in use now put them.
 double MainWindow::beatAtCursor() const {
   const double now = cursor_->time();
   const AnalysisResult& result = *snapshot_->result;
   std::vector<double> beats = result.beats.times_s;
-  if (!session_->musicPath().isEmpty()) {
+  const bool musics = result.beat_source == "music" ||
+                      (result.beat_source == "tempo" && session_->tempoFollowsMusic());
+  if (musics && !session_->musicPath().isEmpty()) {
     const TimeMapping made = result.clocks(), current = session_->clocks();
     if (!(made == current))
       for (double& t : beats) t = current.motion_time(made.audio_time(t));

@@ -211,12 +211,14 @@ void ReviewSession::setClocksAs(const TimeMapping& clocks, const QString& text,
     const double moved = mark ? clocks.motion_time(before.audio_time(*mark)) : 0.0;
     if (mark && std::isfinite(moved)) mark = moved;
   };
-  if (after.tempo_follows_music) {
+  const bool music = !after.music_path.empty();
+  if (music && after.tempo_follows_music) {
     follow(after.first_beat_s);
     // The music's tempo on the motion clock: a motion second is rate() music seconds.
-    if (after.tempo_bpm) after.tempo_bpm = *after.tempo_bpm * clocks.rate() / before.rate();
+    if (after.tempo_bpm && clocks.rate() != before.rate())
+      after.tempo_bpm = *after.tempo_bpm * clocks.rate() / before.rate();
   }
-  if (after.downbeat_follows_music) follow(after.downbeat_s);
+  if (music && after.downbeat_follows_music) follow(after.downbeat_s);
   pushInputs(std::move(after), text, merge_key);
 }
 

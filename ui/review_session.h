@@ -43,6 +43,8 @@ public:
   double offset() const { return inputs_.offset_s; }
   // The clocks: audio time = offset + motion time * (1 + drift) (analysis/time_mapping.h).
   TimeMapping clocks() const { return {inputs_.offset_s, inputs_.drift_ppm}; }
+  // Whether the typed or tapped tempo was given with the music open (Session).
+  bool tempoFollowsMusic() const { return inputs_.tempo_follows_music; }
   Method method() const;
   const Parameters& parameters() const { return inputs_.parameters; }
   QString preset() const { return QString::fromStdString(inputs_.preset); }

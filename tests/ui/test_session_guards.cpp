@@ -207,7 +207,7 @@ private slots:
   }
 
   // The offset typed and Return: Ctrl+Z there takes the offset back (the box's value is the
-  // session's), and Ctrl+Y puts it again.
+  // session's), and Ctrl+Y puts it again; typing not committed is the box's own to undo.
   void ctrlZInTheOffsetBoxUndoesTheOffset() {
     ReviewSession* session = window_->session();
     QDoubleSpinBox* offset = nullptr;
@@ -227,6 +227,13 @@ private slots:
     QTRY_COMPARE(session->offset(), before);
     QTest::keyClick(offset, Qt::Key_Y, Qt::ControlModifier);
     QTRY_COMPARE(session->offset(), before + 0.040);
+    // Typing not committed yet (no Return): Ctrl+Z takes the typing back, not a session step.
+    const int steps = session->undoStack()->index();
+    offset->selectAll();
+    QTest::keyClicks(offset, QStringLiteral("5"));
+    QTest::keyClick(offset, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(session->undoStack()->index(), steps);
+    QCOMPARE(session->offset(), before + 0.040);
     session->undoStack()->undo();
     QTest::keyClick(offset, Qt::Key_Escape);
     QSignalSpy finished(window_, &MainWindow::analysisFinished);

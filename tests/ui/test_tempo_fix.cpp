@@ -24,6 +24,7 @@
 #include "time_cursor.h"
 #include "timeline/beat_lines.h"
 #include "timeline/timeline_widget.h"
+#include "workspace/session_recovery.h"
 #include "workspace/status_summary.h"
 
 using namespace kp;
@@ -211,6 +212,8 @@ private slots:
     const QString path = dir.filePath(QStringLiteral("bars.json"));
     window.session()->save(path);
     MainWindow reopened;
+    // Its own recovery folder: no other test's autosave is offered to it.
+    reopened.recovery()->autosave()->setRecoveryDirectory(dir.filePath(QStringLiteral("again")));
     reopened.show();
     QSignalSpy reopened_finished(&reopened, &MainWindow::analysisFinished);
     reopened.openFromCommandLine(path, {}, {});

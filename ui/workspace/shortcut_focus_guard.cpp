@@ -4,6 +4,7 @@
 #include <QAbstractSpinBox>
 #include <QApplication>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -28,6 +29,13 @@ bool ShortcutFocusGuard::ownsItsKeys(const QWidget* w) {
          qobject_cast<const QComboBox*>(w) || qobject_cast<const QAbstractSlider*>(w);
 }
 
+// A value box of the session (the offset, a threshold: QDoubleSpinBox) whose typing is committed
+// (Return or a focus change since): its Ctrl+Z is the window's.
+bool ShortcutFocusGuard::sessionValueCommitted(const QWidget* box) {
+  const auto* d = qobject_cast<const QDoubleSpinBox*>(box);
+  return d && d->cleanText() == d->textFromValue(d->value());
+}
+
 bool ShortcutFocusGuard::eventFilter(QObject* watched, QEvent* event) {
   const QEvent::Type type = event->type();
   if (type != QEvent::ShortcutOverride && type != QEvent::KeyPress) return false;
@@ -50,10 +58,10 @@ bool ShortcutFocusGuard::eventFilter(QObject* watched, QEvent* event) {
   const bool single_key = !(key->modifiers() & commands);
   const bool undo_key = key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo) ||
                         (key->key() == Qt::Key_Y && key->modifiers() == Qt::ControlModifier);
-  // A spin box's value is a step of the session's history as it is typed (the offset, a
-  // threshold): Ctrl+Z there is the window's, and takes the value back (the box's line edit
-  // would claim it for its text). A text field's is its own.
-  if (undo_key && qobject_cast<const QAbstractSpinBox*>(focus)) {
+  // A spin box's committed value is a step of the session's history (the offset, a threshold):
+  // Ctrl+Z there is the window's, and takes the value back (the box's line edit would claim it
+  // for its text). While its typing is not committed (no Return yet), the typing is undone.
+  if (undo_key && sessionValueCommitted(focus)) {
     key->ignore();
     return true;
   }

@@ -3,8 +3,9 @@
 // Space, ...) are window-wide actions, but while a text field, spin box, combo box or slider has
 // the focus its keys are its own. This filter, installed on the application, answers Qt's
 // ShortcutOverride for such a widget so that the key reaches it (Return commits a spin box
-// instead of adding a key pose; Ctrl+Z undoes the field's own text), and Escape in it gives the
-// focus back to the timeline.
+// instead of adding a key pose; Ctrl+Z undoes a text field's own text, and a spin box's value,
+// which is a step of the session's history, unless its typing is not committed yet), and Escape
+// in it gives the focus back to the timeline.
 #include <QObject>
 #include <QPointer>
 
@@ -22,6 +23,7 @@ public:
   // True for the widgets whose keys are their own (text fields, spin boxes, combo boxes,
   // sliders).
   static bool ownsItsKeys(const QWidget* widget);
+  static bool sessionValueCommitted(const QWidget* box);
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

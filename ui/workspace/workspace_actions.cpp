@@ -138,8 +138,11 @@ WorkspaceActions::WorkspaceActions(TimeCursor* cursor, Transport* transport,
   QAction* undo = review_model_->undoStack()->createUndoAction(this, tr("Undo"));
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = review_model_->undoStack()->createRedoAction(this, tr("Redo"));
-  // Ctrl+Shift+Z (this platform's) and Ctrl+Y (as most editors on every platform).
-  redo->setShortcuts({QKeySequence(QKeySequence::Redo), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  // The platform's redo keys (Ctrl+Shift+Z here) and Ctrl+Y, as most editors on every platform.
+  QList<QKeySequence> redo_keys = QKeySequence::keyBindings(QKeySequence::Redo);
+  if (!redo_keys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y)))
+    redo_keys << QKeySequence(Qt::CTRL | Qt::Key_Y);
+  redo->setShortcuts(redo_keys);
   review_ << undo << redo;
 
   TimelineViewport* vp = timeline_->viewport();
