@@ -18,6 +18,7 @@
 
 #include "analysed_window.h"
 #include "main_window.h"
+#include "playback/playback_clock.h"
 #include "playback/transport.h"
 #include "review_session.h"
 #include "synthetic_performance.h"
@@ -82,15 +83,26 @@ private slots:
     auto* tap = window.findChild<QAction*>(QStringLiteral("tapTempo"));
     QVERIFY(tap);
     double next = 3.0;
+    std::vector<double> taps;  // where the clock was at each tap (a loaded machine taps late)
     for (int i = 0; i < 6; ++i, next += 0.75) {
       QTRY_VERIFY_WITH_TIMEOUT(window.cursor()->time() >= next, 5000);
+      taps.push_back(
+          window.transport()->clocks().motion_time(window.transport()->clock()->position()));
       tap->trigger();
     }
     window.transport()->pause();
     QVERIFY(finished.wait(kTimeoutMs));  // after the pause that ends the taps
-    // Taps land on the 20 ms ticks of the clock: within 2 BPM.
-    QVERIFY2(std::abs(shown_bpm(window) - 80.0) < 2.0,
-             qPrintable(QString::number(shown_bpm(window))));
+    // The tempo of the taps as made, their least-squares beat (about 80 BPM: they land on the
+    // clock's 20 ms ticks, later when the machine is busy).
+    double mean_k = 0.5 * double(taps.size() - 1), mean_t = 0.0, skt = 0.0, skk = 0.0;
+    for (const double t : taps) mean_t += t / double(taps.size());
+    for (std::size_t k = 0; k < taps.size(); ++k) {
+      skt += (double(k) - mean_k) * (taps[k] - mean_t);
+      skk += (double(k) - mean_k) * (double(k) - mean_k);
+    }
+    const double tapped = 60.0 * skk / skt;
+    QVERIFY2(std::abs(shown_bpm(window) - tapped) < 0.5 && std::abs(tapped - 80.0) < 6.0,
+             qPrintable(QStringLiteral("%1 shown, %2 tapped").arg(shown_bpm(window)).arg(tapped)));
     QVERIFY(window.statusSummary()->tempoText().contains(QStringLiteral("tapped")));
 
     QAction* detected = fix_action(window, 5);
