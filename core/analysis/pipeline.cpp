@@ -21,6 +21,16 @@ bool cancelled(const std::atomic<bool>* cancel) {
   return cancel && cancel->load();
 }
 
+// The beats of a track before `from` left out, with their confidences and local periods.
+void drop_beats_before(BeatTrack& track, double from) {
+  const auto first = std::lower_bound(track.times_s.begin(), track.times_s.end(), from);
+  const std::ptrdiff_t n = first - track.times_s.begin();
+  if (n == 0 || n == std::ptrdiff_t(track.times_s.size())) return;  // none, or all: keep them
+  track.times_s.erase(track.times_s.begin(), first);
+  for (std::vector<double>* v : {&track.confidence, &track.local_period_s})
+    if (std::ptrdiff_t(v->size()) >= n) v->erase(v->begin(), v->begin() + n);
+}
+
 ProgressCallback sub_progress(const ProgressCallback& progress, double from, double to) {
   if (!progress) return {};
   return [progress, from, to](double f) { progress(from + (to - from) * std::clamp(f, 0.0, 1.0)); };
@@ -278,19 +288,18 @@ std::shared_ptr<BeatStageResult> AnalysisPipeline::run_beats() const {
       start = s->time(0), end = s->time(s->frame_count - 1);
     else if (music)
       end = clocks.motion_time(audio_->duration_s);
-    // With music, the grid lies where the music plays (its own beats' span, a tenth of a typed
-    // beat either side): no beats in a silent or droning intro.
-    if (music && !music->beats.times_s.empty()) {
-      const double margin = 6.0 / *inputs_.tempo_bpm;
-      const double from =
-          std::max(start, clocks.motion_time(music->beats.times_s.front()) - margin);
-      const double to = std::min(end, clocks.motion_time(music->beats.times_s.back()) + margin);
-      if (to > from) start = from, end = to;
-    }
     std::optional<StillnessCurve> still;
     if (s) still = stillness_curve(*s, motion_->scale);
     out->beats =
         beats_from_tempo(*inputs_.tempo_bpm, marked_beat(), start, end, still ? &*still : nullptr);
+    // With music the tracker has found (at least 8 beats), no grid beats in a silent or droning
+    // intro: none more than a tenth of a typed beat before the music's first beat. (The grid's
+    // phase and its end are the master's as before.)
+    if (music && music->beats.times_s.size() >= 8) {
+      const double from =
+          clocks.motion_time(music->beats.times_s.front()) - 6.0 / *inputs_.tempo_bpm;
+      drop_beats_before(out->beats, from);
+    }
     out->source = "tempo";
   } else if (music) {
     out->beats = to_motion_clock(music->beats);

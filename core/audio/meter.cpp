@@ -107,8 +107,19 @@ std::vector<double> downbeats_through(const std::vector<double>& beats, int mete
                                       double marked_s) {
   std::vector<double> out;
   if (beats.empty() || meter < 1 || !std::isfinite(marked_s)) return out;
-  const std::size_t k = nearest_index(beats, marked_s);
-  for (std::size_t i = k % std::size_t(meter); i < beats.size(); i += std::size_t(meter))
+  // The marked beat's index, counted on past either end (a mark in an intro without beats) at the
+  // period there.
+  long k = long(nearest_index(beats, marked_s));
+  if (beats.size() >= 2) {
+    const double first_period = beats[1] - beats[0];
+    const double last_period = beats[beats.size() - 1] - beats[beats.size() - 2];
+    if (marked_s < beats.front() && first_period > 0)
+      k = -std::lround((beats.front() - marked_s) / first_period);
+    else if (marked_s > beats.back() && last_period > 0)
+      k = long(beats.size()) - 1 + std::lround((marked_s - beats.back()) / last_period);
+  }
+  const long m = meter;
+  for (std::size_t i = std::size_t(((k % m) + m) % m); i < beats.size(); i += std::size_t(m))
     out.push_back(beats[i]);
   return out;
 }

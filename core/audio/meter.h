@@ -25,6 +25,7 @@ std::vector<double> beat_accents(const std::vector<double>& beat_frames,
 
 // The bars a master marked: the beat nearest `marked_s` starts a bar, and so does every
 // `meter`-th beat before and after it (`beats` sorted; empty when there are none or meter < 1).
+// A mark before the first beat or after the last counts on at the period there.
 std::vector<double> downbeats_through(const std::vector<double>& beats, int meter, double marked_s);
 
 }  // namespace kp

@@ -17,6 +17,7 @@
 #include <QtTest>
 
 #include "analysed_window.h"
+#include "analysis/tap_tempo.h"
 #include "main_window.h"
 #include "playback/playback_clock.h"
 #include "playback/transport.h"
@@ -92,17 +93,13 @@ private slots:
     }
     window.transport()->pause();
     QVERIFY(finished.wait(kTimeoutMs));  // after the pause that ends the taps
-    // The tempo of the taps as made, their least-squares beat (about 80 BPM: they land on the
-    // clock's 20 ms ticks, later when the machine is busy).
-    double mean_k = 0.5 * double(taps.size() - 1), mean_t = 0.0, skt = 0.0, skk = 0.0;
-    for (const double t : taps) mean_t += t / double(taps.size());
-    for (std::size_t k = 0; k < taps.size(); ++k) {
-      skt += (double(k) - mean_k) * (taps[k] - mean_t);
-      skk += (double(k) - mean_k) * (double(k) - mean_k);
-    }
-    const double tapped = 60.0 * skk / skt;
-    QVERIFY2(std::abs(shown_bpm(window) - tapped) < 0.5 && std::abs(tapped - 80.0) < 6.0,
-             qPrintable(QStringLiteral("%1 shown, %2 tapped").arg(shown_bpm(window)).arg(tapped)));
+    // The tempo of the taps as made (about 80 BPM: they land on the clock's 20 ms ticks, later
+    // when the machine is busy), as tap tempo reads them.
+    const std::optional<TapTempo> tapped = tempo_from_taps(taps);
+    QVERIFY(tapped && tapped->taps_used >= 4);
+    QVERIFY2(
+        std::abs(shown_bpm(window) - tapped->bpm) < 0.01 && std::abs(tapped->bpm - 80.0) < 6.0,
+        qPrintable(QStringLiteral("%1 shown, %2 tapped").arg(shown_bpm(window)).arg(tapped->bpm)));
     QVERIFY(window.statusSummary()->tempoText().contains(QStringLiteral("tapped")));
 
     QAction* detected = fix_action(window, 5);

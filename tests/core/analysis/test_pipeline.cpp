@@ -251,7 +251,7 @@ TEST(AnalysisPipeline, TheGuardDoublesMusicTrackedAtHalfItsTempo) {
 }
 
 // A typed tempo the music does not bear out (below the tracker's range) gives the master's grid,
-// where the music plays: none of its beats in the silence before the first note.
+// none of its beats in the silence before the first note.
 TEST(AnalysisPipeline, ATypedGridStartsWithTheMusic) {
   AnalysisInputs in;
   in.audio = clicks(0.5, 3.0, 15.0);
@@ -259,8 +259,14 @@ TEST(AnalysisPipeline, ATypedGridStartsWithTheMusic) {
   const AnalysisResult r = analyze(in, Parameters());
   EXPECT_EQ(r.beat_source, "tempo");
   ASSERT_GT(r.beats.times_s.size(), 5u);
-  EXPECT_GE(r.beats.times_s.front(), 3.0 - 0.15 - 1e-9);
+  EXPECT_NEAR(r.beats.times_s.front(), 3.0, 1e-9);  // the grid from 0 s, its intro left out
   EXPECT_NEAR(r.beats.times_s[1] - r.beats.times_s[0], 1.5, 1e-9);
+  EXPECT_GT(r.beats.times_s.back(), 13.0);
+  // A bar marked in the intro counts its beats on: 0 s starts a bar, so 6 s does, not 3 s.
+  in.downbeat_s = 0.0;
+  const AnalysisResult bars = analyze(in, Parameters());
+  ASSERT_FALSE(bars.beats.downbeats_s.empty());
+  EXPECT_NEAR(bars.beats.downbeats_s.front(), 6.0, 1e-9);
 }
 
 TEST(AnalysisPipeline, MusicBeatsMoveToTheMotionClockByTheOffset) {
