@@ -208,8 +208,9 @@ void ReviewSession::setClocksAs(const TimeMapping& clocks, const QString& text,
   after.drift_ppm = clocks.drift_ppm;
   const TimeMapping before = this->clocks();
   const auto follow = [&](std::optional<double>& mark) {
-    const double moved = mark ? clocks.motion_time(before.audio_time(*mark)) : 0.0;
-    if (mark && std::isfinite(moved)) mark = moved;
+    if (!mark) return;
+    const double moved = clocks.motion_time(before.audio_time(*mark));
+    if (std::isfinite(moved)) mark = moved;
   };
   const bool music = !after.music_path.empty();
   if (music && after.tempo_follows_music) {
