@@ -1,12 +1,13 @@
 // `keypose compare`: two performances of the same dance compared beat by beat
 // (core/analysis/performance_comparison.h). Each side is a session (its music, motion, offset,
 // parameters, clocks, rhythm, motion import answers and body mapping, and reviewed key poses) or
-// an analysis written by `keypose analyze` (its inputs, parameters and key poses); both are
-// analysed again from their files for the motion.
+// an analysis written by `keypose analyze` (its inputs, rhythm, parameters and key poses); both
+// are analysed again from their files for the motion.
 #include <filesystem>
 #include <future>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +16,7 @@
 #include "analysis/analysis_json.h"
 #include "analysis/performance_comparison.h"
 #include "analysis/pipeline.h"
+#include "annotation/analysis_import.h"
 #include "annotation/session_file.h"
 #include "audio/audio_file.h"
 #include "audio/sample_source.h"
@@ -58,55 +60,38 @@ std::string member_string(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
 }
 
-LoadedPerformance load_performance(const std::string& path) {
+// A session as it is, or an analysis as the session it imports to (annotation/analysis_import.h):
+// one reading of inputs, paths, parameters, rhythm and key poses for both kinds of file.
+Session session_of(const std::string& path, bool& analysis) {
   const nlohmann::json j = read_json_file(path);
   const std::string schema = j.is_object() ? member_string(j, "schema") : "";
+  analysis = schema == kAnalysisSchema;
+  if (analysis) return session_from_analysis_file(path);
+  if (schema.rfind("keypose.session/", 0) == 0) return read_session(path);
+  throw FileError(path, "schema", "neither a session nor an analysis (keypose.analysis/1) file");
+}
+
+LoadedPerformance load_performance(const std::string& path) {
+  bool analysis = false;
+  const Session s = session_of(path, analysis);
+  const std::string& music = s.music_path;
+  const std::string& motion = s.motion_path;
+  const MotionLoadOptions& motion_options = s.motion_options;
   AnalysisInputs inputs;
-  Parameters parameters;
-  std::string music, motion;
-  MotionLoadOptions motion_options;
+  inputs.offset_s = s.offset_s;
+  inputs.drift_ppm = s.drift_ppm;
+  inputs.method = s.method == "motion" ? Method::Motion : Method::Music;
+  inputs.tempo_bpm = s.tempo_bpm;
+  inputs.first_beat_s = s.first_beat_s;
+  inputs.downbeat_s = s.downbeat_s;
   std::optional<BodyMapping> mapping;
+  if (!s.body_mapping.is_null()) mapping = body_mapping_from_json(s.body_mapping);  // checked
+  const Parameters& parameters = s.parameters;
   LoadedPerformance out;
-  if (schema.rfind("keypose.session/", 0) == 0) {
-    const Session s = read_session(path);
-    music = s.music_path;
-    motion = s.motion_path;
-    inputs.offset_s = s.offset_s;
-    inputs.drift_ppm = s.drift_ppm;
-    inputs.method = s.method == "motion" ? Method::Motion : Method::Music;
-    inputs.tempo_bpm = s.tempo_bpm;
-    inputs.first_beat_s = s.first_beat_s;
-    inputs.downbeat_s = s.downbeat_s;
-    motion_options = s.motion_options;
-    if (!s.body_mapping.is_null()) mapping = body_mapping_from_json(s.body_mapping);  // checked
-    parameters = s.parameters;
-    out.key_poses_s = s.annotations.active_key_pose_times();
-    out.key_poses_given = !s.annotations.key_poses().empty();
-  } else if (schema == kAnalysisSchema) {
-    const nlohmann::json& in = j.contains("inputs") ? j["inputs"] : nlohmann::json::object();
-    const fs::path base = fs::path(path).parent_path();
-    const auto resolved = [&](const char* key) {
-      const std::string p = in.is_object() ? member_string(in, key) : "";
-      return p.empty() ? p : path_resolved_from(p, base.string());
-    };
-    music = resolved("audio");
-    motion = resolved("motion");
-    if (in.is_object() && in.contains("offset_s") && in["offset_s"].is_number())
-      inputs.offset_s = in["offset_s"].get<double>();
-    if (in.is_object() && in.contains("drift_ppm") && in["drift_ppm"].is_number())
-      inputs.drift_ppm = in["drift_ppm"].get<double>();
-    if (in.is_object() && member_string(in, "method") == "motion") inputs.method = Method::Motion;
-    try {
-      if (j.contains("parameters") && j["parameters"].is_object() && !j["parameters"].empty())
-        parameters = Parameters::from_json(j["parameters"]);
-    } catch (const std::invalid_argument& e) {
-      throw FileError(path, "parameters", e.what());
-    }
-    out.key_poses_s = read_analysis_summary(path).keyposes;
-    out.key_poses_given = true;
-  } else {
-    throw FileError(path, "schema", "neither a session nor an analysis (keypose.analysis/1) file");
-  }
+  out.key_poses_s = s.annotations.active_key_pose_times();
+  // An analysis's key poses are its detection, even when there are none; a session's are the
+  // master's once there are any.
+  out.key_poses_given = analysis || !s.annotations.key_poses().empty();
   if (motion.empty())
     throw FileError(path, "", "names no motion file: there is nothing to compare");
   std::future<std::shared_ptr<MotionClip>> clip_loading =

@@ -13,6 +13,10 @@ nlohmann::json nullable_path(const std::string& path) {
   return path.empty() ? nlohmann::json(nullptr) : path_to_json(path);
 }
 
+nlohmann::json nullable_number(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
 nlohmann::json times_of(const std::vector<KeyPoseDetection>& k) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& x : k) a.push_back(x.time_s);
@@ -43,7 +47,10 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
                  {"motion", nullable_path(sources.motion_path)},
                  {"offset_s", r.offset_s},
                  {"drift_ppm", r.drift_ppm},
-                 {"method", r.method == Method::Music ? "music" : "motion"}};
+                 {"method", r.method == Method::Music ? "music" : "motion"},
+                 {"tempo_bpm", nullable_number(r.tempo_bpm)},
+                 {"first_beat_s", nullable_number(r.first_beat_s)},
+                 {"downbeat_s", nullable_number(r.downbeat_s)}};
   if (r.offset_estimate) {
     // What the stops and the music suggest (`keypose analyze --offset auto`); the inputs' offset
     // and drift are the ones the analysis used.

@@ -63,6 +63,11 @@ struct AnalysisResult {
   double drift_ppm = 0.0;  //   offset + motion time * (1 + drift_ppm / 1e6)
   // When asked for: the mapping the stops and the music suggest, and how sure that is.
   std::optional<OffsetEstimate> offset_estimate;
+  // The rhythm the master gave (AnalysisInputs, motion clock): a tempo, a beat and a bar, each
+  // absent when the analysis found its own. Kept so that the analysis can be run again as it was.
+  std::optional<double> tempo_bpm;
+  std::optional<double> first_beat_s;
+  std::optional<double> downbeat_s;
   std::string beat_source;     // "music", "motion" (rhythm from the motion), "tempo" (typed in)
   BeatTrack beats;             // motion clock
   bool tempo_doubled = false;  // the half-tempo guard doubled the tracker's beats

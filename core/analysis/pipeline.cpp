@@ -326,6 +326,9 @@ std::shared_ptr<RuleStageResult> AnalysisPipeline::run_rules() const {
   result->offset_s = beats_->clocks.offset_s;
   result->drift_ppm = beats_->clocks.drift_ppm;
   if (out->offset) result->offset_estimate = offset_->estimate;
+  result->tempo_bpm = beats_->tempo_bpm;
+  result->first_beat_s = beats_->first_beat_s;
+  result->downbeat_s = beats_->downbeat_s;
   result->beat_source = beats_->source;
   result->beats = beats_->beats;
   const SpeedCurves* s = speeds();

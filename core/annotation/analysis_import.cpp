@@ -58,6 +58,9 @@ AnalysisResult result_from_json(const json& j, Session& session) {
     session.offset_s = jf::optional_number(*inputs, "offset_s", "inputs", 0.0);
     session.drift_ppm = jf::optional_number(*inputs, "drift_ppm", "inputs", 0.0);
     session.method = jf::optional_string(*inputs, "method", "inputs", "music");
+    session.tempo_bpm = r.tempo_bpm = jf::maybe_number(*inputs, "tempo_bpm", "inputs");
+    session.first_beat_s = r.first_beat_s = jf::maybe_number(*inputs, "first_beat_s", "inputs");
+    session.downbeat_s = r.downbeat_s = jf::maybe_number(*inputs, "downbeat_s", "inputs");
   }
   r.method = session.method == "motion" ? Method::Motion : Method::Music;
   r.offset_s = session.offset_s;

@@ -3,6 +3,7 @@
 // ("key_poses[3].time_s: expected a number"). Used by the session, annotation and reference
 // readers; each throws std::invalid_argument, which the file-level reader turns into a FileError.
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -51,6 +52,14 @@ inline double optional_number(const nlohmann::json& j, const std::string& key,
                               const std::string& path, double fallback) {
   const nlohmann::json* v = find(j, key);
   return v ? number(*v, join(path, key)) : fallback;
+}
+
+// A number that may be absent (or null): nullopt then.
+inline std::optional<double> maybe_number(const nlohmann::json& j, const std::string& key,
+                                          const std::string& path) {
+  const nlohmann::json* v = find(j, key);
+  if (!v) return std::nullopt;
+  return number(*v, join(path, key));
 }
 
 inline int optional_int(const nlohmann::json& j, const std::string& key, const std::string& path,

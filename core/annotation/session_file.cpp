@@ -60,13 +60,6 @@ int check_schema(const json& j, const std::string& file) {
   return version;
 }
 
-std::optional<double> optional_time(const json& j, const std::string& key,
-                                    const std::string& path) {
-  const json* v = jf::find(j, key);
-  if (!v) return std::nullopt;
-  return jf::number(*v, jf::join(path, key));
-}
-
 // A path member (common/path_json.h: a string, or {"percent_encoded": ...}); "" when absent.
 std::string optional_path(const json& j, const std::string& key, const std::string& path) {
   const json* v = jf::find(j, key);
@@ -92,8 +85,8 @@ void read_motion_import(const json& j, const std::string& base, Session& s) {
       jf::fail(path + ".up_axis", "expected \"x\", \"y\" or \"z\"");
     o.up_axis = up->get<std::string>();
   }
-  o.units_to_metres = optional_time(j, "units_to_metres", path);
-  o.frame_rate = optional_time(j, "frame_rate", path);
+  o.units_to_metres = jf::maybe_number(j, "units_to_metres", path);
+  o.frame_rate = jf::maybe_number(j, "frame_rate", path);
   if ((o.units_to_metres && *o.units_to_metres <= 0) || (o.frame_rate && *o.frame_rate <= 0))
     jf::fail(path, "units and frame rate must be positive");
   o.skeleton_path = path_resolved_from(optional_path(j, "skeleton_path", path), base);
@@ -175,9 +168,9 @@ Session session_from_text(const std::string& text, const std::string& session_pa
       s.method = jf::optional_string(*inputs, "method", "inputs", "music");
       if (s.method != "music" && s.method != "motion")
         jf::fail("inputs.method", "expected \"music\" or \"motion\", not \"" + s.method + "\"");
-      s.tempo_bpm = optional_time(*inputs, "tempo_bpm", "inputs");
-      s.first_beat_s = optional_time(*inputs, "first_beat_s", "inputs");
-      s.downbeat_s = optional_time(*inputs, "downbeat_s", "inputs");
+      s.tempo_bpm = jf::maybe_number(*inputs, "tempo_bpm", "inputs");
+      s.first_beat_s = jf::maybe_number(*inputs, "first_beat_s", "inputs");
+      s.downbeat_s = jf::maybe_number(*inputs, "downbeat_s", "inputs");
       s.tempo_follows_music = jf::optional_bool(*inputs, "tempo_follows_music", "inputs", false);
       s.downbeat_follows_music =
           jf::optional_bool(*inputs, "downbeat_follows_music", "inputs", false);

@@ -135,6 +135,10 @@ TEST_F(AnalyzeCommand, AMarkedDownbeatStartsTheBars) {
   EXPECT_TRUE(std::any_of(beats.begin(), beats.end(), at_the_mark));
   EXPECT_TRUE(std::any_of(bars.begin(), bars.end(), at_the_mark));
   EXPECT_NEAR(bars[1] - bars[0], 4 * 60.0 / 103.0, 1e-9);
+  // The rhythm given is kept with the analysis, so that it can be run again as it was.
+  EXPECT_EQ(j["inputs"]["tempo_bpm"], 103.0);
+  EXPECT_EQ(j["inputs"]["downbeat_s"], 1.3);
+  EXPECT_TRUE(j["inputs"]["first_beat_s"].is_null());
   expect_failure({"analyze", "--motion", kMacarena, "--downbeat", "nan"}, 2, "--downbeat");
 }
 

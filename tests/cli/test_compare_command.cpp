@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 class CompareCommand : public test::CommandTest {
 protected:
   // A 20 s performance analysed from its music and motion: the analysis file's path.
-  std::string analysed(const std::string& name, bool second_dancer) {
+  std::string analysed(const std::string& name, bool second_dancer,
+                       const std::vector<std::string>& extra = {}) {
     const fs::path folder = dir_ / name;
     std::vector<std::string> synth = {"synth",      "--out", folder.string(), "--seed", "3",
                                       "--duration", "20",    "--quiet"};
@@ -29,6 +30,17 @@ protected:
     const std::string out = (folder / "analysis.json").string();
     const auto r = run({"analyze", "--audio", (folder / "music.wav").string(), "--motion",
                         (folder / "motion.c3d").string(), "--out", out});
+    if (!extra.empty()) {  // again, with the options given
+      std::vector<std::string> again = {"analyze",
+                                        "--audio",
+                                        (folder / "music.wav").string(),
+                                        "--motion",
+                                        (folder / "motion.c3d").string(),
+                                        "--out",
+                                        out};
+      again.insert(again.end(), extra.begin(), extra.end());
+      EXPECT_EQ(run(again).exit_code, 0);
+    }
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return out;
   }
@@ -51,6 +63,19 @@ TEST_F(CompareCommand, TwoDancersOfOneChoreographyAreMatchedKeyPoseByKeyPose) {
   // The usage contract: both sides are needed.
   const auto usage = run({"compare", "--a", a});
   EXPECT_EQ(usage.exit_code, 2);
+}
+
+// An analysis made with a typed tempo is compared at that tempo: compare analyses it again with
+// the rhythm its inputs record. At twice the music's tempo, B's beat period is twice A's.
+TEST_F(CompareCommand, AnAnalysisIsComparedWithTheTempoItWasGiven) {
+  const std::string b = analysed("second", true);
+  const double bpm = nlohmann::json::parse(std::ifstream(b))["tempo"]["bpm"].get<double>();
+  const std::string a = analysed("first", false, {"--tempo", std::to_string(2.0 * bpm)});
+  ASSERT_NEAR(nlohmann::json::parse(std::ifstream(a))["inputs"]["tempo_bpm"].get<double>(),
+              2.0 * bpm, 1e-3);
+  const auto r = run({"compare", "--a", a, "--b", b});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["alignment"]["tempo_ratio"].get<double>(), 2.0, 0.1);
 }
 
 TEST_F(CompareCommand, ASessionIsReadWithItsBodyMapping) {
