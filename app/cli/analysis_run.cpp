@@ -23,9 +23,8 @@ namespace {
 
 // The body the analysis measures: the mapping file's, else the name tables' best match. A partial
 // body is analysed (the result lists the curves it cannot measure); FileError when nothing can be.
-BodyModel body_of(const MotionClip& clip, const AnalysisFiles& files) {
-  std::optional<BodyMapping> mapping;
-  if (!files.mapping.empty()) mapping = read_body_mapping(files.mapping);
+BodyModel body_of(const MotionClip& clip, const AnalysisFiles& files,
+                  const std::optional<BodyMapping>& mapping) {
   try {
     return body_for_analysis(clip, mapping ? &*mapping : nullptr);
   } catch (const BodyModelError& e) {
@@ -48,19 +47,21 @@ AnalysisRun analyse_files(const AnalysisFiles& files, AnalysisInputs inputs,
                           const Parameters& parameters,
                           const std::function<ProgressCallback(double)>& progress_for) {
   MotionFileInfo info;
+  std::optional<BodyMapping> mapping;
+  if (!files.mapping.empty()) mapping = read_body_mapping(files.mapping);
   // Read beside the music (below), a capture that cannot be read stops the music's analysis at
   // once (as a cancel: the pipeline then throws the capture's error), and no progress is shown
   // before it has been read: a bad file gives its one line and nothing else.
   std::atomic<bool> motion_failed{false};
   std::atomic<bool> motion_read{files.audio.empty() || files.motion.empty()};
   // The capture as the analysis needs it: read, at least two frames, its body found.
-  const auto load = [&files, &info, &motion_failed, &motion_read]() -> LoadedMotion {
+  const auto load = [&files, &mapping, &info, &motion_failed, &motion_read]() -> LoadedMotion {
     try {
       MotionLoadOptions options;
       options.skeleton_path = files.skeleton;
       auto clip = std::make_shared<MotionClip>(load_motion(files.motion, options, &info));
       if (clip->frame_count < 2) throw FileError(files.motion, "", "has fewer than two frames");
-      auto body = std::make_shared<BodyModel>(body_of(*clip, files));
+      auto body = std::make_shared<BodyModel>(body_of(*clip, files, mapping));
       motion_read = true;
       return {std::move(clip), std::move(body)};
     } catch (...) {
@@ -92,6 +93,8 @@ AnalysisRun analyse_files(const AnalysisFiles& files, AnalysisInputs inputs,
     };
   AnalysisRun run;
   run.result = analyze(inputs, parameters, progress, &motion_failed);
+  run.sources = {files.audio, files.motion, files.skeleton,
+                 mapping ? body_mapping_to_json(*mapping) : nlohmann::json(nullptr)};
   for (const std::string& note : info.notes) run.notes.push_back("warning: " + note);
   const AnalysisResult& r = run.result;
   std::vector<std::string>& notes = run.notes;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/analysis_json.h"
 #include "analysis/pipeline.h"
 
 namespace kp::cli {
@@ -23,6 +24,7 @@ struct AnalysisRun {
   // repaired (frames missing from a cut file), the offset estimate and its confidence (or that
   // none was found), the speed curves a partial body cannot measure.
   std::vector<std::string> notes;
+  AnalysisSources sources;  // the files read and the body mapping: what the analysis file records
 };
 
 // `inputs` gives the clocks, method and tempo; its audio and motion (a source read by the motion

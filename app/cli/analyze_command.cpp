@@ -110,7 +110,7 @@ int run_analyze(Request& r) {
     });
     const AnalysisResult& result = run.result;
     for (const std::string& note : run.notes) std::cerr << kName << ": " << note << "\n";
-    const std::string text = json_text(analysis_to_json(result, r.sources)) + "\n";
+    const std::string text = json_text(analysis_to_json(result, run.sources)) + "\n";
     if (r.out.empty())
       std::cout << text << std::flush;
     else

@@ -153,7 +153,7 @@ Outcome run_one(const Request& r, const BatchItem& item, const Parameters& commo
     const AnalysisRun run = analyse_files(files, inputs_for(r, offset), parameters);
     const AnalysisResult& result = run.result;
     for (const std::string& note : run.notes) o.notes.push_back(note);
-    nlohmann::json j = analysis_to_json(result, {item.files.audio, item.files.motion});
+    nlohmann::json j = analysis_to_json(result, run.sources);
     j["batch"] = fingerprint;
     fs::create_directories(fs::path(out).parent_path());
     write_text_atomically(out, json_text(j) + "\n");

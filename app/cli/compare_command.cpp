@@ -110,7 +110,8 @@ LoadedPerformance load_performance(const std::string& path) {
   } catch (const BodyModelError& e) {
     throw FileError(motion, "", e.what());
   } catch (const std::invalid_argument& e) {  // a mapped label the motion does not have
-    throw FileError(path, "motion_import.body_mapping", e.what());
+    throw FileError(path, analysis ? "inputs.body_mapping" : "motion_import.body_mapping",
+                    e.what());
   }
   inputs.motion = std::move(clip);
   inputs.body = out.body;

@@ -45,6 +45,8 @@ nlohmann::json analysis_to_json(const AnalysisResult& r, const AnalysisSources& 
   j["schema"] = kAnalysisSchema;
   j["inputs"] = {{"audio", nullable_path(sources.audio_path)},
                  {"motion", nullable_path(sources.motion_path)},
+                 {"skeleton", nullable_path(sources.skeleton_path)},
+                 {"body_mapping", sources.body_mapping},
                  {"offset_s", r.offset_s},
                  {"drift_ppm", r.drift_ppm},
                  {"method", r.method == Method::Music ? "music" : "motion"},

@@ -15,9 +15,13 @@ namespace kp {
 
 inline constexpr const char* kAnalysisSchema = "keypose.analysis/1";
 
+// The files an analysis read, as its "inputs" record them (with the rhythm and clocks the result
+// holds), so that the analysis can be run again from its file (annotation/analysis_import.h).
 struct AnalysisSources {
-  std::string audio_path;   // empty: no audio
-  std::string motion_path;  // empty: no motion
+  std::string audio_path;       // empty: no audio
+  std::string motion_path;      // empty: no motion
+  std::string skeleton_path;    // the ASF of an AMC; empty: found beside it
+  nlohmann::json body_mapping;  // the body mapping used (motion/body_mapping.h); null: the names'
 };
 
 nlohmann::json analysis_to_json(const AnalysisResult& result, const AnalysisSources& sources);

@@ -55,6 +55,8 @@ AnalysisResult result_from_json(const json& j, Session& session) {
     jf::require_object(*inputs, "inputs");
     session.music_path = optional_path(*inputs, "audio");
     session.motion_path = optional_path(*inputs, "motion");
+    session.motion_options.skeleton_path = optional_path(*inputs, "skeleton");
+    session.body_mapping = body_mapping_member(*inputs, "inputs");
     session.offset_s = jf::optional_number(*inputs, "offset_s", "inputs", 0.0);
     session.drift_ppm = jf::optional_number(*inputs, "drift_ppm", "inputs", 0.0);
     session.method = jf::optional_string(*inputs, "method", "inputs", "music");
@@ -132,6 +134,8 @@ Session session_from_analysis_file(const std::string& path) {
     const AnalysisResult r = result_from_json(j, session);
     session.music_path = resolved_input(session.music_path, path);
     session.motion_path = resolved_input(session.motion_path, path);
+    std::string& skeleton = session.motion_options.skeleton_path;
+    skeleton = resolved_input(skeleton, path);
     session.annotations = document_from_analysis(r, modification_date(path));
     session.annotations.structure = structure_from_json(j);
     if (!r.parameters.is_null()) {

@@ -90,20 +90,22 @@ void read_motion_import(const json& j, const std::string& base, Session& s) {
   if ((o.units_to_metres && *o.units_to_metres <= 0) || (o.frame_rate && *o.frame_rate <= 0))
     jf::fail(path, "units and frame rate must be positive");
   o.skeleton_path = path_resolved_from(optional_path(j, "skeleton_path", path), base);
-  if (const json* m = jf::find(j, "body_mapping")) {
-    if (!m->is_null()) {
-      if (!m->is_object()) jf::fail(path + ".body_mapping", "expected an object");
-      try {
-        body_mapping_from_json(*m);  // checks every key (docs/body-mapping.md)
-      } catch (const std::invalid_argument& e) {
-        jf::fail(path + ".body_mapping", e.what());
-      }
-      s.body_mapping = *m;
-    }
-  }
+  s.body_mapping = body_mapping_member(j, path);
 }
 
 }  // namespace
+
+json body_mapping_member(const json& j, const std::string& path) {
+  const json* m = jf::find(j, "body_mapping");
+  if (!m) return nullptr;
+  if (!m->is_object()) jf::fail(path + ".body_mapping", "expected an object");
+  try {
+    body_mapping_from_json(*m);  // checks every key
+  } catch (const std::invalid_argument& e) {
+    jf::fail(path + ".body_mapping", e.what());
+  }
+  return *m;
+}
 
 std::string path_relative_to(const std::string& path, const std::string& base_dir) {
   if (path.empty()) return path;

@@ -58,6 +58,11 @@ Session session_from_text(const std::string& text, const std::string& session_pa
 void write_session(const std::string& path, const Session& session);  // atomically
 Session read_session(const std::string& path);
 
+// The "body_mapping" member of j (a session's motion import, an analysis's inputs): its every key
+// checked (docs/body-mapping.md), null when absent or null. Throws std::invalid_argument naming
+// path.body_mapping.
+nlohmann::json body_mapping_member(const nlohmann::json& j, const std::string& path);
+
 // A path relative to base_dir when that is possible, else as given (lexical, both absolute).
 std::string path_relative_to(const std::string& path, const std::string& base_dir);
 // A relative path resolved against base_dir; absolute paths are returned unchanged.

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "keypose_process.h"
+#include "shared_data.h"
 
 namespace kp {
 namespace {
@@ -76,6 +77,43 @@ TEST_F(CompareCommand, AnAnalysisIsComparedWithTheTempoItWasGiven) {
   const auto r = run({"compare", "--a", a, "--b", b});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NEAR(nlohmann::json::parse(r.out)["alignment"]["tempo_ratio"].get<double>(), 2.0, 0.1);
+}
+
+// An analysis records what it was given beside the capture (the ASF of an AMC kept elsewhere, a
+// body mapping): compare runs it again with them, and names the member that is wrong.
+TEST_F(CompareCommand, AnAnalysisIsComparedWithItsSkeletonAndBodyMapping) {
+  KP_REQUIRE_SHARED_DATA();
+  const fs::path data = fs::path(KP_SHARED_DATA_DIR) / "asf_amc" / "cmu_dance";
+  fs::create_directories(dir_ / "motion");
+  fs::create_directories(dir_ / "skeleton");
+  fs::copy_file(data / "143_35.amc", dir_ / "motion" / "143_35.amc");
+  fs::copy_file(data / "143.asf", dir_ / "skeleton" / "143.asf");
+  const std::string amc = (dir_ / "amc.json").string();
+  const auto analysed_amc =
+      run({"analyze", "--motion", (dir_ / "motion" / "143_35.amc").string(), "--skeleton",
+           (dir_ / "skeleton" / "143.asf").string(), "--out", amc});
+  ASSERT_EQ(analysed_amc.exit_code, 0) << analysed_amc.err;
+  const auto same = run({"compare", "--a", amc, "--b", amc});
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+
+  analysed("first", false);
+  const fs::path folder = dir_ / "first";
+  const std::string map = (dir_ / "map.json").string(), mapped = (dir_ / "mapped.json").string();
+  ASSERT_EQ(run({"mapping", "--motion", (folder / "motion.c3d").string(), "--out", map}).exit_code,
+            0);
+  ASSERT_EQ(run({"analyze", "--audio", (folder / "music.wav").string(), "--motion",
+                 (folder / "motion.c3d").string(), "--mapping", map, "--out", mapped})
+                .exit_code,
+            0);
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(mapped));
+  ASSERT_TRUE(j["inputs"]["body_mapping"].is_object()) << j["inputs"];
+  EXPECT_EQ(j["inputs"]["body_mapping"]["landmarks"]["left_hand"], "LFIN");
+  EXPECT_EQ(run({"compare", "--a", mapped, "--b", mapped}).exit_code, 0);
+  j["inputs"]["body_mapping"]["landmarks"]["left_hand"] = "NO_SUCH_MARKER";
+  std::ofstream(mapped) << j;
+  const auto bad = CommandTest::expect_failure({"compare", "--a", mapped, "--b", mapped}, 1,
+                                               "inputs.body_mapping");
+  EXPECT_NE(bad.err.find("NO_SUCH_MARKER"), std::string::npos) << bad.err;
 }
 
 TEST_F(CompareCommand, ASessionIsReadWithItsBodyMapping) {

@@ -39,9 +39,14 @@ TEST(HostileAnalysisFile, NumbersOutOfRangeAndDirectoriesAreFileErrors) {
 TEST(HostileAnalysisFile, NonUtf8InputPathsAreWrittenEscapedAndReadBack) {
   AnalysisResult r;
   const std::string latin1 = "/data/caf\xE9.c3d";
-  const nlohmann::json j = analysis_to_json(r, {"", latin1});
+  AnalysisSources sources;
+  sources.motion_path = latin1;
+  sources.skeleton_path = "/data/caf\xE9.asf";
+  const nlohmann::json j = analysis_to_json(r, sources);
   EXPECT_EQ(j["inputs"]["motion"], nlohmann::json({{"percent_encoded", "/data/caf%E9.c3d"}}));
+  EXPECT_EQ(j["inputs"]["skeleton"], nlohmann::json({{"percent_encoded", "/data/caf%E9.asf"}}));
   EXPECT_TRUE(j["inputs"]["audio"].is_null());
+  EXPECT_TRUE(j["inputs"]["body_mapping"].is_null());
   EXPECT_NO_THROW(j.dump());
 }
 
