@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "analysis/analysis_result.h"
@@ -15,12 +16,10 @@ namespace {
 using Eigen::Vector3f;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// Channel groups of one sample: (first channel, size). Hands in the body frame; feet and waist in
-// the horizontal frame of the primitive's first sample; the CoM height.
+// Channel groups of one sample, by first channel: three each for the hands (body frame), the feet
+// and the waist (horizontal frame of the primitive's first sample), one for the CoM height.
 constexpr int kLeftHand = 0, kRightHand = 3, kLeftFoot = 6, kRightFoot = 9, kWaist = 12, kCom = 15;
 constexpr int kGroups = 6;
-constexpr int kGroupStart[kGroups] = {kLeftHand, kRightHand, kLeftFoot, kRightFoot, kWaist, kCom};
-constexpr int kGroupSize[kGroups] = {3, 3, 3, 3, 3, 1};
 
 int nearest_frame(const ProcessedMotion& m, double t) {
   const double fps = m.clip.frame_rate > 0 ? m.clip.frame_rate : 1.0;
@@ -112,25 +111,26 @@ PrimitiveFeatures sample(const ProcessedMotion& m, double start_s, double end_s,
 }
 
 // A symmetric n x n table with no diagonal, stored as its upper triangle (n (n - 1) / 2 values:
-// a 60-minute dance's 2,000 primitives make 16 MB, not the 32 MB of the square).
+// a 60-minute dance's 2,000 primitives make 16 MB of distances, not the 32 MB of the square).
+template <typename T>
 class PairTable {
 public:
   explicit PairTable(int n) : n_(std::size_t(std::max(n, 0))), d_(n_ * (n_ ? n_ - 1 : 0) / 2) {}
-  double& at(int i, int j) {  // i != j
+  T& at(int i, int j) {  // i != j
     const std::size_t a = std::size_t(std::min(i, j)), b = std::size_t(std::max(i, j));
     return d_[a * n_ - a * (a + 1) / 2 + (b - a - 1)];
   }
 
 private:
   std::size_t n_;
-  std::vector<double> d_;
+  std::vector<T> d_;
 };
 
 // Average-linkage agglomerative clustering: merges the closest two clusters while their mean
 // pairwise distance is at most `threshold`. Returns a cluster index per item. Each cluster keeps
 // its nearest neighbour, so a merge rescans only the rows that pointed at the merged pair
 // (about n^2 work in all instead of n^3).
-std::vector<int> cluster(PairTable d, int n, double threshold) {
+std::vector<int> cluster(PairTable<double> d, int n, double threshold) {
   // d: cluster to cluster (a merged cluster's distances are overwritten)
   std::vector<int> size(std::size_t(n), 1);
   std::vector<int> owner(static_cast<std::size_t>(n));
@@ -215,20 +215,30 @@ double primitive_distance(const PrimitiveFeatures& a, const PrimitiveFeatures& b
   const double shorter = std::min(a.beats, b.beats), longer = std::max(a.beats, b.beats);
   if (!(shorter > 0) || longer > duration_ratio * shorter) return kInfinity;
   if (a.values.size() != b.values.size() || a.values.empty()) return kInfinity;
+  // Every pair of a performance's primitives is compared (twice with mirrors), so this is written
+  // for speed: the squares of a sample in one loop the compiler vectorises, then the five
+  // three-channel groups and the CoM summed without branches, a group with an unknown value
+  // (NaN) left out.
+  static_assert(kLeftHand == 0 && kRightHand == 3 && kLeftFoot == 6 && kRightFoot == 9 &&
+                kWaist == 12 && kCom == 15 && kStructureChannels == 16 && kGroups == 6);
   double sum = 0.0;
   int count = 0;
   for (int k = 0; k < kStructureSamples; ++k) {
     const float* x = &a.values[std::size_t(k * kStructureChannels)];
     const float* y = &b.values[std::size_t(k * kStructureChannels)];
-    for (int g = 0; g < kGroups; ++g) {
-      double s = 0.0;
-      for (int c = kGroupStart[g]; c < kGroupStart[g] + kGroupSize[g]; ++c) {
-        const double diff = double(x[c]) - double(y[c]);
-        s += diff * diff;
-      }
-      if (std::isnan(s)) continue;
-      sum += s;
-      ++count;
+    double square[kStructureChannels];
+    for (int c = 0; c < kStructureChannels; ++c) {
+      const double diff = double(x[c]) - double(y[c]);
+      square[c] = diff * diff;
+    }
+    const double group[kGroups] = {
+        square[0] + square[1] + square[2],    square[3] + square[4] + square[5],
+        square[6] + square[7] + square[8],    square[9] + square[10] + square[11],
+        square[12] + square[13] + square[14], square[15]};
+    for (const double s : group) {
+      const bool known = !std::isnan(s);
+      sum += known ? s : 0.0;
+      count += known;
     }
   }
   return count > 0 ? std::sqrt(sum / count) : kInfinity;
@@ -257,12 +267,17 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
                                    : kInfinity;
     return std::pair{std::min(plain, flipped), flipped < mirror_ratio * plain};
   };
-  // Only the distances are kept for the clustering, which overwrites them as it merges; the few
-  // pairs inside each class are compared again below.
-  PairTable best(n);
+  // Each pair is compared once: the clustering overwrites a copy of the distances as it merges,
+  // and the pairs inside each class are looked up below.
+  PairTable<double> distance(n);
+  PairTable<std::uint8_t> mirrored_pair(n);
   for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) best.at(i, j) = compare(i, j).first;
-  const std::vector<int> owner = cluster(std::move(best), n, threshold);
+    for (int j = i + 1; j < n; ++j) {
+      const auto [d, is_mirror] = compare(i, j);
+      distance.at(i, j) = d;
+      mirrored_pair.at(i, j) = is_mirror;
+    }
+  const std::vector<int> owner = cluster(distance, n, threshold);
   // Classes in order of their first occurrence; the typical example is the medoid.
   std::vector<int> class_of_owner(std::size_t(n), -1);
   out.occurrences.resize(std::size_t(n));
@@ -287,9 +302,8 @@ DanceStructure classify_features(const std::vector<PrimitiveFeatures>& features,
     std::vector<bool> mirrored(m * m, false);
     for (std::size_t a = 0; a < m; ++a)
       for (std::size_t b = a + 1; b < m; ++b) {
-        const auto [distance, is_mirror] = compare(members[a], members[b]);
-        d[a * m + b] = d[b * m + a] = distance;
-        mirrored[a * m + b] = mirrored[b * m + a] = is_mirror;
+        d[a * m + b] = d[b * m + a] = distance.at(members[a], members[b]);
+        mirrored[a * m + b] = mirrored[b * m + a] = mirrored_pair.at(members[a], members[b]) != 0;
       }
     double lowest = kInfinity;
     std::size_t typical = 0;
