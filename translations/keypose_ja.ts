@@ -1143,6 +1143,14 @@
         <source>There are no beats yet to start a bar on.</source>
         <translation>小節を始める拍がまだありません。</translation>
     </message>
+    <message>
+        <source>%1 cannot be read, so the session keeps its files: %2</source>
+        <translation>%1 は読めないため、セッションは元のファイルのままです: %2</translation>
+    </message>
+    <message>
+        <source>%1 was read with repairs: %2.</source>
+        <translation>%1 は補いながら読み込みました: %2。</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MarkerOverlay</name>

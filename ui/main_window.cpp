@@ -206,11 +206,20 @@ MainWindow::MainWindow(QWidget* parent)
   connect(runner_, &AnalysisRunner::progressChanged, status_, &StatusSummary::showProgress);
   connect(runner_, &AnalysisRunner::started, status_, [this] { status_->showProgress(0.0); });
   connect(runner_, &AnalysisRunner::finished, this, &MainWindow::showSnapshot);
-  connect(runner_, &AnalysisRunner::failed, this, [this](const QString& message) {
-    status_->hideProgress();
-    showError(tr("The analysis failed: %1").arg(message));
-    emit analysisFailed(message);
-  });
+  connect(runner_, &AnalysisRunner::failed, this,
+          [this](const QString& message, const QString& file) {
+            status_->hideProgress();
+            // A file just opened that cannot be read is not kept: the session goes on with the
+            // files it had (analysed again from them), and the recent list forgets it.
+            if (session_->withdrawUnreadable(file)) {
+              recent_->remove(file);
+              showError(tr("%1 cannot be read, so the session keeps its files: %2")
+                            .arg(QFileInfo(file).fileName(), message));
+            } else {
+              showError(tr("The analysis failed: %1").arg(message));
+            }
+            emit analysisFailed(message);
+          });
   connect(runner_, &AnalysisRunner::cancelled, status_, &StatusSummary::hideProgress);
   connect(status_, &StatusSummary::cancelRequested, runner_, &AnalysisRunner::cancel);
   connect(status_, &StatusSummary::tempoFactorRequested, this, &MainWindow::setTempoFactor);
@@ -515,6 +524,7 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
   timeline_->setSnapshot(snapshot);
   actions_->setSnapshot(snapshot);
   structure_->setSnapshot(snapshot);
+  const bool new_clip = snapshot->motion && snapshot->motion != shown_clip_;
   if (snapshot->motion != shown_clip_ || snapshot->body != shown_body_) {
     shown_clip_ = snapshot->motion;
     shown_body_ = snapshot->body;
@@ -540,6 +550,8 @@ void MainWindow::showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot) 
                      "Map the markers to the body.")
                       .arg(QString::fromStdString(snapshot->body_problem)),
                   menus_->body_mapping);
+  else if (new_clip && snapshot->motion_info && !snapshot->motion_info->notes.empty())
+    showMotionFileNotes(*snapshot->motion_info);
   else if (snapshot->result && snapshot->body)
     showMissingRuleInputs(*snapshot->result);
   if (snapshot->result) {

@@ -111,6 +111,7 @@ private:
   void showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot);
   void showError(const QString& text);
   void showMissingRuleInputs(const AnalysisResult& result);
+  void showMotionFileNotes(const MotionFileInfo& info);  // what reading it repaired or skipped
   void openBodyMappingDialog();
   void openMusicDialog();
   void openMotionDialog();

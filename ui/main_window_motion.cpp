@@ -2,6 +2,8 @@
 // mapping dialog and the notice for a partial body. The answers go to the session
 // (ui/review_session.h); the mapping is remembered per marker set
 // (workspace/remembered_mappings.h).
+#include <QFileInfo>
+
 #include "main_window.h"
 #include "motion/rule_inputs.h"
 #include "review_session.h"
@@ -44,6 +46,14 @@ void MainWindow::openBodyMappingDialog() {
     session_->setMapping(dialog->mapping());
   });
   dialog->open();
+}
+
+void MainWindow::showMotionFileNotes(const MotionFileInfo& info) {
+  QStringList notes;
+  for (const std::string& note : info.notes) notes << QString::fromStdString(note);
+  banner_->show(MessageBanner::Kind::Notice, tr("%1 was read with repairs: %2.")
+                                                 .arg(QFileInfo(session_->motionPath()).fileName(),
+                                                      notes.join(QStringLiteral("; "))));
 }
 
 void MainWindow::showMissingRuleInputs(const AnalysisResult& result) {

@@ -172,6 +172,18 @@ void ReviewSession::setMusic(const QString& path) {
   pushInputs(std::move(after), tr("Open music"));
 }
 
+bool ReviewSession::withdrawUnreadable(const QString& file) {
+  QUndoStack* stack = review_->undoStack();
+  if (file.isEmpty() || stack->index() == 0) return false;
+  // The stack hands out its commands as const; this one is ours (pushInputs made it).
+  auto* last = dynamic_cast<SessionInputsCommand*>(
+      const_cast<QUndoCommand*>(stack->command(stack->index() - 1)));
+  if (!last || !last->opens(file.toStdString())) return false;
+  last->withdrawOnUndo();
+  stack->undo();
+  return true;
+}
+
 void ReviewSession::setMotion(const QString& path) {
   Session after = inputs_;
   after.motion_path = absolute(path).toStdString();

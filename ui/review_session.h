@@ -88,6 +88,11 @@ public:
   // The same with the import options kept; none: back to the automatic mapping.
   void setMapping(const std::optional<BodyMapping>& mapping);
 
+  // A music or motion file that cannot be read, opened by the last step: that step is taken back
+  // and forgotten (no redo), so the session keeps the files, and the cleanness, it had. False
+  // (and nothing changes) when the last step is not that opening.
+  bool withdrawUnreadable(const QString& file);
+
   // ---- view state: saved, not undoable, not dirtying ----
   void setView(const nlohmann::json& view);
 

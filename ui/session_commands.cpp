@@ -16,6 +16,12 @@ SessionInputsCommand::SessionInputsCommand(ReviewSession* session, Session befor
 
 void SessionInputsCommand::undo() {
   session_->commandSetInputs(before_);
+  if (withdraw_) setObsolete(true);  // QUndoStack deletes an obsolete command once undone
+}
+
+bool SessionInputsCommand::opens(const std::string& file) const {
+  return (after_.motion_path == file && before_.motion_path != file) ||
+         (after_.music_path == file && before_.music_path != file);
 }
 
 void SessionInputsCommand::redo() {

@@ -6,6 +6,8 @@
 #include <QElapsedTimer>
 #include <QUndoCommand>
 
+#include <string>
+
 #include "annotation/session_file.h"
 
 namespace kp::ui {
@@ -22,6 +24,11 @@ public:
   void redo() override;
   int id() const override { return 0x5e55; }
   bool mergeWith(const QUndoCommand* other) override;
+  // Whether this step opened `file` as the music or the motion.
+  bool opens(const std::string& file) const;
+  // The next undo takes the step back and deletes it (no redo): it opened a file that cannot be
+  // read.
+  void withdrawOnUndo() { withdraw_ = true; }
 
   // Two changes of the same thing less than this apart are one gesture.
   static constexpr int kMergeWindowMs = 1000;
@@ -31,6 +38,7 @@ private:
   Session before_, after_;
   QString merge_key_;
   QElapsedTimer last_change_;
+  bool withdraw_ = false;
 };
 
 }  // namespace kp::ui

@@ -4,9 +4,11 @@
 // them all. An exception escaping a slot shows in the banner too (GuardedApplication).
 #include <QDir>
 #include <QFile>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QUndoStack>
 #include <QtTest>
 
 #include <stdexcept>
@@ -14,6 +16,9 @@
 #include "analysed_window.h"
 #include "guarded_application.h"
 #include "main_window.h"
+#include "review/key_pose_model.h"
+#include "review_session.h"
+#include "runner/analysis_runner.h"
 #include "synthetic_performance.h"
 #include "workspace/message_banner.h"
 
@@ -138,6 +143,64 @@ private slots:
     window_->openFromCommandLine({}, good.music, good.motion);
     QVERIFY(finished.wait(180000));
     QVERIFY(window_->snapshot() && window_->snapshot()->result);
+  }
+
+  // A capture cut short (a copy that stopped half-way) opens, with a notice of what is missing,
+  // as the command line warns.
+  void aCutCaptureOpensWithANoticeOfWhatIsMissing() {
+    SyntheticPerformance good(8.0, 100.0);
+    QFile whole(good.motion);
+    QVERIFY(whole.open(QIODevice::ReadOnly));
+    const QByteArray bytes = whole.readAll();
+    const QString cut = write("half.c3d", bytes.left(bytes.size() / 2));
+    clearBanner();
+    QSignalSpy finished(window_, &MainWindow::analysisFinished);
+    window_->openFromCommandLine({}, {}, cut);
+    QVERIFY(finished.wait(60000));
+    MessageBanner* b = window_->banner();
+    QVERIFY(b->isVisible());
+    QCOMPARE(b->kind(), MessageBanner::Kind::Notice);
+    QVERIFY2(b->text().contains("half.c3d") && b->text().contains("frames it declares"),
+             qPrintable(b->text()));
+  }
+
+  // A master with a saved, reviewed session opens a broken file over it (File > Open, a drop):
+  // the error names the file, and the session keeps its files, its review, its cleanness and its
+  // undo history; Open Recent does not offer the broken file. Then the session is analysed again
+  // from its own files, the decision still there.
+  void aFileThatCannotBeReadLeavesAReviewedSessionAsItWas() {
+    SyntheticPerformance good(8.0, 100.0);
+    QSignalSpy finished(window_, &MainWindow::analysisFinished);
+    window_->openFromCommandLine({}, good.music, good.motion);
+    QVERIFY(finished.wait(180000));
+    ReviewSession* session = window_->session();
+    KeyPoseModel* review = window_->review();
+    QVERIFY(!review->document().key_poses().empty());
+    const int rejected = review->document().key_poses()[0].id;
+    QVERIFY(review->rejectKeyPose(rejected));
+    session->save(dir_.filePath("reviewed.json"));
+    const QString motion = session->motionPath(), music = session->musicPath();
+    const QString undo_text = session->undoStack()->undoText();
+    const int steps = session->undoStack()->count();
+    for (const QString& bad :
+         {write("over.c3d", QByteArray(100, 'x')), write("over.wav", "not a RIFF file")}) {
+      clearBanner();
+      QSignalSpy failed(window_, &MainWindow::analysisFailed);
+      window_->openFile(bad);
+      QVERIFY(failed.wait(30000));
+      QVERIFY(bannerNames(QFileInfo(bad).fileName()));
+      QCOMPARE(session->motionPath(), motion);
+      QCOMPARE(session->musicPath(), music);
+      QVERIFY(!session->isDirty());
+      QCOMPARE(session->undoStack()->undoText(), undo_text);
+      QCOMPARE(session->undoStack()->count(), steps);
+      QVERIFY(!session->undoStack()->canRedo());
+      const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+      QVERIFY2(!recent.contains(QFileInfo(bad).absoluteFilePath()), qPrintable(recent.join(' ')));
+      QTRY_VERIFY_WITH_TIMEOUT(
+          !window_->runner()->busy() && window_->snapshot() && window_->snapshot()->motion, 60000);
+      QCOMPARE(review->document().key_pose(rejected)->status, kp::KeyPoseStatus::Rejected);
+    }
   }
 };
 

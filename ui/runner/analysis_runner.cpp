@@ -5,10 +5,20 @@
 
 #include <exception>
 
+#include "common/file_error.h"
 #include "common/path_json.h"
 #include "runner/analysis_work_state.h"
 
 namespace kp::ui {
+namespace {
+
+// The file a FileError names, as the job gave it (InputFiles reads QString paths as UTF-8).
+QString file_of(const std::exception& e) {
+  const auto* file_error = dynamic_cast<const FileError*>(&e);
+  return file_error ? QString::fromStdString(file_error->file()) : QString();
+}
+
+}  // namespace
 
 AnalysisRunner::AnalysisRunner(QObject* parent)
     : QThread(parent), state_(std::make_unique<AnalysisWorkState>()) {
@@ -18,8 +28,8 @@ AnalysisRunner::AnalysisRunner(QObject* parent)
           Qt::QueuedConnection);
   connect(
       this, &AnalysisRunner::workerFailed, this,
-      [this](int generation, const QString& message) {
-        if (generation == latest_generation_) emit failed(message);
+      [this](int generation, const QString& message, const QString& file) {
+        if (generation == latest_generation_) emit failed(message, file);
       },
       Qt::QueuedConnection);
   connect(
@@ -106,10 +116,10 @@ void AnalysisRunner::run() {
       if (abandon_)
         emit workerCancelled(generation);
       else
-        emit workerFailed(generation, QString::fromStdString(readable_text(e.what())));
+        emit workerFailed(generation, QString::fromStdString(readable_text(e.what())), file_of(e));
     } catch (...) {
       // Nothing may leave QThread::run (it would end the program): the job failed, say so.
-      emit workerFailed(generation, tr("unexpected error"));
+      emit workerFailed(generation, tr("unexpected error"), QString());
     }
     busy_ = false;
   }

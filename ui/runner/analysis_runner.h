@@ -38,12 +38,14 @@ signals:
   void started(int generation);
   void progressChanged(double fraction);  // [0, 1]
   void finished(std::shared_ptr<const kp::ui::AnalysisSnapshot> snapshot);
-  void failed(const QString& message);
+  // file: the input file that could not be read, as the job named it ("" when the failure was
+  // not a file's).
+  void failed(const QString& message, const QString& file);
   void cancelled();
 
   // Worker -> UI thread hand-over; connected internally.
   void workerFinished(std::shared_ptr<const kp::ui::AnalysisSnapshot> snapshot);
-  void workerFailed(int generation, const QString& message);
+  void workerFailed(int generation, const QString& message, const QString& file);
   void workerCancelled(int generation);
 
 protected:

@@ -25,6 +25,12 @@ void RecentFiles::add(const QString& path) {
   rebuild();
 }
 
+void RecentFiles::remove(const QString& path) {
+  if (paths_.removeAll(QFileInfo(path).absoluteFilePath()) == 0) return;
+  QSettings().setValue(kKey, paths_);
+  rebuild();
+}
+
 void RecentFiles::rebuild() {
   clear();
   setTitle(tr("Open &Recent"));

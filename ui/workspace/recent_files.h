@@ -11,6 +11,7 @@ class RecentFiles : public QMenu {
 public:
   explicit RecentFiles(QWidget* parent = nullptr);
   void add(const QString& path);
+  void remove(const QString& path);  // a file that turned out not to open
   QStringList paths() const { return paths_; }
   static constexpr int kMaximum = 10;
 
