@@ -198,6 +198,36 @@ void AnnotationDocument::add_deleted_key_pose(DeletedKeyPose tombstone) {
   deleted_key_poses_.insert(at, std::move(tombstone));
 }
 
+void AnnotationDocument::retire_detected_key_pose(int id, double time_s) {
+  // Enough for any threshold's worth of dropped detections; the oldest times go first.
+  constexpr std::size_t kMostRetired = 100000;
+  if (retired_key_poses_.size() >= kMostRetired)
+    retired_key_poses_.erase(retired_key_poses_.begin());
+  const std::pair<double, int> entry{time_s, id};
+  retired_key_poses_.insert(
+      std::upper_bound(retired_key_poses_.begin(), retired_key_poses_.end(), entry), entry);
+}
+
+int AnnotationDocument::take_retired_key_pose_id(double time_s, double window) {
+  auto best = retired_key_poses_.end();
+  const auto first = std::lower_bound(retired_key_poses_.begin(), retired_key_poses_.end(),
+                                      std::pair{time_s - window, 0});
+  for (auto it = first; it != retired_key_poses_.end() && it->first <= time_s + window; ++it) {
+    // Not one in use again (a key pose given that id since) or a tombstone's.
+    if (key_pose_times_.count(it->second) ||
+        std::any_of(deleted_key_poses_.begin(), deleted_key_poses_.end(),
+                    [&](const DeletedKeyPose& t) { return t.id == it->second; }))
+      continue;
+    if (best == retired_key_poses_.end() ||
+        std::abs(it->first - time_s) < std::abs(best->first - time_s))
+      best = it;
+  }
+  if (best == retired_key_poses_.end()) return 0;
+  const int id = best->second;
+  retired_key_poses_.erase(best);
+  return id;
+}
+
 bool AnnotationDocument::remove_deleted_key_pose(int id) {
   return std::erase_if(deleted_key_poses_, [id](const DeletedKeyPose& t) { return t.id == id; }) >
          0;

@@ -135,6 +135,13 @@ public:
     std::erase_if(deleted_key_poses_, drop);
   }
 
+  // Detected key poses a re-run dropped, by time: a later detection near one takes its id back
+  // (a threshold changed and changed back gives the same ids). Kept for the document's life in
+  // memory only: not saved, not compared (detection_merge.cpp).
+  void retire_detected_key_pose(int id, double time_s);
+  // The id retired nearest time_s within `window` (and forgets it); 0 when there is none.
+  int take_retired_key_pose_id(double time_s, double window);
+
   // Reviewed = anything but "detected"; the "N of M reviewed" count.
   int reviewed_count() const;
   // The first key pose still to review after time_s (wrapping round to the start); nullopt when
@@ -197,6 +204,7 @@ private:
   std::vector<TimelineNote> notes_;
   std::vector<double> deleted_detected_beats_;
   std::vector<DeletedKeyPose> deleted_key_poses_;
+  std::vector<std::pair<double, int>> retired_key_poses_;  // (time, id), ascending
   // id -> time of every item: with the items sorted by (time, id), finding an id is a binary
   // search and a duplicate id is one lookup, never a scan (reading N items was O(N^2)).
   std::unordered_map<int, double> key_pose_times_, beat_times_, note_times_;

@@ -184,8 +184,10 @@ MergeReport merge_detection(AnnotationDocument& d, const AnalysisResult& result,
   d.remove_key_poses_if([&](const KeyPose& k) { return !kept_decision(k); });
 
   // The rest is the new detection. Each takes the id of the old detected key pose nearest it
-  // (within a quarter beat), so the same key pose keeps its id across re-runs.
+  // (within a quarter beat), so the same key pose keeps its id across re-runs; else the id of one
+  // an earlier re-run dropped there. The old ones no new detection took are retired.
   std::size_t next_old = 0;
+  std::vector<char> old_taken(old_detected.size(), 0);
   for (std::size_t i = 0; i < detections.size(); ++i) {
     if (claimed[i]) continue;
     const KeyPoseDetection& detection = detections[i];
@@ -196,11 +198,17 @@ MergeReport merge_detection(AnnotationDocument& d, const AnalysisResult& result,
     const double window = identity_window(detection.time_s);
     while (next_old < old_detected.size() && old_detected[next_old].time_s < k.time_s - window)
       ++next_old;
-    if (next_old < old_detected.size() && old_detected[next_old].time_s <= k.time_s + window)
+    if (next_old < old_detected.size() && old_detected[next_old].time_s <= k.time_s + window) {
+      old_taken[next_old] = 1;
       k.id = old_detected[next_old++].id;
+    } else {
+      k.id = d.take_retired_key_pose_id(k.time_s, window);
+    }
     d.insert_key_pose(std::move(k));
     ++report.added;
   }
+  for (std::size_t i = 0; i < old_detected.size(); ++i)
+    if (!old_taken[i]) d.retire_detected_key_pose(old_detected[i].id, old_detected[i].time_s);
   replace_beats(d, result, policy, beat_window);
   if (period > 0) d.beat_period_s = period;
   d.provenance = provenance_of(result, date.empty() ? d.provenance.date : date);

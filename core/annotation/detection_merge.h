@@ -8,13 +8,15 @@
 // a note) stays as it is; the old "detected" ones are replaced by the new detection; a new
 // detection within `match_window_s` of a kept decision (within a quarter beat of one the master
 // added) is the same key pose and is not added again (a rejected one stays rejected, so the
-// master is not asked twice); a tombstone (a deleted
-// detected key pose) suppresses the detection nearest it within a quarter of the local beat
-// period (parts only break ties: a threshold change can change which parts a detection lists).
+// master is not asked twice); a tombstone (a deleted detected key pose) suppresses the detection
+// nearest it within a quarter of the local beat period (parts only break ties: a threshold change
+// can change which parts a detection lists).
 // A new detection takes the id of the old detected key pose within a quarter beat of it, so ids
-// are stable across re-runs. Beats: hand-edited beats stay, detected ones are replaced (keeping
-// their ids the same way), a detected beat the master deleted stays deleted, and a new beat near
-// an edited one is dropped.
+// are stable across re-runs; one where an earlier re-run dropped a detection takes that one's id
+// back (a threshold changed and changed back gives the same ids;
+// AnnotationDocument::retire_detected_key_pose).
+// Beats: hand-edited beats stay, detected ones are replaced (keeping their ids the same way), a
+// detected beat the master deleted stays deleted, and a new beat near an edited one is dropped.
 // Overwrite: everything becomes the new detection (notes on the timeline and the reference stay;
 // tombstones go).
 //

@@ -48,8 +48,7 @@ struct State {
   Parameters parameters;
 };
 
-// The decisions of a document and the times of its detections (ids of detections that come
-// back after a re-run may differ; their times may not).
+// The decisions of a document, its detections with their ids, and its beats.
 bool same_review(const AnnotationDocument& a, const AnnotationDocument& b) {
   auto reviewed = [](const AnnotationDocument& d) {
     std::vector<KeyPose> out;
@@ -57,10 +56,12 @@ bool same_review(const AnnotationDocument& a, const AnnotationDocument& b) {
       if (k.reviewed()) out.push_back(k);
     return out;
   };
+  // The detected key poses with their ids: a threshold changed and changed back (undone) gives
+  // the ids it had, which an archivist's exports carry.
   auto detected = [](const AnnotationDocument& d) {
-    std::vector<double> out;
+    std::vector<std::pair<int, double>> out;
     for (const KeyPose& k : d.key_poses())
-      if (!k.reviewed()) out.push_back(k.time_s);
+      if (!k.reviewed()) out.emplace_back(k.id, k.time_s);
     return out;
   };
   // Beats: the times, and every edited one whole (a detected beat that a re-run drops and the
@@ -289,6 +290,31 @@ private slots:
       QVERIFY2(same_review(review->document(), states[i].document),
                qPrintable(QStringLiteral("redo to state %1").arg(i)));
     }
+  }
+
+  // A researcher tries asking all three limbs to stop, and takes it back: every key pose comes back
+  // with the id it had (the ids an archivist's exports carry), those the trial dropped too.
+  void aThresholdTriedAndUndoneGivesBackTheKeyPoseIds() {
+    ReviewSession* session = window_->session();
+    KeyPoseModel* review = window_->review();
+    QSignalSpy finished(window_, &MainWindow::analysisFinished);
+    const auto poses = [&] {
+      std::vector<std::pair<int, double>> out;
+      for (const KeyPose& k : review->document().key_poses()) out.emplace_back(k.id, k.time_s);
+      return out;
+    };
+    const auto before = poses();
+    Parameters p = session->parameters();
+    p.set("rule.min_limbs", 3.0);
+    session->setParameters(p, session->preset());
+    QVERIFY2(finished.wait(kAnalysisTimeoutMs), "re-run");
+    std::size_t dropped = 0;
+    for (const auto& [id, t] : before)
+      if (!review->document().key_pose(id)) ++dropped;
+    QVERIFY2(dropped > 0, "the trial threshold drops no key pose: the test shows nothing");
+    session->undoStack()->undo();
+    QVERIFY2(finished.wait(kAnalysisTimeoutMs), "re-run after undo");
+    QCOMPARE(poses(), before);
   }
 
   // Clocks beyond what a session file takes (an estimate applied again and again on poor data)

@@ -1,3 +1,5 @@
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "annotation/detection_merge.h"
@@ -147,6 +149,29 @@ TEST(DetectionMerge, SameDetectionKeepsItsIdsAcrossReruns) {
   const std::vector<Beat> beats = d.beats();
   merge_detection(d, detection({1.21, 2.59, 4.0, 5.4}), MergePolicy::KeepDecisions);
   EXPECT_EQ(d.beats(), beats);
+}
+
+// A threshold changed and changed back: the key poses the change dropped come back with the ids
+// they had (an archivist's exported ids survive a tried-and-undone threshold), and one that is new
+// gets a new id.
+TEST(DetectionMerge, ADetectionDroppedAndFoundAgainTakesItsIdBack) {
+  AnnotationDocument d = document_from_analysis(detection({1.2, 2.6, 4.0, 5.4}), "2026");
+  const std::vector<KeyPose> before = d.key_poses();
+  merge_detection(d, detection({1.2, 4.0}), MergePolicy::KeepDecisions);
+  ASSERT_EQ(d.key_poses().size(), 2u);
+  merge_detection(d, detection({1.2, 2.61, 4.0, 5.4, 6.8}), MergePolicy::KeepDecisions);
+  ASSERT_EQ(d.key_poses().size(), 5u);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(d.key_poses()[i].id, before[i].id) << i;
+  EXPECT_GT(d.key_poses()[4].id, before[3].id);
+  // An id is taken back once: dropped and found again, the next one there is new.
+  const int id_at_2_6 = d.key_poses()[1].id;
+  merge_detection(d, detection({1.2, 4.0, 5.4, 6.8}), MergePolicy::KeepDecisions);
+  merge_detection(d, detection({1.2, 2.6, 2.62, 4.0, 5.4, 6.8}), MergePolicy::KeepDecisions);
+  ASSERT_EQ(d.key_poses().size(), 6u);
+  EXPECT_EQ(d.key_poses()[1].id, id_at_2_6);
+  std::set<int> ids;
+  for (const KeyPose& k : d.key_poses()) ids.insert(k.id);
+  EXPECT_EQ(ids.size(), 6u);  // the one beside it has an id of its own
 }
 
 TEST(DetectionMerge, ADeletedDetectionStaysDeletedThroughEveryRerun) {
