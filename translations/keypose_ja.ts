@@ -1236,6 +1236,10 @@
         <source>Say which markers are the hands, feet, waist, shoulders and head</source>
         <translation>どのマーカーが手・足・腰・肩・頭かを指定します</translation>
     </message>
+    <message>
+        <source>X is up</source>
+        <translation>X が上</translation>
+    </message>
 </context>
 <context>
     <name>kp::ui::MotionPreview</name>

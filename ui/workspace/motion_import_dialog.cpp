@@ -1,5 +1,6 @@
 #include "workspace/motion_import_dialog.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <QComboBox>
@@ -42,7 +43,8 @@ MotionImportDialog::MotionImportDialog(std::shared_ptr<const MotionClip> clip,
   setWindowTitle(tr("Import motion"));
   up_axis_->addItem(tr("Z is up"), QStringLiteral("z"));
   up_axis_->addItem(tr("Y is up"), QStringLiteral("y"));
-  up_axis_->setCurrentIndex(info.up_axis == "y" ? 1 : 0);
+  up_axis_->addItem(tr("X is up"), QStringLiteral("x"));  // guessed for some captures
+  up_axis_->setCurrentIndex(std::max(0, up_axis_->findData(QString::fromStdString(info.up_axis))));
   up_axis_->setAccessibleName(tr("Up axis"));
   int best = 2;
   for (int i = 0; i < int(std::size(kUnits)); ++i) {
@@ -94,9 +96,10 @@ MotionImportDialog::MotionImportDialog(std::shared_ptr<const MotionClip> clip,
 }
 
 void MotionImportDialog::updatePreview() {
-  const bool swap = up_axis_->currentData().toString().toStdString() != info_.up_axis;
+  const QString up = up_axis_->currentData().toString();
   const double scale = units_->currentData().toDouble() / info_.units_to_metres;
-  preview_->setTransform(swap, scale);
+  preview_->setTransform(info_.up_axis.empty() ? 'z' : info_.up_axis[0],
+                         up.isEmpty() ? 'z' : up.at(0).toLatin1(), scale);
 }
 
 MotionLoadOptions MotionImportDialog::options() const {

@@ -14,11 +14,12 @@ MotionPreview::MotionPreview(QWidget* parent) : QWidget(parent) {
 
 void MotionPreview::setClip(std::shared_ptr<const MotionClip> clip) {
   clip_ = std::move(clip);
-  setTransform(swap_up_, scale_);
+  setTransform(loaded_up_, up_, scale_);
 }
 
-void MotionPreview::setTransform(bool swap_up, double scale) {
-  swap_up_ = swap_up;
+void MotionPreview::setTransform(char loaded_up, char up, double scale) {
+  loaded_up_ = loaded_up;
+  up_ = up;
   scale_ = scale;
   const auto points = framePoints();
   float lo = INFINITY, hi = -INFINITY;
@@ -29,6 +30,22 @@ void MotionPreview::setTransform(bool swap_up, double scale) {
   height_m_ = points.empty() ? 0.0 : hi - lo;
   update();
 }
+
+namespace {
+
+// A world point (z up) of a clip loaded with the file's axis `loaded` up, as it would be with the
+// file's axis `up` up: back to the file's axes, then to the world as to_world_axes does.
+Eigen::Vector3f with_up_axis(const Eigen::Vector3f& w, char loaded, char up) {
+  if (loaded == up) return w;
+  Eigen::Vector3f f = w;  // the file's (x, y, z)
+  if (loaded == 'y') f = {w.x(), w.z(), -w.y()};
+  if (loaded == 'x') f = {w.z(), w.x(), w.y()};
+  if (up == 'y') return {f.x(), -f.z(), f.y()};
+  if (up == 'x') return {f.y(), f.z(), f.x()};
+  return f;
+}
+
+}  // namespace
 
 std::vector<Eigen::Vector3f> MotionPreview::framePoints() const {
   std::vector<Eigen::Vector3f> out;
@@ -45,10 +62,7 @@ std::vector<Eigen::Vector3f> MotionPreview::framePoints() const {
   }
   for (int p = 0; p < clip_->point_count(); ++p) {
     if (!clip_->valid(frame, p)) continue;
-    Eigen::Vector3f v = clip_->position(frame, p) * float(scale_);
-    // Swapping which axis is up: the loaded (x, y, z) becomes (x, -z, y).
-    if (swap_up_) v = Eigen::Vector3f(v.x(), -v.z(), v.y());
-    out.push_back(v);
+    out.push_back(with_up_axis(clip_->position(frame, p) * float(scale_), loaded_up_, up_));
   }
   return out;
 }

@@ -15,8 +15,9 @@ class MotionPreview : public QWidget {
 public:
   explicit MotionPreview(QWidget* parent = nullptr);
   void setClip(std::shared_ptr<const MotionClip> clip);
-  // swap_up: the file's other axis is up (the loaded z becomes the depth); scale: multiply.
-  void setTransform(bool swap_up, double scale);
+  // The clip was loaded with the file's axis `loaded_up` ('x', 'y' or 'z') up; shown with `up`
+  // up instead (motion/world_axes.h), its coordinates multiplied by scale.
+  void setTransform(char loaded_up, char up, double scale);
   double figureHeight() const { return height_m_; }  // metres, after the transform
 
 protected:
@@ -25,7 +26,7 @@ protected:
 private:
   std::vector<Eigen::Vector3f> framePoints() const;
   std::shared_ptr<const MotionClip> clip_;
-  bool swap_up_ = false;
+  char loaded_up_ = 'z', up_ = 'z';
   double scale_ = 1.0;
   double height_m_ = 0.0;
 };
