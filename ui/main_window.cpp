@@ -206,20 +206,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(runner_, &AnalysisRunner::progressChanged, status_, &StatusSummary::showProgress);
   connect(runner_, &AnalysisRunner::started, status_, [this] { status_->showProgress(0.0); });
   connect(runner_, &AnalysisRunner::finished, this, &MainWindow::showSnapshot);
-  connect(runner_, &AnalysisRunner::failed, this,
-          [this](const QString& message, const QString& file) {
-            status_->hideProgress();
-            // A file just opened that cannot be read is not kept: the session goes on with the
-            // files it had (analysed again from them), and the recent list forgets it.
-            if (session_->withdrawUnreadable(file)) {
-              recent_->remove(file);
-              showError(tr("%1 cannot be read, so the session keeps its files: %2")
-                            .arg(QFileInfo(file).fileName(), message));
-            } else {
-              showError(tr("The analysis failed: %1").arg(message));
-            }
-            emit analysisFailed(message);
-          });
+  connect(runner_, &AnalysisRunner::failed, this, &MainWindow::showAnalysisFailure);
   connect(runner_, &AnalysisRunner::cancelled, status_, &StatusSummary::hideProgress);
   connect(status_, &StatusSummary::cancelRequested, runner_, &AnalysisRunner::cancel);
   connect(status_, &StatusSummary::tempoFactorRequested, this, &MainWindow::setTempoFactor);
@@ -582,16 +569,6 @@ void MainWindow::showError(const QString& text) {
 void MainWindow::showKeyReference() {
   KeyReferenceDialog dialog(this, this);
   dialog.exec();
-}
-
-void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
-  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
-}
-
-void MainWindow::dropEvent(QDropEvent* event) {
-  for (const QUrl& url : event->mimeData()->urls())
-    if (url.isLocalFile()) openFile(url.toLocalFile());
-  event->acceptProposedAction();
 }
 
 void MainWindow::changeEvent(QEvent* event) {

@@ -110,6 +110,8 @@ private:
   void showOffsetEstimate(const OffsetEstimate& estimate);
   void showSnapshot(std::shared_ptr<const AnalysisSnapshot> snapshot);
   void showError(const QString& text);
+  // The analysis failed; `file` is the input it could not read, if that was the reason.
+  void showAnalysisFailure(const QString& message, const QString& file);
   void showMissingRuleInputs(const AnalysisResult& result);
   void showMotionFileNotes(const MotionFileInfo& info);  // what reading it repaired or skipped
   void openBodyMappingDialog();

@@ -1,11 +1,14 @@
 // MainWindow's session files: opening (with its recovery offer), saving, the unsaved-changes
 // prompt, crash recovery and the view state saved with a session. The session itself is
 // ReviewSession's (ui/review_session.h); this file only asks the user and calls it.
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLocale>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPushButton>
 #include <QStatusBar>
 
@@ -15,8 +18,10 @@
 #include "timeline/timeline_viewport.h"
 #include "timeline/timeline_widget.h"
 #include "workspace/file_kinds.h"
+#include "workspace/message_banner.h"
 #include "workspace/recent_files.h"
 #include "workspace/session_recovery.h"
+#include "workspace/status_summary.h"
 
 namespace kp::ui {
 
@@ -67,6 +72,30 @@ void MainWindow::openFile(const QString& path) {
       return;
   }
   recent_->add(path);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) openFile(url.toLocalFile());
+  event->acceptProposedAction();
+}
+
+void MainWindow::showAnalysisFailure(const QString& message, const QString& file) {
+  status_->hideProgress();
+  // A file just opened that cannot be read is not kept: the session goes on with the files it
+  // had (analysed again from them), and the recent list forgets it.
+  if (session_->withdrawUnreadable(file)) {
+    recent_->remove(file);
+    showError(tr("%1 cannot be read, so the session keeps its files: %2")
+                  .arg(QFileInfo(file).fileName(), message));
+  } else {
+    showError(tr("The analysis failed: %1").arg(message));
+  }
+  emit analysisFailed(message);
 }
 
 QString MainWindow::dialogFolder() const {
